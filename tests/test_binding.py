@@ -138,6 +138,10 @@ def test_mismatched_lengths_name_the_argument(field):
         ("rho0", 0.0),
         ("cfl", 1.5),
         ("alpha", -0.1),
+        ("alpha_boundary_factor", -1.0),
+        ("alpha_boundary_factor", 11.0),
+        ("delta", 1.5),
+        ("delta", float("nan")),
         ("kernel", "gaussian"),
         ("shepard_every", -1),
         ("threads", 0),
@@ -283,3 +287,25 @@ def test_engine_accepts_the_rayleigh_law():
     e = make(args, dict(kwargs, motions=[spec]))
     dx, _, u, _ = e.paddle_motion(0, 0.5)
     assert (dx, u) == _core.rayleigh_motion(0.5, 0.03, 0.1)
+
+
+def test_density_diffusion_and_wall_viscosity_reach_the_core():
+    """delta changes only densities' evolution at first; the wall viscosity factor changes
+    the fluid's velocities next to the walls; both off is the plain scheme, bit for bit."""
+    args, kwargs = small_tank()
+    rng = np.random.default_rng(3)
+    args["vx"] = np.where(np.asarray(args["kind"]) == 0, rng.normal(0, 0.05, len(args["x"])), 0.0)
+    runs = {}
+    for name, extra in {
+        "plain": {},
+        "explicit": {"delta": 0.0, "alpha_boundary_factor": 1.0},
+        "delta": {"delta": 0.1},
+        "slip": {"alpha_boundary_factor": 0.0},
+    }.items():
+        e = make(args, {**kwargs, **extra})
+        e.step(20)
+        runs[name] = (e.density(), e.velocities())
+    assert np.array_equal(runs["plain"][0], runs["explicit"][0])
+    assert np.array_equal(runs["plain"][1], runs["explicit"][1])
+    assert not np.array_equal(runs["plain"][0], runs["delta"][0])
+    assert not np.array_equal(runs["plain"][1], runs["slip"][1])

@@ -28,6 +28,8 @@ def test_defaults_are_the_papers_tank_at_h_over_d_0_3():
     )
     assert c.c0 == pytest.approx(c.coef_sound * math.sqrt(9.81 * 0.3))
     assert c.h == pytest.approx(1.3 * c.dp)
+    # the paper's scheme: no density diffusion, walls as viscous as the fluid
+    assert (c.delta, c.alpha_boundary_factor) == (0.0, 1.0)
 
 
 def test_case_is_immutable():
@@ -153,6 +155,8 @@ def test_solver_parameters_checked():
     for kw, msg in [
         ({"alpha": -0.1}, r"alpha must be in \[0, 1\]"),
         ({"coef_h": 0.1}, r"coef_h must be in \[0.5, 3\]"),
+        ({"alpha_boundary_factor": -0.5}, r"alpha_boundary_factor must be in \[0, 10\]"),
+        ({"delta": 2.0}, r"delta must be in \[0, 1\]"),
         ({"coef_sound": 0.0}, r"coef_sound must be in \[2, 100\]"),
         ({"cfl": 0.0}, r"cfl must be in \[0.01, 1\]"),
         ({"cfl": 1.5}, r"cfl must be in \[0.01, 1\]"),

@@ -36,7 +36,11 @@ class Engine:
     ``motions`` list of dicts such as ``{"law": "goring", "wave_height": 0.09, "depth": 0.3}``
     (or law "rayleigh", the Guizien & Barthelemy 2002 stroke) or ``{"law": "still"}``;
     ``threads`` worker threads (None = all cores; results do not
-    depend on it); ``dt_floor`` time step (s) below which the run stops as a blow-up.
+    depend on it); ``dt_floor`` time step (s) below which the run stops as a blow-up;
+    ``alpha_boundary_factor`` factor on ``alpha`` for fluid-boundary pairs (-, 1; 0 = no
+    viscous stress from walls, bed and paddle); ``delta`` density diffusion coefficient
+    (-, 0 = off; 0.1 usual: delta-SPH of Molteni & Colagrossi 2009 with the hydrostatic
+    correction of Fourtakas et al. 2019, fluid pairs only).
     """
 
     def __new__(
@@ -64,6 +68,8 @@ class Engine:
         motions: list[dict[str, Any]] | None = None,
         threads: int | None = None,
         dt_floor: float = 1e-9,
+        alpha_boundary_factor: float = 1.0,
+        delta: float = 0.0,
     ) -> Engine: ...
     def advance(self, t_end: float) -> int:
         """Step until simulated time reaches ``t_end`` (s); returns the steps taken."""

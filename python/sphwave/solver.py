@@ -28,7 +28,8 @@ BYTES_PER_CELL = 16
 
 FORMULATION = (
     "2D WCSPH (physics.md): cubic spline or Wendland C2 kernel, Tait EOS (gamma=7), continuity "
-    "density, Monaghan (1992) artificial viscosity, Shepard density filter, dynamic boundary "
+    "density, Monaghan (1992) artificial viscosity, Shepard density filter, optional density "
+    "diffusion (Molteni & Colagrossi 2009, Fourtakas et al. 2019), dynamic boundary "
     "particles (Crespo et al. 2007), symplectic position Verlet with variable CFL step, "
     "Goring (1978) piston"
 )
@@ -140,6 +141,17 @@ class SolverOptions:
         uses for wave propagation (Altomare et al. 2015): the viscosity damps the wave on its
         way along the flat. Measured on the default tank (H = 0.09 m, dp = 0.02 m,
         coef_sound 10), the crest at x = 9 m is 0.082 m with alpha 0.01 and 0.075 m with 0.02.
+    alpha_boundary_factor:
+        Factor on ``alpha`` for fluid-boundary particle pairs (dimensionless, default 1, range
+        [0, 10]; DualSPHysics' ViscoBoundFactor). 1 is the paper's scheme, where walls, bed
+        and paddle exert the same viscous stress as fluid; 0 lets the water slip along them.
+        The artificial viscosity nu = alpha h c0 / 8 is hundreds of times water's, so at 1
+        the bed's boundary layer damps a solitary wave (see docs/validation.md).
+    delta:
+        Density diffusion coefficient of delta-SPH (Molteni & Colagrossi 2009, with the
+        hydrostatic correction of Fourtakas et al. 2019; fluid pairs only) (dimensionless,
+        default 0 = off, range [0, 1]; 0.1 is the usual value). The modern alternative to the
+        Shepard filter: with it, ``shepard_every = 0`` is the usual choice.
     coef_h:
         Smoothing length over particle spacing, h = coef_h * dp (dimensionless, default 1.3,
         range [0.5, 3]).
@@ -168,6 +180,8 @@ class SolverOptions:
     """
 
     alpha: float = 0.01
+    alpha_boundary_factor: float = 1.0
+    delta: float = 0.0
     coef_h: float = 1.3
     coef_sound: float = 10.0
     cfl: float = 0.2
@@ -178,6 +192,13 @@ class SolverOptions:
     def _check_solver(self) -> None:
         set_ = self._set
         set_("alpha", check_range("alpha", self.alpha, 0.0, 1.0, lo_open=False))
+        set_(
+            "alpha_boundary_factor",
+            check_range(
+                "alpha_boundary_factor", self.alpha_boundary_factor, 0.0, 10.0, lo_open=False
+            ),
+        )
+        set_("delta", check_range("delta", self.delta, 0.0, 1.0, lo_open=False))
         set_("coef_h", check_range("coef_h", self.coef_h, 0.5, 3.0, lo_open=False))
         set_("coef_sound", check_range("coef_sound", self.coef_sound, 2.0, 100.0, lo_open=False))
         set_("cfl", check_range("cfl", self.cfl, 0.01, 1.0, lo_open=False))

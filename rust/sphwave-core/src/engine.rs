@@ -16,6 +16,7 @@ use crate::neighbours::cell_list::permute;
 use crate::neighbours::CellGrid;
 use crate::params::SolverParams;
 use crate::particles::{Kind, ParticleInit, Particles};
+use crate::solver::density_diffusion::DensityDiffusion;
 use crate::solver::symplectic::{self, StateMut, StepInputs};
 use crate::solver::{compute_rates, shepard, timestep, FluidView, PairConstants, Rates};
 use crate::state::EngineState;
@@ -340,11 +341,11 @@ impl Engine {
     }
 
     fn pair_constants(&self) -> PairConstants {
+        let p = &self.params;
         PairConstants {
-            h: self.params.h,
-            eta2: 0.01 * self.params.h * self.params.h,
-            alpha: self.params.alpha,
-            gravity: self.params.gravity,
+            alpha_boundary: p.alpha * p.alpha_boundary_factor,
+            diffusion: DensityDiffusion::new(p.delta, p.h, p.c0, p.rho0, p.gamma, p.gravity),
+            ..PairConstants::plain(p.h, p.alpha, p.gravity)
         }
     }
 

@@ -42,6 +42,14 @@ pub struct SolverParams {
     pub gravity: f64,
     /// Monaghan (1992) artificial viscosity coefficient alpha (-). Default 0.01.
     pub alpha: f64,
+    /// Factor on alpha for fluid-boundary pairs (-), in [0, 10]: the viscous stress that
+    /// walls, bed and paddle exert (DualSPHysics' ViscoBoundFactor); 0 lets fluid slip along
+    /// them without viscous drag. Default 1 (the paper's scheme: every pair alike).
+    pub alpha_boundary_factor: f64,
+    /// Density diffusion coefficient delta (-), in [0, 1] (delta-SPH, Molteni & Colagrossi
+    /// 2009, with Fourtakas et al. 2019's hydrostatic correction; see
+    /// [`crate::solver::density_diffusion`]); 0.1 is the usual value. Default 0 (off).
+    pub delta: f64,
     /// Courant number of the variable time step (-), in (0, 1]. Default 0.2.
     pub cfl: f64,
     /// Apply the Shepard density filter every this many steps; 0 turns it off. Default 30.
@@ -67,6 +75,8 @@ impl Default for SolverParams {
             c0: 20.0 * (9.81_f64 * 0.3).sqrt(),
             gravity: 9.81,
             alpha: 0.01,
+            alpha_boundary_factor: 1.0,
+            delta: 0.0,
             cfl: 0.2,
             shepard_every: 30,
             kernel: KernelKind::CubicSpline,
@@ -122,6 +132,20 @@ impl SolverParams {
             return Err(SphError::invalid(
                 "alpha",
                 format!("must lie in [0, 10], got {}", self.alpha),
+            ));
+        }
+        if !(self.alpha_boundary_factor.is_finite()
+            && (0.0..=10.0).contains(&self.alpha_boundary_factor))
+        {
+            return Err(SphError::invalid(
+                "alpha_boundary_factor",
+                format!("must lie in [0, 10], got {}", self.alpha_boundary_factor),
+            ));
+        }
+        if !(self.delta.is_finite() && (0.0..=1.0).contains(&self.delta)) {
+            return Err(SphError::invalid(
+                "delta",
+                format!("must lie in [0, 1], got {}", self.delta),
             ));
         }
         if !(self.cfl.is_finite() && self.cfl > 0.0 && self.cfl <= 1.0) {

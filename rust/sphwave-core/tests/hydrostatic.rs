@@ -3,9 +3,29 @@
 mod common;
 
 use common::{fluid_indices, Box2d};
+use sphwave_core::SolverParams;
 
 #[test]
 fn still_tank_stays_in_hydrostatic_balance() {
+    still_tank(|_| {}, "paper's scheme");
+}
+
+/// delta-SPH in place of the Shepard filter and no viscous stress from the walls: the
+/// hydrostatic correction of the diffusion term keeps still water still (without it the
+/// term diffuses the hydrostatic density gradient away and the water creeps).
+#[test]
+fn still_tank_stays_still_with_density_diffusion() {
+    still_tank(
+        |p| {
+            p.delta = 0.1;
+            p.shepard_every = 0;
+            p.alpha_boundary_factor = 0.0;
+        },
+        "delta-SPH",
+    );
+}
+
+fn still_tank(tweak: impl FnOnce(&mut SolverParams), label: &str) {
     let d = 0.3;
     let dp = d / 20.0;
     let g: f64 = 9.81;
@@ -18,7 +38,7 @@ fn still_tank_stays_in_hydrostatic_balance() {
         layers: 3,
         c0: 20.0 * (g * d).sqrt(),
     };
-    let (mut engine, init) = case.build(0);
+    let (mut engine, init) = case.build_with(0, tweak);
     let fluid = fluid_indices(&init);
     let mass0: f64 = engine.masses().iter().sum();
     let top0 = fluid
@@ -70,7 +90,7 @@ fn still_tank_stays_in_hydrostatic_balance() {
         "highest fluid particle moved from {top0} to {top} m (more than dp = {dp})"
     );
     eprintln!(
-        "hydrostatic: {} particles, {} steps; max speed {vmax:.4} m/s ({:.3} sqrt(gd)); bottom pressure error {:.2} %; top moved {:.5} m ({:.2} dp)",
+        "hydrostatic ({label}): {} particles, {} steps; max speed {vmax:.4} m/s ({:.3} sqrt(gd)); bottom pressure error {:.2} %; top moved {:.5} m ({:.2} dp)",
         engine.n_particles(),
         engine.steps(),
         vmax / (g * d).sqrt(),

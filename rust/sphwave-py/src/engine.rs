@@ -58,7 +58,8 @@ impl PyEngine {
     #[pyo3(signature = (
         x, z, vx, vz, mass, rho, kind, *, group = None, dp, h, c0, rho0 = 1000.0,
         gamma = 7.0, gravity = 9.81, alpha = 0.01, cfl = 0.2, shepard_every = 30,
-        kernel = "cubic", domain, motions = None, threads = None, dt_floor = 1e-9
+        kernel = "cubic", domain, motions = None, threads = None, dt_floor = 1e-9,
+        alpha_boundary_factor = 1.0, delta = 0.0
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -84,6 +85,8 @@ impl PyEngine {
         motions: Option<Bound<'_, PyList>>,
         threads: Option<i64>,
         dt_floor: f64,
+        alpha_boundary_factor: f64,
+        delta: f64,
     ) -> PyResult<Self> {
         let n = x.as_array().len();
         for (name, len) in [
@@ -165,6 +168,8 @@ impl PyEngine {
             c0,
             gravity,
             alpha,
+            alpha_boundary_factor,
+            delta,
             cfl,
             shepard_every,
             kernel,

@@ -10,12 +10,18 @@
 //! mu_ij = h v_ij . r_ij / (r_ij^2 + eta^2),  eta^2 = 0.01 h^2
 //! ```
 //!
+//! Options (off by default, the paper's scheme): alpha_b, the viscosity of fluid-boundary
+//! pairs, may differ from alpha (DualSPHysics' ViscoBoundFactor; 0 = walls exert no
+//! viscous stress), and the density diffusion term D_i of [`super::density_diffusion`]
+//! (delta-SPH) may be added to d rho_i / dt. With both off the pass is the plain one.
+//!
 //! A boundary particle sums only the continuity equation, over its fluid neighbours. Each
 //! particle also records max_j |mu_ij| for the viscous time-step limit. Every particle sums
 //! its own neighbours in sorted order: no atomics, and bit-identical for any thread count.
 
 use rayon::prelude::*;
 
+use super::density_diffusion::DensityDiffusion;
 use crate::kernel::Kernel;
 use crate::lanes::{Lanes, F4};
 use crate::neighbours::CellGrid;
@@ -33,6 +39,30 @@ pub struct PairConstants {
     pub alpha: f64,
     /// Gravity (m/s^2), acting along -z on fluid.
     pub gravity: f64,
+    /// Artificial viscosity coefficient of fluid-boundary pairs alpha_b (-).
+    pub alpha_boundary: f64,
+    /// Density diffusion (delta-SPH); [`DensityDiffusion::OFF`] for none.
+    pub diffusion: DensityDiffusion,
+}
+
+impl PairConstants {
+    /// The paper's pair terms: `alpha` for every pair, no density diffusion.
+    pub fn plain(h: f64, alpha: f64, gravity: f64) -> Self {
+        PairConstants {
+            h,
+            eta2: 0.01 * h * h,
+            alpha,
+            gravity,
+            alpha_boundary: alpha,
+            diffusion: DensityDiffusion::OFF,
+        }
+    }
+
+    /// Whether an option is on (then the pass also tells fluid from boundary neighbours).
+    #[inline(always)]
+    pub fn extended(&self) -> bool {
+        self.diffusion.is_on() || self.alpha_boundary != self.alpha
+    }
 }
 
 /// Read-only view of the sorted particle state and its per-particle EOS values.
@@ -99,6 +129,21 @@ pub fn compute_rates<K: Kernel>(
     n_active: usize,
     out: &mut Rates,
 ) {
+    if c.extended() {
+        compute_rates_with::<K, true>(kernel, c, view, n_active, out)
+    } else {
+        compute_rates_with::<K, false>(kernel, c, view, n_active, out)
+    }
+}
+
+/// [`compute_rates`] with the options (`X`) compiled in or out.
+fn compute_rates_with<K: Kernel, const X: bool>(
+    kernel: K,
+    c: PairConstants,
+    view: FluidView<'_>,
+    n_active: usize,
+    out: &mut Rates,
+) {
     #[cfg(target_arch = "x86_64")]
     let level = simd_level();
     out.acc[..n_active]
@@ -111,16 +156,18 @@ pub fn compute_rates<K: Kernel>(
             #[cfg(target_arch = "x86_64")]
             if level == Simd::Avx512 {
                 // SAFETY: the CPU supports AVX-512F/VL (checked at run time above).
-                unsafe { avx2::rates_chunk_avx512(&kernel, &c, &view, first, acc, drho, mu_max) };
+                unsafe {
+                    avx2::rates_chunk_avx512::<K, X>(&kernel, &c, &view, first, acc, drho, mu_max)
+                };
                 return;
             }
             #[cfg(target_arch = "x86_64")]
             if level == Simd::Avx2 {
                 // SAFETY: the CPU supports AVX2 (checked at run time above).
-                unsafe { avx2::rates_chunk(&kernel, &c, &view, first, acc, drho, mu_max) };
+                unsafe { avx2::rates_chunk::<K, X>(&kernel, &c, &view, first, acc, drho, mu_max) };
                 return;
             }
-            rates_chunk::<K, F4>(&kernel, &c, &view, first, acc, drho, mu_max);
+            rates_chunk::<K, F4, X>(&kernel, &c, &view, first, acc, drho, mu_max);
         });
 }
 
@@ -348,7 +395,7 @@ mod avx2 {
     /// # Safety
     /// The CPU must support AVX2.
     #[target_feature(enable = "avx2")]
-    pub(super) unsafe fn rates_chunk<K: Kernel>(
+    pub(super) unsafe fn rates_chunk<K: Kernel, const X: bool>(
         kernel: &K,
         c: &PairConstants,
         v: &FluidView<'_>,
@@ -357,7 +404,7 @@ mod avx2 {
         drho: &mut [f64],
         mu_max: &mut [f64],
     ) {
-        super::rates_chunk::<K, V4>(kernel, c, v, first, acc, drho, mu_max)
+        super::rates_chunk::<K, V4, X>(kernel, c, v, first, acc, drho, mu_max)
     }
 
     /// The same four-lane code compiled with AVX-512VL available (32 vector registers).
@@ -365,7 +412,7 @@ mod avx2 {
     /// # Safety
     /// The CPU must support AVX-512F and AVX-512VL.
     #[target_feature(enable = "avx2,avx512f,avx512vl")]
-    pub(super) unsafe fn rates_chunk_avx512<K: Kernel>(
+    pub(super) unsafe fn rates_chunk_avx512<K: Kernel, const X: bool>(
         kernel: &K,
         c: &PairConstants,
         v: &FluidView<'_>,
@@ -374,13 +421,13 @@ mod avx2 {
         drho: &mut [f64],
         mu_max: &mut [f64],
     ) {
-        super::rates_chunk::<K, V4>(kernel, c, v, first, acc, drho, mu_max)
+        super::rates_chunk::<K, V4, X>(kernel, c, v, first, acc, drho, mu_max)
     }
 }
 
 /// Rates of particles `first..first + acc.len()`.
 #[inline(always)]
-fn rates_chunk<K: Kernel, V: Lane4>(
+fn rates_chunk<K: Kernel, V: Lane4, const X: bool>(
     kernel: &K,
     c: &PairConstants,
     v: &FluidView<'_>,
@@ -418,7 +465,7 @@ fn rates_chunk<K: Kernel, V: Lane4>(
             cell = v.grid.cell[i];
             ranges = v.grid.neighbour_ranges(cell);
         }
-        let (ai, di, mi) = particle_rates::<K, V>(kernel, c, v, i, &ranges, support2);
+        let (ai, di, mi) = particle_rates::<K, V, X>(kernel, c, v, i, &ranges, support2);
         *a = ai;
         *d = di;
         *m = mi;
@@ -444,6 +491,8 @@ struct Sums<V> {
     az: V,
     drho: V,
     mu: V,
+    /// Density diffusion sum (options only).
+    ddt: V,
 }
 
 /// Rates of particle `i`: compacts the indices of its neighbours inside the support (for a
@@ -451,7 +500,7 @@ struct Sums<V> {
 /// terms each time the buffer fills and at the end; the tail is padded to whole lanes with
 /// `i` itself, whose pair terms vanish exactly.
 #[inline(always)]
-fn particle_rates<K: Kernel, V: Lane4>(
+fn particle_rates<K: Kernel, V: Lane4, const X: bool>(
     kernel: &K,
     c: &PairConstants,
     v: &FluidView<'_>,
@@ -476,6 +525,7 @@ fn particle_rates<K: Kernel, V: Lane4>(
         az: zero,
         drho: zero,
         mu: zero,
+        ddt: zero,
     };
     let mut idx = [0u32; BUF];
     let mut cnt = 0usize;
@@ -484,7 +534,7 @@ fn particle_rates<K: Kernel, V: Lane4>(
         if fluid {
             while j + 4 <= b {
                 if cnt + 4 > BUF {
-                    flush::<K, V>(kernel, c, v, &own, fluid, &mut idx, &mut cnt, &mut s);
+                    flush::<K, V, X>(kernel, c, v, &own, fluid, &mut idx, &mut cnt, &mut s);
                 }
                 cnt = V::compact4(&v.pos[j..j + 4], j, i, ri, support2, &mut idx, cnt);
                 j += 4;
@@ -492,7 +542,7 @@ fn particle_rates<K: Kernel, V: Lane4>(
         }
         for (j, pj) in (j..b).zip(v.pos[j..b].iter()) {
             if cnt == BUF {
-                flush::<K, V>(kernel, c, v, &own, fluid, &mut idx, &mut cnt, &mut s);
+                flush::<K, V, X>(kernel, c, v, &own, fluid, &mut idx, &mut cnt, &mut s);
             }
             let dx = ri.x - pj.x;
             let dz = ri.y - pj.y;
@@ -504,7 +554,7 @@ fn particle_rates<K: Kernel, V: Lane4>(
     if cnt > 0 {
         let end = cnt.next_multiple_of(LANES);
         idx[cnt..end].fill(i as u32);
-        eval_block::<K, V>(kernel, c, v, &own, fluid, &idx[..end], &mut s);
+        eval_block::<K, V, X>(kernel, c, v, &own, fluid, &idx[..end], &mut s);
     }
     let sum = |x: V| {
         let x = x.to_array();
@@ -514,7 +564,12 @@ fn particle_rates<K: Kernel, V: Lane4>(
     let mx = |a: f64, b: f64| if b > a { b } else { a };
     let mu = mx(mx(mu[0], mu[1]), mx(mu[2], mu[3]));
     if fluid {
-        (Vec2::new(sum(s.ax), sum(s.az) - c.gravity), sum(s.drho), mu)
+        let drho = if X && c.diffusion.is_on() {
+            sum(s.drho) + c.diffusion.coef * sum(s.ddt)
+        } else {
+            sum(s.drho)
+        };
+        (Vec2::new(sum(s.ax), sum(s.az) - c.gravity), drho, mu)
     } else {
         (Vec2::zeros(), sum(s.drho), mu)
     }
@@ -524,7 +579,7 @@ fn particle_rates<K: Kernel, V: Lane4>(
 /// particle's neighbour sequence always lands in lane n % LANES, wherever flushes fall.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn flush<K: Kernel, V: Lane4>(
+fn flush<K: Kernel, V: Lane4, const X: bool>(
     kernel: &K,
     c: &PairConstants,
     v: &FluidView<'_>,
@@ -535,13 +590,13 @@ fn flush<K: Kernel, V: Lane4>(
     s: &mut Sums<V>,
 ) {
     let full = *cnt / LANES * LANES;
-    eval_block::<K, V>(kernel, c, v, own, fluid, &idx[..full], s);
+    eval_block::<K, V, X>(kernel, c, v, own, fluid, &idx[..full], s);
     idx.copy_within(full..*cnt, 0);
     *cnt -= full;
 }
 
 #[inline(always)]
-fn eval_block<K: Kernel, V: Lane4>(
+fn eval_block<K: Kernel, V: Lane4, const X: bool>(
     kernel: &K,
     c: &PairConstants,
     v: &FluidView<'_>,
@@ -552,7 +607,7 @@ fn eval_block<K: Kernel, V: Lane4>(
 ) {
     for js in idx.chunks_exact(LANES) {
         if fluid {
-            fluid_lanes(kernel, c, v, own, js, s);
+            fluid_lanes::<K, V, X>(kernel, c, v, own, js, s);
         } else {
             boundary_lanes(kernel, c, v, own, js, s);
         }
@@ -564,8 +619,10 @@ fn eval_block<K: Kernel, V: Lane4>(
 /// One division per pair: with r_c = max(r, h), e = r^2 + eta^2 and s = rho_i + rho_j,
 /// inv = 1 / (r_c e s) gives 1/r = e s inv (needed for r >= h only), mu = h v.r / e =
 /// h v.r r_c s inv and Pi = -alpha cbar mu / rhobar = -alpha (c_i + c_j) h v.r r_c inv.
+/// With the options (`X`), alpha is alpha_b for boundary neighbours, and the density
+/// diffusion summand uses V_j = 2 m_j / s = 2 m_j r_c e inv.
 #[inline(always)]
-fn fluid_lanes<K: Kernel, V: Lane4>(
+fn fluid_lanes<K: Kernel, V: Lane4, const X: bool>(
     kernel: &K,
     c: &PairConstants,
     v: &FluidView<'_>,
@@ -600,7 +657,19 @@ fn fluid_lanes<K: Kernel, V: Lane4>(
     let hv = h * vdotr;
     let mu = (hv * (r_c * rsum * inv)).abs();
     s.mu = s.mu.lt_select(mu, mu, s.mu);
-    let visc_raw = V::splat(-c.alpha) * (own.c + cj) * hv * (r_c * inv);
+    let coef = if X {
+        // 1 for a fluid neighbour, 0 for a boundary one
+        let fl = V::from_fn(|k| f64::from(u8::from(v.kind[j(k)] == Kind::Fluid)));
+        let d = &c.diffusion;
+        let grad = V::splat(d.grad_a) + V::splat(d.grad_b) * rsum;
+        let dynamic = (rhoj - own.rho) - grad * dz;
+        let two_vol = V::splat(2.0) * mj * (r_c * e * inv);
+        s.ddt = s.ddt + fl * dynamic * f * two_vol;
+        V::splat(-c.alpha_boundary) - fl * V::splat(c.alpha - c.alpha_boundary)
+    } else {
+        V::splat(-c.alpha)
+    };
+    let visc_raw = coef * (own.c + cj) * hv * (r_c * inv);
     let visc = vdotr.lt_select(zero, visc_raw, zero);
     let sc = mj * (own.pr + prj + visc) * f;
     s.ax = s.ax - sc * dx;
@@ -677,6 +746,7 @@ pub(crate) mod reference {
         let mut ax = 0.0;
         let mut az = 0.0;
         let mut drho = 0.0;
+        let mut ddt = 0.0;
         let mut mu_max: f64 = 0.0;
         for (a, b) in v.grid.neighbour_ranges(v.grid.cell[i]) {
             for j in a..b {
@@ -694,17 +764,27 @@ pub(crate) mod reference {
                 drho += mj * vdotr * f;
                 let mu = c.h * vdotr / (r2 + c.eta2);
                 mu_max = mu_max.max(mu.abs());
+                let fluid_j = v.kind[j] == Kind::Fluid;
+                let alpha = if fluid_j { c.alpha } else { c.alpha_boundary };
                 let visc = if vdotr < 0.0 {
-                    -c.alpha * 0.5 * (ci + v.sound[j]) * mu / (0.5 * (rhoi + v.rho[j]))
+                    -alpha * 0.5 * (ci + v.sound[j]) * mu / (0.5 * (rhoi + v.rho[j]))
                 } else {
                     0.0
                 };
+                if fluid_j && c.diffusion.is_on() {
+                    let d = c.diffusion.pair(rhoi, v.rho[j], dz, f, mj);
+                    ddt += d;
+                }
                 let s = mj * (pri + v.p_over_rho2[j] + visc) * f;
                 ax -= s * dx;
                 az -= s * dz;
             }
         }
-        (Vec2::new(ax, az - c.gravity), drho, mu_max)
+        (
+            Vec2::new(ax, az - c.gravity),
+            drho + c.diffusion.coef * ddt,
+            mu_max,
+        )
     }
 
     #[inline(always)]
@@ -811,12 +891,7 @@ mod tests {
             sound: &cs,
             grid: &c.grid,
         };
-        let consts = PairConstants {
-            h,
-            eta2: 0.01 * h * h,
-            alpha,
-            gravity: 0.0,
-        };
+        let consts = PairConstants::plain(h, alpha, 0.0);
         let mut out = Rates::default();
         out.resize(n);
         compute_rates(K::new(h), consts, view, n, &mut out);
@@ -857,13 +932,8 @@ mod tests {
         }
         let (pr, cs) = eos_of(&c);
         let n = c.pos.len();
-        fn check<K: Kernel>(c: &Cluster, view: FluidView<'_>, h: f64, n: usize) {
-            let consts = PairConstants {
-                h,
-                eta2: 0.01 * h * h,
-                alpha: 0.1,
-                gravity: 9.81,
-            };
+        fn check<K: Kernel>(c: &Cluster, view: FluidView<'_>, consts: PairConstants, n: usize) {
+            let h = consts.h;
             let (mut fast, mut slow) = (Rates::default(), Rates::default());
             fast.resize(n);
             slow.resize(n);
@@ -895,8 +965,59 @@ mod tests {
                 );
             }
         }
-        check::<CubicSpline>(&c, view_of(&c, &pr, &cs), h, n);
-        check::<WendlandC2>(&c, view_of(&c, &pr, &cs), h, n);
+        for consts in [PairConstants::plain(h, 0.1, 9.81), with_options(h)] {
+            check::<CubicSpline>(&c, view_of(&c, &pr, &cs), consts, n);
+            check::<WendlandC2>(&c, view_of(&c, &pr, &cs), consts, n);
+        }
+    }
+
+    /// Both options on: boundary pairs with a third of alpha, delta = 0.1.
+    fn with_options(h: f64) -> PairConstants {
+        PairConstants {
+            alpha_boundary: 0.03,
+            diffusion: DensityDiffusion::new(0.1, h, 20.0, 1000.0, 7.0, 9.81),
+            ..PairConstants::plain(h, 0.1, 9.81)
+        }
+    }
+
+    /// The density diffusion moves density between fluid particles without creating any:
+    /// sum_i m_i D_i = 0; and it smooths: the densest particle loses density to its
+    /// neighbours. Boundary particles take no part.
+    #[test]
+    fn density_diffusion_conserves_and_smooths() {
+        let (dp, h) = (0.01, 0.013);
+        let mut c = cluster(dp, h);
+        c.kind[7] = Kind::Fixed;
+        let (pr, cs) = eos_of(&c);
+        let n = c.pos.len();
+        let plain = PairConstants::plain(h, 0.1, 0.0);
+        let diffusing = PairConstants {
+            diffusion: DensityDiffusion::new(0.1, h, 20.0, 1000.0, 7.0, 0.0),
+            ..plain
+        };
+        let (mut a, mut b) = (Rates::default(), Rates::default());
+        a.resize(n);
+        b.resize(n);
+        compute_rates(CubicSpline::new(h), plain, view_of(&c, &pr, &cs), n, &mut a);
+        compute_rates(
+            CubicSpline::new(h),
+            diffusing,
+            view_of(&c, &pr, &cs),
+            n,
+            &mut b,
+        );
+        let d: Vec<f64> = (0..n).map(|i| b.drho[i] - a.drho[i]).collect();
+        let net: f64 = (0..n).map(|i| c.mass[i] * d[i]).sum();
+        let scale: f64 = (0..n).map(|i| (c.mass[i] * d[i]).abs()).sum();
+        assert!(scale > 0.0);
+        assert!(net.abs() < 1e-12 * scale, "net {net} vs scale {scale}");
+        assert_eq!(d[7], 0.0, "a boundary particle gets no diffusion");
+        let densest = (0..n)
+            .filter(|&i| c.kind[i] == Kind::Fluid)
+            .max_by(|&i, &j| c.rho[i].total_cmp(&c.rho[j]))
+            .unwrap_or(0);
+        assert!(d[densest] < 0.0, "the densest particle loses density");
+        assert_eq!(a.acc, b.acc, "the diffusion touches density only");
     }
 
     /// More neighbours than one buffer holds (a compressed clump): the flush keeps every
@@ -907,12 +1028,7 @@ mod tests {
         let c = cluster(dp, h);
         let (pr, cs) = eos_of(&c);
         let n = c.pos.len();
-        let consts = PairConstants {
-            h,
-            eta2: 0.01 * h * h,
-            alpha: 0.1,
-            gravity: 0.0,
-        };
+        let consts = PairConstants::plain(h, 0.1, 0.0);
         let view = view_of(&c, &pr, &cs);
         let (mut fast, mut slow) = (Rates::default(), Rates::default());
         fast.resize(n);
@@ -938,22 +1054,30 @@ mod tests {
         let (pr, cs) = eos_of(&c);
         let view = view_of(&c, &pr, &cs);
         let n = c.pos.len();
-        let consts = PairConstants {
-            h,
-            eta2: 0.01 * h * h,
-            alpha: 0.1,
-            gravity: 9.81,
-        };
-        let k = CubicSpline::new(h);
+        for consts in [PairConstants::plain(h, 0.1, 9.81), with_options(h)] {
+            if consts.extended() {
+                same_bits::<true>(&view, consts, n);
+            } else {
+                same_bits::<false>(&view, consts, n);
+            }
+        }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    fn same_bits<const X: bool>(view: &FluidView<'_>, consts: PairConstants, n: usize) {
+        let k = CubicSpline::new(consts.h);
+        let view = *view;
         let (mut a1, mut d1, mut m1) = (vec![Vec2::zeros(); n], vec![0.0; n], vec![0.0; n]);
         let (mut a2, mut d2, mut m2) = (a1.clone(), d1.clone(), m1.clone());
-        rates_chunk::<CubicSpline, F4>(&k, &consts, &view, 0, &mut a1, &mut d1, &mut m1);
-        // SAFETY: AVX2 support checked above.
-        unsafe { avx2::rates_chunk(&k, &consts, &view, 0, &mut a2, &mut d2, &mut m2) };
+        rates_chunk::<CubicSpline, F4, X>(&k, &consts, &view, 0, &mut a1, &mut d1, &mut m1);
+        // SAFETY: AVX2 support checked by the caller.
+        unsafe { avx2::rates_chunk::<_, X>(&k, &consts, &view, 0, &mut a2, &mut d2, &mut m2) };
         let (mut a3, mut d3, mut m3) = (a1.clone(), d1.clone(), m1.clone());
         if best_simd() == Simd::Avx512 {
             // SAFETY: AVX-512F/VL support checked.
-            unsafe { avx2::rates_chunk_avx512(&k, &consts, &view, 0, &mut a3, &mut d3, &mut m3) };
+            unsafe {
+                avx2::rates_chunk_avx512::<_, X>(&k, &consts, &view, 0, &mut a3, &mut d3, &mut m3)
+            };
         } else {
             (a3, d3, m3) = (a2.clone(), d2.clone(), m2.clone());
         }

@@ -1,6 +1,7 @@
-//! The WCSPH solver pieces: one fused force pass, the Shepard filter, the CFL time step and
-//! the symplectic integrator's updates.
+//! The WCSPH solver pieces: one fused force pass, the Shepard filter, the CFL time step,
+//! the symplectic integrator's updates and the optional density diffusion (delta-SPH).
 
+pub mod density_diffusion;
 pub mod forces;
 pub mod shepard;
 pub mod symplectic;

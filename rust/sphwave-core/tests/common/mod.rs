@@ -20,8 +20,17 @@ pub struct Box2d {
 
 impl Box2d {
     pub fn build(&self, threads: usize) -> (Engine, ParticleInit) {
+        self.build_with(threads, |_| {})
+    }
+
+    /// [`Box2d::build`] with the solver parameters changed by `tweak` first.
+    pub fn build_with(
+        &self,
+        threads: usize,
+        tweak: impl FnOnce(&mut SolverParams),
+    ) -> (Engine, ParticleInit) {
         let dp = self.dp;
-        let params = SolverParams {
+        let mut params = SolverParams {
             dp,
             h: 1.3 * dp,
             c0: self.c0,
@@ -35,6 +44,7 @@ impl Box2d {
             },
             ..SolverParams::default()
         };
+        tweak(&mut params);
         let tait = Tait::new(params.rho0, params.gamma, params.c0);
         let g = params.gravity;
         let mut init = ParticleInit::default();
