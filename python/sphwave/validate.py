@@ -47,6 +47,28 @@ DAMPING_ALPHAS = (0.005, 0.05)
 SOUND_PROBE = (20.0,)
 """coef_sound of the sound-speed probe (H/d = 0.3, d/dp = 10; the default is 10)."""
 
+SCHEME_PROBES = {
+    "slip": {"alpha_boundary_factor": 0.0},
+    "slip_noshepard": {"alpha_boundary_factor": 0.0, "shepard_every": 0},
+    "slip_alpha0.005": {"alpha_boundary_factor": 0.0, "alpha": 0.005},
+    "delta": {"delta": 0.1, "shepard_every": 0},
+    "delta_slip_alpha0.005": {
+        "delta": 0.1,
+        "shepard_every": 0,
+        "alpha_boundary_factor": 0.0,
+        "alpha": 0.005,
+    },
+}
+"""Scheme options probed against the default at H/d = 0.3, d/dp = 15 (``scheme_<name>``):
+no viscous stress from the walls (``alpha_boundary_factor`` 0), no Shepard filter, half the
+artificial viscosity, delta-SPH in place of the Shepard filter."""
+
+SCHEME_RESOLUTION = 15.0
+"""d/dp of the scheme probes: the default resolution, whose baseline run is in the study."""
+
+SCHEME_DURATION = 6.5
+"""Simulated time of the scheme probes (s): the crest passes x = 8 m at about 5.4 s."""
+
 SNAPSHOT_INTERVAL = 0.1
 """Interval of the particle snapshots of the breaking runs (s), for the breaking figures."""
 
@@ -128,6 +150,17 @@ def plan(
     for alpha in alphas:  # which parameter controls the crest decay: a cheap probe
         case = Case.paper(0.3, dp=0.03, gauges=STUDY_GAUGES, alpha=alpha, **common)
         runs.append(Run("damping", f"damping_alpha{alpha:g}_dpd10", case, 4))
+    for label, options in SCHEME_PROBES.items():  # which parts of the scheme damp and slow
+        case = Case.paper(
+            0.3,
+            dp=0.3 / SCHEME_RESOLUTION,
+            gauges=STUDY_GAUGES,
+            output_interval=OUTPUT_INTERVAL,
+            threads=1,
+            duration=SCHEME_DURATION,
+            **options,
+        )
+        runs.append(Run("scheme", f"scheme_{label}_dpd{SCHEME_RESOLUTION:g}", case, 4))
     for coef in SOUND_PROBE:  # does the numerical sound speed set the celerity deficit?
         case = Case.paper(0.3, dp=0.03, gauges=STUDY_GAUGES, coef_sound=coef, **common)
         runs.append(Run("damping", f"sound_c{coef:g}_dpd10", case, 4))
