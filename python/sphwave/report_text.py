@@ -41,21 +41,18 @@ def target_lines(rows: dict[str, Row], res: float) -> list[str]:
     """One table row per target and law, measured at d/dp = ``res``."""
     lines = [
         f"| target (issue 4, set for d/dp = 30) | law | measured at d/dp = {res:g} | "
-        f"status at d/dp = {res:g} | at d/dp = 30 |",
-        "|---|---|---|---|---|",
+        f"status at d/dp = {res:g} |",
+        "|---|---|---|---|",
     ]
     for law in ("goring", "rayleigh"):
         rs = _pick(rows, law, res)
         if not rs:
-            lines.append(f"| all | {law} | no runs | not measured | not measured |")
+            lines.append(f"| all | {law} | no runs | not measured |")
             continue
         measured = [r for r in rs if math.isfinite(r.c_ratio) and math.isfinite(r.h4)]
         if len(measured) < len(rs):
             failed = ", ".join(f"{r.ratio:.1f}" for r in rs if r not in measured)
-            lines.append(
-                f"| all | {law} | measurement failed at H/d = {failed} | "
-                "not measured | not measured |"
-            )
+            lines.append(f"| all | {law} | measurement failed at H/d = {failed} | not measured |")
         rs = measured
         if not rs:
             continue
@@ -66,8 +63,7 @@ def target_lines(rows: dict[str, Row], res: float) -> list[str]:
         lines.append(
             f"| celerity within 3 % of sqrt(g (d + H)), every H/d | {law} | worst "
             f"{100 * max(c_err):.1f} % (H/d = {worst.ratio:.1f}; {n} of 7 H/d run) | "
-            f"{_status(ok if n == 7 else None) if ok or n == 7 else _status(False)} | "
-            "not measured |"
+            f"{_status(ok if n == 7 else None) if ok or n == 7 else _status(False)} |"
         )
         big = [r for r in rs if r.ratio >= 0.2 - 1e-9]
         h_err = [abs(r.h4 - 1) for r in big]
@@ -77,21 +73,21 @@ def target_lines(rows: dict[str, Row], res: float) -> list[str]:
             lines.append(
                 f"| crest at x = 4 m within 10 % of H, H/d = 0.2 ... 0.7 | {law} | worst "
                 f"{100 * max(h_err):.1f} %{'; outside: H/d = ' + bad if bad else ''} | "
-                f"{_status(ok if len(big) == 6 or not ok else None)} | not measured |"
+                f"{_status(ok if len(big) == 6 or not ok else None)} |"
             )
         small = [r for r in rs if abs(r.ratio - 0.1) < 1e-9]
         if small:
             lines.append(
                 f"| H/d = 0.1: resolution needed for 10 % at x = 4 m | {law} | "
                 f"{100 * abs(small[0].h4 - 1):.1f} % at d/dp = {res:g} | "
-                f"{_status(abs(small[0].h4 - 1) <= 0.1)} at this d/dp | not measured |"
+                f"{_status(abs(small[0].h4 - 1) <= 0.1)} at this d/dp |"
             )
         dec = [r.decay for r in rs]
         ok = all(abs(v) < TARGETS["decay"] for v in dec)
         lines.append(
             f"| crest decay 2 m -> 8 m below 5 % | {law} | "
             + ", ".join(f"{r.ratio:.1f}: {fmt(100 * r.decay, '.1f')} %" for r in rs)
-            + f" | {_status(ok if n == 7 or not ok else None)} | not measured |"
+            + f" | {_status(ok if n == 7 or not ok else None)} |"
         )
     return lines
 
@@ -227,13 +223,13 @@ def explanation_lines(rows: dict[str, Row], res: float) -> list[str]:
             "is not a resolution effect, so a lost depth proportional to dp (for instance the "
             "boundary particles' stand-off from the bed) does not explain it; against alpha "
             f"the deficit {_trend([1 - r.c_ratio for r in probe])}, against c0 it "
-            f"{_trend([1 - r.c_ratio for r in sound])}. Not tested: the kernel, the Shepard "
-            "filter interval, the CFL number."
+            f"{_trend([1 - r.c_ratio for r in sound])}. Not tested: the kernel, the CFL "
+            "number (the Shepard filter and the walls' viscosity: see the scheme probes)."
         )
     else:
         out.append(
-            "- Not tested in this session: the kernel, the Shepard filter interval, the CFL "
-            "number, and a lost depth from the boundary particles' stand-off from the bed."
+            "- Not tested: the kernel, the CFL number, and a lost depth from the boundary "
+            "particles' stand-off from the bed."
         )
     return out
 
@@ -316,6 +312,68 @@ def damping_lines(rows: dict[str, Row]) -> list[str]:
     return lines
 
 
+def _scheme(r: Row) -> str:
+    a = r.attrs
+    return (
+        f"{float(a['alpha']):g} | {float(a.get('alpha_boundary_factor', 1.0)):g} | "
+        f"{int(a.get('shepard_every', 30))} | {float(a.get('delta', 0.0)):g}"
+    )
+
+
+def scheme_rows(rows: dict[str, Row]) -> tuple[Row | None, list[Row]]:
+    """The default run at the probes' resolution and the scheme probes."""
+    from .validate import SCHEME_RESOLUTION
+
+    base = rows.get(f"hd_goring_Hd0.300_dpd{SCHEME_RESOLUTION:g}")
+    probe = sorted((r for r in rows.values() if r.name.startswith("scheme_")), key=lambda r: r.name)
+    return base, probe
+
+
+def scheme_lines(rows: dict[str, Row]) -> list[str]:
+    """The scheme probes against the default scheme at the same resolution."""
+    base, probe = scheme_rows(rows)
+    if not probe:
+        return ["Not measured (no scheme probes finished)."]
+    lines = [
+        "| run | alpha | alpha_boundary_factor | shepard_every | delta | H(2)/H | H(4)/H | "
+        "H(8)/H | decay 2-8 m | c/sqrt(g(d+H)) | c/sqrt(g(d+H_m)) |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in [*([base] if base else []), *probe]:
+        h = r.attrs["wave_height"]
+        lines.append(
+            f"| {r.name} | {_scheme(r)} | {fmt(r.heights.get(2.0, math.nan) / h)} | "
+            f"{fmt(r.h4)} | {fmt(r.heights.get(8.0, math.nan) / h)} | "
+            f"{fmt(100 * r.decay, '.1f')} % | {fmt(r.c_ratio)} | {fmt(r.c_local_ratio)} |"
+        )
+    return lines
+
+
+def scheme_explanation(rows: dict[str, Row]) -> list[str]:
+    """One line: what each scheme option does to the decay and the celerity."""
+    base, probe = scheme_rows(rows)
+    if base is None or not probe:
+        return []
+    return [
+        f"- Scheme probes (H/d = 0.3, d/dp = {base.resolution:.0f}; default: decay "
+        f"{100 * base.decay:.1f} %, c/sqrt(g(d+H)) {base.c_ratio:.3f}): "
+        + "; ".join(
+            f"{r.name.removeprefix('scheme_').rsplit('_dpd', 1)[0]} (alpha, alpha_boundary_factor,"
+            f" shepard_every, delta = {_scheme(r).replace(' |', ',')}): decay "
+            f"{100 * r.decay:.1f} %, c {r.c_ratio:.3f}"
+            for r in probe
+        )
+        + "."
+    ]
+
+
+def missing_runs(dss: dict[str, Any], res: float, convergence: list[float]) -> list[str]:
+    """Names of the study's runs (:func:`sphwave.validate.plan`) with no finished file."""
+    from .validate import plan
+
+    return [r.name for r in plan(res, convergence) if r.name not in dss]
+
+
 def table1_lines(rows: dict[str, Row], res: float) -> list[str]:
     t1 = table1()
     by = {
@@ -368,7 +426,9 @@ def breaking_lines(dss: dict[str, Any], figures: dict[str, Path], docs: Path) ->
             xb = float(a["flat_length"]) + (float(a["depth"]) - hb) / math.tan(math.radians(slope))
             bx = float(a.get("break_x", math.nan))
             lines += [
-                f"- breaking depth h_b/d = 0.149/S0^0.523 = {hb / float(a['depth']):.3f} "
+                "- breaking depth h_b/d = 0.149/S0^0.523 (coefficients as remembered from "
+                "Grilli et al. 1997, not checked against the paper here: indicative) = "
+                f"{hb / float(a['depth']):.3f} "
                 f"-> x_b = {xb:.2f} m; the paper: x = {PAPER_BREAK_X:g} m; detected "
                 f"{fmt(bx, '.2f')} m ({fmt(bx - PAPER_BREAK_X, '+.2f')} m from the paper, "
                 f"{fmt(bx - xb, '+.2f')} m from Grilli's x_b)",
@@ -455,6 +515,25 @@ def compose(
         return [f"![{caption}]({os.path.relpath(figures[key], docs)})", ""]
 
     wall = sum(float(ds.attrs["wall_time"]) for ds in dss.values())
+    missing = missing_runs(dss, res, convergence)
+    target_note = "The issue's targets are set for d/dp = 30" + (
+        ", the resolution of this study."
+        if res == 30
+        else ", which this report does **not** show: see the last section."
+    )
+    n_rayleigh = len(_pick(rows, "rayleigh", res))
+    coarse = sorted({r.resolution for r in rows.values() if r.name.startswith("hd_")} - {res})
+    also = [
+        line
+        for other in coarse
+        if len(_pick(rows, "goring", other)) >= 2
+        for line in (
+            "",
+            f"### The same checks at d/dp = {other:g}",
+            "",
+            *target_lines(rows, other),
+        )
+    ]
     out = [
         "# Validation of the sphwave wave tank",
         "",
@@ -462,8 +541,7 @@ def compose(
         f"{now()} from "
         f"{len(dss)} finished runs; every number below is computed from those run files. "
         f"H/d study and breaking at **d/dp = {res:g}**; convergence runs at d/dp = "
-        f"{', '.join(f'{v:g}' for v in convergence)} (those that finished). The issue's "
-        "targets are set for d/dp = 30, which has **not** been run: see the last section.",
+        f"{', '.join(f'{v:g}' for v in convergence)} (those that finished). {target_note}",
         "",
         f"Total wall time of the runs: {wall:.0f} s ({wall / 3600:.2f} run-hours, summed; "
         "the runs ran concurrently, one thread each, on a shared 2-core machine).",
@@ -471,10 +549,12 @@ def compose(
         "## Targets",
         "",
         *target_lines(rows, res),
+        *also,
         "",
         "### What the runs say about the missed targets",
         "",
         *explanation_lines(rows, res),
+        *scheme_explanation(rows),
         "",
         "## Non-breaking study: d = 0.3 m, 9.7 m flat, 45 degree beach, 10 s",
         "",
@@ -501,8 +581,9 @@ def compose(
     out += [
         "### The two paddle laws in a short tank (3.5 m flat, crest measured to x = 2.5 m)",
         "",
-        "The full-tank Rayleigh runs did not all fit this session; this cheap comparison "
-        "runs both laws at the same resolution (crest height: sech^2 fit amplitude).",
+        f"Besides the full-tank runs above ({n_rayleigh} of 7 H/d with the Rayleigh law at "
+        f"d/dp = {res:g}), a cheap comparison of both laws at the same resolution (crest "
+        "height: sech^2 fit amplitude).",
         "",
         *laws_lines(dss),
         "",
@@ -517,6 +598,16 @@ def compose(
         "## What controls the crest decay: artificial viscosity (H/d = 0.3, d/dp = 10)",
         "",
         *damping_lines(rows),
+        "",
+        "## Scheme probes: wall viscosity, Shepard filter, delta-SPH (H/d = 0.3, Goring)",
+        "",
+        "The default run of the study against the same tank with one part of the scheme "
+        "changed: `alpha_boundary_factor = 0` (walls, bed and paddle exert no viscous "
+        "stress), `shepard_every = 0` (no Shepard filter), half the artificial viscosity, and "
+        "density diffusion (delta-SPH, `delta = 0.1`) in place of the Shepard filter. The "
+        "probes run 6.5 s (the crest passes 8 m at about 5.4 s), the default run 10 s.",
+        "",
+        *scheme_lines(rows),
         "",
         "## Breaking on the 1:10 beach",
         "",
@@ -538,8 +629,11 @@ def compose(
         "",
         "## Not yet measured, and the full study",
         "",
-        "- Every target at d/dp = 30 (and H/d = 0.3 at d/dp = 30, 40): not run in this "
-        "session, whose 2 cores were shared with five other engineers' jobs.",
+        (
+            f"- Runs of the study not finished ({len(missing)}): " + ", ".join(missing) + "."
+            if missing
+            else "- Every run of the study finished."
+        ),
         f"- To run it: `{FULL_COMMAND}` (runs are kept in `validation-runs/`; rerunning "
         "resumes, `--report-only` rewrites this file).",
         *[f"- {line}" for line in cost_lines(dss)],

@@ -58,10 +58,14 @@ SCHEME_PROBES = {
         "alpha_boundary_factor": 0.0,
         "alpha": 0.005,
     },
+    "wendland": {"kernel": "wendland"},
+    "wendland_h2": {"kernel": "wendland", "coef_h": 2.0},
 }
 """Scheme options probed against the default at H/d = 0.3, d/dp = 15 (``scheme_<name>``):
 no viscous stress from the walls (``alpha_boundary_factor`` 0), no Shepard filter, half the
-artificial viscosity, delta-SPH in place of the Shepard filter."""
+artificial viscosity, delta-SPH in place of the Shepard filter, the Wendland C2 kernel at
+h = 1.3 dp and at h = 2 dp (more neighbours: the SPH sums' particle-disorder error falls as
+h/dp grows, which a finer dp at fixed h/dp does not do)."""
 
 SCHEME_RESOLUTION = 15.0
 """d/dp of the scheme probes: the default resolution, whose baseline run is in the study."""
