@@ -122,6 +122,25 @@ def test_other_version_is_refused(tmp_path):
         ck.check_compatible(ck.read_checkpoint(path), CASE, "1.0.0", str(path))
 
 
+def test_core_of_another_build_is_refused(tmp_path):
+    """The core version carries a fingerprint of the core's sources: a checkpoint written by
+    another commit's core (same version number) is refused, naming both builds."""
+    from sphwave import _core
+    from sphwave.restart import core_version
+
+    build = _core.__build__
+    assert len(build) == 16 and int(build, 16) >= 0
+    mine = core_version(_core)
+    assert mine == f"{_core.__version__}+{build}"
+    other = f"{_core.__version__}+{'0' * 16 if build != '0' * 16 else '1' * 16}"
+    path = tmp_path / "run.ckpt"
+    _write(path, core=other)
+    with pytest.raises(ck.CheckpointError, match=r"core version .*\+0{16}|\+1{16}"):
+        ck.check_compatible(ck.read_checkpoint(path), CASE, mine, str(path))
+    _write(path, core=mine)
+    ck.check_compatible(ck.read_checkpoint(path), CASE, mine, str(path))
+
+
 def test_other_case_is_refused_naming_the_difference(tmp_path):
     path = tmp_path / "run.ckpt"
     _write(path)

@@ -11,9 +11,12 @@ __all__ = [
     "goring_motion",
     "goring_stroke",
     "rayleigh_motion",
+    "__build__",
     "__version__",
 ]
 __version__: str
+__build__: str
+"""Fingerprint of the core's sources (16 hex digits): checkpoints restart only in its build."""
 
 class SimulationError(RuntimeError):
     """The simulation became unphysical (non-finite state or collapsing time step)."""

@@ -33,8 +33,12 @@ _TOL = 1e-9
 
 
 def core_version(core: Any) -> str:
-    """The version string of the compiled core (``"unknown"`` for a stand-in)."""
-    return str(getattr(core, "__version__", "unknown"))
+    """The compiled core's version and build fingerprint, ``"0.1.0+<16 hex digits>"`` (a hash
+    of the core's sources, so two commits' cores differ even at the same version number);
+    ``"unknown"`` for a stand-in."""
+    version = str(getattr(core, "__version__", "unknown"))
+    build = getattr(core, "__build__", None)
+    return f"{version}+{build}" if build else version
 
 
 def load_restart(

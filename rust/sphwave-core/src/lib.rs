@@ -31,6 +31,11 @@ pub mod particles;
 pub mod solver;
 pub mod state;
 
+/// Fingerprint of this build's core sources (FNV-1a of every `src/**/*.rs`, 16 hex digits):
+/// two builds with the same id run the same engine, so a checkpoint restarts bit-identically
+/// only in a core with its id.
+pub const BUILD_ID: &str = env!("SPHWAVE_CORE_SOURCE_HASH");
+
 pub use engine::Engine;
 pub use error::SphError;
 pub use kernel::KernelKind;
