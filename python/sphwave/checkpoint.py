@@ -230,8 +230,9 @@ def check_compatible(ckpt: Checkpoint, case: SolverOptions, core_version: str, w
         if h.get(key) != mine:
             raise CheckpointError(
                 f"restart: {where} was written by {key.replace('_', ' ')} {h.get(key)!r}, this "
-                f"is {mine!r}; a checkpoint restarts only in the build that wrote it (the core version carries a "
-                "fingerprint of its sources: another commit's core is another build)"
+                f"is {mine!r}; a checkpoint restarts only in the build that wrote it (the core "
+                "version carries a fingerprint of its sources: another commit's core is another "
+                "build)"
             )
     if h.get("case_hash") != case_hash(case):
         theirs, ours = h.get("case", {}), case_parameters(case)
