@@ -82,15 +82,14 @@ def test_rayleigh_paddle_follows_its_law(core):
         assert x == pytest.approx(rx, abs=1e-12) and u == pytest.approx(ru, abs=1e-12)
 
 
-@pytest.mark.parametrize("ratio", [0.1, 0.4, 0.8])
-def test_rayleigh_spec_is_exact(core, ratio):
-    """The Goring spec standing in for Rayleigh's law reproduces it to rounding."""
-    h, d = ratio * 0.3, 0.3
-    spec = motion_spec("rayleigh", h, d)
-    for t in np.linspace(0.0, 4.0, 81):
-        g = core.goring_motion(t, spec["wave_height"], spec["depth"], spec["gravity"])
-        r = core.rayleigh_motion(t, h, d)
-        np.testing.assert_allclose(g, r, rtol=1e-12, atol=1e-14)
+@pytest.mark.parametrize("law", ["goring", "rayleigh"])
+def test_paddle_specs_name_the_cores_laws(law):
+    assert motion_spec(law, 0.09, 0.3) == {
+        "law": law,
+        "wave_height": 0.09,
+        "depth": 0.3,
+        "gravity": 9.81,
+    }
 
 
 def test_bad_paddle_law_is_refused():

@@ -12,13 +12,8 @@ lambda = 3.8 / k, which integrates to the implicit closed form
 - ``"rayleigh"``: Guizien & Barthelemy (2002), J. Hydraulic Res. 40(3), 321-331, Rayleigh's
   (1876) wave, kappa = sqrt(3 H / (4 d^2 (d + H))), stroke sqrt(16 H (d + H) / 3).
 
-The binding's Engine accepts ``{"law": "goring", ...}`` (``_core.rayleigh_motion`` exists, but
-the Engine's motion parser does not yet know ``"rayleigh"``). The Rayleigh law is therefore
-given to the Engine as the Goring law of an equivalent wave: with d' = sqrt(d (d + H)),
-H' = H d'/d and g' = g d/d', Goring's k' = sqrt(3 H' / (4 d'^3)) = kappa, amplitude
-H'/(k' d') = H/(kappa d), H'/d' = H/d and c' = sqrt(g' (d' + H')) = c, so every term of the
-closed form above is Rayleigh's (tests check the recorded paddle against
-``_core.rayleigh_motion``).
+Both are the core's own laws (``motion/goring.rs`` and ``motion/guizien_barthelemy.rs``),
+named in the Engine's motion spec.
 """
 
 from __future__ import annotations
@@ -37,15 +32,9 @@ def motion_spec(
 ) -> dict[str, Any]:
     """Engine motion spec (dict) moving the paddle by ``law`` for wave height H and depth d (m)."""
     if law == "goring":
-        return {"law": "goring", "wave_height": wave_height, "depth": depth}
+        return {"law": "goring", "wave_height": wave_height, "depth": depth, "gravity": gravity}
     if law == "rayleigh":
-        d_eq = math.sqrt(depth * (depth + wave_height))
-        return {
-            "law": "goring",
-            "wave_height": wave_height * d_eq / depth,
-            "depth": d_eq,
-            "gravity": gravity * depth / d_eq,
-        }
+        return {"law": "rayleigh", "wave_height": wave_height, "depth": depth, "gravity": gravity}
     raise ValueError(f"paddle law must be one of {LAWS}, got {law!r}")
 
 
