@@ -209,7 +209,7 @@ def write_report(
     from .report_text import compose
 
     dss = load_runs(runs)
-    probes = ("hd_", "damping_", "sound_", "scheme_")
+    probes = ("hd_", "hdw_", "damping_", "sound_", "scheme_")
     rows = {n: measure(n, ds) for n, ds in dss.items() if n.startswith(probes)}
     fig_dir = docs / "validation"
     fig_dir.mkdir(parents=True, exist_ok=True)

@@ -25,10 +25,14 @@ PAPER_BREAK_X = 4.0
 FULL_COMMAND = "python -m sphwave.validate --jobs 2"
 
 
-def _pick(rows: dict[str, Row], law: str, res: float) -> list[Row]:
+def _pick(rows: dict[str, Row], law: str, res: float, prefix: str = "hd") -> list[Row]:
     suffix = f"_dpd{res:g}"
     return sorted(
-        (r for r in rows.values() if r.name.startswith(f"hd_{law}_") and r.name.endswith(suffix)),
+        (
+            r
+            for r in rows.values()
+            if r.name.startswith(f"{prefix}_{law}_") and r.name.endswith(suffix)
+        ),
         key=lambda r: r.ratio,
     )
 
@@ -37,15 +41,20 @@ def _status(ok: bool | None) -> str:
     return "not measured" if ok is None else ("**met**" if ok else "**missed**")
 
 
-def target_lines(rows: dict[str, Row], res: float) -> list[str]:
-    """One table row per target and law, measured at d/dp = ``res``."""
+def target_lines(
+    rows: dict[str, Row],
+    res: float,
+    prefix: str = "hd",
+    laws: tuple[str, ...] = ("goring", "rayleigh"),
+) -> list[str]:
+    """One table row per target and law, measured at d/dp = ``res`` (runs ``<prefix>_<law>_``)."""
     lines = [
         f"| target (issue 4, set for d/dp = 30) | law | measured at d/dp = {res:g} | "
         f"status at d/dp = {res:g} |",
         "|---|---|---|---|",
     ]
-    for law in ("goring", "rayleigh"):
-        rs = _pick(rows, law, res)
+    for law in laws:
+        rs = _pick(rows, law, res, prefix)
         if not rs:
             lines.append(f"| all | {law} | no runs | not measured |")
             continue
@@ -367,6 +376,38 @@ def scheme_explanation(rows: dict[str, Row]) -> list[str]:
     ]
 
 
+def kernel_lines(rows: dict[str, Row]) -> list[str]:
+    """The second H/d study: Wendland C2 at h = 2 dp (:data:`sphwave.validate.KERNEL_STUDY`)."""
+    from .validate import KERNEL_RESOLUTIONS, KERNEL_STUDY
+
+    opts = ", ".join(f"{k} = {v!r}" for k, v in KERNEL_STUDY.items())
+    out = [
+        f"## The H/d study with the Wendland C2 kernel at h = 2 dp ({opts})",
+        "",
+        "The same tank, paddle (Goring) and measurements as the main study, with the kernel "
+        "of the `scheme_wendland_h2` probe; the Shepard filter, alpha and the walls' "
+        "viscosity as in the default scheme.",
+        "",
+    ]
+    found = False
+    for res in KERNEL_RESOLUTIONS:
+        rs = _pick(rows, "goring", res, "hdw")
+        if not rs:
+            continue
+        found = True
+        out += [
+            f"### d/dp = {res:g}",
+            "",
+            *target_lines(rows, res, "hdw", ("goring",)),
+            "",
+            *hd_table(rs),
+            "",
+        ]
+    if not found:
+        out += ["Not measured (no runs finished).", ""]
+    return out
+
+
 def missing_runs(dss: dict[str, Any], res: float, convergence: list[float]) -> list[str]:
     """Names of the study's runs (:func:`sphwave.validate.plan`) with no finished file."""
     from .validate import plan
@@ -609,6 +650,7 @@ def compose(
         "",
         *scheme_lines(rows),
         "",
+        *kernel_lines(rows),
         "## Breaking on the 1:10 beach",
         "",
         "Detection (`sphwave.breaking`): the free surface of the main body of water is "

@@ -73,6 +73,13 @@ SCHEME_RESOLUTION = 15.0
 SCHEME_DURATION = 6.5
 """Simulated time of the scheme probes (s): the crest passes x = 8 m at about 5.4 s."""
 
+KERNEL_STUDY = {"kernel": "wendland", "coef_h": 2.0}
+"""Scheme of the second H/d study (``hdw_goring_...``): the Wendland C2 kernel at h = 2 dp, the
+one scheme probe that met the decay and celerity targets at d/dp = 15."""
+
+KERNEL_RESOLUTIONS = (15.0, 30.0)
+"""d/dp of the second H/d study: every H/d at the first, H/d = 0.3 at the others."""
+
 SNAPSHOT_INTERVAL = 0.1
 """Interval of the particle snapshots of the breaking runs (s), for the breaking figures."""
 
@@ -165,6 +172,10 @@ def plan(
             **options,
         )
         runs.append(Run("scheme", f"scheme_{label}_dpd{SCHEME_RESOLUTION:g}", case, 4))
+    for k, res in enumerate(KERNEL_RESOLUTIONS):  # the H/d study with the better kernel
+        for ratio in ratios if k == 0 else (0.3,):
+            case = Case.paper(ratio, dp=0.3 / res, gauges=STUDY_GAUGES, **common, **KERNEL_STUDY)
+            runs.append(Run("kernel", f"hdw_goring_Hd{ratio:.3f}_dpd{res:g}", case, 4 + k))
     for coef in SOUND_PROBE:  # does the numerical sound speed set the celerity deficit?
         case = Case.paper(0.3, dp=0.03, gauges=STUDY_GAUGES, coef_sound=coef, **common)
         runs.append(Run("damping", f"sound_c{coef:g}_dpd10", case, 4))
