@@ -175,6 +175,12 @@ class SolverOptions:
         off).
     kernel:
         Smoothing kernel, ``"cubic"`` (cubic spline, default) or ``"wendland"`` (Wendland C2).
+        For wave propagation, ``kernel="wendland", coef_h=2.0`` is the better scheme: with the
+        default cubic spline at h = 1.3 dp, a solitary wave (H/d = 0.3) loses about 10 % of
+        its crest from x = 2 to 8 m at every d/dp from 15 to 40 (the error does not fall with
+        dp at fixed h/dp) and runs about 3 % slow; Wendland C2 at h = 2 dp roughly halves the
+        loss and the celerity error, for about 1.5 times the cost per simulated second
+        (docs/validation.md). Wendland C2 at h = 1.3 dp is much worse (too few neighbours).
     threads:
         Worker threads of the core (default None: all cores; else an integer in [1, 1024]).
     """
