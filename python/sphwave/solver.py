@@ -179,7 +179,8 @@ class SolverOptions:
         default cubic spline at h = 1.3 dp, a solitary wave (H/d = 0.3) loses about 10 % of
         its crest from x = 2 to 8 m at every d/dp from 15 to 40 (the error does not fall with
         dp at fixed h/dp) and runs about 3 % slow; Wendland C2 at h = 2 dp roughly halves the
-        loss and the celerity error, for about 1.5 times the cost per simulated second
+        loss and the celerity error, for about 1.5 times the work per simulated second (2.4
+        times the neighbours, 0.65 times the steps)
         (docs/validation.md). Wendland C2 at h = 1.3 dp is much worse (too few neighbours).
     threads:
         Worker threads of the core (default None: all cores; else an integer in [1, 1024]).
