@@ -232,8 +232,8 @@ def explanation_lines(rows: dict[str, Row], res: float) -> list[str]:
             "is not a resolution effect, so a lost depth proportional to dp (for instance the "
             "boundary particles' stand-off from the bed) does not explain it; against alpha "
             f"the deficit {_trend([1 - r.c_ratio for r in probe])}, against c0 it "
-            f"{_trend([1 - r.c_ratio for r in sound])}. Not tested: the kernel, the CFL "
-            "number (the Shepard filter and the walls' viscosity: see the scheme probes)."
+            f"{_trend([1 - r.c_ratio for r in sound])}. Not tested: the CFL number "
+            "(the kernel, the Shepard filter and the walls' viscosity: see the scheme probes)."
         )
     else:
         out.append(
@@ -372,6 +372,30 @@ def scheme_explanation(rows: dict[str, Row]) -> list[str]:
             f"{100 * r.decay:.1f} %, c {r.c_ratio:.3f}"
             for r in probe
         )
+        + "."
+    ] + _meeting_both(base, probe)
+
+
+def _meeting_both(base: Row, probe: list[Row]) -> list[str]:
+    ok = [
+        r
+        for r in probe
+        if abs(r.decay) < TARGETS["decay"] and abs(r.c_ratio - 1) <= TARGETS["celerity"]
+    ]
+    if not ok:
+        return [
+            f"- No scheme probe meets both the decay and the celerity target at d/dp = "
+            f"{base.resolution:.0f}."
+        ]
+    return [
+        f"- Probes meeting both the decay (< 5 %) and the celerity (3 %) targets at d/dp = "
+        f"{base.resolution:.0f}: "
+        + ", ".join(r.name for r in ok)
+        + "; the decay that stays with the default scheme at every d/dp is therefore the "
+        "kernel's (its h/dp), not the resolution's."
+        if all("wendland" in r.name for r in ok)
+        else f"- Probes meeting both targets at d/dp = {base.resolution:.0f}: "
+        + ", ".join(r.name for r in ok)
         + "."
     ]
 
