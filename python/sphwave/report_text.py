@@ -391,8 +391,8 @@ def _meeting_both(base: Row, probe: list[Row]) -> list[str]:
         f"- Probes meeting both the decay (< 5 %) and the celerity (3 %) targets at d/dp = "
         f"{base.resolution:.0f}: "
         + ", ".join(r.name for r in ok)
-        + "; the decay that stays with the default scheme at every d/dp is therefore the "
-        "kernel's (its h/dp), not the resolution's."
+        + " (at this H/d: the Wendland H/d study below shows the other H/d); the decay left "
+        "with the default scheme at every d/dp goes with the kernel and h/dp, not with dp."
         if all("wendland" in r.name for r in ok)
         else f"- Probes meeting both targets at d/dp = {base.resolution:.0f}: "
         + ", ".join(r.name for r in ok)

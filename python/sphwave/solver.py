@@ -175,13 +175,14 @@ class SolverOptions:
         off).
     kernel:
         Smoothing kernel, ``"cubic"`` (cubic spline, default) or ``"wendland"`` (Wendland C2).
-        For wave propagation, ``kernel="wendland", coef_h=2.0`` is the better scheme: with the
-        default cubic spline at h = 1.3 dp, a solitary wave (H/d = 0.3) loses about 10 % of
-        its crest from x = 2 to 8 m at every d/dp from 15 to 40 (the error does not fall with
-        dp at fixed h/dp) and runs about 3 % slow; Wendland C2 at h = 2 dp roughly halves the
-        loss and the celerity error, for about 1.5 times the work per simulated second (2.4
-        times the neighbours, 0.65 times the steps)
-        (docs/validation.md). Wendland C2 at h = 1.3 dp is much worse (too few neighbours).
+        Measured on the paper's tank (docs/validation.md): with the default cubic spline at
+        h = 1.3 dp a solitary wave of H/d = 0.3 loses about 10 % of its crest from x = 2 to
+        8 m at every d/dp from 15 to 40 (the loss does not fall with dp at fixed h/dp) and
+        runs about 3 % slow. ``kernel="wendland", coef_h=2.0`` (about 1.5 times the work per
+        simulated second: 2.4 times the neighbours, 0.65 times the steps) brings the celerity
+        within 3 % at every H/d from 0.1 to 0.7 and the loss to 1-5 % for H/d <= 0.3 at
+        d/dp = 15, but not for H/d >= 0.4 (11-17 %). Wendland C2 at h = 1.3 dp is much
+        worse (too few neighbours).
     threads:
         Worker threads of the core (default None: all cores; else an integer in [1, 1024]).
     """
