@@ -103,6 +103,18 @@ fn positive(name: &str, value: f64) -> Result<()> {
     }
 }
 
+/// `value` must be finite and lie in the closed interval [lo, hi].
+fn within(name: &str, value: f64, lo: f64, hi: f64) -> Result<()> {
+    if value.is_finite() && (lo..=hi).contains(&value) {
+        Ok(())
+    } else {
+        Err(SphError::invalid(
+            name,
+            format!("must lie in [{lo}, {hi}], got {value}"),
+        ))
+    }
+}
+
 impl SolverParams {
     /// Checks every setting against its allowed range.
     pub fn validate(&self) -> Result<()> {
@@ -128,26 +140,14 @@ impl SolverParams {
                 format!("must be finite and >= 0, got {}", self.gravity),
             ));
         }
-        if !(self.alpha.is_finite() && (0.0..=10.0).contains(&self.alpha)) {
-            return Err(SphError::invalid(
-                "alpha",
-                format!("must lie in [0, 10], got {}", self.alpha),
-            ));
-        }
-        if !(self.alpha_boundary_factor.is_finite()
-            && (0.0..=10.0).contains(&self.alpha_boundary_factor))
-        {
-            return Err(SphError::invalid(
-                "alpha_boundary_factor",
-                format!("must lie in [0, 10], got {}", self.alpha_boundary_factor),
-            ));
-        }
-        if !(self.delta.is_finite() && (0.0..=1.0).contains(&self.delta)) {
-            return Err(SphError::invalid(
-                "delta",
-                format!("must lie in [0, 1], got {}", self.delta),
-            ));
-        }
+        within("alpha", self.alpha, 0.0, 10.0)?;
+        within(
+            "alpha_boundary_factor",
+            self.alpha_boundary_factor,
+            0.0,
+            10.0,
+        )?;
+        within("delta", self.delta, 0.0, 1.0)?;
         if !(self.cfl.is_finite() && self.cfl > 0.0 && self.cfl <= 1.0) {
             return Err(SphError::invalid(
                 "cfl",
