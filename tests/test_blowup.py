@@ -44,7 +44,10 @@ def sabotage(monkeypatch, hurt):
             return n
 
     mod = SimpleNamespace(
-        Engine=Engine, SimulationError=core.SimulationError, __version__=core.__version__
+        Engine=Engine,
+        SimulationError=core.SimulationError,
+        __version__=core.__version__,
+        __build__=core.__build__,
     )
     monkeypatch.setattr(sphwave.runner, "_core_module", lambda: mod)
 
