@@ -544,7 +544,8 @@ def cost_lines(dss: dict[str, Any]) -> list[str]:
         f"Measured median rate of these runs: {rate:.3g} particle-steps per second per run "
         f"(one thread each, on a 2-core machine shared with other jobs, load {_load()}).",
         f"Estimated cost of the full study ({FULL_COMMAND}: d/dp = 30, convergence "
-        f"15/20/30/40, both laws, breaking, damping probe): {total / 3600:.1f} run-hours at "
+        f"15/20/30/40, both laws, breaking, damping, sound and scheme probes, the Wendland "
+        f"study): {total / 3600:.1f} run-hours at "
         f"that rate, so about {total / 3600 / 2:.1f} h with 2 jobs "
         "(the steps per run scale as 1/dp, the particles as 1/dp^2).",
         f"At the fastest rate measured here ({fastest:.3g} particle-steps/s, the least "

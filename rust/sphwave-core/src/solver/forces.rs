@@ -772,8 +772,7 @@ pub(crate) mod reference {
                     0.0
                 };
                 if fluid_j && c.diffusion.is_on() {
-                    let d = c.diffusion.pair(rhoi, v.rho[j], dz, f, mj);
-                    ddt += d;
+                    ddt += c.diffusion.pair(rhoi, v.rho[j], dz, f, mj);
                 }
                 let s = mj * (pri + v.p_over_rho2[j] + visc) * f;
                 ax -= s * dx;
