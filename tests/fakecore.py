@@ -6,9 +6,8 @@ from __future__ import annotations
 from types import SimpleNamespace
 from typing import Any
 
+import goring_closed_form as goring
 import numpy as np
-
-from sphwave import goring
 
 
 class SimulationError(RuntimeError):

@@ -15,7 +15,7 @@ from sphwave.dambreak import dambreak_particles
 from sphwave.geometry import back_wall_x, beach_top_x, bed_z, estimate_counts, tank_particles
 from sphwave.geometry import wet_area as tank_wet_area
 from sphwave.particles import FIXED, FLUID, MOVING
-from sphwave.solver import GAMMA, RHO0
+from sphwave.physics.constants import GAMMA, RHO0
 
 CASES = [
     Case(dp=0.03),

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 
+import goring_closed_form as goring
 import numpy as np
 import pytest
 import xarray as xr
@@ -80,7 +81,7 @@ def test_paddle_record_is_goring(fake_core):
     ds = sphwave.simulate(progress=False, **TINY)
     c = Case(**TINY)
     for t, x in zip(ds["time"].values, ds["paddle_x"].values, strict=True):
-        assert x == pytest.approx(sphwave.goring.motion(t, c.wave_height, c.depth)[0], abs=1e-15)
+        assert x == pytest.approx(goring.motion(t, c.wave_height, c.depth)[0], abs=1e-15)
 
 
 def _cf_report(path):

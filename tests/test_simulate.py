@@ -5,11 +5,11 @@ from __future__ import annotations
 import math
 import warnings
 
+import goring_closed_form as goring
 import numpy as np
 import pytest
 
 import sphwave
-from sphwave import goring
 
 SHORT = dict(flat_length=4.0, dp=0.03, duration=2.8, output_interval=0.02, gauges=[1.5, 2.5])
 

@@ -10,7 +10,7 @@ import pytest
 import xarray as xr
 
 import sphwave
-from sphwave.goring import GRAVITY
+from sphwave.physics.constants import GRAVITY
 from sphwave.summarytable import format_summary
 
 D, H, SLOPE = 0.3, 0.09, 45.0

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import math
 
+import goring_closed_form as goring
 import numpy as np
 import pytest
 
 import sphwave
-from sphwave import goring
 
 # Ghadimi, Abtahi & Dashtimanesh (2012), Table 1: H/d, H (m), d (m) and the unlabelled row,
 # 2 pi / k (m), printed truncated to 3 decimals.

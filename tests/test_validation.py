@@ -13,8 +13,9 @@ import numpy as np
 import pytest
 
 import sphwave
-from sphwave import analysis, theory
-from sphwave.paddle import motion_spec
+from sphwave import analysis
+from sphwave.physics import solitary as theory
+from sphwave.physics.paddle import motion_spec
 
 GAUGES = (1.0, 1.5, 2.0, 2.5)
 SHORT = dict(flat_length=3.5, dp=0.02, output_interval=0.02, gauges=GAUGES, threads=1)

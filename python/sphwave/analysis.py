@@ -21,8 +21,8 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import curve_fit  # type: ignore[import-untyped]
 
-from . import theory
-from .goring import DECAY
+from .physics import solitary as theory
+from .physics.paddle import DECAY
 
 FIT_LEVEL = 0.3
 """The sech^2 fit uses the contiguous samples around the crest with eta above this fraction of
@@ -52,7 +52,7 @@ def incident_cutoff(ds: Any) -> float:
     a = ds.attrs
     h, d = float(a["wave_height"]), float(a["depth"])
     c = theory.celerity(h, d)
-    k = theory.k_first_order(h, d)
+    k = theory.k_boussinesq(h, d)
     half_motion = (DECAY + h / d) / (k * c)
     return half_motion + float(a["shoreline_x"]) / c
 
@@ -136,7 +136,7 @@ def shape_fit(
         return Shape(math.nan, math.nan, math.nan, math.nan)
     a, w, t0, used = fit
     fit_rms = float(np.sqrt(np.mean((theory.profile(t[used], a, w, t0) - eta[used]) ** 2)))
-    k1 = theory.k_first_order(wave_height, depth)
+    k1 = theory.k_boussinesq(wave_height, depth)
     near = np.abs(t - t0) < 1.0 / (k1 * c)
     target = theory.profile(c * t[near], wave_height, k1, c * t0)
     target_rms = float(np.sqrt(np.nanmean((eta[near] - target) ** 2)) / wave_height)

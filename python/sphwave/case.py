@@ -9,9 +9,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from . import goring
 from .checkpoint import check_checkpoint_interval
-from .paddle import LAWS
+from .physics import beach, paddle
+from .physics.beach import BREAKING_LIMIT
+from .physics.solitary import long_wave_speed
 from .snapshots import check_snapshot_interval
 from .solver import (
     SolverOptions,
@@ -24,20 +25,12 @@ from .solver import (
     replace_checked,
 )
 
-BREAKING_LIMIT = 0.78
-"""McCowan's limit of H/d for a solitary wave (dimensionless); above it the wave breaks."""
-
-GRILLI_BREAKING_S0 = 0.37
-"""Grilli et al. (1997): a solitary wave breaks on a slope when S0 = 1.521 tan(beta)/sqrt(H/d)
-is below this value (dimensionless)."""
-
 MIN_PARTICLES_PER_DEPTH = 10
 """Fewest particles across the still-water depth the tank accepts (d/dp)."""
 
-PADDLE_LAWS = LAWS
-"""Piston wave-maker laws (:mod:`sphwave.paddle`): Goring (1978) first order, k = sqrt(3H/(4d^3)),
-stroke sqrt(16Hd/3); Rayleigh type of Guizien & Barthelemy (2002), k = sqrt(3H/(4d^2(d+H))),
-stroke sqrt(16H(d+H)/3)."""
+PADDLE_LAWS = paddle.LAWS
+"""Piston wave-maker laws (:mod:`sphwave.physics.paddle`): Goring (1978) and the Rayleigh type of
+Guizien & Barthelemy (2002)."""
 
 
 class BreakingWaveWarning(UserWarning):
@@ -237,20 +230,15 @@ class Case(SolverOptions):
 
     @property
     def breaks(self) -> bool:
-        """Whether the wave is expected to break: H/d > 0.78, or Grilli's S0 < 0.37."""
-        s0 = 1.521 * self.tan_beta / math.sqrt(float(self.H_over_d))  # type: ignore[arg-type]
-        return float(self.H_over_d) > BREAKING_LIMIT or s0 < GRILLI_BREAKING_S0  # type: ignore[arg-type]
+        """Whether the wave is expected to break: H/d > 0.78, or Grilli's S0 < 0.37
+        (:func:`sphwave.physics.beach.breaks`)."""
+        return beach.breaks(float(self.H_over_d), self.tan_beta)  # type: ignore[arg-type]
 
     @property
     def runup_estimate(self) -> float:
-        """Expected maximum run-up R above still water (m), from Synolakis (1987).
-
-        Non-breaking: R/d = 2.831 sqrt(cot beta) (H/d)^(5/4); breaking: R/d = 0.918 (H/d)^0.606.
-        """
-        r = float(self.H_over_d)  # type: ignore[arg-type]
-        if self.breaks:
-            return 0.918 * self.depth * r**0.606
-        return 2.831 * self.depth * math.sqrt(1.0 / self.tan_beta) * r**1.25
+        """Expected maximum run-up R above still water (m), from Synolakis (1987)
+        (:func:`sphwave.physics.beach.runup_estimate`)."""
+        return beach.runup_estimate(float(self.H_over_d), self.tan_beta, self.depth)  # type: ignore[arg-type]
 
     @property
     def crest_z(self) -> float:
@@ -261,7 +249,7 @@ class Case(SolverOptions):
     @property
     def c0(self) -> float:
         """Numerical sound speed c0 = coef_sound sqrt(g d) (m/s)."""
-        return self.coef_sound * math.sqrt(goring.GRAVITY * self.depth)
+        return self.coef_sound * long_wave_speed(self.depth)
 
     @property
     def h(self) -> float:
@@ -270,10 +258,9 @@ class Case(SolverOptions):
 
     @property
     def stroke(self) -> float:
-        """Paddle stroke (m): sqrt(16 H d / 3) for Goring, sqrt(16 H (d + H) / 3) for Rayleigh."""
-        if self.paddle == "rayleigh":
-            return goring.stroke(self.height, self.depth + self.height)
-        return goring.stroke(self.height, self.depth)
+        """Paddle stroke (m): sqrt(16 H d / 3) for Goring, sqrt(16 H (d + H) / 3) for Rayleigh
+        (:func:`sphwave.physics.paddle.stroke`)."""
+        return paddle.stroke(self.paddle, self.height, self.depth)
 
     # -- construction -------------------------------------------------------------------------
     def replace(self, **changes: Any) -> Case:

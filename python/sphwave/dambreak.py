@@ -11,14 +11,14 @@ import numpy as np
 
 from .checkpoint import check_checkpoint_interval
 from .gauges import main_body
-from .goring import GRAVITY
 from .output import Static, Variable
-from .particles import FIXED, FLUID, RHO0, Particles, combine, drop_fluid_near_boundary
+from .particles import FIXED, FLUID, Particles, combine, drop_fluid_near_boundary
 from .particles import half_lattice as lattice
+from .physics.constants import GAMMA, GRAVITY, RHO0
+from .physics.solitary import long_wave_speed
 from .scenario import Scenario
 from .snapshots import check_snapshot_interval
 from .solver import (
-    GAMMA,
     SolverOptions,
     case_attributes,
     check_memory,
@@ -120,7 +120,7 @@ class DamBreak(SolverOptions):
         )
         if self.c0 is not None:
             set_("c0", check_positive("c0", self.c0))
-            slowest = 2.0 * math.sqrt(GRAVITY * self.height)
+            slowest = 2.0 * long_wave_speed(self.height)
             if self.c0 < slowest:
                 raise ValueError(
                     f"c0 must be at least 2 sqrt(g height) = {slowest:.3g} m/s (the hydrostatic "
@@ -152,9 +152,7 @@ class DamBreak(SolverOptions):
     @property
     def sound_speed(self) -> float:
         """c0 (m/s): ``c0`` if given, else coef_sound * sqrt(g height)."""
-        return (
-            self.c0 if self.c0 is not None else self.coef_sound * math.sqrt(GRAVITY * self.height)
-        )
+        return self.c0 if self.c0 is not None else self.coef_sound * long_wave_speed(self.height)
 
     @property
     def h(self) -> float:

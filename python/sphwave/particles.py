@@ -8,8 +8,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.spatial import cKDTree  # type: ignore[import-untyped]
 
-from .goring import GRAVITY
-from .solver import GAMMA, RHO0
+from .physics.constants import GAMMA, GRAVITY, RHO0
 
 FLUID, FIXED, MOVING = 0, 1, 2
 """Particle kinds of the core: fluid, fixed boundary, moving (prescribed-motion) boundary."""

@@ -19,7 +19,8 @@ import numpy as np
 import xarray as xr
 from matplotlib.figure import Figure
 
-from .goring import GRAVITY
+from .physics.beach import synolakis_runup
+from .physics.solitary import celerity, k_boussinesq, profile
 
 COLORS = {0: "#1f77b4", 1: "#7f7f7f", 2: "#d62728"}
 """Colour of each particle kind: fluid, fixed boundary (bed, walls, beach), paddle."""
@@ -33,9 +34,6 @@ FIELDS = {
 }
 """What :func:`snapshot` can colour fluid particles by: colour-bar label and colour map."""
 
-SYNOLAKIS = 2.831
-"""Synolakis (1987): R/d = 2.831 sqrt(cot beta) (H/d)^(5/4) for non-breaking solitary waves."""
-
 CREST_FRACTION = 0.25
 """The measured crest at a gauge is the highest sample of the first stretch of record above
 this fraction of the target H (so a reflected wave is not taken for it)."""
@@ -45,9 +43,8 @@ this fraction of the target H (so a reflected wave is not taken for it)."""
 def solitary_profile(t: np.ndarray, t_crest: float, wave_height: float, depth: float) -> Any:
     """eta(t) (m) of the solitary wave H sech^2(k c (t - t_crest)) at a fixed gauge, with
     k = sqrt(3H / (4 d^3)) (1/m) and c = sqrt(g (d + H)) (m/s); t in s."""
-    k = math.sqrt(3.0 * wave_height / (4.0 * depth**3))
-    c = math.sqrt(GRAVITY * (depth + wave_height))
-    return wave_height / np.cosh(k * c * (np.asarray(t) - t_crest)) ** 2
+    k, c = k_boussinesq(wave_height, depth), celerity(wave_height, depth)
+    return profile(t, wave_height, k * c, t_crest)
 
 
 def crest_time(t: np.ndarray, eta: np.ndarray, wave_height: float) -> float:
@@ -321,12 +318,6 @@ def _columns(summary: Any) -> dict[str, np.ndarray]:
     raise TypeError(f"runup: cannot read a summary from {type(summary).__name__}")
 
 
-def synolakis(h_over_d: Any, slope_deg: float) -> Any:
-    """Synolakis' (1987) R/d = 2.831 sqrt(cot beta) (H/d)^(5/4) (dimensionless)."""
-    cot = 1.0 / math.tan(math.radians(slope_deg))
-    return SYNOLAKIS * math.sqrt(cot) * np.asarray(h_over_d, dtype=float) ** 1.25
-
-
 def runup(summary: Any, *, depth: float | None = None, slope: float | str | None = None) -> Figure:
     """Maximum run-up R/d against H/d, with Synolakis' law for each beach slope present.
 
@@ -351,7 +342,7 @@ def runup(summary: Any, *, depth: float | None = None, slope: float | str | None
         )
         ax.plot(
             grid,
-            synolakis(grid, beta),
+            synolakis_runup(grid, math.tan(math.radians(beta))),
             "-",
             color=f"C{i}",
             lw=1.0,

@@ -10,12 +10,6 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any, TypeVar
 
-RHO0 = 1000.0
-"""Reference density of water rho0 (kg/m^3)."""
-
-GAMMA = 7.0
-"""Exponent of the Tait equation of state (dimensionless)."""
-
 KERNELS = ("cubic", "wendland")
 """Smoothing kernels of the core: cubic spline (Monaghan & Lattanzio 1985) and Wendland C2."""
 

@@ -26,14 +26,13 @@ import numpy as np
 import xarray as xr
 
 from .case import parse_slope
-from .goring import GRAVITY
+from .physics import solitary
+from .physics.beach import synolakis_runup
+from .physics.constants import GRAVITY
 
 CREST_THRESHOLD = 0.25
 """The incident crest at a gauge is the highest sample of the first stretch of record where
 eta exceeds this fraction of the target H (dimensionless); a reflected wave comes later."""
-
-SYNOLAKIS = 2.831
-"""Coefficient of Synolakis' (1987) run-up law for non-breaking solitary waves (dimensionless)."""
 
 
 def summarize(ds: xr.Dataset | str | os.PathLike[str]) -> xr.Dataset:
@@ -89,9 +88,9 @@ def summarize(ds: xr.Dataset | str | os.PathLike[str]) -> xr.Dataset:
         input_core_dims=[["gauge"], ["gauge"]],
         vectorize=True,
     )
-    c_theory = np.sqrt(gravity * (depth + height))
+    c_theory = solitary.celerity(height, depth, gravity)
     runup_max = ds["runup"].max("time", skipna=True) if ds.sizes["time"] else np.nan
-    runup_syn = depth * SYNOLAKIS * np.sqrt(1.0 / tan_beta) * (height / depth) ** 1.25
+    runup_syn = synolakis_runup(height / depth, tan_beta, depth)
     broke, break_x, break_t = _breaking(ds)
 
     out = xr.Dataset(

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import xarray as xr
 
-from .goring import wavenumber
+from .physics.solitary import k_boussinesq
 
 PAPER_RATIOS = (0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7)
 """The paper's H/d values for the non-breaking runs on the 45 degree beach."""
@@ -20,12 +20,13 @@ def table1(depth: float = PAPER_DEPTH) -> xr.Dataset:
     """Table 1, computed: H/d, H (m), d (m) and 2 pi / k (m) for the paper's seven waves.
 
     ``depth`` is the still-water depth d (m); 0.3 m reproduces the paper, whose last row,
-    unlabelled there, is 2 pi / k with k = sqrt(3 H / (4 d^3)) (physics.md). The paper prints that
-    row truncated (not rounded) to 3 decimals: 6.882 ... 2.601.
+    unlabelled there, is 2 pi / k with Boussinesq's k = sqrt(3 H / (4 d^3)) (docs/formulation.md,
+    "Wave makers"). The paper prints that row truncated (not rounded) to 3 decimals: 6.882 ...
+    2.601.
     """
     ratio = np.array(PAPER_RATIOS)
     height = ratio * depth
-    two_pi_over_k = np.array([2.0 * math.pi / wavenumber(h, depth) for h in height])
+    two_pi_over_k = np.array([2.0 * math.pi / k_boussinesq(h, depth) for h in height])
     return xr.Dataset(
         {
             "H": ("case", height, {"long_name": "solitary wave height", "units": "m"}),

@@ -11,12 +11,12 @@ from .breaking import PADDLE_CLEARANCE, BreakDetector, overhang_x
 from .case import Case
 from .gauges import free_surface_elevation, runup
 from .geometry import PADDLE_GROUP, bed_z, tank_particles
-from .goring import GRAVITY
 from .output import Static, Variable
-from .paddle import motion_spec
 from .particles import FLUID
+from .physics.constants import GAMMA, GRAVITY, RHO0
+from .physics.paddle import motion_spec
 from .scenario import Scenario
-from .solver import GAMMA, RHO0, case_attributes
+from .solver import case_attributes
 
 PARAMETER_UNITS = (
     "depth: m; wave_height: m; H_over_d: 1; flat_length: m; slope: degree; dp: m; duration: s; "

@@ -1,0 +1,12 @@
+"""The physics the tank is compared with and built from, one home per formula.
+
+- :mod:`~sphwave.physics.constants`: gravity, the reference density and the Tait exponent;
+- :mod:`~sphwave.physics.solitary`: the solitary wave (Boussinesq, Rayleigh, Grimshaw);
+- :mod:`~sphwave.physics.paddle`: the piston laws of the wave maker (Goring, Rayleigh type);
+- :mod:`~sphwave.physics.beach`: run-up and breaking on a plane beach (Synolakis, Grilli,
+  McCowan).
+
+Every function states its equation and reference; docs/formulation.md, "Theory for
+comparison" and "Wave makers", gathers them. Functions take floats or numpy arrays unless
+they say otherwise.
+"""

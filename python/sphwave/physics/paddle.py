@@ -1,0 +1,81 @@
+"""The piston laws of the wave maker (docs/formulation.md, "Wave makers").
+
+Both laws move the paddle with the depth-averaged velocity of a solitary wave,
+dX/dt = c eta / (d + eta), eta = H sech^2(k (c t - X - lambda)), c = sqrt(g (d + H)),
+lambda = 3.8 / k, which integrates to the implicit closed form
+
+    X_p(t) = (H / (k d)) [tanh(k (c t - X_p - lambda)) + tanh(k lambda)],
+    U_p(t) = c (H/d) / (cosh^2(k (c t - X_p - lambda)) + H/d).
+
+- ``"goring"``: Goring (1978), Caltech report KH-R-38 (the paper's eq. 22-23), Boussinesq's
+  wave, k = sqrt(3 H / (4 d^3)), stroke sqrt(16 H d / 3).
+- ``"rayleigh"``: Guizien & Barthelemy (2002), J. Hydraulic Res. 40(3), 321-331, Rayleigh's
+  (1876) wave, kappa = sqrt(3 H / (4 d^2 (d + H))), stroke sqrt(16 H (d + H) / 3).
+
+The core solves the implicit law (``motion/goring.rs``, ``motion/guizien_barthelemy.rs``); a
+run names the law in the Engine's motion spec (:func:`motion_spec`) and :func:`motion` asks the
+core for X_p and U_p. Heights and depths in m, times in s.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from .. import _core
+from .constants import GRAVITY
+from .solitary import celerity, k_boussinesq, kappa_rayleigh
+
+LAWS = ("goring", "rayleigh")
+"""Names of the piston laws (``Case.paddle``)."""
+
+DECAY = 3.8
+"""k lambda: the wave starts lambda = DECAY / k ahead of its crest (dimensionless)."""
+
+_MOTIONS = {"goring": _core.goring_motion, "rayleigh": _core.rayleigh_motion}
+
+
+def _check(law: str) -> None:
+    if law not in LAWS:
+        raise ValueError(f"paddle law must be one of {LAWS}, got {law!r}")
+
+
+def shape_parameter(law: str, wave_height: Any, depth: Any) -> Any:
+    """The law's k (1/m): Boussinesq's k for ``"goring"``, Rayleigh's kappa for
+    ``"rayleigh"`` (:mod:`~sphwave.physics.solitary`)."""
+    _check(law)
+    if law == "rayleigh":
+        return kappa_rayleigh(wave_height, depth)
+    return k_boussinesq(wave_height, depth)
+
+
+def stroke(law: str, wave_height: float, depth: float) -> float:
+    """Total paddle stroke S = 2 H / (k d) (m): sqrt(16 H d / 3) for Goring, sqrt(16 H (d + H)
+    / 3) for Rayleigh (floats)."""
+    _check(law)
+    d_eff = depth + wave_height if law == "rayleigh" else depth
+    return math.sqrt(16.0 * wave_height * d_eff / 3.0)
+
+
+def motion_duration(law: str, wave_height: float, depth: float, gravity: float = GRAVITY) -> float:
+    """Duration of the paddle motion T = 2 (3.8 + H/d) / (k c) (s), c = sqrt(g (d + H))."""
+    k = shape_parameter(law, wave_height, depth)
+    return float(2.0 * (DECAY + wave_height / depth) / (k * celerity(wave_height, depth, gravity)))
+
+
+def motion_spec(
+    law: str, wave_height: float, depth: float, gravity: float = GRAVITY
+) -> dict[str, Any]:
+    """Engine motion spec (dict) moving the paddle by ``law`` for wave height H and depth d."""
+    _check(law)
+    return {"law": law, "wave_height": wave_height, "depth": depth, "gravity": gravity}
+
+
+def motion(
+    law: str, t: float, wave_height: float, depth: float, gravity: float = GRAVITY
+) -> tuple[float, float]:
+    """Paddle displacement X_p (m) and velocity U_p (m/s) at time ``t`` (s), from the core's
+    solution of the implicit law (Newton's method to machine precision)."""
+    _check(law)
+    x, u = _MOTIONS[law](t, wave_height, depth, gravity)
+    return float(x), float(u)
