@@ -11,7 +11,7 @@ import pytest
 
 import sphwave
 import sphwave.runner
-from sphwave.checkpoint import read_checkpoint
+from sphwave.io.checkpoint import read_checkpoint
 
 core = pytest.importorskip("sphwave._core")
 

@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 
-from sphwave.breaking import BreakDetector, overhang_x
+from sphwave.measure.breaking import BreakDetector, overhang_x
 
 DP = 0.02
 

@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 import sphwave
-from sphwave import checkpoint as ck
+from sphwave.io import checkpoint as ck
+from sphwave.options import case_hash
 
 CASE = sphwave.Case(flat_length=1.0, dp=0.03, duration=0.1, gauges=[0.5])
 CORE = "9.9.9"
@@ -176,7 +177,7 @@ def test_header_is_json_naming_case_and_version(tmp_path):
     n = int.from_bytes(data[len(ck.MAGIC) : len(ck.MAGIC) + 8], "little")
     header = json.loads(data[len(ck.MAGIC) + 8 : len(ck.MAGIC) + 8 + n])
     assert header["case"]["dp"] == 0.03 and header["case"]["type"] == "Case"
-    assert header["case_hash"] == ck.case_hash(CASE) and header["core_version"] == CORE
+    assert header["case_hash"] == case_hash(CASE, ck.UNHASHED) and header["core_version"] == CORE
 
 
 @pytest.mark.parametrize("bad", [0.0, -0.1, 0.03, float("nan"), float("inf"), "1", True])

@@ -8,12 +8,13 @@ import numpy as np
 import pytest
 
 import sphwave
-from sphwave.gauges import main_body, runup
+from sphwave.measure.body import main_body
+from sphwave.measure.runup import runup
 
 
 def test_still_water_reads_zero_within_a_quarter_dp_for_one_second(core):
     """Paddle held still: every gauge reads |eta| <= dp/4 at every sample over 1 s."""
-    from sphwave.output import Recorder
+    from sphwave.io.netcdf import Recorder
     from sphwave.runner import _run
     from sphwave.tank import tank_scenario
 

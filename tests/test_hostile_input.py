@@ -14,8 +14,8 @@ from hypothesis import strategies as st
 
 import sphwave
 from sphwave.casefile import load_case
+from sphwave.options import parameter_names
 from sphwave.runner import resolve_case
-from sphwave.solver import parameter_names
 
 CASE_BASE = dict(flat_length=1.0, dp=0.03, duration=0.02, output_interval=0.01, gauges=[0.5])
 DAM_BASE = dict(width=0.3, height=0.3, tank_length=0.6, tank_height=0.4, dp=0.03, duration=0.01)

@@ -11,7 +11,8 @@ import pytest
 from ncompare import assert_same_variables
 
 import sphwave
-from sphwave.checkpoint import CheckpointError, read_checkpoint
+from sphwave.errors import CheckpointError
+from sphwave.io.checkpoint import read_checkpoint
 
 pytest.importorskip("sphwave._core")
 

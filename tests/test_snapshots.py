@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import sphwave
-from sphwave.snapshots import index_path, read_index, snapshot_dir
+from sphwave.io.snapshots import index_path, read_index, snapshot_dir
 
 TINY = dict(flat_length=1.0, dp=0.03, duration=0.3, output_interval=0.05, gauges=[0.5])
 

@@ -12,7 +12,8 @@ import pytest
 import sphwave
 import sphwave.runner
 from sphwave.cli import main
-from sphwave.sweepcase import case_hash, file_name
+from sphwave.options import case_hash
+from sphwave.sweepcase import HASH_EXCLUDED, file_name
 from sphwave.sweepcli import frange, parse_axis
 
 TINY = dict(
@@ -189,9 +190,10 @@ def test_file_names_and_hash():
     assert file_name({"H_over_d": 0.3, "dp": 0.02}) == "H_over_d=0.3_dp=0.02.nc"
     assert file_name({"slope": "1:10", "kernel": "wendland"}) == "slope=1-10_kernel=wendland.nc"
     a = sphwave.Case(**TINY)
-    assert case_hash(a) == case_hash(a.replace(threads=1))
-    assert case_hash(a) == case_hash(sphwave.Case(**{**TINY, "slope": "1:1"}))
-    assert case_hash(a) != case_hash(a.replace(duration=0.12))
+    h = case_hash(a, HASH_EXCLUDED)
+    assert h == case_hash(a.replace(threads=1), HASH_EXCLUDED)
+    assert h == case_hash(sphwave.Case(**{**TINY, "slope": "1:1"}), HASH_EXCLUDED)
+    assert h != case_hash(a.replace(duration=0.12), HASH_EXCLUDED)
 
 
 def test_axis_syntax_of_the_command_line():

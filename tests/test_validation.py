@@ -13,7 +13,8 @@ import numpy as np
 import pytest
 
 import sphwave
-from sphwave import analysis
+from sphwave.measure import conservation
+from sphwave.measure import crest as analysis
 from sphwave.physics import solitary as theory
 from sphwave.physics.paddle import motion_spec
 
@@ -55,7 +56,7 @@ def test_celerity_between_gauges(run):
 
 def test_mass_volume_and_no_lost_particles(run):
     _, ds = run
-    cons = analysis.conservation(ds)
+    cons = conservation.conservation(ds)
     assert cons["lost"] == 0 and cons["mass"] == 1.0
     # weakly compressible: the volume sum m/rho moves with the mean density error, of order
     # (U/c0)^2 ~ 1e-3 (measured 0.07 % and 0.10 %)

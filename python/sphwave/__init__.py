@@ -12,15 +12,14 @@ from __future__ import annotations
 from typing import Any
 
 from ._version import __version__
-from .case import BreakingWaveWarning, Case
+from .case import Case
 from .casefile import load_case
-from .checkpoint import CheckpointError
 from .dambreak import DamBreak
-from .health import InternalError
-from .output import open_dataset
+from .errors import BreakingWaveWarning, CheckpointError, InternalError, SimulationError
+from .io.netcdf import open_dataset
+from .io.snapshots import read_snapshots
+from .options import SolverOptions
 from .runner import simulate
-from .snapshots import read_snapshots
-from .solver import SolverOptions
 from .summary import summarize
 from .sweep import sweep
 from .table1 import table1
@@ -57,8 +56,4 @@ def __getattr__(name: str) -> Any:
         from .animation import animate
 
         return animate
-    if name == "SimulationError":  # the core's exception; the core is imported on first use
-        from ._core import SimulationError
-
-        return SimulationError
     raise AttributeError(f"module 'sphwave' has no attribute {name!r}")

@@ -79,8 +79,8 @@ def animate(
     from matplotlib import animation
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
+    from .io.snapshots import read_snapshots
     from .plot import field_values, snapshot
-    from .snapshots import read_snapshots
 
     if not isinstance(snapshots, xr.Dataset):
         snapshots = read_snapshots(snapshots)

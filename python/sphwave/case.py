@@ -9,12 +9,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from .checkpoint import check_checkpoint_interval
-from .physics import beach, paddle
-from .physics.beach import BREAKING_LIMIT
-from .physics.solitary import long_wave_speed
-from .snapshots import check_snapshot_interval
-from .solver import (
+from .errors import BreakingWaveWarning
+from .io.checkpoint import check_checkpoint_interval
+from .io.snapshots import check_snapshot_interval
+from .options import (
     SolverOptions,
     check_keys,
     check_memory,
@@ -24,6 +22,9 @@ from .solver import (
     parameter_names,
     replace_checked,
 )
+from .physics import beach, paddle
+from .physics.beach import BREAKING_LIMIT
+from .physics.solitary import long_wave_speed
 
 MIN_PARTICLES_PER_DEPTH = 10
 """Fewest particles across the still-water depth the tank accepts (d/dp)."""
@@ -31,10 +32,6 @@ MIN_PARTICLES_PER_DEPTH = 10
 PADDLE_LAWS = paddle.LAWS
 """Piston wave-maker laws (:mod:`sphwave.physics.paddle`): Goring (1978) and the Rayleigh type of
 Guizien & Barthelemy (2002)."""
-
-
-class BreakingWaveWarning(UserWarning):
-    """H/d is above McCowan's limit: no solitary wave of that height exists; it will break."""
 
 
 def parse_slope(slope: float | str) -> float:

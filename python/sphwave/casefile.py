@@ -12,7 +12,7 @@ if sys.version_info >= (3, 11):
 else:  # pragma: no cover - exercised on Python 3.10 only
     import tomli as tomllib
 
-from .solver import SolverOptions, check_keys, parameter_names
+from .options import SolverOptions, check_keys, parameter_names
 
 CASE_TYPES = ("tank", "dambreak")
 """Values of the optional top-level ``type`` key of a case file (default "tank")."""

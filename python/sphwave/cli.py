@@ -13,7 +13,7 @@ from typing import Any
 
 from .case import Case
 from .dambreak import DamBreak
-from .solver import SolverOptions
+from .options import SolverOptions
 
 PRESETS: dict[str, tuple[str, Callable[[], SolverOptions]]] = {
     "default": ("the paper's tank at H/d = 0.3 (Case())", Case),

@@ -9,16 +9,11 @@ from typing import Any
 
 import numpy as np
 
-from .checkpoint import check_checkpoint_interval
-from .gauges import main_body
-from .output import Static, Variable
-from .particles import FIXED, FLUID, Particles, combine, drop_fluid_near_boundary
-from .particles import half_lattice as lattice
-from .physics.constants import GAMMA, GRAVITY, RHO0
-from .physics.solitary import long_wave_speed
-from .scenario import Scenario
-from .snapshots import check_snapshot_interval
-from .solver import (
+from .io.checkpoint import check_checkpoint_interval
+from .io.netcdf import Static, Variable
+from .io.snapshots import check_snapshot_interval
+from .measure.body import main_body
+from .options import (
     SolverOptions,
     case_attributes,
     check_memory,
@@ -26,6 +21,11 @@ from .solver import (
     check_samples,
     replace_checked,
 )
+from .particles import FIXED, FLUID, Particles, combine, drop_fluid_near_boundary
+from .particles import half_lattice as lattice
+from .physics.constants import GAMMA, GRAVITY, RHO0
+from .physics.solitary import long_wave_speed
+from .scenario import Scenario
 
 MIN_PARTICLES_ACROSS = 10
 """Fewest particles across the column's width and height."""

@@ -6,6 +6,8 @@ import contextlib
 from collections.abc import Iterator, Mapping
 from typing import Any
 
+from .errors import InternalError
+
 RHO_MIN = 0.8
 """Lowest fluid density allowed, as a fraction of rho0 (dimensionless)."""
 
@@ -18,10 +20,6 @@ MAX_LOST_FRACTION = 0.05
 DT_FLOOR_FRACTION = 1e-3
 """The run stops when the CFL step falls below this fraction of the nominal step
 cfl * h / c0 (dimensionless): the flow would then be a thousand times faster than sound."""
-
-
-class InternalError(RuntimeError):
-    """A bug inside sphwave's compiled core (a Rust panic); please report it."""
 
 
 def dt_floor(engine_kwargs: Mapping[str, Any]) -> float:

@@ -19,6 +19,9 @@ import numpy as np
 import xarray as xr
 from matplotlib.figure import Figure
 
+from .case import parse_slope
+from .io.snapshots import read_snapshots
+from .measure.crest import CREST_THRESHOLD, incident_crest_index
 from .physics.beach import synolakis_runup
 from .physics.solitary import celerity, k_boussinesq, profile
 
@@ -34,10 +37,6 @@ FIELDS = {
 }
 """What :func:`snapshot` can colour fluid particles by: colour-bar label and colour map."""
 
-CREST_FRACTION = 0.25
-"""The measured crest at a gauge is the highest sample of the first stretch of record above
-this fraction of the target H (so a reflected wave is not taken for it)."""
-
 
 # -- gauges ---------------------------------------------------------------------------------
 def solitary_profile(t: np.ndarray, t_crest: float, wave_height: float, depth: float) -> Any:
@@ -48,18 +47,11 @@ def solitary_profile(t: np.ndarray, t_crest: float, wave_height: float, depth: f
 
 
 def crest_time(t: np.ndarray, eta: np.ndarray, wave_height: float) -> float:
-    """Time (s) of the incident crest: highest sample of the first stretch of ``eta`` above
-    :data:`CREST_FRACTION` of ``wave_height``; else of the whole record; NaN if all NaN."""
-    e = np.nan_to_num(np.asarray(eta, dtype=float), nan=-np.inf)
-    if not np.isfinite(e).any():
-        return math.nan
-    above = e > CREST_FRACTION * wave_height
-    if above.any():
-        start = int(np.argmax(above))
-        rest = np.flatnonzero(~above[start:])
-        stop = start + int(rest[0]) if rest.size else e.size
-        return float(t[start + int(np.argmax(e[start:stop]))])
-    return float(t[int(np.argmax(e))])
+    """Time (s) of the sample of the incident crest (the highest of the first stretch of
+    ``eta`` above 0.25 ``wave_height``: :func:`sphwave.measure.crest.incident_crest_index`, the
+    crest :func:`sphwave.summarize` measures); NaN if there is none."""
+    k = incident_crest_index(np.asarray(eta, dtype=float), CREST_THRESHOLD * wave_height)
+    return math.nan if k is None else float(t[k])
 
 
 def gauges(
@@ -188,8 +180,6 @@ def snapshot(
     ``vmin``, ``vmax`` fix the colour range; ``width`` is the figure's width (in).
     """
     if not isinstance(snap, xr.Dataset):
-        from .snapshots import read_snapshots
-
         snap = read_snapshots(snap)
     one = select_time(snap, time)
     if color not in FIELDS:
@@ -271,8 +261,6 @@ def runup_table(
     ``depth`` and ``slope`` given here override the table's; where neither has them, the
     paper's tank (0.3 m, 45 degrees) is assumed.
     """
-    from .case import parse_slope
-
     if isinstance(summary, Sequence) and all(isinstance(s, xr.Dataset) for s in summary):
         rows = [
             (

@@ -59,8 +59,8 @@ def run(args: argparse.Namespace) -> int:
     """Write the figures; 0 on success, 1 with a message on bad input."""
     from . import plot
     from .animation import animate
-    from .output import open_dataset
-    from .snapshots import index_path, read_snapshots
+    from .io.netcdf import open_dataset
+    from .io.snapshots import index_path, read_snapshots
 
     src = Path(args.run)
     out = Path(args.output)

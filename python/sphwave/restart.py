@@ -16,18 +16,18 @@ from typing import Any
 
 import numpy as np
 
-from .checkpoint import (
+from .errors import CheckpointError
+from .io.checkpoint import (
     SUFFIX,
     Checkpoint,
-    CheckpointError,
     check_compatible,
     checkpoint_path,
     read_checkpoint,
     write_checkpoint,
 )
-from .outpath import check_output_file
-from .output import Recorder
-from .solver import SolverOptions
+from .io.netcdf import Recorder
+from .io.paths import check_output_file
+from .options import SolverOptions
 
 _TOL = 1e-9
 

@@ -15,12 +15,12 @@ from ._version import __version__
 from .case import Case
 from .casefile import load_case
 from .health import check_health, dt_floor, no_panics
-from .output import Recorder
+from .io.netcdf import Recorder
+from .io.snapshots import SnapshotWriter
+from .options import FORMULATION, SolverOptions, replace_checked
 from .progress import ProgressBar
 from .restart import Checkpointer, load_restart, run_files
 from .scenario import Scenario
-from .snapshots import SnapshotWriter
-from .solver import FORMULATION, SolverOptions, replace_checked
 
 log = logging.getLogger(__name__)
 
@@ -55,7 +55,7 @@ def resolve_case(
 
 
 def _checked(cls: type, overrides: dict[str, Any]) -> dict[str, Any]:
-    from .solver import check_keys, parameter_names
+    from .options import check_keys, parameter_names
 
     check_keys(overrides, parameter_names(cls), "overrides")
     return overrides

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Protocol
 
-from .output import Static, Variable
+from .io.netcdf import Static, Variable
 from .particles import Particles
 
 

@@ -26,13 +26,11 @@ import numpy as np
 import xarray as xr
 
 from .case import parse_slope
+from .io.netcdf import open_dataset
+from .measure.crest import CREST_THRESHOLD, celerity_fit, incident_crest
 from .physics import solitary
 from .physics.beach import synolakis_runup
 from .physics.constants import GRAVITY
-
-CREST_THRESHOLD = 0.25
-"""The incident crest at a gauge is the highest sample of the first stretch of record where
-eta exceeds this fraction of the target H (dimensionless); a reflected wave comes later."""
 
 
 def summarize(ds: xr.Dataset | str | os.PathLike[str]) -> xr.Dataset:
@@ -41,12 +39,13 @@ def summarize(ds: xr.Dataset | str | os.PathLike[str]) -> xr.Dataset:
 
     Returns a Dataset (the sweep's axes as dimensions, plus ``gauge`` where noted):
 
-    - ``wave_height_measured`` (gauge; m): highest eta of the incident crest (the first
-      stretch of record above :data:`CREST_THRESHOLD` H); NaN if the wave has not reached the
-      gauge or its crest has not passed it by the end of the record;
+    - ``wave_height_measured`` (gauge; m): height of the incident crest, the highest sample of
+      the first stretch of record above ``CREST_THRESHOLD`` (0.25) H refined by a parabola
+      through it and its two neighbours (:func:`~sphwave.measure.crest.incident_crest`); NaN if
+      the wave has not reached the gauge or its crest has not passed it by the end of the
+      record;
     - ``wave_height_ratio`` (gauge; 1): the above over the target H;
-    - ``crest_time`` (gauge; s): time of that crest, refined by a parabola through the three
-      samples around it;
+    - ``crest_time`` (gauge; s): time of that crest (the parabola's vertex);
     - ``celerity`` (m/s): least-squares slope of gauge x against crest time over the gauges
       with a crest (for two gauges: distance / time between crests); NaN with fewer than two;
     - ``celerity_theory`` (m/s): sqrt(g (d + H)) with the target H;
@@ -59,8 +58,6 @@ def summarize(ds: xr.Dataset | str | os.PathLike[str]) -> xr.Dataset:
     A case whose ``status`` is not "complete" (a failed case of a sweep) is all NaN.
     """
     if isinstance(ds, (str, os.PathLike)):
-        from .output import open_dataset
-
         ds = open_dataset(ds)
     for name in ("eta", "runup", "gauge_x"):
         if name not in ds.variables:
@@ -73,7 +70,7 @@ def summarize(ds: xr.Dataset | str | os.PathLike[str]) -> xr.Dataset:
     )
 
     measured, crest_t = xr.apply_ufunc(
-        _first_crest,
+        incident_crest,
         ds["time"],
         ds["eta"],
         CREST_THRESHOLD * height,
@@ -82,7 +79,7 @@ def summarize(ds: xr.Dataset | str | os.PathLike[str]) -> xr.Dataset:
         vectorize=True,
     )
     celerity = xr.apply_ufunc(
-        _fit_celerity,
+        celerity_fit,
         ds["gauge_x"],
         crest_t,
         input_core_dims=[["gauge"], ["gauge"]],
@@ -179,38 +176,3 @@ def _breaking(ds: xr.Dataset) -> tuple[Any, Any, Any]:
             )
     nan = math.nan
     return broke, nan if break_x is None else break_x, nan if break_t is None else break_t
-
-
-def _first_crest(t: np.ndarray, eta: np.ndarray, threshold: float) -> tuple[float, float]:
-    """Height (m) and time (s) of the highest sample of the first stretch above ``threshold``;
-    NaN, NaN if there is none or its highest sample is the record's first or last."""
-    if not np.isfinite(threshold):
-        return math.nan, math.nan
-    above = np.nan_to_num(eta, nan=-np.inf) > threshold
-    if not above.any():
-        return math.nan, math.nan
-    start = int(np.argmax(above))
-    after = np.flatnonzero(~above[start:])
-    stop = start + int(after[0]) if after.size else above.size
-    k = start + int(np.argmax(eta[start:stop]))
-    if k == 0 or k == eta.size - 1:
-        return math.nan, math.nan
-    y0, y1, y2 = eta[k - 1 : k + 2]
-    curvature = y0 - 2.0 * y1 + y2
-    shift = 0.0
-    if np.isfinite(curvature) and curvature < 0.0:
-        shift = float(np.clip(0.5 * (y0 - y2) / curvature, -0.5, 0.5))
-    dt = t[k + 1] - t[k] if shift > 0 else t[k] - t[k - 1]
-    return float(y1), float(t[k] + shift * dt)
-
-
-def _fit_celerity(x: np.ndarray, t: np.ndarray) -> float:
-    """Least-squares slope of x (m) against t (s) over the finite pairs (m/s)."""
-    ok = np.isfinite(x) & np.isfinite(t)
-    if ok.sum() < 2:
-        return math.nan
-    x, t = x[ok], t[ok]
-    var = float(np.sum((t - t.mean()) ** 2))
-    if var <= 0.0:
-        return math.nan
-    return float(np.sum((t - t.mean()) * (x - x.mean())) / var)

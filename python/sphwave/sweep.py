@@ -12,8 +12,8 @@ from typing import Any
 
 import xarray as xr
 
+from .options import SolverOptions
 from .progress import interactive
-from .solver import SolverOptions
 from .sweepcase import Outcome, SweepCase, expected_samples, is_complete, run_case
 from .sweepcombine import combine, write_sweep
 from .sweepgrid import check_axes, label, make_grid

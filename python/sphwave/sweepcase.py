@@ -4,8 +4,6 @@ runs it (here or on a Dask worker)."""
 from __future__ import annotations
 
 import dataclasses
-import hashlib
-import json
 import math
 import os
 import re
@@ -15,17 +13,18 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from .solver import SolverOptions
+from .options import SolverOptions, case_hash
 
 HASH_ATTR = "case_hash"
-"""Global attribute of a case file holding :func:`case_hash` of the case it was run from."""
+"""Global attribute of a case file holding :attr:`SweepCase.hash` of the case it was run from."""
 
 PART_SUFFIX = ".part"
 """Suffix of the combined file while it is being written (renamed once complete)."""
 
 HASH_EXCLUDED = ("threads",)
-"""Parameters left out of the hash: the core's results do not depend on its thread count, so a
-case run locally on all cores and one run on a 1-thread Dask worker share a file."""
+"""Parameters left out of the case hash (:func:`sphwave.options.case_hash`): the core's results
+do not depend on its thread count, so a case run locally on all cores and one run on a 1-thread
+Dask worker share a file."""
 
 
 @dataclass(frozen=True)
@@ -40,28 +39,8 @@ class SweepCase:
 
     @property
     def hash(self) -> str:
-        """:func:`case_hash` of the case ("" for an invalid one)."""
-        return case_hash(self.case) if self.case is not None else ""
-
-
-def case_hash(case: SolverOptions) -> str:
-    """SHA-256 (hex) of the case's type and every parameter but :data:`HASH_EXCLUDED`, after
-    validation (so ``slope="1:10"`` and ``slope=5.71...`` degrees hash the same)."""
-    fields = {
-        f.name: _canonical(getattr(case, f.name))
-        for f in dataclasses.fields(case)
-        if f.name not in HASH_EXCLUDED
-    }
-    text = json.dumps({"type": type(case).__name__, **fields}, sort_keys=True)
-    return hashlib.sha256(text.encode()).hexdigest()
-
-
-def _canonical(value: Any) -> Any:
-    if isinstance(value, float):
-        return repr(value)  # exact, and NaN/inf safe
-    if isinstance(value, (tuple, list)):
-        return [_canonical(v) for v in value]
-    return value
+        """The case hash without :data:`HASH_EXCLUDED` ("" for an invalid case)."""
+        return case_hash(self.case, HASH_EXCLUDED) if self.case is not None else ""
 
 
 def file_name(params: Mapping[str, Any]) -> str:
@@ -138,7 +117,7 @@ def run_case(
     from . import runner
 
     path = Path(output_dir) / name
-    digest = case_hash(case)
+    digest = case_hash(case, HASH_EXCLUDED)
     start = time.perf_counter()
     try:
         if is_complete(path, digest, expected_samples(case)):

@@ -12,8 +12,8 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from .output import open_dataset
-from .solver import case_attributes
+from .io.netcdf import open_dataset
+from .options import case_attributes
 from .sweepcase import HASH_ATTR, PART_SUFFIX, Outcome, SweepCase
 from .sweepgrid import label
 

@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from .solver import SolverOptions, check_keys, parameter_names, replace_checked
+from .options import SolverOptions, check_keys, parameter_names, replace_checked
 from .sweepcase import SweepCase, file_name
 
 

@@ -7,16 +7,17 @@ from typing import Any
 
 import numpy as np
 
-from .breaking import PADDLE_CLEARANCE, BreakDetector, overhang_x
 from .case import Case
-from .gauges import free_surface_elevation, runup
 from .geometry import PADDLE_GROUP, bed_z, tank_particles
-from .output import Static, Variable
+from .io.netcdf import Static, Variable
+from .measure.breaking import PADDLE_CLEARANCE, BreakDetector, overhang_x
+from .measure.gauges import free_surface_elevation
+from .measure.runup import runup
+from .options import case_attributes
 from .particles import FLUID
 from .physics.constants import GAMMA, GRAVITY, RHO0
 from .physics.paddle import motion_spec
 from .scenario import Scenario
-from .solver import case_attributes
 
 PARAMETER_UNITS = (
     "depth: m; wave_height: m; H_over_d: 1; flat_length: m; slope: degree; dp: m; duration: s; "

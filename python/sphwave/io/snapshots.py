@@ -22,8 +22,12 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import Any
 
+import meshio  # type: ignore[import-untyped]
 import numpy as np
 import xarray as xr
+from scipy.spatial import cKDTree  # type: ignore[import-untyped]
+
+from ..options import check_output_multiple
 
 SUFFIX = "_snapshots"
 """The snapshot folder of ``run.nc`` is ``run_snapshots``."""
@@ -40,23 +44,13 @@ def check_snapshot_interval(
     """``snapshot_interval`` (s) checked: None (off), or a whole multiple of ``output_interval``
     (so that snapshots are taken at output times and do not change the run), at most
     ``duration``; ValueError otherwise."""
-    if value is None:
-        return None
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0:
-        raise ValueError(
-            f"snapshot_interval must be None (off) or a number of seconds > 0, got {value!r}"
-        )
-    ratio = float(value) / output_interval
-    if not math.isfinite(ratio) or round(ratio) < 1 or abs(ratio - round(ratio)) > _TOL * ratio:
-        raise ValueError(
-            f"snapshot_interval must be a whole multiple of output_interval="
-            f"{output_interval:g} s (snapshots are taken at output times), got {value!r}"
-        )
-    if value > duration * (1 + _TOL):
+    why = "snapshots are taken at output times"
+    checked = check_output_multiple("snapshot_interval", value, output_interval, why, _TOL)
+    if checked is not None and checked > duration * (1 + _TOL):
         raise ValueError(
             f"snapshot_interval must be at most duration={duration:g} s, got {value!r}"
         )
-    return float(value)
+    return checked
 
 
 def snapshot_dir(output: str | os.PathLike[str]) -> Path:
@@ -123,8 +117,6 @@ class SnapshotWriter:
 
     def write(self, engine: Any) -> Path:
         """Write the engine's particles now and update the index; the file's path."""
-        import meshio  # type: ignore[import-untyped]
-
         t = float(engine.time)
         pos = np.asarray(engine.positions(), dtype=np.float64)
         vel = np.asarray(engine.velocities(), dtype=np.float64)
@@ -182,8 +174,6 @@ def lattice_spacing(points: np.ndarray) -> float:
     they stay on their initial lattice; NaN with fewer than two."""
     if points.shape[0] < 2:
         return math.nan
-    from scipy.spatial import cKDTree  # type: ignore[import-untyped]
-
     dist, _ = cKDTree(points).query(points, k=2)
     return float(np.median(dist[:, 1]))
 
@@ -212,8 +202,6 @@ def read_snapshots(
     ``density`` (kg/m^3), ``lost`` (bool) over (time, particle); ``kind`` over particle (0
     fluid, 1 fixed boundary, 2 paddle); attribute ``dp`` (m).
     """
-    import meshio
-
     entries = read_index(path)
     if times is not None:
         entries = entries[times] if isinstance(times, slice) else [entries[i] for i in times]

@@ -17,6 +17,8 @@ import netCDF4
 import numpy as np
 import xarray as xr
 
+from .._version import __version__
+
 log = logging.getLogger(__name__)
 
 TIME_UNITS = "seconds since 1970-01-01 00:00:00"
@@ -188,8 +190,6 @@ def open_dataset(path: str | os.PathLike[str]) -> xr.Dataset:
 
 def _history() -> str:
     now = _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
-    from ._version import __version__
-
     return f"{now} created by sphwave {__version__}"
 
 

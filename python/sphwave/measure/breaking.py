@@ -5,7 +5,7 @@ Definition (used for ``break_x`` and ``break_t`` of a run)
 A wave has broken when its front face has passed vertical, so that some vertical line crosses
 the free surface more than once: a jet overhangs air. On the particles, at one instant:
 
-1. keep the fluid particles of the main body of water (:func:`sphwave.gauges.main_body`:
+1. keep the fluid particles of the main body of water (:func:`sphwave.measure.body.main_body`:
    particles linked within 1.5 dp; detached spray and droplets are not part of it);
 2. cut the tank ahead of the paddle (x > X_p + ``PADDLE_CLEARANCE`` h) into columns
    ``COLUMN_WIDTH`` dp wide, twice: once from x_min and once shifted by half a column, so that
@@ -40,7 +40,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-from .gauges import main_body
+from .body import main_body
 
 GAP = 3.0
 """Smallest vertical gap (in dp, centre to centre) under a jet in a column."""

@@ -20,7 +20,6 @@ from __future__ import annotations
 import hashlib
 import io
 import json
-import math
 import os
 import tempfile
 from collections.abc import Mapping
@@ -30,8 +29,9 @@ from typing import Any
 
 import numpy as np
 
-from ._version import __version__
-from .solver import SolverOptions, case_attributes
+from .._version import __version__
+from ..errors import CheckpointError
+from ..options import SolverOptions, case_attributes, case_hash, check_output_multiple
 
 MAGIC = b"SPHWAVE-CHECKPOINT\n"
 """First bytes of every checkpoint file."""
@@ -43,19 +43,15 @@ SUFFIX = ".ckpt"
 """Suffix of the checkpoint beside an output file: ``run.nc`` -> ``run.ckpt``."""
 
 UNHASHED = ("duration", "checkpoint_interval", "snapshot_interval", "threads")
-"""Case parameters outside the case hash: they do not change the state at a given time (the
-results do not depend on the thread count), so a run may be restarted with a longer duration,
-other checkpoint or snapshot intervals or another number of threads."""
+"""Case parameters outside the checkpoint's case hash (:func:`sphwave.options.case_hash`): they
+do not change the state at a given time (the results do not depend on the thread count), so a
+run may be restarted with a longer duration, other checkpoint or snapshot intervals or another
+number of threads."""
 
 _TOL = 1e-9
 
 _DIGEST = hashlib.sha256().digest_size
 _LEN = 8
-
-
-class CheckpointError(ValueError):
-    """A checkpoint file that cannot be used: not a checkpoint, truncated, corrupted, or written
-    by another version or for another case."""
 
 
 @dataclass
@@ -79,19 +75,8 @@ def check_checkpoint_interval(value: float | None, output_interval: float) -> fl
     """``checkpoint_interval`` (s of simulated time) checked: None (off), or a whole multiple
     of ``output_interval`` (checkpoints are written at output times, so that a restarted run
     steps to the same times as an uninterrupted one); ValueError otherwise."""
-    if value is None:
-        return None
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0:
-        raise ValueError(
-            f"checkpoint_interval must be None (off) or a number of seconds > 0, got {value!r}"
-        )
-    ratio = float(value) / output_interval
-    if not math.isfinite(ratio) or round(ratio) < 1 or abs(ratio - round(ratio)) > _TOL * ratio:
-        raise ValueError(
-            f"checkpoint_interval must be a whole multiple of output_interval="
-            f"{output_interval:g} s (checkpoints are written at output times), got {value!r}"
-        )
-    return float(value)
+    why = "checkpoints are written at output times"
+    return check_output_multiple("checkpoint_interval", value, output_interval, why, _TOL)
 
 
 def checkpoint_path(output: str | os.PathLike[str]) -> Path:
@@ -100,15 +85,10 @@ def checkpoint_path(output: str | os.PathLike[str]) -> Path:
 
 
 def case_parameters(case: SolverOptions) -> dict[str, Any]:
-    """The parameters that identify a case for restarting (all but :data:`UNHASHED`)."""
+    """The parameters that identify a case for restarting (all but :data:`UNHASHED`), as the
+    header records them for messages."""
     params = {k: v for k, v in case_attributes(case).items() if k not in UNHASHED}
     return {"type": type(case).__name__, **params}
-
-
-def case_hash(case: SolverOptions) -> str:
-    """SHA-256 (hex) of :func:`case_parameters`, as canonical JSON."""
-    text = json.dumps(case_parameters(case), sort_keys=True, default=repr, allow_nan=False)
-    return hashlib.sha256(text.encode()).hexdigest()
 
 
 def write_checkpoint(
@@ -125,7 +105,7 @@ def write_checkpoint(
         "format": FORMAT,
         "sphwave_version": __version__,
         "core_version": core_version,
-        "case_hash": case_hash(case),
+        "case_hash": case_hash(case, UNHASHED),
         "case": case_parameters(case),
         "time": float(state["time"]),
         "steps": int(state["steps"]),
@@ -234,7 +214,7 @@ def check_compatible(ckpt: Checkpoint, case: SolverOptions, core_version: str, w
                 "version carries a fingerprint of its sources: another commit's core is another "
                 "build)"
             )
-    if h.get("case_hash") != case_hash(case):
+    if h.get("case_hash") != case_hash(case, UNHASHED):
         theirs, ours = h.get("case", {}), case_parameters(case)
         diff = sorted(
             k for k in set(theirs) | set(ours) if theirs.get(k, None) != ours.get(k, None)

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
+import hashlib
+import json
 import math
 import os
 from collections.abc import Iterable, Mapping
@@ -51,6 +53,25 @@ def check_range(
         interval = f"{'(' if lo_open else '['}{lo:g}, {hi:g}{')' if hi_open else ']'}"
         raise ValueError(f"{name} must be in {interval}, got {value!r}")
     return v
+
+
+def check_output_multiple(
+    name: str, value: float | None, output_interval: float, why: str, tol: float
+) -> float | None:
+    """``value`` (s) as float if None (off) or a whole multiple of ``output_interval`` (s), to
+    relative tolerance ``tol``; else ValueError naming ``name`` and saying ``why`` (e.g.
+    "snapshots are taken at output times")."""
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0:
+        raise ValueError(f"{name} must be None (off) or a number of seconds > 0, got {value!r}")
+    ratio = float(value) / output_interval
+    if not math.isfinite(ratio) or round(ratio) < 1 or abs(ratio - round(ratio)) > tol * ratio:
+        raise ValueError(
+            f"{name} must be a whole multiple of output_interval={output_interval:g} s ({why}), "
+            f"got {value!r}"
+        )
+    return float(value)
 
 
 def _as_float(name: str, value: Any) -> float:
@@ -125,7 +146,7 @@ def check_keys(names: Iterable[str], valid: Iterable[str], where: str) -> None:
 
 @dataclass(frozen=True, kw_only=True)
 class SolverOptions:
-    """Numerical parameters of the SPH solver (physics.md), common to all cases.
+    """Numerical parameters of the SPH solver (docs/formulation.md, "Options"), common to all cases.
 
     Parameters
     ----------
@@ -245,6 +266,29 @@ def replace_checked(obj: T, changes: Mapping[str, Any], where: str = "overrides"
 def parameter_names(cls: type) -> list[str]:
     """Names of the init parameters of a case dataclass."""
     return [f.name for f in dataclasses.fields(cls) if f.init]
+
+
+def case_hash(case: SolverOptions, exclude: Iterable[str] = ()) -> str:
+    """SHA-256 (hex) of the case's type and every parameter but those in ``exclude``, after
+    validation (so ``slope="1:10"`` and ``slope=5.71...`` degrees hash the same); floats by
+    their exact ``repr``. Callers exclude what may differ between runs they treat as one: a
+    sweep the thread count, a restart also the duration and the intervals."""
+    skip = set(exclude)
+    fields = {
+        f.name: _canonical(getattr(case, f.name))
+        for f in dataclasses.fields(case)
+        if f.name not in skip
+    }
+    text = json.dumps({"type": type(case).__name__, **fields}, sort_keys=True)
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def _canonical(value: Any) -> Any:
+    if isinstance(value, float):
+        return repr(value)  # exact, and NaN/inf safe
+    if isinstance(value, (tuple, list)):
+        return [_canonical(v) for v in value]
+    return value
 
 
 def case_attributes(obj: SolverOptions) -> dict[str, Any]:
