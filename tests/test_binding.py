@@ -144,7 +144,12 @@ def test_mismatched_lengths_name_the_argument(field):
         ("delta", float("nan")),
         ("kernel", "gaussian"),
         ("shepard_every", -1),
-        ("threads", 0),
+        ("threads", -1),
+        ("threads", 1025),
+        ("cfl", 0.005),
+        ("alpha", 1.5),
+        ("h", 3.5 * DP),
+        ("shepard_every", 10**9 + 1),
         ("domain", (1.0, 0.0, 0.0, 1.0)),
     ],
 )
@@ -309,3 +314,112 @@ def test_density_diffusion_and_wall_viscosity_reach_the_core():
     assert np.array_equal(runs["plain"][1], runs["explicit"][1])
     assert not np.array_equal(runs["plain"][0], runs["delta"][0])
     assert not np.array_equal(runs["plain"][1], runs["slip"][1])
+
+
+PARAMETER_KEYS = {
+    "default",
+    "min",
+    "max",
+    "min_inclusive",
+    "max_inclusive",
+    "integer",
+    "choices",
+    "unit",
+    "doc",
+}
+ENGINE_SETTINGS = [
+    "rho0",
+    "gamma",
+    "gravity",
+    "alpha",
+    "alpha_boundary_factor",
+    "delta",
+    "cfl",
+    "shepard_every",
+    "kernel",
+    "threads",
+    "dt_floor",
+]
+
+
+def test_parameters_table_has_the_contracts_shape():
+    table = _core.PARAMETERS
+    assert list(table)[:2] == ["coef_h", "coef_sound"]
+    for name in [*ENGINE_SETTINGS, "dp", "h", "c0", "rho_min", "rho_max", "max_lost_fraction"]:
+        assert name in table, name
+    assert "dt_floor_fraction" in table
+    for name, spec in table.items():
+        assert set(spec) == PARAMETER_KEYS, name
+        assert isinstance(spec["default"], (float, int, str)), name
+        assert spec["integer"] == isinstance(spec["default"], int), name
+        assert (spec["choices"] is None) != isinstance(spec["default"], str), name
+        assert spec["unit"] and spec["doc"].endswith("."), name
+        for bound in ("min", "max"):
+            assert spec[bound] is None or isinstance(spec[bound], float), name
+    # the agreed values (issue 12)
+    assert table["alpha"]["max"] == 1.0 and table["alpha"]["max_inclusive"]
+    assert table["coef_sound"]["default"] == 10.0
+    assert table["c0"]["default"] == 10.0 * math.sqrt(9.81 * 0.3)
+    assert table["cfl"]["min"] == 0.01
+    assert table["kernel"]["choices"] == ("cubic", "wendland")
+    assert table["shepard_every"]["default"] == 30 and table["shepard_every"]["max"] == 1e9
+    assert (table["rho_min"]["default"], table["rho_max"]["default"]) == (0.8, 1.3)
+
+
+def test_omitted_settings_are_the_tables_defaults():
+    """An engine built without the optional settings runs bit for bit as one given every
+    default of PARAMETERS explicitly."""
+    args, kwargs = small_tank()
+    kwargs.pop("threads")
+    explicit = {name: _core.PARAMETERS[name]["default"] for name in ENGINE_SETTINGS}
+    runs = []
+    for extra in ({}, explicit):
+        e = make(args, {**kwargs, **extra})
+        e.step(15)
+        runs.append((e.positions(), e.density(), e.dt))
+    np.testing.assert_array_equal(runs[0][0], runs[1][0])
+    np.testing.assert_array_equal(runs[0][1], runs[1][1])
+    assert runs[0][2] == runs[1][2]
+
+
+@pytest.mark.parametrize("name", ENGINE_SETTINGS)
+def test_the_engine_refuses_just_outside_the_tables_range(name):
+    """Each bound of PARAMETERS is the one the core enforces, and the bounds themselves pass."""
+    spec = _core.PARAMETERS[name]
+    args, kwargs = small_tank()
+    if spec["choices"] is not None:
+        with pytest.raises(ValueError, match=name):
+            make(args, {**kwargs, name: "none-such"})
+        return
+    for bound, side in (("min", -1), ("max", 1)):
+        edge = spec[bound]
+        if edge is None:
+            continue
+        step = 1 if spec["integer"] else 1e-9 * max(1.0, abs(edge))
+        outside = edge + side * step
+        if spec["integer"]:
+            outside = int(outside)
+        with pytest.raises(ValueError, match=name):
+            make(args, {**kwargs, name: outside})
+        if spec[f"{bound}_inclusive"] and name != "threads":  # hundreds of threads: slow
+            make(args, {**kwargs, name: int(edge) if spec["integer"] else edge})
+
+
+def test_health_limits_default_to_the_tables():
+    """check_health() without arguments applies the table's band: a density just inside it
+    passes, one just outside it fails; a bad limit is refused naming it."""
+    args, kwargs = small_tank()
+    e = make(args, kwargs)
+    state = e.get_state()
+    fluid = np.flatnonzero(state["kind"] == 0)[0]
+    hi = _core.PARAMETERS["rho_max"]["default"] * 1000.0
+    for rho, ok in ((hi - 1e-6, True), (hi + 1e-6, False)):
+        state["rho"][fluid] = rho
+        e.set_state(state)
+        if ok:
+            e.check_health()
+        else:
+            with pytest.raises(_core.SimulationError, match="density"):
+                e.check_health()
+    with pytest.raises(ValueError, match="max_lost_fraction"):
+        e.check_health(max_lost_fraction=2.0)

@@ -1,11 +1,12 @@
 """Type stubs of ``sphwave._core``, the compiled Rust engine (checked by ``mypy.stubtest``)."""
 
-from typing import Any, final
+from typing import Any, TypedDict, final
 
 import numpy as np
 import numpy.typing as npt
 
 __all__ = [
+    "PARAMETERS",
     "Engine",
     "SimulationError",
     "goring_motion",
@@ -17,6 +18,29 @@ __all__ = [
 __version__: str
 __build__: str
 """Fingerprint of the core's sources (16 hex digits): checkpoints restart only in its build."""
+
+class _Parameter(TypedDict):
+    default: float | int | str
+    min: float | None
+    max: float | None
+    min_inclusive: bool
+    max_inclusive: bool
+    integer: bool
+    choices: tuple[str, ...] | None
+    unit: str
+    doc: str
+
+PARAMETERS: dict[str, _Parameter]
+"""The core's table of settings, the one source of every default and range (Rust
+``sphwave_core::params``): one entry per setting, keyed by name, in this order: ``coef_h``,
+``coef_sound`` (the caller computes h = coef_h dp and c0 = coef_sound sqrt(g d)), ``dp``, ``h``,
+``c0``, ``rho0``, ``gamma``, ``gravity``, ``alpha``, ``alpha_boundary_factor``, ``delta``,
+``cfl``, ``shepard_every``, ``kernel``, ``threads``, ``dt_floor``, then the health limits
+``rho_min``, ``rho_max`` (fractions of rho0), ``max_lost_fraction`` and ``dt_floor_fraction``
+(of the nominal step cfl h / c0). Each entry holds ``default`` (float, int or str), ``min`` and
+``max`` (float, None when unbounded), ``min_inclusive`` and ``max_inclusive``, ``integer``
+(whole numbers only), ``choices`` (the allowed names, or None for a number), ``unit`` (UDUNITS;
+"1" dimensionless, "-" for a name) and ``doc`` (one sentence)."""
 
 class SimulationError(RuntimeError):
     """The simulation became unphysical (non-finite state or collapsing time step)."""
@@ -31,19 +55,19 @@ class Engine:
     ``ValueError`` naming the argument.
 
     Parameters: ``dp`` particle spacing (m); ``h`` smoothing length (m, kernel support 2h);
-    ``c0`` speed of sound at ``rho0`` (m/s); ``rho0`` reference density (kg/m^3, 1000);
-    ``gamma`` Tait exponent (-, 7); ``gravity`` (m/s^2, 9.81, along -z); ``alpha`` artificial
-    viscosity (-, 0.01); ``cfl`` Courant number (-, 0.2); ``shepard_every`` Shepard filter
-    interval in steps (0 = off, 30); ``kernel`` "cubic" or "wendland"; ``domain``
-    (x_min, x_max, z_min, z_max) in m, outside which particles are flagged lost;
-    ``motions`` list of dicts such as ``{"law": "goring", "wave_height": 0.09, "depth": 0.3}``
-    (or law "rayleigh", the Guizien & Barthelemy 2002 stroke) or ``{"law": "still"}``;
-    ``threads`` worker threads (None = all cores; results do not
-    depend on it); ``dt_floor`` time step (s) below which the run stops as a blow-up;
-    ``alpha_boundary_factor`` factor on ``alpha`` for fluid-boundary pairs (-, 1; 0 = no
-    viscous stress from walls, bed and paddle); ``delta`` density diffusion coefficient
+    ``c0`` speed of sound at ``rho0`` (m/s); ``rho0`` reference density (kg/m^3); ``gamma``
+    Tait exponent (-); ``gravity`` (m/s^2, along -z); ``alpha`` artificial viscosity (-);
+    ``cfl`` Courant number (-); ``shepard_every`` Shepard filter interval in steps (0 = off);
+    ``kernel`` "cubic" or "wendland"; ``domain`` (x_min, x_max, z_min, z_max) in m, outside
+    which particles are flagged lost; ``motions`` list of dicts such as
+    ``{"law": "goring", "wave_height": 0.09, "depth": 0.3}`` (or law "rayleigh", the Guizien &
+    Barthelemy 2002 stroke) or ``{"law": "still"}``; ``threads`` worker threads (0 = all
+    cores; results do not depend on it); ``dt_floor`` time step (s) below which the run stops
+    as a blow-up; ``alpha_boundary_factor`` factor on ``alpha`` for fluid-boundary pairs (-;
+    0 = no viscous stress from walls, bed and paddle); ``delta`` density diffusion coefficient
     (-, 0 = off; 0.1 usual: delta-SPH of Molteni & Colagrossi 2009 with the hydrostatic
-    correction of Fourtakas et al. 2019, fluid pairs only).
+    correction of Fourtakas et al. 2019, fluid pairs only). A setting left at None takes the
+    core's default; defaults, ranges and units are in :data:`PARAMETERS`.
     """
 
     def __new__(
@@ -60,19 +84,19 @@ class Engine:
         dp: float,
         h: float,
         c0: float,
-        rho0: float = 1000.0,
-        gamma: float = 7.0,
-        gravity: float = 9.81,
-        alpha: float = 0.01,
-        cfl: float = 0.2,
-        shepard_every: int = 30,
-        kernel: str = "cubic",
+        rho0: float | None = None,
+        gamma: float | None = None,
+        gravity: float | None = None,
+        alpha: float | None = None,
+        cfl: float | None = None,
+        shepard_every: int | None = None,
+        kernel: str | None = None,
         domain: tuple[float, float, float, float],
         motions: list[dict[str, Any]] | None = None,
         threads: int | None = None,
-        dt_floor: float = 1e-9,
-        alpha_boundary_factor: float = 1.0,
-        delta: float = 0.0,
+        dt_floor: float | None = None,
+        alpha_boundary_factor: float | None = None,
+        delta: float | None = None,
     ) -> Engine: ...
     def advance(self, t_end: float) -> int:
         """Step until simulated time reaches ``t_end`` (s); returns the steps taken."""
@@ -120,10 +144,14 @@ class Engine:
     ) -> npt.NDArray[np.float64]:
         """Highest z (m) with fluid fraction >= 0.5 on each line x = xs; NaN where dry."""
     def check_health(
-        self, rho_min: float = 0.8, rho_max: float = 1.3, max_lost_fraction: float = 0.05
+        self,
+        rho_min: float | None = None,
+        rho_max: float | None = None,
+        max_lost_fraction: float | None = None,
     ) -> None:
         """Raise SimulationError on non-finite values, fluid density outside
-        [rho_min, rho_max] x rho0, or more than ``max_lost_fraction`` of the fluid lost."""
+        [rho_min, rho_max] x rho0, or more than ``max_lost_fraction`` of the fluid lost; None
+        takes the core's limit (``PARAMETERS``)."""
     def get_state(self) -> dict[str, Any]:
         """The complete dynamic state (scalars and 1-D arrays, internal order) for checkpoints."""
     def set_state(self, state: dict[str, Any]) -> None:
@@ -132,12 +160,12 @@ class Engine:
         """(dx, dz, u, w) of motion ``group`` at time t (s): displacement (m), velocity (m/s)."""
 
 def goring_motion(
-    t: float, wave_height: float, depth: float, gravity: float = 9.81
+    t: float, wave_height: float, depth: float, gravity: float | None = None
 ) -> tuple[float, float]:
     """Goring (1978) piston position X_p (m) and velocity U_p (m/s) at time t (s)."""
 
 def rayleigh_motion(
-    t: float, wave_height: float, depth: float, gravity: float = 9.81
+    t: float, wave_height: float, depth: float, gravity: float | None = None
 ) -> tuple[float, float]:
     """Rayleigh-type piston (Guizien & Barthelemy 2002): X_p (m) and U_p (m/s) at time t (s)."""
 

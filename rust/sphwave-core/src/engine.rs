@@ -14,7 +14,7 @@ use crate::measure::{self, Sample};
 use crate::motion::Motion;
 use crate::neighbours::cell_list::permute;
 use crate::neighbours::CellGrid;
-use crate::params::SolverParams;
+use crate::params::{HealthLimits, SolverParams};
 use crate::particles::{Kind, ParticleInit, Particles};
 use crate::solver::density_diffusion::DensityDiffusion;
 use crate::solver::symplectic::{self, StateMut, StepInputs};
@@ -818,11 +818,15 @@ impl Engine {
         Ok(())
     }
 
-    /// Sanity checks between output intervals (issue: long runs that survive): every active
-    /// value finite, every fluid density within `[rho_lo, rho_hi]` times rho0, and at most
-    /// `max_lost_fraction` of the fluid particles lost. The error names the check, the time,
-    /// the step and the worst particle.
-    pub fn check_health(&self, rho_lo: f64, rho_hi: f64, max_lost_fraction: f64) -> Result<()> {
+    /// Sanity checks between output intervals (docs/formulation.md, "Health checks"): every
+    /// active value finite, every fluid density within `[rho_min, rho_max]` times rho0, and
+    /// at most `max_lost_fraction` of the fluid particles lost (see [`HealthLimits`], whose
+    /// `Default` is the table's). The error names the check, the time, the step and the
+    /// worst particle.
+    pub fn check_health(&self, limits: &HealthLimits) -> Result<()> {
+        limits.validate()?;
+        let (rho_lo, rho_hi, max_lost_fraction) =
+            (limits.rho_min, limits.rho_max, limits.max_lost_fraction);
         if let Some(i) = self.first_non_finite() {
             return Err(self.blow_up("non-finite or non-positive state".into(), i));
         }

@@ -40,7 +40,7 @@ pub use engine::Engine;
 pub use error::SphError;
 pub use kernel::KernelKind;
 pub use motion::{goring::GoringPiston, guizien_barthelemy::RayleighPiston, Motion};
-pub use params::SolverParams;
+pub use params::{HealthLimits, SolverParams};
 pub use particles::{Kind, ParticleInit};
 pub use state::EngineState;
 

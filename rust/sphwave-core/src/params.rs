@@ -1,8 +1,243 @@
-//! Every solver setting in one struct, each documented with its default and unit
-//! (after rapier's `IntegrationParameters`).
+//! Every setting of the solver in one place (docs/formulation.md, "Options"): the table of
+//! defaults, ranges and units ([`specs`]), the [`SolverParams`] the engine runs with, each
+//! field documented "(default: ..., unit)" after rapier's `IntegrationParameters`, and the
+//! [`HealthLimits`] of the checks between output intervals (docs/formulation.md, "Health
+//! checks"). `impl Default` and `validate` read the same table, and the Python binding
+//! exports it as `sphwave._core.PARAMETERS`: no default or range is written anywhere else.
+
+mod spec;
+#[cfg(test)]
+mod tests;
+
+use std::sync::LazyLock;
+
+pub use spec::{short, ParamSpec, Range, Value};
 
 use crate::error::{Result, SphError};
 use crate::kernel::KernelKind;
+
+/// Smoothing length over particle spacing, h = coef_h dp: the core checks h / dp.
+pub const COEF_H: ParamSpec = ParamSpec {
+    name: "coef_h",
+    default: Value::Float(1.3),
+    range: Range::closed(0.5, 3.0),
+    choices: None,
+    unit: "1",
+    doc: "Smoothing length over particle spacing, h = coef_h dp (the core checks h / dp).",
+};
+/// Sound speed over the shallow-water speed, c0 = coef_sound sqrt(g d): the caller computes
+/// c0 from it; the core's default c0 uses it.
+pub const COEF_SOUND: ParamSpec = ParamSpec {
+    name: "coef_sound",
+    default: Value::Float(10.0),
+    range: Range::closed(2.0, 100.0),
+    choices: None,
+    unit: "1",
+    doc: "Numerical sound speed over the shallow-water speed, c0 = coef_sound sqrt(g d), d the \
+          still-water depth (the caller computes c0).",
+};
+/// Initial particle spacing dp.
+pub const DP: ParamSpec = ParamSpec {
+    name: "dp",
+    default: Value::Float(0.01),
+    range: Range::POSITIVE,
+    choices: None,
+    unit: "m",
+    doc: "Initial particle spacing (every case sets its own; the default suits the paper's \
+          0.3 m deep tank).",
+};
+/// Smoothing length h.
+pub const H: ParamSpec = ParamSpec {
+    name: "h",
+    default: Value::Float(COEF_H.default_f64() * DP.default_f64()),
+    range: Range::POSITIVE,
+    choices: None,
+    unit: "m",
+    doc: "Smoothing length, the kernels' support being 2h; h / dp must lie in the range of \
+          coef_h.",
+};
+/// Depth of the paper's tank (m), on which the default sound speed is based.
+pub const PAPER_DEPTH: f64 = 0.3;
+/// Numerical speed of sound c0 at rho0 (a static: its default needs a square root).
+pub static C0: LazyLock<ParamSpec> = LazyLock::new(|| ParamSpec {
+    name: "c0",
+    default: Value::Float(COEF_SOUND.default_f64() * (GRAVITY.default_f64() * PAPER_DEPTH).sqrt()),
+    range: Range::POSITIVE,
+    choices: None,
+    unit: "m s-1",
+    doc: "Numerical speed of sound at rho0; the default is coef_sound sqrt(g d) for the \
+          paper's tank, d = 0.3 m.",
+});
+/// Reference density rho0.
+pub const RHO0: ParamSpec = ParamSpec {
+    name: "rho0",
+    default: Value::Float(1000.0),
+    range: Range::POSITIVE,
+    choices: None,
+    unit: "kg m-3",
+    doc: "Reference density of the Tait equation of state.",
+};
+/// Tait exponent gamma.
+pub const GAMMA: ParamSpec = ParamSpec {
+    name: "gamma",
+    default: Value::Float(7.0),
+    range: Range::POSITIVE,
+    choices: None,
+    unit: "1",
+    doc: "Exponent of the Tait equation of state.",
+};
+/// Gravitational acceleration g.
+pub const GRAVITY: ParamSpec = ParamSpec {
+    name: "gravity",
+    default: Value::Float(9.81),
+    range: Range::NON_NEGATIVE,
+    choices: None,
+    unit: "m s-2",
+    doc: "Gravitational acceleration, along -z.",
+};
+/// Artificial viscosity coefficient alpha.
+pub const ALPHA: ParamSpec = ParamSpec {
+    name: "alpha",
+    default: Value::Float(0.01),
+    range: Range::closed(0.0, 1.0),
+    choices: None,
+    unit: "1",
+    doc: "Artificial viscosity coefficient of Monaghan (1992).",
+};
+/// Factor on alpha for fluid-boundary pairs.
+pub const ALPHA_BOUNDARY_FACTOR: ParamSpec = ParamSpec {
+    name: "alpha_boundary_factor",
+    default: Value::Float(1.0),
+    range: Range::closed(0.0, 10.0),
+    choices: None,
+    unit: "1",
+    doc: "Factor on alpha for fluid-boundary pairs (DualSPHysics' ViscoBoundFactor): 1 is the \
+          paper's scheme, 0 lets fluid slip along walls, bed and paddle.",
+};
+/// Density diffusion coefficient delta.
+pub const DELTA: ParamSpec = ParamSpec {
+    name: "delta",
+    default: Value::Float(0.0),
+    range: Range::closed(0.0, 1.0),
+    choices: None,
+    unit: "1",
+    doc: "Density diffusion coefficient of delta-SPH (Molteni & Colagrossi 2009, with the \
+          hydrostatic correction of Fourtakas et al. 2019): 0 is off, 0.1 the usual value.",
+};
+/// Courant number of the variable time step.
+pub const CFL: ParamSpec = ParamSpec {
+    name: "cfl",
+    default: Value::Float(0.2),
+    range: Range::closed(0.01, 1.0),
+    choices: None,
+    unit: "1",
+    doc: "Courant number of the variable time step.",
+};
+/// Steps between Shepard density filters.
+pub const SHEPARD_EVERY: ParamSpec = ParamSpec {
+    name: "shepard_every",
+    default: Value::Int(30),
+    range: Range::integers(0, 1_000_000_000),
+    choices: None,
+    unit: "steps",
+    doc: "Steps between Shepard density filters of the fluid; 0 turns the filter off.",
+};
+/// The default kernel (its name is the default of [`KERNEL`]).
+const DEFAULT_KERNEL: KernelKind = KernelKind::CubicSpline;
+/// Smoothing kernel.
+pub const KERNEL: ParamSpec = ParamSpec {
+    name: "kernel",
+    default: Value::Text(DEFAULT_KERNEL.name()),
+    range: Range::ANY,
+    choices: Some(&KernelKind::NAMES),
+    unit: "-",
+    doc: "Smoothing kernel: cubic spline (Monaghan & Lattanzio 1985) or Wendland (1995) C2.",
+};
+/// Worker threads.
+pub const THREADS: ParamSpec = ParamSpec {
+    name: "threads",
+    default: Value::Int(0),
+    range: Range::integers(0, 1024),
+    choices: None,
+    unit: "count",
+    doc: "Worker threads, 0 for all cores; results do not depend on it.",
+};
+/// Time-step floor.
+pub const DT_FLOOR: ParamSpec = ParamSpec {
+    name: "dt_floor",
+    default: Value::Float(1e-9),
+    range: Range::POSITIVE,
+    choices: None,
+    unit: "s",
+    doc: "Time step below which the run stops as a blow-up.",
+};
+/// Health check: lowest fluid density over rho0.
+pub const RHO_MIN: ParamSpec = ParamSpec {
+    name: "rho_min",
+    default: Value::Float(0.8),
+    range: Range::POSITIVE,
+    choices: None,
+    unit: "1",
+    doc: "Health check: lowest fluid density allowed, as a fraction of rho0.",
+};
+/// Health check: highest fluid density over rho0.
+pub const RHO_MAX: ParamSpec = ParamSpec {
+    name: "rho_max",
+    default: Value::Float(1.3),
+    range: Range::POSITIVE,
+    choices: None,
+    unit: "1",
+    doc: "Health check: highest fluid density allowed, as a fraction of rho0.",
+};
+/// Health check: largest lost fraction of the fluid.
+pub const MAX_LOST_FRACTION: ParamSpec = ParamSpec {
+    name: "max_lost_fraction",
+    default: Value::Float(0.05),
+    range: Range::closed(0.0, 1.0),
+    choices: None,
+    unit: "1",
+    doc: "Health check: largest fraction of the fluid particles that may leave the domain.",
+};
+/// Time-step floor over the nominal step cfl h / c0.
+pub const DT_FLOOR_FRACTION: ParamSpec = ParamSpec {
+    name: "dt_floor_fraction",
+    default: Value::Float(1e-3),
+    range: Range::POSITIVE,
+    choices: None,
+    unit: "1",
+    doc: "The time-step floor as a fraction of the nominal step cfl h / c0: a caller sets \
+          dt_floor = dt_floor_fraction cfl h / c0.",
+};
+
+/// The whole table, in a fixed order: the solver's settings (with `coef_h` and `coef_sound`,
+/// from which the caller computes h and c0), then the health limits.
+pub fn specs() -> &'static [ParamSpec] {
+    static TABLE: LazyLock<[ParamSpec; 20]> = LazyLock::new(|| {
+        [
+            COEF_H,
+            COEF_SOUND,
+            DP,
+            H,
+            *C0,
+            RHO0,
+            GAMMA,
+            GRAVITY,
+            ALPHA,
+            ALPHA_BOUNDARY_FACTOR,
+            DELTA,
+            CFL,
+            SHEPARD_EVERY,
+            KERNEL,
+            THREADS,
+            DT_FLOOR,
+            RHO_MIN,
+            RHO_MAX,
+            MAX_LOST_FRACTION,
+            DT_FLOOR_FRACTION,
+        ]
+    });
+    &*TABLE
+}
 
 /// Axis-aligned box outside which particles are flagged lost (m).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -25,136 +260,116 @@ impl Domain {
     }
 }
 
-/// Solver parameters of the WCSPH loop.
+/// Solver parameters of the WCSPH loop (the ranges and defaults of [`specs`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SolverParams {
-    /// Initial particle spacing dp (m). No default that fits every case: 0.01.
+    /// Initial particle spacing dp, > 0; no default fits every case (default: 0.01, m).
     pub dp: f64,
-    /// Smoothing length h (m); kernels have support 2h. Default 1.3 dp = 0.013.
+    /// Smoothing length h, > 0, with h / dp = coef_h in [0.5, 3]; kernels have support 2h
+    /// (default: 1.3 dp = 0.013, m).
     pub h: f64,
-    /// Reference density rho0 (kg/m^3). Default 1000.
+    /// Reference density rho0, > 0 (default: 1000, kg m-3).
     pub rho0: f64,
-    /// Tait exponent gamma (-). Default 7.
+    /// Tait exponent gamma, > 0 (default: 7, 1).
     pub gamma: f64,
-    /// Numerical speed of sound c0 at rho0 (m/s). Default 20 sqrt(g 0.3 m) = 34.3.
+    /// Numerical speed of sound c0 at rho0, > 0; a caller sets coef_sound sqrt(g d), the
+    /// default is that of the paper's tank, 10 sqrt(9.81 * 0.3) (default: 17.16, m s-1).
     pub c0: f64,
-    /// Gravitational acceleration g (m/s^2), acting along -z. Default 9.81.
+    /// Gravitational acceleration g, >= 0, acting along -z (default: 9.81, m s-2).
     pub gravity: f64,
-    /// Monaghan (1992) artificial viscosity coefficient alpha (-). Default 0.01.
+    /// Monaghan (1992) artificial viscosity coefficient alpha, in [0, 1] (default: 0.01, 1).
     pub alpha: f64,
-    /// Factor on alpha for fluid-boundary pairs (-), in [0, 10]: the viscous stress that
-    /// walls, bed and paddle exert (DualSPHysics' ViscoBoundFactor); 0 lets fluid slip along
-    /// them without viscous drag. Default 1 (the paper's scheme: every pair alike).
+    /// Factor on alpha for fluid-boundary pairs, in [0, 10]: the viscous stress that walls,
+    /// bed and paddle exert (DualSPHysics' ViscoBoundFactor); 0 lets fluid slip along them
+    /// without viscous drag; 1 is the paper's scheme, every pair alike (default: 1, 1).
     pub alpha_boundary_factor: f64,
-    /// Density diffusion coefficient delta (-), in [0, 1] (delta-SPH, Molteni & Colagrossi
-    /// 2009, with Fourtakas et al. 2019's hydrostatic correction; see
-    /// [`crate::solver::density_diffusion`]); 0.1 is the usual value. Default 0 (off).
+    /// Density diffusion coefficient delta, in [0, 1] (delta-SPH, Molteni & Colagrossi 2009,
+    /// with Fourtakas et al. 2019's hydrostatic correction; see
+    /// [`crate::solver::density_diffusion`]); 0.1 is the usual value, 0 is off
+    /// (default: 0, 1).
     pub delta: f64,
-    /// Courant number of the variable time step (-), in (0, 1]. Default 0.2.
+    /// Courant number of the variable time step, in [0.01, 1] (default: 0.2, 1).
     pub cfl: f64,
-    /// Apply the Shepard density filter every this many steps; 0 turns it off. Default 30.
+    /// Apply the Shepard density filter every this many steps, an integer in [0, 1e9];
+    /// 0 turns it off (default: 30, steps).
     pub shepard_every: u32,
-    /// Smoothing kernel. Default cubic spline.
+    /// Smoothing kernel, "cubic" (cubic spline) or "wendland" (Wendland C2)
+    /// (default: "cubic", -).
     pub kernel: KernelKind,
-    /// Box outside which particles are flagged lost (m). Default [-1, 11] x [-1, 2].
+    /// Box outside which particles are flagged lost; finite, with at most 2e8 cells of size
+    /// 2h. Every case sets its own (default: [-1, 11] x [-1, 2], m).
     pub domain: Domain,
-    /// Time-step floor (s): a CFL step below it stops the run as a blow-up. Default 1e-9.
+    /// Time-step floor, > 0: a CFL step below it stops the run as a blow-up
+    /// (default: 1e-9, s).
     pub dt_floor: f64,
-    /// Worker threads; 0 means all cores. Default 0. Results do not depend on it.
+    /// Worker threads, an integer in [0, 1024]; 0 means all cores. Results do not depend
+    /// on it (default: 0, count).
     pub threads: usize,
 }
 
 impl Default for SolverParams {
     fn default() -> Self {
-        let dp = 0.01;
         SolverParams {
-            dp,
-            h: 1.3 * dp,
-            rho0: 1000.0,
-            gamma: 7.0,
-            c0: 20.0 * (9.81_f64 * 0.3).sqrt(),
-            gravity: 9.81,
-            alpha: 0.01,
-            alpha_boundary_factor: 1.0,
-            delta: 0.0,
-            cfl: 0.2,
-            shepard_every: 30,
-            kernel: KernelKind::CubicSpline,
+            dp: DP.default_f64(),
+            h: H.default_f64(),
+            rho0: RHO0.default_f64(),
+            gamma: GAMMA.default_f64(),
+            c0: C0.default_f64(),
+            gravity: GRAVITY.default_f64(),
+            alpha: ALPHA.default_f64(),
+            alpha_boundary_factor: ALPHA_BOUNDARY_FACTOR.default_f64(),
+            delta: DELTA.default_f64(),
+            cfl: CFL.default_f64(),
+            shepard_every: SHEPARD_EVERY.default_f64() as u32,
+            kernel: DEFAULT_KERNEL,
             domain: Domain {
                 x_min: -1.0,
                 x_max: 11.0,
                 z_min: -1.0,
                 z_max: 2.0,
             },
-            dt_floor: 1e-9,
-            threads: 0,
+            dt_floor: DT_FLOOR.default_f64(),
+            threads: THREADS.default_f64() as usize,
         }
-    }
-}
-
-fn positive(name: &str, value: f64) -> Result<()> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        Err(SphError::invalid(
-            name,
-            format!("must be a finite number > 0, got {value}"),
-        ))
-    }
-}
-
-/// `value` must be finite and lie in the closed interval [lo, hi].
-fn within(name: &str, value: f64, lo: f64, hi: f64) -> Result<()> {
-    if value.is_finite() && (lo..=hi).contains(&value) {
-        Ok(())
-    } else {
-        Err(SphError::invalid(
-            name,
-            format!("must lie in [{lo}, {hi}], got {value}"),
-        ))
     }
 }
 
 impl SolverParams {
-    /// Checks every setting against its allowed range.
+    /// Checks every setting against its allowed range ([`specs`]); the error names the first
+    /// setting out of range and the range.
     pub fn validate(&self) -> Result<()> {
-        positive("dp", self.dp)?;
-        positive("h", self.h)?;
-        if self.h < 0.5 * self.dp || self.h > 4.0 * self.dp {
+        DP.check(self.dp)?;
+        H.check(self.h)?;
+        // h against coef_h's bounds times dp (not h / dp against the bounds: h = 3 dp, as a
+        // caller computes it, must pass even where (3 dp) / dp rounds above 3)
+        let r = COEF_H.range;
+        let scaled = Range {
+            min: r.min.map(|lo| lo * self.dp),
+            max: r.max.map(|hi| hi * self.dp),
+            ..r
+        };
+        if !scaled.contains(self.h) {
             return Err(SphError::invalid(
                 "h",
                 format!(
-                    "must lie in [0.5 dp, 4 dp] = [{}, {}] m, got {}",
-                    0.5 * self.dp,
-                    4.0 * self.dp,
-                    self.h
+                    "is {} dp; h / dp (coef_h) must be {}, i.e. h {} m at dp = {} m",
+                    short(self.h / self.dp),
+                    r.describe(),
+                    scaled.interval(),
+                    self.dp
                 ),
             ));
         }
-        positive("rho0", self.rho0)?;
-        positive("gamma", self.gamma)?;
-        positive("c0", self.c0)?;
-        if !(self.gravity.is_finite() && self.gravity >= 0.0) {
-            return Err(SphError::invalid(
-                "gravity",
-                format!("must be finite and >= 0, got {}", self.gravity),
-            ));
-        }
-        within("alpha", self.alpha, 0.0, 10.0)?;
-        within(
-            "alpha_boundary_factor",
-            self.alpha_boundary_factor,
-            0.0,
-            10.0,
-        )?;
-        within("delta", self.delta, 0.0, 1.0)?;
-        if !(self.cfl.is_finite() && self.cfl > 0.0 && self.cfl <= 1.0) {
-            return Err(SphError::invalid(
-                "cfl",
-                format!("must lie in (0, 1], got {}", self.cfl),
-            ));
-        }
-        positive("dt_floor", self.dt_floor)?;
+        RHO0.check(self.rho0)?;
+        GAMMA.check(self.gamma)?;
+        C0.check(self.c0)?;
+        GRAVITY.check(self.gravity)?;
+        ALPHA.check(self.alpha)?;
+        ALPHA_BOUNDARY_FACTOR.check(self.alpha_boundary_factor)?;
+        DELTA.check(self.delta)?;
+        CFL.check(self.cfl)?;
+        SHEPARD_EVERY.check(f64::from(self.shepard_every))?;
+        DT_FLOOR.check(self.dt_floor)?;
         let d = &self.domain;
         let all_finite = [d.x_min, d.x_max, d.z_min, d.z_max]
             .iter()
@@ -176,20 +391,66 @@ impl SolverParams {
                 format!("has {cells:.3e} cells of size 2h; at most 2e8 are allowed: shrink it"),
             ));
         }
-        if self.threads > 1024 {
-            return Err(SphError::invalid(
-                "threads",
-                format!(
-                    "must lie in [0, 1024] (0 = all cores), got {}",
-                    self.threads
-                ),
-            ));
-        }
+        THREADS.check(self.threads as f64)?;
         Ok(())
     }
 
     /// Tait stiffness B = c0^2 rho0 / gamma (Pa).
     pub fn tait_b(&self) -> f64 {
         self.c0 * self.c0 * self.rho0 / self.gamma
+    }
+}
+
+/// Limits of the health checks between output intervals ([`crate::Engine::check_health`];
+/// docs/formulation.md, "Health checks").
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HealthLimits {
+    /// Lowest fluid density allowed, as a fraction of rho0, > 0 (default: 0.8, 1).
+    pub rho_min: f64,
+    /// Highest fluid density allowed, as a fraction of rho0, > 0 and above `rho_min`
+    /// (default: 1.3, 1).
+    pub rho_max: f64,
+    /// Largest fraction of the fluid particles that may leave the domain, in [0, 1]
+    /// (default: 0.05, 1).
+    pub max_lost_fraction: f64,
+    /// The time-step floor over the nominal step cfl h / c0, > 0: see
+    /// [`HealthLimits::dt_floor`] (default: 0.001, 1).
+    pub dt_floor_fraction: f64,
+}
+
+impl Default for HealthLimits {
+    fn default() -> Self {
+        HealthLimits {
+            rho_min: RHO_MIN.default_f64(),
+            rho_max: RHO_MAX.default_f64(),
+            max_lost_fraction: MAX_LOST_FRACTION.default_f64(),
+            dt_floor_fraction: DT_FLOOR_FRACTION.default_f64(),
+        }
+    }
+}
+
+impl HealthLimits {
+    /// Checks every limit against its allowed range ([`specs`]).
+    pub fn validate(&self) -> Result<()> {
+        RHO_MIN.check(self.rho_min)?;
+        RHO_MAX.check(self.rho_max)?;
+        if self.rho_max <= self.rho_min {
+            return Err(SphError::invalid(
+                "rho_max",
+                format!(
+                    "must be above rho_min = {}, got {}",
+                    self.rho_min, self.rho_max
+                ),
+            ));
+        }
+        MAX_LOST_FRACTION.check(self.max_lost_fraction)?;
+        DT_FLOOR_FRACTION.check(self.dt_floor_fraction)
+    }
+
+    /// The time-step floor (s) for `params`: dt_floor_fraction cfl h / c0 (what `simulate`
+    /// passes as [`SolverParams::dt_floor`]; the flow would then be a thousand times faster
+    /// than sound at the default).
+    pub fn dt_floor(&self, params: &SolverParams) -> f64 {
+        self.dt_floor_fraction * params.cfl * params.h / params.c0
     }
 }

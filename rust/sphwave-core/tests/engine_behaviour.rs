@@ -2,7 +2,7 @@
 
 mod common;
 
-use sphwave_core::params::Domain;
+use sphwave_core::params::{Domain, HealthLimits};
 use sphwave_core::{Engine, GoringPiston, Kind, ParticleInit, SolverParams, Vec2};
 
 fn params(domain: Domain) -> SolverParams {
@@ -238,12 +238,17 @@ fn health_check_reports_the_worst_density() {
         c0: 20.0,
     }
     .build(1);
-    assert!(e.check_health(0.8, 1.3, 0.01).is_ok());
+    // the table's limits, but a tighter lost fraction (none is lost here)
+    let limits = HealthLimits {
+        max_lost_fraction: 0.01,
+        ..HealthLimits::default()
+    };
+    assert!(e.check_health(&limits).is_ok());
     let mut s = e.state();
     let victim = (0..s.kind.len()).find(|&k| s.kind[k] == 0).unwrap();
     s.rho[victim] = 1500.0;
     e.set_state(s.clone()).unwrap();
-    match e.check_health(0.8, 1.3, 0.01) {
+    match e.check_health(&limits) {
         Err(sphwave_core::SphError::BlowUp {
             reason,
             particle,

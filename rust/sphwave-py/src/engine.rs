@@ -8,7 +8,7 @@ use numpy::{AllowTypeChange, IntoPyArray, PyArray1, PyArray2, PyArrayLike1, PyAr
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use sphwave_core::engine::Advance;
-use sphwave_core::params::Domain;
+use sphwave_core::params::{self, Domain, HealthLimits, ParamSpec};
 use sphwave_core::{Engine, EngineState, KernelKind, Kind, ParticleInit, SolverParams, Vec2};
 
 use crate::errors::{invalid, to_py};
@@ -45,6 +45,12 @@ fn same_len(name: &str, len: usize, n: usize) -> PyResult<()> {
     Ok(())
 }
 
+/// A whole-number setting in the core's integer type, checked against its range first.
+fn whole<T: TryFrom<i64>>(spec: &ParamSpec, v: i64) -> PyResult<T> {
+    spec.check(v as f64).map_err(to_py)?;
+    T::try_from(v).map_err(|_| invalid(spec.name, format!("{v} is out of range")))
+}
+
 fn vec2_array<'py>(py: Python<'py>, v: &[Vec2]) -> Bound<'py, PyArray2<f64>> {
     let flat: Vec<f64> = v.iter().flat_map(|p| [p.x, p.y]).collect();
     Array2::from_shape_vec((v.len(), 2), flat)
@@ -54,12 +60,14 @@ fn vec2_array<'py>(py: Python<'py>, v: &[Vec2]) -> Bound<'py, PyArray2<f64>> {
 
 #[pymethods]
 impl PyEngine {
+    /// Every optional setting is `None` by default: the core's default
+    /// (`sphwave_core::params`, exported as `PARAMETERS`).
     #[new]
     #[pyo3(signature = (
-        x, z, vx, vz, mass, rho, kind, *, group = None, dp, h, c0, rho0 = 1000.0,
-        gamma = 7.0, gravity = 9.81, alpha = 0.01, cfl = 0.2, shepard_every = 30,
-        kernel = "cubic", domain, motions = None, threads = None, dt_floor = 1e-9,
-        alpha_boundary_factor = 1.0, delta = 0.0
+        x, z, vx, vz, mass, rho, kind, *, group = None, dp, h, c0, rho0 = None,
+        gamma = None, gravity = None, alpha = None, cfl = None, shepard_every = None,
+        kernel = None, domain, motions = None, threads = None, dt_floor = None,
+        alpha_boundary_factor = None, delta = None
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -74,19 +82,19 @@ impl PyEngine {
         dp: f64,
         h: f64,
         c0: f64,
-        rho0: f64,
-        gamma: f64,
-        gravity: f64,
-        alpha: f64,
-        cfl: f64,
-        shepard_every: i64,
-        kernel: &str,
+        rho0: Option<f64>,
+        gamma: Option<f64>,
+        gravity: Option<f64>,
+        alpha: Option<f64>,
+        cfl: Option<f64>,
+        shepard_every: Option<i64>,
+        kernel: Option<&str>,
         domain: (f64, f64, f64, f64),
         motions: Option<Bound<'_, PyList>>,
         threads: Option<i64>,
-        dt_floor: f64,
-        alpha_boundary_factor: f64,
-        delta: f64,
+        dt_floor: Option<f64>,
+        alpha_boundary_factor: Option<f64>,
+        delta: Option<f64>,
     ) -> PyResult<Self> {
         let n = x.as_array().len();
         for (name, len) in [
@@ -132,46 +140,32 @@ impl PyEngine {
                     .collect::<PyResult<Vec<u32>>>()?
             }
         };
-        let kernel = KernelKind::parse(kernel).ok_or_else(|| {
-            invalid(
-                "kernel",
-                format!("unknown kernel {kernel:?}: allowed are \"cubic\" and \"wendland\""),
-            )
-        })?;
-        let shepard_every = u32::try_from(shepard_every).map_err(|_| {
-            invalid(
-                "shepard_every",
-                format!("must be an integer >= 0 (0 = off), got {shepard_every}"),
-            )
-        })?;
-        let threads = match threads {
-            None => 0,
-            Some(t) if t >= 1 => t as usize,
-            Some(t) => {
-                return Err(invalid(
-                    "threads",
-                    format!("must be >= 1 or None (all cores), got {t}"),
-                ))
-            }
+        let d = SolverParams::default();
+        let kernel = match kernel {
+            None => d.kernel,
+            Some(name) => KernelKind::parse(name).ok_or_else(|| {
+                invalid(
+                    "kernel",
+                    format!(
+                        "unknown kernel {name:?}: allowed are {:?}",
+                        KernelKind::NAMES
+                    ),
+                )
+            })?,
         };
-        let mut laws = Vec::new();
-        if let Some(list) = motions {
-            for (i, spec) in list.iter().enumerate() {
-                laws.push(motion::from_spec(&spec, i, gravity)?);
-            }
-        }
         let params = SolverParams {
             dp,
             h,
-            rho0,
-            gamma,
+            rho0: rho0.unwrap_or(d.rho0),
+            gamma: gamma.unwrap_or(d.gamma),
             c0,
-            gravity,
-            alpha,
-            alpha_boundary_factor,
-            delta,
-            cfl,
-            shepard_every,
+            gravity: gravity.unwrap_or(d.gravity),
+            alpha: alpha.unwrap_or(d.alpha),
+            alpha_boundary_factor: alpha_boundary_factor.unwrap_or(d.alpha_boundary_factor),
+            delta: delta.unwrap_or(d.delta),
+            cfl: cfl.unwrap_or(d.cfl),
+            shepard_every: shepard_every
+                .map_or(Ok(d.shepard_every), |v| whole(&params::SHEPARD_EVERY, v))?,
             kernel,
             domain: Domain {
                 x_min: domain.0,
@@ -179,9 +173,15 @@ impl PyEngine {
                 z_min: domain.2,
                 z_max: domain.3,
             },
-            dt_floor,
-            threads,
+            dt_floor: dt_floor.unwrap_or(d.dt_floor),
+            threads: threads.map_or(Ok(d.threads), |v| whole(&params::THREADS, v))?,
         };
+        let mut laws = Vec::new();
+        if let Some(list) = motions {
+            for (i, spec) in list.iter().enumerate() {
+                laws.push(motion::from_spec(&spec, i, params.gravity)?);
+            }
+        }
         let (xv, zv) = (vec_of(&x), vec_of(&z));
         let init = ParticleInit {
             pos: pair_vec(&xv, &zv),
@@ -390,12 +390,23 @@ impl PyEngine {
 
     /// Raises SimulationError when a value is non-finite, a fluid density leaves
     /// [rho_min, rho_max] x rho0, or more than `max_lost_fraction` of the fluid has left the
-    /// domain; the message names the check, time, step and worst particle.
-    #[pyo3(signature = (rho_min = 0.8, rho_max = 1.3, max_lost_fraction = 0.05))]
-    fn check_health(&self, rho_min: f64, rho_max: f64, max_lost_fraction: f64) -> PyResult<()> {
-        self.inner
-            .check_health(rho_min, rho_max, max_lost_fraction)
-            .map_err(to_py)
+    /// domain; the message names the check, time, step and worst particle. `None` takes the
+    /// core's limit (`HealthLimits::default()`).
+    #[pyo3(signature = (rho_min = None, rho_max = None, max_lost_fraction = None))]
+    fn check_health(
+        &self,
+        rho_min: Option<f64>,
+        rho_max: Option<f64>,
+        max_lost_fraction: Option<f64>,
+    ) -> PyResult<()> {
+        let d = HealthLimits::default();
+        let limits = HealthLimits {
+            rho_min: rho_min.unwrap_or(d.rho_min),
+            rho_max: rho_max.unwrap_or(d.rho_max),
+            max_lost_fraction: max_lost_fraction.unwrap_or(d.max_lost_fraction),
+            ..d
+        };
+        self.inner.check_health(&limits).map_err(to_py)
     }
 
     /// The complete dynamic state as a dict of scalars and 1-D arrays in the engine's internal

@@ -6,6 +6,7 @@ use pyo3::prelude::*;
 mod engine;
 mod errors;
 mod motion;
+mod params;
 
 /// The compiled core of sphwave (Rust). Use the `sphwave` package rather than this module.
 #[pymodule]
@@ -20,6 +21,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         "SimulationError",
         m.py().get_type::<errors::SimulationError>(),
     )?;
+    m.add("PARAMETERS", params::parameters(m.py())?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("__build__", sphwave_core::BUILD_ID)?;
     Ok(())

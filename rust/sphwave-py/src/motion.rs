@@ -4,31 +4,46 @@
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use sphwave_core::motion::Still;
+use sphwave_core::params::GRAVITY;
 use sphwave_core::{GoringPiston, Motion, RayleighPiston};
 
 use crate::errors::{invalid, to_py};
 
 /// Goring (1978) piston position X_p (m) and velocity U_p (m/s) at time t (s) for a
-/// solitary wave of height `wave_height` (m) in depth `depth` (m).
+/// solitary wave of height `wave_height` (m) in depth `depth` (m); `gravity` (m/s^2) `None`
+/// takes the core's default.
 #[pyfunction]
-#[pyo3(signature = (t, wave_height, depth, gravity = 9.81))]
-pub fn goring_motion(t: f64, wave_height: f64, depth: f64, gravity: f64) -> PyResult<(f64, f64)> {
-    let p = GoringPiston::new(wave_height, depth, gravity).map_err(to_py)?;
+#[pyo3(signature = (t, wave_height, depth, gravity = None))]
+pub fn goring_motion(
+    t: f64,
+    wave_height: f64,
+    depth: f64,
+    gravity: Option<f64>,
+) -> PyResult<(f64, f64)> {
+    let g = gravity.unwrap_or(GRAVITY.default_f64());
+    let p = GoringPiston::new(wave_height, depth, g).map_err(to_py)?;
     Ok((p.position(t), p.speed(t)))
 }
 
 /// Rayleigh-type piston (Guizien & Barthelemy 2002) position X_p (m) and velocity U_p (m/s).
 #[pyfunction]
-#[pyo3(signature = (t, wave_height, depth, gravity = 9.81))]
-pub fn rayleigh_motion(t: f64, wave_height: f64, depth: f64, gravity: f64) -> PyResult<(f64, f64)> {
-    let p = RayleighPiston::new(wave_height, depth, gravity).map_err(to_py)?;
+#[pyo3(signature = (t, wave_height, depth, gravity = None))]
+pub fn rayleigh_motion(
+    t: f64,
+    wave_height: f64,
+    depth: f64,
+    gravity: Option<f64>,
+) -> PyResult<(f64, f64)> {
+    let g = gravity.unwrap_or(GRAVITY.default_f64());
+    let p = RayleighPiston::new(wave_height, depth, g).map_err(to_py)?;
     Ok((p.position(t), p.speed(t)))
 }
 
 /// Goring piston stroke sqrt(16 H d / 3) (m).
 #[pyfunction]
 pub fn goring_stroke(wave_height: f64, depth: f64) -> PyResult<f64> {
-    let p = GoringPiston::new(wave_height, depth, 9.81).map_err(to_py)?;
+    // the stroke does not depend on gravity
+    let p = GoringPiston::new(wave_height, depth, GRAVITY.default_f64()).map_err(to_py)?;
     Ok(p.stroke())
 }
 

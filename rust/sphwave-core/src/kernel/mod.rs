@@ -11,17 +11,27 @@ use crate::lanes::Lanes;
 pub use cubic_spline::CubicSpline;
 pub use wendland_c2::WendlandC2;
 
-/// Which kernel the solver uses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+/// Which kernel the solver uses (the default is [`crate::params::KERNEL`]'s).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum KernelKind {
-    /// Cubic spline of Monaghan & Lattanzio (1985), the paper's choice (default).
-    #[default]
+    /// Cubic spline of Monaghan & Lattanzio (1985), the paper's choice.
     CubicSpline,
     /// Wendland (1995) C2, as in DualSPHysics.
     WendlandC2,
 }
 
 impl KernelKind {
+    /// The names of the kernels, in the order of the variants ([`KernelKind::name`]).
+    pub const NAMES: [&'static str; 2] = ["cubic", "wendland"];
+
+    /// The kernel's name: "cubic" or "wendland".
+    pub const fn name(self) -> &'static str {
+        match self {
+            KernelKind::CubicSpline => Self::NAMES[0],
+            KernelKind::WendlandC2 => Self::NAMES[1],
+        }
+    }
+
     /// Parses "cubic" / "cubic_spline" or "wendland" / "wendland_c2".
     pub fn parse(name: &str) -> Option<KernelKind> {
         match name.to_ascii_lowercase().as_str() {
