@@ -12,13 +12,12 @@ from typing import Any
 from .errors import BreakingWaveWarning
 from .io.checkpoint import check_checkpoint_interval
 from .io.snapshots import check_snapshot_interval
+from .limits import check_memory, check_samples
 from .options import (
     SolverOptions,
     check_keys,
-    check_memory,
     check_positive,
     check_range,
-    check_samples,
     parameter_names,
     replace_checked,
 )

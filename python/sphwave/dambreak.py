@@ -12,13 +12,12 @@ import numpy as np
 from .io.checkpoint import check_checkpoint_interval
 from .io.netcdf import Static, Variable
 from .io.snapshots import check_snapshot_interval
+from .limits import check_memory, check_samples
 from .measure.body import main_body
 from .options import (
     SolverOptions,
     case_attributes,
-    check_memory,
     check_positive,
-    check_samples,
     replace_checked,
 )
 from .particles import FIXED, FLUID, Particles, combine, drop_fluid_near_boundary
@@ -75,6 +74,7 @@ class DamBreak(SolverOptions):
     duration: float = 1.0
     output_interval: float = 0.01
     c0: float | None = None
+    # the dam break's own default, DualSPHysics' (the core's, for the tank, is 10): see above
     coef_sound: float = field(default=20.0, kw_only=True)
     snapshot_interval: float | None = field(default=None, kw_only=True)
     checkpoint_interval: float | None = field(default=None, kw_only=True)

@@ -1,4 +1,8 @@
-"""Blow-up detection between output intervals, and Rust panics turned into Python errors."""
+"""Blow-up detection between output intervals, and Rust panics turned into Python errors
+(docs/formulation.md, "Health checks").
+
+The limits are the core's (``rho_min``, ``rho_max``, ``max_lost_fraction`` and
+``dt_floor_fraction`` of :data:`sphwave.options.PARAMETERS`); this module states none."""
 
 from __future__ import annotations
 
@@ -7,31 +11,22 @@ from collections.abc import Iterator, Mapping
 from typing import Any
 
 from .errors import InternalError
-
-RHO_MIN = 0.8
-"""Lowest fluid density allowed, as a fraction of rho0 (dimensionless)."""
-
-RHO_MAX = 1.3
-"""Highest fluid density allowed, as a fraction of rho0 (dimensionless)."""
-
-MAX_LOST_FRACTION = 0.05
-"""Largest fraction of the fluid particles that may leave the domain (dimensionless)."""
-
-DT_FLOOR_FRACTION = 1e-3
-"""The run stops when the CFL step falls below this fraction of the nominal step
-cfl * h / c0 (dimensionless): the flow would then be a thousand times faster than sound."""
+from .options import default
 
 
 def dt_floor(engine_kwargs: Mapping[str, Any]) -> float:
-    """Time step (s) below which the core stops the run: DT_FLOOR_FRACTION cfl h / c0."""
+    """Time step (s) below which the core stops the run: ``dt_floor_fraction`` (the core's
+    default, 1e-3: the flow would then be a thousand times faster than sound) times the nominal
+    step cfl h / c0."""
     k = engine_kwargs
-    return DT_FLOOR_FRACTION * float(k["cfl"]) * float(k["h"]) / float(k["c0"])
+    return default("dt_floor_fraction") * float(k["cfl"]) * float(k["h"]) / float(k["c0"])
 
 
 def check_health(engine: Any) -> None:
     """Raise SimulationError (from the core) if the state is non-finite, a fluid density is
-    outside [RHO_MIN, RHO_MAX] rho0, or more than MAX_LOST_FRACTION of the fluid is lost."""
-    engine.check_health(rho_min=RHO_MIN, rho_max=RHO_MAX, max_lost_fraction=MAX_LOST_FRACTION)
+    outside [rho_min, rho_max] rho0, or more than ``max_lost_fraction`` of the fluid is lost
+    (the core's limits: 0.8, 1.3 and 0.05 by default)."""
+    engine.check_health()
 
 
 def is_panic(err: BaseException) -> bool:

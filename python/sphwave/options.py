@@ -1,4 +1,10 @@
-"""Solver parameters shared by every case (the tank and the dam break), and their checks."""
+"""Solver parameters shared by every case (the tank and the dam break), and their checks.
+
+Every default and range of a solver setting is the core's: :data:`PARAMETERS` is
+``sphwave._core.PARAMETERS`` (the table of ``rust/sphwave-core/src/params.rs``), and
+:func:`check_parameter` checks a value against its entry. The rest are the generic checks and
+helpers of case dataclasses: unknown keys, replacement, attributes and the case hash.
+"""
 
 from __future__ import annotations
 
@@ -7,20 +13,74 @@ import difflib
 import hashlib
 import json
 import math
-import os
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, TypeVar
 
-KERNELS = ("cubic", "wendland")
-"""Smoothing kernels of the core: cubic spline (Monaghan & Lattanzio 1985) and Wendland C2."""
+from . import _core
 
-BYTES_PER_PARTICLE = 1024
-"""Memory budget per particle (bytes): the core's state, its sort buffers and the Python side's
-copies for measurements, rounded up. Used to refuse resolutions the machine cannot hold."""
+PARAMETERS: Mapping[str, Mapping[str, Any]] = _core.PARAMETERS
+"""The core's table of settings: name -> {default, min, max, min_inclusive, max_inclusive,
+integer, choices, unit, doc} (see ``sphwave._core.PARAMETERS``)."""
 
-BYTES_PER_CELL = 16
-"""Memory per cell of the core's cell-linked list (bytes)."""
+
+def _spec(name: str) -> Mapping[str, Any]:
+    return PARAMETERS[name]
+
+
+def default(name: str) -> Any:
+    """The core's default of the setting ``name``."""
+    return _spec(name)["default"]
+
+
+def interval_text(name: str) -> str:
+    """The allowed range of the setting ``name`` as messages and docstrings write it:
+    "[0, 1]", "(0, inf)"; "one of cubic, wendland" for a name."""
+    spec = _spec(name)
+    if spec["choices"] is not None:
+        return "one of " + ", ".join(spec["choices"])
+    lo, hi, lo_open, hi_open = _bounds(spec)
+    return _interval(lo, hi, lo_open, hi_open)
+
+
+def _bounds(spec: Mapping[str, Any]) -> tuple[float, float, bool, bool]:
+    """(lo, hi, lo_open, hi_open) of a numeric setting (infinite where unbounded)."""
+    lo = -math.inf if spec["min"] is None else spec["min"]
+    hi = math.inf if spec["max"] is None else spec["max"]
+    return lo, hi, not spec["min_inclusive"], not spec["max_inclusive"]
+
+
+def _interval(lo: float, hi: float, lo_open: bool, hi_open: bool) -> str:
+    return f"{'(' if lo_open else '['}{lo:g}, {hi:g}{')' if hi_open else ']'}"
+
+
+def check_parameter(name: str, value: Any, note: str | None = None) -> Any:
+    """``value`` of the core setting ``name``, checked against its entry of :data:`PARAMETERS`
+    (as float, int or name); ValueError naming the parameter and the range (and ``note``, e.g.
+    "0 = off") otherwise."""
+    spec = _spec(name)
+    if spec["choices"] is not None:
+        if value not in spec["choices"]:
+            raise ValueError(f"{name} must be one of {tuple(spec['choices'])}, got {value!r}")
+        return value
+    lo, hi, lo_open, hi_open = _bounds(spec)
+    if spec["integer"]:
+        if not (_is_int(value) and _inside(value, lo, hi, lo_open, hi_open)):
+            extra = f" ({note})" if note else ""
+            raise ValueError(
+                f"{name} must be an integer in {interval_text(name)}{extra}, got {value!r}"
+            )
+        return value
+    return check_range(name, value, lo, hi, lo_open=lo_open, hi_open=hi_open)
+
+
+def _inside(v: float, lo: float, hi: float, lo_open: bool, hi_open: bool) -> bool:
+    return (v > lo if lo_open else v >= lo) and (v < hi if hi_open else v <= hi)
+
+
+def _is_int(value: Any) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
 
 FORMULATION = (
     "2D WCSPH (docs/formulation.md): cubic spline or Wendland C2 kernel, Tait EOS (gamma=7), "
@@ -47,11 +107,8 @@ def check_range(
 ) -> float:
     """``value`` as float if inside the interval lo..hi, else ValueError naming the range."""
     v = _as_float(name, value)
-    ok_lo = v > lo if lo_open else v >= lo
-    ok_hi = v < hi if hi_open else v <= hi
-    if not (ok_lo and ok_hi and math.isfinite(v)):
-        interval = f"{'(' if lo_open else '['}{lo:g}, {hi:g}{')' if hi_open else ']'}"
-        raise ValueError(f"{name} must be in {interval}, got {value!r}")
+    if not (_inside(v, lo, hi, lo_open, hi_open) and math.isfinite(v)):
+        raise ValueError(f"{name} must be in {_interval(lo, hi, lo_open, hi_open)}, got {value!r}")
     return v
 
 
@@ -85,53 +142,6 @@ def _as_float(name: str, value: Any) -> float:
         ) from None
 
 
-MAX_SAMPLES = 10**7
-"""Most output samples a run may take (duration / output_interval)."""
-
-MAX_THREADS = 1024
-"""Most worker threads the core accepts."""
-
-MAX_SHEPARD_EVERY = 10**9
-"""Largest Shepard interval in steps (larger would never filter in any run; use 0 for off)."""
-
-
-def check_samples(duration: float, output_interval: float) -> None:
-    """ValueError naming output_interval if the run would take more than MAX_SAMPLES samples."""
-    n = duration / output_interval
-    if not n <= MAX_SAMPLES:
-        raise ValueError(
-            f"output_interval={output_interval!r} s gives {n:.3g} samples over duration="
-            f"{duration!r} s; at most {MAX_SAMPLES:.0e} are allowed: increase output_interval"
-        )
-
-
-def check_memory(n_particles: int, n_cells: int, what: str = "dp") -> None:
-    """Refuse (ValueError naming ``what``) a run whose estimated memory exceeds what is free."""
-    need = n_particles * BYTES_PER_PARTICLE + n_cells * BYTES_PER_CELL
-    have = available_memory()
-    if need > 0.8 * have:
-        raise ValueError(
-            f"{what} is too fine for this machine's memory: about {n_particles:,} particles and "
-            f"{n_cells:,} cells would need about {need / 2**30:.1f} GiB, but only "
-            f"{have / 2**30:.1f} GiB is available (allowed: at most 80 % of it); increase {what}"
-        )
-
-
-def available_memory() -> int:
-    """Memory available to a new process (bytes): MemAvailable on Linux, else physical memory."""
-    try:
-        with open("/proc/meminfo", encoding="ascii") as f:
-            for line in f:
-                if line.startswith("MemAvailable:"):
-                    return int(line.split()[1]) * 1024
-    except OSError:
-        pass
-    try:
-        return int(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
-    except (ValueError, OSError, AttributeError):
-        return 2**34
-
-
 def check_keys(names: Iterable[str], valid: Iterable[str], where: str) -> None:
     """ValueError for the first name not in ``valid``, suggesting the nearest valid one."""
     valid = sorted(valid)
@@ -147,6 +157,9 @@ def check_keys(names: Iterable[str], valid: Iterable[str], where: str) -> None:
 @dataclass(frozen=True, kw_only=True)
 class SolverOptions:
     """Numerical parameters of the SPH solver (docs/formulation.md, "Options"), common to all cases.
+
+    Defaults and ranges are the core's (:data:`PARAMETERS`, from ``sphwave._core``); a value out
+    of range is refused with a ValueError naming the parameter and the range.
 
     Parameters
     ----------
@@ -165,7 +178,7 @@ class SolverOptions:
     delta:
         Density diffusion coefficient of delta-SPH (Molteni & Colagrossi 2009, with the
         hydrostatic correction of Fourtakas et al. 2019; fluid pairs only) (dimensionless,
-        default 0 = off, range [0, 1]; 0.1 is the usual value). The modern alternative to the
+        default 0 (off), range [0, 1]; 0.1 is the usual value). The modern alternative to the
         Shepard filter: with it, ``shepard_every = 0`` is the usual choice.
     coef_h:
         Smoothing length over particle spacing, h = coef_h * dp (dimensionless, default 1.3,
@@ -186,10 +199,11 @@ class SolverOptions:
         Courant number of the variable time step (dimensionless, default 0.2, range
         [0.01, 1]; below 0.01 a run would take 20 times the default's steps and more).
     shepard_every:
-        Steps between Shepard density filters (default 30, at most 1e9; 0 turns the filter
-        off).
+        Steps between Shepard density filters (steps, default 30, range [0, 1e+09]; 0 turns
+        the filter off).
     kernel:
-        Smoothing kernel, ``"cubic"`` (cubic spline, default) or ``"wendland"`` (Wendland C2).
+        Smoothing kernel (default cubic, one of cubic, wendland): ``"cubic"`` is the cubic
+        spline, ``"wendland"`` Wendland C2.
         Measured on the paper's tank (docs/validation.md): with the default cubic spline at
         h = 1.3 dp a solitary wave of H/d = 0.3 loses about 10 % of its crest from x = 2 to
         8 m at every d/dp from 15 to 40 (the loss does not fall with dp at fixed h/dp) and
@@ -202,47 +216,25 @@ class SolverOptions:
         Worker threads of the core (default None: all cores; else an integer in [1, 1024]).
     """
 
-    alpha: float = 0.01
-    alpha_boundary_factor: float = 1.0
-    delta: float = 0.0
-    coef_h: float = 1.3
-    coef_sound: float = 10.0
-    cfl: float = 0.2
-    shepard_every: int = 30
-    kernel: str = "cubic"
-    threads: int | None = None
+    alpha: float = default("alpha")
+    alpha_boundary_factor: float = default("alpha_boundary_factor")
+    delta: float = default("delta")
+    coef_h: float = default("coef_h")
+    coef_sound: float = default("coef_sound")
+    cfl: float = default("cfl")
+    shepard_every: int = field(default=default("shepard_every"), metadata={"note": "0 = off"})
+    kernel: str = default("kernel")
+    threads: int | None = None  # None: the core's 0, all cores
 
     def _check_solver(self) -> None:
-        set_ = self._set
-        set_("alpha", check_range("alpha", self.alpha, 0.0, 1.0, lo_open=False))
-        set_(
-            "alpha_boundary_factor",
-            check_range(
-                "alpha_boundary_factor", self.alpha_boundary_factor, 0.0, 10.0, lo_open=False
-            ),
-        )
-        set_("delta", check_range("delta", self.delta, 0.0, 1.0, lo_open=False))
-        set_("coef_h", check_range("coef_h", self.coef_h, 0.5, 3.0, lo_open=False))
-        set_("coef_sound", check_range("coef_sound", self.coef_sound, 2.0, 100.0, lo_open=False))
-        set_("cfl", check_range("cfl", self.cfl, 0.01, 1.0, lo_open=False))
-        if (
-            isinstance(self.shepard_every, bool)
-            or not isinstance(self.shepard_every, int)
-            or not (0 <= self.shepard_every <= MAX_SHEPARD_EVERY)
-        ):
+        for f in dataclasses.fields(SolverOptions):
+            if f.name != "threads":  # None here stands for the core's 0
+                value = check_parameter(f.name, getattr(self, f.name), f.metadata.get("note"))
+                self._set(f.name, value)
+        most = _spec("threads")["max"]
+        if self.threads is not None and not (_is_int(self.threads) and 1 <= self.threads <= most):
             raise ValueError(
-                f"shepard_every must be an integer in [0, {MAX_SHEPARD_EVERY:.0e}] (0 = off), got "
-                f"{self.shepard_every!r}"
-            )
-        if self.kernel not in KERNELS:
-            raise ValueError(f"kernel must be one of {KERNELS}, got {self.kernel!r}")
-        if self.threads is not None and (
-            isinstance(self.threads, bool)
-            or not isinstance(self.threads, int)
-            or not (1 <= self.threads <= MAX_THREADS)
-        ):
-            raise ValueError(
-                f"threads must be None (all cores) or an integer in [1, {MAX_THREADS}], got "
+                f"threads must be None (all cores) or an integer in [1, {most:g}], got "
                 f"{self.threads!r}"
             )
 

@@ -1,14 +1,17 @@
-"""Physical constants of the tank, in SI units (docs/formulation.md, "Units and coordinates")."""
+"""Physical constants of the tank, in SI units (docs/formulation.md, "Units and coordinates"):
+the core's defaults (``sphwave._core.PARAMETERS``), the values every case runs with."""
 
 from __future__ import annotations
 
-GRAVITY = 9.81
-"""Gravitational acceleration g (m s-2), acting along -z."""
+from .. import _core
 
-RHO0 = 1000.0
-"""Reference density of water rho0 (kg m-3): the Tait law's rest density, particle mass
+GRAVITY: float = _core.PARAMETERS["gravity"]["default"]
+"""Gravitational acceleration g (m s-2, 9.81), acting along -z."""
+
+RHO0: float = _core.PARAMETERS["rho0"]["default"]
+"""Reference density of water rho0 (kg m-3, 1000): the Tait law's rest density, particle mass
 rho0 dp^2 (docs/formulation.md, "Equation of state")."""
 
-GAMMA = 7.0
-"""Exponent of the Tait equation of state (dimensionless; docs/formulation.md, "Equation of
+GAMMA: float = _core.PARAMETERS["gamma"]["default"]
+"""Exponent of the Tait equation of state (dimensionless, 7; docs/formulation.md, "Equation of
 state")."""

@@ -1,0 +1,52 @@
+"""Limits of a run's size, checked before anything is built: output samples and memory."""
+
+from __future__ import annotations
+
+import os
+
+BYTES_PER_PARTICLE = 1024
+"""Memory budget per particle (bytes): the core's state, its sort buffers and the Python side's
+copies for measurements, rounded up. Used to refuse resolutions the machine cannot hold."""
+
+BYTES_PER_CELL = 16
+"""Memory per cell of the core's cell-linked list (bytes)."""
+
+MAX_SAMPLES = 10**7
+"""Most output samples a run may take (duration / output_interval)."""
+
+
+def check_samples(duration: float, output_interval: float) -> None:
+    """ValueError naming output_interval if the run would take more than MAX_SAMPLES samples."""
+    n = duration / output_interval
+    if not n <= MAX_SAMPLES:
+        raise ValueError(
+            f"output_interval={output_interval!r} s gives {n:.3g} samples over duration="
+            f"{duration!r} s; at most {MAX_SAMPLES:.0e} are allowed: increase output_interval"
+        )
+
+
+def check_memory(n_particles: int, n_cells: int, what: str = "dp") -> None:
+    """Refuse (ValueError naming ``what``) a run whose estimated memory exceeds what is free."""
+    need = n_particles * BYTES_PER_PARTICLE + n_cells * BYTES_PER_CELL
+    have = available_memory()
+    if need > 0.8 * have:
+        raise ValueError(
+            f"{what} is too fine for this machine's memory: about {n_particles:,} particles and "
+            f"{n_cells:,} cells would need about {need / 2**30:.1f} GiB, but only "
+            f"{have / 2**30:.1f} GiB is available (allowed: at most 80 % of it); increase {what}"
+        )
+
+
+def available_memory() -> int:
+    """Memory available to a new process (bytes): MemAvailable on Linux, else physical memory."""
+    try:
+        with open("/proc/meminfo", encoding="ascii") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    try:
+        return int(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
+    except (ValueError, OSError, AttributeError):
+        return 2**34
