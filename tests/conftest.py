@@ -22,8 +22,8 @@ def core():
 @pytest.fixture
 def fake_core(monkeypatch) -> SimpleNamespace:
     """Replace the compiled engine by the still-water fake for one test."""
-    import sphwave.runner
+    import sphwave.run.simulate
 
     mod = fakecore.module()
-    monkeypatch.setattr(sphwave.runner, "_core_module", lambda: mod)
+    monkeypatch.setattr(sphwave.run.simulate, "_core_module", lambda: mod)
     return mod

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import sphwave
-import sphwave.runner
+import sphwave.run.simulate
 from sphwave.io.checkpoint import read_checkpoint
 
 core = pytest.importorskip("sphwave._core")
@@ -49,7 +49,7 @@ def sabotage(monkeypatch, hurt):
         __version__=core.__version__,
         __build__=core.__build__,
     )
-    monkeypatch.setattr(sphwave.runner, "_core_module", lambda: mod)
+    monkeypatch.setattr(sphwave.run.simulate, "_core_module", lambda: mod)
 
 
 def test_density_blowup_stops_the_run_and_keeps_file_and_checkpoint(monkeypatch, tmp_path):

@@ -9,7 +9,7 @@ import pytest
 
 import sphwave
 from sphwave import BreakingWaveWarning, Case, DamBreak
-from sphwave.casefile import load_case, parse_assignment
+from sphwave.cases.casefile import load_case, parse_assignment
 
 
 def test_defaults_are_the_papers_tank_at_h_over_d_0_3():

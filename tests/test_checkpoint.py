@@ -127,7 +127,7 @@ def test_core_of_another_build_is_refused(tmp_path):
     """The core version carries a fingerprint of the core's sources: a checkpoint written by
     another commit's core (same version number) is refused, naming both builds."""
     from sphwave import _core
-    from sphwave.restart import core_version
+    from sphwave.run.restart import core_version
 
     build = _core.__build__
     assert len(build) == 16 and int(build, 16) >= 0

@@ -16,7 +16,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import sphwave
-from sphwave.health import no_panics
+from sphwave.run.health import no_panics
 
 _core = pytest.importorskip("sphwave._core")
 from test_binding import make, small_tank  # noqa: E402

@@ -14,9 +14,9 @@ from sphwave.measure.runup import runup
 
 def test_still_water_reads_zero_within_a_quarter_dp_for_one_second(core):
     """Paddle held still: every gauge reads |eta| <= dp/4 at every sample over 1 s."""
+    from sphwave.cases.tank.probe import tank_scenario
     from sphwave.io.netcdf import Recorder
-    from sphwave.runner import _run
-    from sphwave.tank import tank_scenario
+    from sphwave.run.simulate import _run
 
     case = sphwave.Case(
         flat_length=2.0,

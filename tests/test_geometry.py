@@ -11,10 +11,16 @@ from hypothesis import strategies as st
 from scipy.spatial import cKDTree
 
 from sphwave import Case, DamBreak
-from sphwave.dambreak import dambreak_particles
-from sphwave.geometry import back_wall_x, beach_top_x, bed_z, estimate_counts, tank_particles
-from sphwave.geometry import wet_area as tank_wet_area
-from sphwave.particles import FIXED, FLUID, MOVING
+from sphwave.cases.dambreak import dambreak_particles
+from sphwave.cases.particles import FIXED, FLUID, MOVING
+from sphwave.cases.tank.geometry import (
+    back_wall_x,
+    beach_top_x,
+    bed_z,
+    estimate_counts,
+    tank_particles,
+)
+from sphwave.cases.tank.geometry import wet_area as tank_wet_area
 from sphwave.physics.constants import GAMMA, RHO0
 
 CASES = [

@@ -13,9 +13,9 @@ from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
 
 import sphwave
-from sphwave.casefile import load_case
+from sphwave.cases.casefile import load_case
+from sphwave.cases.presets import resolve_case
 from sphwave.options import parameter_names
-from sphwave.runner import resolve_case
 
 CASE_BASE = dict(flat_length=1.0, dp=0.03, duration=0.02, output_interval=0.01, gauges=[0.5])
 DAM_BASE = dict(width=0.3, height=0.3, tank_length=0.6, tank_height=0.4, dp=0.03, duration=0.01)
@@ -68,7 +68,7 @@ def build_or_refuse(cls, base, changes):
 
 def run_tiny(case) -> None:
     """Run an accepted case for at most 0.01 s of simulated time, if it is small."""
-    from sphwave.geometry import estimate_counts
+    from sphwave.cases.tank.geometry import estimate_counts
 
     if isinstance(case, sphwave.Case) and estimate_counts(case)[0] > MAX_RUN_PARTICLES:
         event("accepted, too large to run here")

@@ -159,7 +159,7 @@ def test_file_is_readable_while_the_run_goes(fake_core, tmp_path):
 
 
 def test_output_times_end_at_duration():
-    from sphwave.runner import output_times
+    from sphwave.run.simulate import output_times
 
     assert output_times(1.0, 0.25) == [0.0, 0.25, 0.5, 0.75, 1.0]
     assert output_times(1.0, 0.3)[-1] == 1.0 and len(output_times(1.0, 0.3)) == 5

@@ -44,7 +44,7 @@ def test_bad_directories_are_refused_before_the_run(fake_core, tmp_path, where, 
 
 def test_unwritable_directory_is_refused_before_the_run(fake_core, monkeypatch):
     built = []
-    monkeypatch.setattr(sphwave.runner, "scenario_of", lambda case: built.append(case))
+    monkeypatch.setattr(sphwave.run.simulate, "scenario_of", lambda case: built.append(case))
     # /proc refuses new files even to root (a chmod'ed directory would not)
     with pytest.raises(PermissionError, match="output: cannot write files in directory /proc"):
         sphwave.simulate(output="/proc/run.nc", **TINY)

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import sphwave
-import sphwave.runner
+import sphwave.run.simulate
 from sphwave.cli import main
 from sphwave.options import case_hash
 from sphwave.sweepcase import HASH_EXCLUDED, file_name
@@ -31,14 +31,14 @@ def base():
 
 @pytest.fixture
 def calls(monkeypatch):
-    """Counts the runs (``sphwave.runner.simulate`` calls) of local sweeps; set ``calls.hook``
+    """Counts the runs (``sphwave.run.simulate.simulate`` calls) of local sweeps; set ``calls.hook``
     to a function of (case, n) run before each."""
 
     class Calls:
         n = 0
         hook = None
 
-    real = sphwave.runner.simulate
+    real = sphwave.run.simulate.simulate
 
     def counting(case, /, **kwargs):
         Calls.n += 1
@@ -46,7 +46,7 @@ def calls(monkeypatch):
             Calls.hook(case, Calls.n, kwargs["output"])
         return real(case, **kwargs)
 
-    monkeypatch.setattr(sphwave.runner, "simulate", counting)
+    monkeypatch.setattr(sphwave.run.simulate, "simulate", counting)
     return Calls
 
 

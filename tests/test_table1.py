@@ -64,8 +64,8 @@ def test_core_goring_matches_the_closed_form(core):
 
 def test_paddle_particles_follow_goring(core):
     """In a running engine the paddle's particles sit at their rest position + X_p(t)."""
-    from sphwave.particles import MOVING
-    from sphwave.tank import tank_scenario
+    from sphwave.cases.particles import MOVING
+    from sphwave.cases.tank.probe import tank_scenario
 
     case = sphwave.Case(flat_length=1.0, dp=0.03, gauges=[0.5])
     sc = tank_scenario(case)

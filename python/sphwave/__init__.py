@@ -12,14 +12,14 @@ from __future__ import annotations
 from typing import Any
 
 from ._version import __version__
-from .case import Case
-from .casefile import load_case
-from .dambreak import DamBreak
+from .cases.casefile import load_case
+from .cases.dambreak import DamBreak
+from .cases.tank.case import Case
 from .errors import BreakingWaveWarning, CheckpointError, InternalError, SimulationError
 from .io.netcdf import open_dataset
 from .io.snapshots import read_snapshots
 from .options import SolverOptions
-from .runner import simulate
+from .run.simulate import simulate
 from .summary import summarize
 from .sweep import sweep
 from .table1 import table1

@@ -7,31 +7,12 @@ import logging
 import sys
 import time
 import warnings
-from collections.abc import Callable, Sequence
-from functools import partial
+from collections.abc import Sequence
 from typing import Any
 
-from .case import Case
-from .dambreak import DamBreak
+from .cases.presets import PRESETS, named_case
+from .cases.tank.case import Case
 from .options import SolverOptions
-
-PRESETS: dict[str, tuple[str, Callable[[], SolverOptions]]] = {
-    "default": ("the paper's tank at H/d = 0.3 (Case())", Case),
-    **{
-        f"paper:{r}": (f"paper tank, 45 degree beach, H/d = {r}", partial(Case.paper, r))
-        for r in (0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7)
-    },
-    "paper_breaking:0.794": (
-        "1:10 beach, flat 2 m, H/d = 0.794 (breaks near x = 4 m)",
-        partial(Case.paper_breaking, 0.794),
-    ),
-    "paper_breaking:2.0": (
-        "1:10 beach, flat 1 m, H/d = 2 (above the solitary limit)",
-        partial(Case.paper_breaking, 2.0),
-    ),
-    "dambreak": ("dam break, 1 m x 2 m column in a 4 m tank (Martin & Moyce 1952)", DamBreak),
-}
-"""Named cases for ``sphwave run NAME``: name -> (description, factory)."""
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -117,14 +98,15 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from .casefile import parse_assignment
-    from .runner import resolve_case, simulate
+    from .cases.casefile import parse_assignment
+    from .cases.presets import resolve_case
+    from .run.simulate import simulate
 
     try:
         overrides = dict(parse_assignment(s) for s in args.overrides)
         with warnings.catch_warnings():
             warnings.simplefilter("always")
-            case = resolve_case(_case_arg(args.case), overrides)
+            case = resolve_case(named_case(args.case), overrides)
     except (ValueError, TypeError, OSError) as err:
         print(f"sphwave: error: {err}", file=sys.stderr)
         return 1
@@ -154,17 +136,9 @@ def _run(args: argparse.Namespace) -> int:
     return 0
 
 
-def _case_arg(arg: str | None) -> Any:
-    if arg is None:
-        return None
-    if arg in PRESETS:
-        return PRESETS[arg][1]()
-    return arg
-
-
 def _print_summary(ds: Any, case: SolverOptions, wall: float, output: str | None) -> None:
-    from .dambreak import dambreak_summary
-    from .tank import tank_summary
+    from .cases.dambreak import dambreak_summary
+    from .cases.tank.probe import tank_summary
 
     print(ds.attrs.get("title", "sphwave run"))
     print(

@@ -82,16 +82,6 @@ def _is_int(value: Any) -> bool:
     return isinstance(value, int) and not isinstance(value, bool)
 
 
-FORMULATION = (
-    "2D WCSPH (docs/formulation.md): cubic spline or Wendland C2 kernel, Tait EOS (gamma=7), "
-    "continuity density, Monaghan (1992) artificial viscosity, Shepard density filter, optional "
-    "density diffusion (Molteni & Colagrossi 2009, Fourtakas et al. 2019), dynamic boundary "
-    "particles (Crespo et al. 2007), symplectic position Verlet with variable CFL step, "
-    "Goring (1978) piston"
-)
-"""One-line description of the numerical scheme, recorded in every output file."""
-
-
 def check_positive(name: str, value: float) -> float:
     """``value`` as float if finite and > 0, else ValueError naming ``name``."""
     v = _as_float(name, value)

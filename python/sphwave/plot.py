@@ -19,7 +19,7 @@ import numpy as np
 import xarray as xr
 from matplotlib.figure import Figure
 
-from .case import parse_slope
+from .cases.tank.case import parse_slope
 from .io.snapshots import read_snapshots
 from .measure.crest import CREST_THRESHOLD, incident_crest_index
 from .physics.beach import synolakis_runup

@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from .case import parse_slope
+from .cases.tank.case import parse_slope
 from .io.netcdf import open_dataset
 from .measure.crest import CREST_THRESHOLD, celerity_fit, incident_crest
 from .physics import solitary

@@ -13,7 +13,7 @@ from typing import Any
 import xarray as xr
 
 from .options import SolverOptions
-from .progress import interactive
+from .run.progress import interactive
 from .sweepcase import Outcome, SweepCase, expected_samples, is_complete, run_case
 from .sweepcombine import combine, write_sweep
 from .sweepgrid import check_axes, label, make_grid
@@ -96,7 +96,7 @@ def sweep(
     file, if any, holds its samples up to the failure. KeyboardInterrupt stops the
     sweep (pending cluster tasks are cancelled) and propagates.
     """
-    from .runner import resolve_case
+    from .cases.presets import resolve_case
 
     if client is not None and scheduler is not None:
         raise ValueError("give client= or scheduler=, not both")

@@ -63,7 +63,7 @@ def _value_text(value: Any) -> str:
 
 def expected_samples(case: SolverOptions) -> int:
     """Number of output times of a complete run of ``case``."""
-    from .runner import output_times
+    from .run.simulate import output_times
 
     return len(output_times(case.duration, case.output_interval))  # type: ignore[attr-defined]
 
@@ -114,7 +114,7 @@ def run_case(
     """
     import time
 
-    from . import runner
+    from .run import simulate as runner
 
     path = Path(output_dir) / name
     digest = case_hash(case, HASH_EXCLUDED)

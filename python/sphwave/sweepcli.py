@@ -70,7 +70,7 @@ def parse_axis(text: str) -> tuple[str, list[Any] | None, Any]:
     """``"key=values"`` -> (key, axis values or None, single value): a range ``a:b:step``
     (inclusive, values rounded to 12 significant digits) or a list ``a,b`` makes an axis;
     anything else is a single value (TOML, or a bare string)."""
-    from .casefile import parse_assignment
+    from .cases.casefile import parse_assignment
 
     key, value = parse_assignment(text)
     raw = text.partition("=")[2].strip()
@@ -100,8 +100,8 @@ def frange(start: float, stop: float, step: float) -> list[Any]:
 def run(args: argparse.Namespace) -> int:
     """Run ``sphwave sweep``; exit status 0 if every case completed, 1 if any failed or the
     input is bad, 130 on Ctrl-C."""
-    from .cli import _case_arg
-    from .runner import resolve_case
+    from .cases.presets import named_case as _case_arg
+    from .cases.presets import resolve_case
     from .summary import summarize
     from .summarytable import format_summary
     from .sweep import SWEEP_FILE, sweep

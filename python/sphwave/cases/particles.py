@@ -1,4 +1,5 @@
-"""Particle sets: lattices, wall layers and the hydrostatic initial state (physics.md)."""
+"""Particle sets: lattices, wall layers and the hydrostatic initial state (docs/formulation.md,
+"Initial state")."""
 
 from __future__ import annotations
 
@@ -8,7 +9,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.spatial import cKDTree  # type: ignore[import-untyped]
 
-from .physics.constants import GAMMA, GRAVITY, RHO0
+from ..physics.constants import GAMMA, GRAVITY, RHO0
 
 FLUID, FIXED, MOVING = 0, 1, 2
 """Particle kinds of the core: fluid, fixed boundary, moving (prescribed-motion) boundary."""
@@ -95,21 +96,3 @@ def drop_fluid_near_boundary(
     dist, _ = cKDTree(np.column_stack([bx, bz])).query(np.column_stack([fx, fz]))
     keep = dist >= dp * (1.0 - 1e-6)
     return fx[keep], fz[keep]
-
-
-def segment_layers(
-    x0: float, z0: float, angle: float, length: float, layers: int, dp: float
-) -> tuple[Array, Array]:
-    """Boundary particles under a straight wall surface starting at (x0, z0) (m), rising at
-    ``angle`` (rad) over ``length`` (m): layer k (1-based) on the line offset (k - 1/2) dp below
-    the surface (to its right-hand side), particles at (m + 1/2) dp along it."""
-    tx, tz = np.cos(angle), np.sin(angle)
-    nx, nz = tz, -tx  # outward (into the wall) normal
-    n_along = int(np.floor(length / dp + 1e-9))
-    s = (np.arange(n_along) + 0.5) * dp
-    xs, zs = [], []
-    for k in range(1, layers + 1):
-        off = (k - 0.5) * dp
-        xs.append(x0 + s * tx + off * nx)
-        zs.append(z0 + s * tz + off * nz)
-    return np.concatenate(xs), np.concatenate(zs)

@@ -9,27 +9,24 @@ from typing import Any
 
 import numpy as np
 
-from .io.checkpoint import check_checkpoint_interval
-from .io.netcdf import Static, Variable
-from .io.snapshots import check_snapshot_interval
+from ..io.checkpoint import check_checkpoint_interval
+from ..io.netcdf import Static, Variable
+from ..io.snapshots import check_snapshot_interval
+from ..measure.body import main_body
+from ..options import SolverOptions, check_positive, replace_checked
+from ..physics.constants import RHO0
+from ..physics.solitary import long_wave_speed
+from .casefile import case_type
 from .limits import check_memory, check_samples
-from .measure.body import main_body
-from .options import (
-    SolverOptions,
-    case_attributes,
-    check_positive,
-    replace_checked,
-)
 from .particles import FIXED, FLUID, Particles, combine, drop_fluid_near_boundary
 from .particles import half_lattice as lattice
-from .physics.constants import GAMMA, GRAVITY, RHO0
-from .physics.solitary import long_wave_speed
-from .scenario import Scenario
+from .scenario import FluidInDomain, Scenario, engine_kwargs, n_lost_variable, run_attributes
 
 MIN_PARTICLES_ACROSS = 10
 """Fewest particles across the column's width and height."""
 
 
+@case_type("dambreak")
 @dataclass(frozen=True)
 class DamBreak(SolverOptions):
     """A water column of ``width`` x ``height`` at the left wall of a closed tank, released at
@@ -196,7 +193,7 @@ class DamBreakProbe:
 
     def __init__(self, case: DamBreak) -> None:
         self.case = case
-        self._fluid: np.ndarray | None = None
+        self.fluid = FluidInDomain()
         self.statics = [
             Static(
                 "station_name",
@@ -226,19 +223,12 @@ class DamBreakProbe:
                     "plus dp/2",
                 },
             ),
-            Variable(
-                "n_lost",
-                ("time",),
-                {"long_name": "number of particles that left the domain", "units": "1"},
-            ),
+            n_lost_variable(),
         ]
 
     def sample(self, engine: Any, t: float) -> dict[str, Any]:
         dp = self.case.dp
-        if self._fluid is None:
-            self._fluid = np.asarray(engine.kind()) == FLUID
-        fluid = self._fluid & ~np.asarray(engine.lost(), dtype=bool)
-        pts = np.asarray(engine.positions())[fluid]
+        pts = np.asarray(engine.positions())[self.fluid(engine)]
         body = pts[main_body(pts, dp)]
         if body.shape[0] == 0:
             return {"x_front": math.nan, "h_wall": math.nan, "n_lost": float(engine.n_lost)}
@@ -263,20 +253,10 @@ def dambreak_summary(ds: Any) -> list[str]:
 
 def dambreak_scenario(case: DamBreak) -> Scenario:
     """Particles, engine settings and probe for a :class:`DamBreak`."""
-    from .tank import solver_kwargs
-
     particles = dambreak_particles(case)
-    kwargs = solver_kwargs(case, case.sound_speed, particles.domain)
+    kwargs = engine_kwargs(case, case.sound_speed, particles.domain)
     kwargs["motions"] = []
-    attrs = case_attributes(case)
-    attrs.update(
-        c0=case.sound_speed,
-        h=case.h,
-        rho0=RHO0,
-        gamma=GAMMA,
-        gravity=GRAVITY,
-        boundary_layers=case.boundary_layers(),
-    )
+    attrs = run_attributes(case, case.sound_speed, boundary_layers=case.boundary_layers())
     return Scenario(
         particles=particles,
         engine_kwargs=kwargs,

@@ -7,17 +7,15 @@ from typing import Any
 
 import numpy as np
 
+from ...io.netcdf import Static, Variable
+from ...measure.breaking import PADDLE_CLEARANCE, BreakDetector, overhang_x
+from ...measure.gauges import free_surface_elevation
+from ...measure.runup import runup
+from ...physics.constants import RHO0
+from ...physics.paddle import motion_spec
+from ..scenario import FluidInDomain, Scenario, engine_kwargs, n_lost_variable, run_attributes
 from .case import Case
 from .geometry import PADDLE_GROUP, bed_z, tank_particles
-from .io.netcdf import Static, Variable
-from .measure.breaking import PADDLE_CLEARANCE, BreakDetector, overhang_x
-from .measure.gauges import free_surface_elevation
-from .measure.runup import runup
-from .options import case_attributes
-from .particles import FLUID
-from .physics.constants import GAMMA, GRAVITY, RHO0
-from .physics.paddle import motion_spec
-from .scenario import Scenario
 
 PARAMETER_UNITS = (
     "depth: m; wave_height: m; H_over_d: 1; flat_length: m; slope: degree; dp: m; duration: s; "
@@ -57,7 +55,7 @@ class TankProbe:
         self.xs = np.asarray(case.gauges, dtype=float)
         self.z_bed = np.asarray(bed_z(case, self.xs), dtype=float)
         self.z_top = case.crest_z + case.depth
-        self._fluid: np.ndarray | None = None
+        self.fluid = FluidInDomain()
         self.breaking = BreakDetector()
         n = self.xs.size
         self.statics = [
@@ -128,18 +126,12 @@ class TankProbe:
                     "(less lost ones); this volume drifts with the mean density error",
                 },
             ),
-            Variable(
-                "n_lost",
-                ("time",),
-                {"long_name": "number of particles that left the domain", "units": "1"},
-            ),
+            n_lost_variable(),
         ]
 
     def sample(self, engine: Any, t: float) -> dict[str, Any]:
         case = self.case
-        if self._fluid is None:
-            self._fluid = np.asarray(engine.kind()) == FLUID
-        fluid = self._fluid & ~np.asarray(engine.lost(), dtype=bool)
+        fluid = self.fluid(engine)
         eta = free_surface_elevation(engine, self.xs, self.z_bed, self.z_top, case.depth)
         positions = np.asarray(engine.positions())
         r = runup(
@@ -183,16 +175,11 @@ def tank_summary(ds: Any) -> list[str]:
 def tank_scenario(case: Case) -> Scenario:
     """Particles, engine settings and probe for a :class:`Case`."""
     particles = tank_particles(case)
-    motions = [motion_spec(case.paddle, case.height, case.depth, GRAVITY)]
-    engine_kwargs = solver_kwargs(case, case.c0, particles.domain)
-    engine_kwargs["motions"] = motions
-    attrs = case_attributes(case)
-    attrs.update(
-        c0=case.c0,
-        h=case.h,
-        rho0=RHO0,
-        gamma=GAMMA,
-        gravity=GRAVITY,
+    kwargs = engine_kwargs(case, case.c0, particles.domain)
+    kwargs["motions"] = [motion_spec(case.paddle, case.height, case.depth, kwargs["gravity"])]
+    attrs = run_attributes(
+        case,
+        case.c0,
         crest_z=case.crest_z,
         stroke=case.stroke,
         shoreline_x=case.shoreline_x,
@@ -201,7 +188,7 @@ def tank_scenario(case: Case) -> Scenario:
     )
     return Scenario(
         particles=particles,
-        engine_kwargs=engine_kwargs,
+        engine_kwargs=kwargs,
         probe=TankProbe(case),
         duration=case.duration,
         output_interval=case.output_interval,
@@ -210,26 +197,4 @@ def tank_scenario(case: Case) -> Scenario:
             f"sphwave solitary wave tank: H/d = {case.H_over_d:.3g}, d = {case.depth:g} m, "
             f"beach {float(case.slope):.3g} degrees"
         ),
-    )
-
-
-def solver_kwargs(
-    case: Any, c0: float, domain: tuple[float, float, float, float]
-) -> dict[str, Any]:
-    """Keyword arguments of ``_core.Engine`` from a case's solver options."""
-    return dict(
-        dp=case.dp,
-        h=case.h,
-        c0=c0,
-        rho0=RHO0,
-        gamma=GAMMA,
-        gravity=GRAVITY,
-        alpha=case.alpha,
-        alpha_boundary_factor=case.alpha_boundary_factor,
-        delta=case.delta,
-        cfl=case.cfl,
-        shepard_every=case.shepard_every,
-        kernel=case.kernel,
-        domain=domain,
-        threads=case.threads,
     )

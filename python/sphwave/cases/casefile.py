@@ -1,32 +1,49 @@
-"""Case files (TOML) and the ``key=value`` overrides of the command line."""
+"""Case files (TOML) and the ``key=value`` overrides of the command line.
+
+A case file's top-level keys are the parameters of a case, plus an optional ``type`` naming its
+kind (:data:`CASE_TYPES`). Each case class declares its type where it is defined, with
+:func:`case_type`, so that this module reads every kind of case without depending on them.
+"""
 
 from __future__ import annotations
 
 import os
 import sys
-from collections.abc import Mapping
-from typing import Any
+from collections.abc import Callable, Mapping
+from typing import Any, TypeVar
 
 if sys.version_info >= (3, 11):
     import tomllib
 else:  # pragma: no cover - exercised on Python 3.10 only
     import tomli as tomllib
 
-from .options import SolverOptions, check_keys, parameter_names
+from ..options import SolverOptions, check_keys, parameter_names
 
 CASE_TYPES = ("tank", "dambreak")
 """Values of the optional top-level ``type`` key of a case file (default "tank")."""
 
+_CLASSES: dict[str, type[SolverOptions]] = {}
+
+C = TypeVar("C", bound=type[SolverOptions])
+
+
+def case_type(kind: str) -> Callable[[C], C]:
+    """Class decorator: the case class read from files of ``type = kind``."""
+    if kind not in CASE_TYPES:
+        raise ValueError(f"case type {kind!r} is not one of {CASE_TYPES}")
+
+    def register(cls: C) -> C:
+        _CLASSES[kind] = cls
+        return cls
+
+    return register
+
 
 def case_class(kind: str) -> type[SolverOptions]:
     """The case class for a ``type`` value of a case file."""
-    from .case import Case
-    from .dambreak import DamBreak
-
-    classes: dict[str, type[SolverOptions]] = {"tank": Case, "dambreak": DamBreak}
-    if kind not in classes:
-        check_keys([kind], classes, "case types")
-    return classes[kind]
+    if kind not in _CLASSES:
+        check_keys([kind], CASE_TYPES, "case types")
+    return _CLASSES[kind]
 
 
 def load_case(path: str | os.PathLike[str]) -> SolverOptions:

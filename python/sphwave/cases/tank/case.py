@@ -9,11 +9,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from .errors import BreakingWaveWarning
-from .io.checkpoint import check_checkpoint_interval
-from .io.snapshots import check_snapshot_interval
-from .limits import check_memory, check_samples
-from .options import (
+from ...errors import BreakingWaveWarning
+from ...io.checkpoint import check_checkpoint_interval
+from ...io.snapshots import check_snapshot_interval
+from ...options import (
     SolverOptions,
     check_keys,
     check_positive,
@@ -21,9 +20,12 @@ from .options import (
     parameter_names,
     replace_checked,
 )
-from .physics import beach, paddle
-from .physics.beach import BREAKING_LIMIT
-from .physics.solitary import long_wave_speed
+from ...physics import beach, paddle
+from ...physics.beach import BREAKING_LIMIT
+from ...physics.solitary import long_wave_speed
+from ..casefile import case_type, load_case
+from ..limits import check_memory, check_samples
+from .geometry import estimate_counts
 
 MIN_PARTICLES_PER_DEPTH = 10
 """Fewest particles across the still-water depth the tank accepts (d/dp)."""
@@ -50,6 +52,7 @@ def parse_slope(slope: float | str) -> float:
     return check_range("slope", slope, 0.0, 90.0, hi_open=True)
 
 
+@case_type("tank")
 @dataclass(frozen=True, kw_only=True)
 class Case(SolverOptions):
     """A solitary wave made by a piston (Goring or Rayleigh law) in a 2D tank with a flat bed
@@ -176,8 +179,6 @@ class Case(SolverOptions):
     def _check_size(self) -> None:
         """Refuse a tank the machine cannot hold (before building anything, e.g. the default
         gauges every 1 m along the flat)."""
-        from .geometry import estimate_counts
-
         try:
             n_particles, n_cells = estimate_counts(self)
         except (OverflowError, ZeroDivisionError):
@@ -315,8 +316,6 @@ class Case(SolverOptions):
     @classmethod
     def from_toml(cls, path: str | Path) -> Case:
         """Read a case from a TOML file whose top-level keys are the parameters of Case."""
-        from .casefile import load_case
-
         case = load_case(path)
         if not isinstance(case, cls):
             raise ValueError(f"{path} describes a {type(case).__name__}, not a {cls.__name__}")

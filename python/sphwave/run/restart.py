@@ -16,8 +16,8 @@ from typing import Any
 
 import numpy as np
 
-from .errors import CheckpointError
-from .io.checkpoint import (
+from ..errors import CheckpointError
+from ..io.checkpoint import (
     SUFFIX,
     Checkpoint,
     check_compatible,
@@ -25,9 +25,9 @@ from .io.checkpoint import (
     read_checkpoint,
     write_checkpoint,
 )
-from .io.netcdf import Recorder
-from .io.paths import check_output_file
-from .options import SolverOptions
+from ..io.netcdf import Recorder
+from ..io.paths import check_output_file
+from ..options import SolverOptions
 
 _TOL = 1e-9
 

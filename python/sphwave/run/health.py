@@ -10,8 +10,8 @@ import contextlib
 from collections.abc import Iterator, Mapping
 from typing import Any
 
-from .errors import InternalError
-from .options import default
+from ..errors import InternalError
+from ..options import default
 
 
 def dt_floor(engine_kwargs: Mapping[str, Any]) -> float:

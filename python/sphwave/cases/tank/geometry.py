@@ -4,7 +4,8 @@ Layout (x = 0 at the paddle's rest face, z = 0 on the flat bed; all in m):
 - fluid on the dp lattice of cell centres ((i + 1/2) dp, (j + 1/2) dp) filling the wet tank
   (0 < x, 0 < z < depth, above the beach), so the particles' cells tile the wet area;
 - every wall is ``layers`` rows of boundary particles at (k - 1/2) dp behind its surface, so a
-  fluid particle and the nearest boundary particle start dp apart (physics.md);
+  fluid particle and the nearest boundary particle start dp apart (docs/formulation.md,
+  "Boundary particles");
 - the paddle (kind 2, motion group 0) is a column of layers just behind x = 0, from z = dp/2 to
   the crest; the back wall stands behind it, the bed runs from under the back wall to the toe
   of the beach at x = flat_length, and the beach rises at ``slope`` to :attr:`Case.crest_z`.
@@ -17,8 +18,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .particles import FIXED, FLUID, MOVING, Array, Particles, combine, drop_fluid_near_boundary
-from .particles import half_lattice as lattice
+from ..particles import FIXED, FLUID, MOVING, Array, Particles, combine, drop_fluid_near_boundary
+from ..particles import half_lattice as lattice
 
 if TYPE_CHECKING:
     from .case import Case
@@ -57,7 +58,8 @@ def bed_z(case: Case, x: Array | float) -> Array:
 
 
 def tank_particles(case: Case) -> Particles:
-    """All particles of the tank at rest, with hydrostatic density (physics.md)."""
+    """All particles of the tank at rest, with hydrostatic density (docs/formulation.md,
+    "Initial state")."""
     dp, layers, top = case.dp, case.boundary_layers(), case.crest_z
     beta = math.radians(float(case.slope))
     sin_b, cos_b = math.sin(beta), math.cos(beta)

@@ -1,0 +1,90 @@
+"""What :func:`sphwave.simulate` needs from a case: particles, engine settings, measurements; and
+the pieces every case's scenario shares."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Protocol
+
+import numpy as np
+
+from ..io.netcdf import Static, Variable
+from ..options import SolverOptions, case_attributes
+from ..physics.constants import GAMMA, GRAVITY, RHO0
+from .particles import FLUID, Particles
+
+
+class Probe(Protocol):
+    """Measurements of one kind of case, taken at every output time."""
+
+    variables: list[Variable]
+    statics: list[Static]
+
+    def sample(self, engine: Any, t: float) -> dict[str, Any]:
+        """Values of every variable at simulated time ``t`` (s)."""
+        ...
+
+
+@dataclass
+class Scenario:
+    """A case made ready to run: particles, keyword arguments of ``_core.Engine`` (besides the
+    particle arrays), the probe, the case's duration and output interval (s), and the
+    attributes describing it (parameters and derived quantities)."""
+
+    particles: Particles
+    engine_kwargs: dict[str, Any]
+    probe: Probe
+    duration: float
+    output_interval: float
+    attrs: dict[str, Any]
+    title: str
+
+
+def engine_kwargs(
+    case: Any, c0: float, domain: tuple[float, float, float, float]
+) -> dict[str, Any]:
+    """Keyword arguments of ``_core.Engine`` from a case's solver options, its sound speed c0
+    (m/s) and its domain (m); the physical constants are :mod:`sphwave.physics.constants`."""
+    return dict(
+        dp=case.dp,
+        h=case.h,
+        c0=c0,
+        rho0=RHO0,
+        gamma=GAMMA,
+        gravity=GRAVITY,
+        alpha=case.alpha,
+        alpha_boundary_factor=case.alpha_boundary_factor,
+        delta=case.delta,
+        cfl=case.cfl,
+        shepard_every=case.shepard_every,
+        kernel=case.kernel,
+        domain=domain,
+        threads=case.threads,
+    )
+
+
+def run_attributes(case: SolverOptions, c0: float, **derived: Any) -> dict[str, Any]:
+    """The global attributes recording a case: its every parameter, then c0 (m/s), h (m), the
+    physical constants and the case's ``derived`` quantities, in that order."""
+    attrs = case_attributes(case)
+    attrs.update(c0=c0, h=case.h, rho0=RHO0, gamma=GAMMA, gravity=GRAVITY, **derived)  # type: ignore[attr-defined]
+    return attrs
+
+
+def n_lost_variable() -> Variable:
+    """The count of lost particles, a variable of every probe."""
+    attrs = {"long_name": "number of particles that left the domain", "units": "1"}
+    return Variable("n_lost", ("time",), attrs)
+
+
+class FluidInDomain:
+    """The mask of the fluid particles still in the domain, at each sample of an engine (the
+    kinds are read once: they do not change)."""
+
+    def __init__(self) -> None:
+        self._fluid: np.ndarray | None = None
+
+    def __call__(self, engine: Any) -> np.ndarray:
+        if self._fluid is None:
+            self._fluid = np.asarray(engine.kind()) == FLUID
+        return self._fluid & ~np.asarray(engine.lost(), dtype=bool)

@@ -1,0 +1,2 @@
+"""Running a case: :func:`~sphwave.run.simulate.simulate` (``sphwave.simulate``), its checkpoints
+and restarts, its health checks and its progress bar."""
