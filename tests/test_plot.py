@@ -164,7 +164,7 @@ def test_runup_reads_a_summary_dataset():
 def test_animate_gif_and_mp4_fallback(still_run, tmp_path, monkeypatch):
     from PIL import Image
 
-    import sphwave.animation as animation
+    import sphwave.plot.animation as animation
 
     _, out = still_run
     gif = sphwave.animate(out, tmp_path / "tank.gif", "pressure", fps=5, width=5, dpi=50)
@@ -179,7 +179,7 @@ def test_animate_gif_and_mp4_fallback(still_run, tmp_path, monkeypatch):
 
 
 def test_animate_mp4_when_ffmpeg_is_there(still_run, tmp_path):
-    import sphwave.animation as animation
+    import sphwave.plot.animation as animation
 
     if not animation.ffmpeg_available():
         pytest.skip("no ffmpeg")

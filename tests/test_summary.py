@@ -10,8 +10,8 @@ import pytest
 import xarray as xr
 
 import sphwave
+from sphwave.analysis.table import format_summary
 from sphwave.physics.constants import GRAVITY
-from sphwave.summarytable import format_summary
 
 D, H, SLOPE = 0.3, 0.09, 45.0
 GAUGES = np.array([1.0, 2.0, 3.0])

@@ -12,9 +12,9 @@ import pytest
 import sphwave
 import sphwave.run.simulate
 from sphwave.cli import main
+from sphwave.cli.sweep import frange, parse_axis
 from sphwave.options import case_hash
-from sphwave.sweepcase import HASH_EXCLUDED, file_name
-from sphwave.sweepcli import frange, parse_axis
+from sphwave.parametric.task import HASH_EXCLUDED, file_name
 
 TINY = dict(
     flat_length=1.0, depth=0.1, dp=0.01, duration=0.1, output_interval=0.02, gauges=[0.3, 0.6]
@@ -236,9 +236,9 @@ def test_progress_bar_counts_cases(base, tmp_path, capsys):
 
 
 def test_unreadable_case_file_is_a_failure(base, tmp_path):
-    from sphwave.sweepcase import Outcome
-    from sphwave.sweepcombine import combine
-    from sphwave.sweepgrid import make_grid
+    from sphwave.parametric.combine import combine
+    from sphwave.parametric.grid import make_grid
+    from sphwave.parametric.task import Outcome
 
     grid = make_grid(base, {"H_over_d": [0.2]})
     ds = combine(

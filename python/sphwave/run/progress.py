@@ -1,4 +1,5 @@
-"""The progress bar of a run: tqdm over simulated time, with steps/s."""
+"""Progress bars (tqdm): over the simulated time of a run, with steps/s; and the one factory
+every bar of sphwave (a sweep's too) is made by."""
 
 from __future__ import annotations
 
@@ -17,20 +18,27 @@ def interactive() -> bool:
         return False
 
 
+def tqdm_bar(enabled: bool | None, **kwargs: Any) -> Any:
+    """A tqdm bar with ``kwargs`` if ``enabled`` (None: only when :func:`interactive`), else
+    None. In a Jupyter kernel, the notebook's widget bar (``tqdm.auto``, which needs the
+    optional ipywidgets: imported only then)."""
+    if enabled is None:
+        enabled = interactive()
+    if not enabled:
+        return None
+    if "ipykernel" in sys.modules:
+        from tqdm.auto import tqdm  # type: ignore[import-untyped]
+    else:
+        from tqdm import tqdm  # type: ignore[import-untyped]
+    return tqdm(**kwargs)
+
+
 class ProgressBar:
     """tqdm bar over simulated time (s); ``enabled`` None means only when interactive."""
 
     def __init__(self, duration: float, enabled: bool | None = None) -> None:
-        self._bar: Any = None
-        if enabled is None:
-            enabled = interactive()
-        if not enabled:
-            return
-        if "ipykernel" in sys.modules:
-            from tqdm.auto import tqdm  # type: ignore[import-untyped]
-        else:
-            from tqdm import tqdm  # type: ignore[import-untyped]
-        self._bar = tqdm(
+        self._bar: Any = tqdm_bar(
+            enabled,
             total=duration,
             unit="s sim",
             desc="sphwave",

@@ -12,10 +12,11 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from .io.netcdf import open_dataset
-from .options import case_attributes
-from .sweepcase import HASH_ATTR, PART_SUFFIX, Outcome, SweepCase
-from .sweepgrid import label
+from .._version import __version__
+from ..io.netcdf import open_dataset
+from ..options import case_attributes
+from .grid import label
+from .task import HASH_ATTR, PART_SUFFIX, Outcome, SweepCase
 
 SKIPPED_ATTRS = ("history", "title", "status", HASH_ATTR)
 """Case-file attributes not carried into the combined Dataset (``status`` becomes a variable)."""
@@ -60,8 +61,6 @@ def combine(
         if outcomes[sc.name].status != "complete"
     ]
     now = _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
-    from ._version import __version__
-
     ds.attrs = {
         "title": f"sphwave sweep over {', '.join(dims) or 'no axes'} ({len(grid)} cases)",
         "history": f"{now} combined by sphwave {__version__} sweep",

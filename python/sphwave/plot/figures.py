@@ -19,11 +19,11 @@ import numpy as np
 import xarray as xr
 from matplotlib.figure import Figure
 
-from .cases.tank.case import parse_slope
-from .io.snapshots import read_snapshots
-from .measure.crest import CREST_THRESHOLD, incident_crest_index
-from .physics.beach import synolakis_runup
-from .physics.solitary import celerity, k_boussinesq, profile
+from ..cases.tank.case import parse_slope
+from ..io.snapshots import read_snapshots
+from ..measure.crest import CREST_THRESHOLD, incident_crest_index
+from ..physics.beach import synolakis_runup
+from ..physics.solitary import celerity, k_boussinesq, profile
 
 COLORS = {0: "#1f77b4", 1: "#7f7f7f", 2: "#d62728"}
 """Colour of each particle kind: fluid, fixed boundary (bed, walls, beach), paddle."""

@@ -8,8 +8,8 @@ from typing import Any
 
 import numpy as np
 
-from .options import SolverOptions, check_keys, parameter_names, replace_checked
-from .sweepcase import SweepCase, file_name
+from ..options import SolverOptions, check_keys, parameter_names, replace_checked
+from .task import SweepCase, file_name
 
 
 def check_axes(base: SolverOptions, axes: Mapping[str, Any]) -> dict[str, list[Any]]:

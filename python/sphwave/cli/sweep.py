@@ -12,6 +12,13 @@ import sys
 import warnings
 from typing import Any
 
+from ..analysis.summary import summarize
+from ..analysis.table import format_summary
+from ..cases.casefile import parse_assignment
+from ..cases.presets import named_case, resolve_case
+from ..parametric.sweep import SWEEP_FILE, sweep
+from .args import add_progress_flags
+
 EPILOG = """\
 axis values of --set KEY=VALUES:
   start:stop:step   an inclusive range, e.g. H_over_d=0.1:0.7:0.1 (0.1, 0.2, ... 0.7)
@@ -57,21 +64,13 @@ def add_parser(sub: Any) -> None:
         "default: run here, one case at a time",
     )
     p.add_argument("-o", "--output-dir", required=True, help="directory of the case files")
-    bar = p.add_mutually_exclusive_group()
-    bar.add_argument(
-        "--progress", dest="progress", action="store_true", default=None, help="always show it"
-    )
-    bar.add_argument(
-        "--no-progress", dest="progress", action="store_false", help="never show the progress bar"
-    )
+    add_progress_flags(p, "always show it")
 
 
 def parse_axis(text: str) -> tuple[str, list[Any] | None, Any]:
     """``"key=values"`` -> (key, axis values or None, single value): a range ``a:b:step``
     (inclusive, values rounded to 12 significant digits) or a list ``a,b`` makes an axis;
     anything else is a single value (TOML, or a bare string)."""
-    from .cases.casefile import parse_assignment
-
     key, value = parse_assignment(text)
     raw = text.partition("=")[2].strip()
     if raw.startswith("["):
@@ -100,12 +99,6 @@ def frange(start: float, stop: float, step: float) -> list[Any]:
 def run(args: argparse.Namespace) -> int:
     """Run ``sphwave sweep``; exit status 0 if every case completed, 1 if any failed or the
     input is bad, 130 on Ctrl-C."""
-    from .cases.presets import named_case as _case_arg
-    from .cases.presets import resolve_case
-    from .summary import summarize
-    from .summarytable import format_summary
-    from .sweep import SWEEP_FILE, sweep
-
     try:
         axes: dict[str, list[Any]] = {}
         fixed: dict[str, Any] = {}
@@ -117,7 +110,7 @@ def run(args: argparse.Namespace) -> int:
                 axes[key] = values
         with warnings.catch_warnings():
             warnings.simplefilter("always")
-            base = resolve_case(_case_arg(args.base), fixed)
+            base = resolve_case(named_case(args.base), fixed)
         ds = sweep(
             base,
             output_dir=args.output_dir,

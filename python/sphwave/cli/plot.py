@@ -9,6 +9,9 @@ from typing import Any
 
 import numpy as np
 
+from ..io.netcdf import open_dataset
+from ..io.snapshots import index_path, read_snapshots
+
 COLORS = ("speed", "pressure", "kind")
 """The ``--color`` choices (those of :func:`sphwave.plot.snapshot`)."""
 
@@ -57,10 +60,8 @@ def default_time(ds: Any) -> float | None:
 
 def run(args: argparse.Namespace) -> int:
     """Write the figures; 0 on success, 1 with a message on bad input."""
-    from . import plot
-    from .animation import animate
-    from .io.netcdf import open_dataset
-    from .io.snapshots import index_path, read_snapshots
+    from .. import plot  # matplotlib, imported only for this command
+    from ..plot.animation import animate
 
     src = Path(args.run)
     out = Path(args.output)

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import xarray as xr
 
-from .physics.solitary import k_boussinesq
+from ..physics.solitary import k_boussinesq
 
 PAPER_RATIOS = (0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7)
 """The paper's H/d values for the non-breaking runs on the 45 degree beach."""

@@ -5,8 +5,8 @@ from the crest times at the gauges and its ratio to the solitary-wave celerity s
 the maximum run-up and Synolakis' (1987) prediction R/d = 2.831 sqrt(cot beta) (H/d)^(5/4);
 whether the wave broke, and where and when.
 
-Breaking comes from the run's own detection (``sphwave.breaking``), read from these variables
-or global attributes of the run's Dataset, if present:
+Breaking comes from the run's own detection (:mod:`sphwave.measure.breaking`), read from these
+variables or global attributes of the run's Dataset, if present:
 
 - ``broke``: 1 if the wave broke, 0 if not;
 - ``break_x``: x of the break (m), NaN if none;
@@ -25,12 +25,12 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
-from .cases.tank.case import parse_slope
-from .io.netcdf import open_dataset
-from .measure.crest import CREST_THRESHOLD, celerity_fit, incident_crest
-from .physics import solitary
-from .physics.beach import synolakis_runup
-from .physics.constants import GRAVITY
+from ..cases.tank.case import parse_slope
+from ..io.netcdf import open_dataset
+from ..measure.crest import CREST_THRESHOLD, celerity_fit, incident_crest
+from ..physics import solitary
+from ..physics.beach import synolakis_runup
+from ..physics.constants import GRAVITY
 
 
 def summarize(ds: xr.Dataset | str | os.PathLike[str]) -> xr.Dataset:

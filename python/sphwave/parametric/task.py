@@ -7,13 +7,18 @@ import dataclasses
 import math
 import os
 import re
+import time
 import traceback
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from .options import SolverOptions, case_hash
+import netCDF4
+
+from ..options import SolverOptions, case_hash
+from ..run import simulate as simulation
+from ..run.simulate import output_times
 
 HASH_ATTR = "case_hash"
 """Global attribute of a case file holding :attr:`SweepCase.hash` of the case it was run from."""
@@ -63,8 +68,6 @@ def _value_text(value: Any) -> str:
 
 def expected_samples(case: SolverOptions) -> int:
     """Number of output times of a complete run of ``case``."""
-    from .run.simulate import output_times
-
     return len(output_times(case.duration, case.output_interval))  # type: ignore[attr-defined]
 
 
@@ -72,8 +75,6 @@ def is_complete(path: Path, digest: str, n_samples: int) -> bool:
     """Whether ``path`` is a finished case file of the case with hash ``digest``: it opens, its
     ``status`` is "complete", its :data:`HASH_ATTR` matches and it holds ``n_samples`` times.
     A missing, truncated, half-written or foreign file gives False."""
-    import netCDF4
-
     if not path.is_file():
         return False
     try:
@@ -112,10 +113,6 @@ def run_case(
     ``threads`` overrides the case's core threads (the hash does not depend on it). Any
     exception but KeyboardInterrupt is caught and returned as a failed :class:`Outcome`.
     """
-    import time
-
-    from .run import simulate as runner
-
     path = Path(output_dir) / name
     digest = case_hash(case, HASH_EXCLUDED)
     start = time.perf_counter()
@@ -125,7 +122,7 @@ def run_case(
         if threads is not None and threads != case.threads:
             case = dataclasses.replace(case, threads=threads)
         path.unlink(missing_ok=True)
-        ds = runner.simulate(case, output=path, progress=False)
+        ds = simulation.simulate(case, output=path, progress=False)
         if ds.attrs.get("status") != "complete":
             raise RuntimeError(f"run ended with status {ds.attrs.get('status')!r}")
         _stamp(path, digest)
@@ -141,8 +138,6 @@ def run_case(
 
 def _stamp(path: Path, digest: str) -> None:
     """Write the case hash into a finished case file."""
-    import netCDF4
-
     with netCDF4.Dataset(os.fspath(path), "a") as nc:
         nc.setncattr(HASH_ATTR, digest)
 

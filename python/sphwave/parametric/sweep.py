@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import logging
 import os
-import sys
 import uuid
 from collections.abc import Sequence
 from pathlib import Path
@@ -12,11 +11,13 @@ from typing import Any
 
 import xarray as xr
 
-from .options import SolverOptions
-from .run.progress import interactive
-from .sweepcase import Outcome, SweepCase, expected_samples, is_complete, run_case
-from .sweepcombine import combine, write_sweep
-from .sweepgrid import check_axes, label, make_grid
+from ..analysis.summary import summarize
+from ..cases.presets import resolve_case
+from ..options import SolverOptions
+from ..run.progress import tqdm_bar
+from .combine import combine, write_sweep
+from .grid import check_axes, label, make_grid
+from .task import Outcome, SweepCase, expected_samples, is_complete, run_case, run_case_on_worker
 
 log = logging.getLogger(__name__)
 
@@ -96,8 +97,6 @@ def sweep(
     file, if any, holds its samples up to the failure. KeyboardInterrupt stops the
     sweep (pending cluster tasks are cancelled) and propagates.
     """
-    from .cases.presets import resolve_case
-
     if client is not None and scheduler is not None:
         raise ValueError("give client= or scheduler=, not both")
     base_case = resolve_case(base, {})
@@ -121,8 +120,6 @@ def sweep(
     ds = combine(grid, outcomes, out, checked)
     write_sweep(ds, out / SWEEP_FILE)
     if "eta" in ds and "runup" in ds:
-        from .summary import summarize
-
         write_sweep(summarize(ds), out / SUMMARY_FILE)
     return ds
 
@@ -151,8 +148,6 @@ def run_local(grid: list[SweepCase], out: Path, bar: CaseBar) -> dict[str, Outco
 def run_dask(grid: list[SweepCase], out: Path, client: Any, bar: CaseBar) -> dict[str, Outcome]:
     """Run the cases as tasks of a Dask client, one per case, as workers free up."""
     from distributed import as_completed
-
-    from .sweepcase import run_case_on_worker
 
     outcomes: dict[str, Outcome] = {}
     pending: dict[Any, SweepCase] = {}
@@ -183,17 +178,8 @@ class CaseBar:
     only when interactive. Also logs each case's outcome."""
 
     def __init__(self, n_cases: int, enabled: bool | None = None) -> None:
-        self._bar: Any = None
         self.failed = 0
-        if enabled is None:
-            enabled = interactive()
-        if enabled:
-            if "ipykernel" in sys.modules:
-                from tqdm.auto import tqdm  # type: ignore[import-untyped]
-            else:
-                from tqdm import tqdm  # type: ignore[import-untyped]
-
-            self._bar = tqdm(total=n_cases, unit="case", desc="sweep")
+        self._bar: Any = tqdm_bar(enabled, total=n_cases, unit="case", desc="sweep")
 
     def done(self, sc: SweepCase, outcome: Outcome) -> Outcome:
         """Count one finished (or skipped, or failed) case; returns ``outcome``."""

@@ -1,25 +1,25 @@
-"""The ``sphwave`` command line: ``run``, ``cases``, ``table1``, ``sweep`` and ``plot``."""
+"""``sphwave run [CASE] [--set KEY=VALUE ...] [-o run.nc]``: run one case, print its summary."""
 
 from __future__ import annotations
 
 import argparse
-import logging
 import sys
 import time
 import warnings
-from collections.abc import Sequence
 from typing import Any
 
-from .cases.presets import PRESETS, named_case
-from .cases.tank.case import Case
-from .options import SolverOptions
+from ..cases.casefile import parse_assignment
+from ..cases.dambreak import dambreak_summary
+from ..cases.presets import named_case, resolve_case
+from ..cases.tank.case import Case
+from ..cases.tank.probe import tank_summary
+from ..options import SolverOptions
+from ..run.simulate import simulate
+from .args import add_progress_flags
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """The argument parser of the ``sphwave`` command."""
-    parser = argparse.ArgumentParser(prog="sphwave", description="2D SPH numerical wave tank")
-    parser.add_argument("-v", "--verbose", action="store_true", help="log progress messages")
-    sub = parser.add_subparsers(dest="command", required=True)
+def add_parser(sub: Any) -> None:
+    """Add the ``run`` command to the ``sphwave`` sub-parsers ``sub``."""
     run = sub.add_parser("run", help="run a case and print a summary")
     run.add_argument(
         "case",
@@ -48,60 +48,11 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument(
         "--overwrite", action="store_true", help="replace existing output and checkpoint files"
     )
-    bar = run.add_mutually_exclusive_group()
-    bar.add_argument(
-        "--progress",
-        dest="progress",
-        action="store_true",
-        default=None,
-        help="always show the progress bar",
-    )
-    bar.add_argument(
-        "--no-progress", dest="progress", action="store_false", help="never show the progress bar"
-    )
-    sub.add_parser("cases", help="list the preset cases")
-    sub.add_parser("table1", help="print the paper's Table 1, computed")
-    from .sweepcli import add_parser as add_sweep_parser
-
-    add_sweep_parser(sub)
-    from .plotcli import add_parser as add_plot_parser
-
-    add_plot_parser(sub)
-    return parser
+    add_progress_flags(run, "always show the progress bar")
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point; returns the exit status (0 success, 1 bad input or failed run, 130 Ctrl-C)."""
-    args = build_parser().parse_args(argv)
-    logging.basicConfig(
-        level=logging.INFO if args.verbose else logging.WARNING,
-        format="%(levelname)s %(name)s: %(message)s",
-    )
-    if args.command == "cases":
-        for name, (text, _) in PRESETS.items():
-            print(f"{name:<22} {text}")
-        return 0
-    if args.command == "table1":
-        from .table1 import format_table1, table1
-
-        print(format_table1(table1()))
-        return 0
-    if args.command == "sweep":
-        from .sweepcli import run as run_sweep
-
-        return run_sweep(args)
-    if args.command == "plot":
-        from .plotcli import run as run_plot
-
-        return run_plot(args)
-    return _run(args)
-
-
-def _run(args: argparse.Namespace) -> int:
-    from .cases.casefile import parse_assignment
-    from .cases.presets import resolve_case
-    from .run.simulate import simulate
-
+def run(args: argparse.Namespace) -> int:
+    """Run ``sphwave run``; exit status 0, 1 on bad input or a failed run, 130 on Ctrl-C."""
     try:
         overrides = dict(parse_assignment(s) for s in args.overrides)
         with warnings.catch_warnings():
@@ -137,9 +88,6 @@ def _run(args: argparse.Namespace) -> int:
 
 
 def _print_summary(ds: Any, case: SolverOptions, wall: float, output: str | None) -> None:
-    from .cases.dambreak import dambreak_summary
-    from .cases.tank.probe import tank_summary
-
     print(ds.attrs.get("title", "sphwave run"))
     print(
         f"particles: {ds.attrs['n_fluid']} fluid, {ds.attrs['n_boundary']} boundary, "

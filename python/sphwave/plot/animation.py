@@ -9,8 +9,14 @@ import warnings
 from pathlib import Path
 from typing import Any
 
+import matplotlib as mpl
 import numpy as np
 import xarray as xr
+from matplotlib import animation
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+from ..io.snapshots import read_snapshots
+from .figures import field_values, snapshot, view_box
 
 log = logging.getLogger(__name__)
 
@@ -22,9 +28,6 @@ def ffmpeg_available() -> bool:
     """Whether matplotlib can write MP4: an ``ffmpeg`` on the PATH (or in
     ``rcParams["animation.ffmpeg_path"]``), or the one the ``imageio-ffmpeg`` package ships,
     which is then made matplotlib's."""
-    import matplotlib as mpl
-    from matplotlib import animation
-
     if animation.writers.is_available("ffmpeg"):
         return True
     try:
@@ -40,8 +43,6 @@ def ffmpeg_available() -> bool:
 def color_range(snaps: xr.Dataset, color: str) -> tuple[float | None, float | None]:
     """One colour range for every frame: speed from 0 to its 99.5th percentile over the
     series (m/s); pressure between its 0.5th and 99.5th percentiles (Pa); None for kind."""
-    from .plot import field_values
-
     if color == "kind":
         return None, None
     fluid = (snaps["kind"].values == 0)[None, :] & ~snaps["lost"].values.astype(bool)
@@ -76,12 +77,6 @@ def animate(
     range for the whole series; ``fps`` frames per second; ``every`` keeps every n-th
     snapshot; ``dpi`` pixels per inch.
     """
-    from matplotlib import animation
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-
-    from .io.snapshots import read_snapshots
-    from .plot import field_values, snapshot
-
     if not isinstance(snapshots, xr.Dataset):
         snapshots = read_snapshots(snapshots)
     if isinstance(every, bool) or not isinstance(every, int) or every < 1:
@@ -138,8 +133,6 @@ def _series_box(
     snaps: xr.Dataset, xlim: tuple[float, float] | None, zlim: tuple[float, float] | None
 ) -> tuple[float, float, float, float]:
     """View box (m) holding every frame's particles, or the given limits."""
-    from .plot import view_box
-
     x0, x1, z0, z1 = view_box(snaps)
     if xlim is not None:
         x0, x1 = (float(v) for v in xlim)

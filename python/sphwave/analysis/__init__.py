@@ -1,0 +1,3 @@
+"""What the runs measured, against theory: :func:`~sphwave.analysis.summary.summarize`
+(``sphwave.summarize``), its text table, and Table 1 of the paper
+(:func:`~sphwave.analysis.table1.table1`, ``sphwave.table1``)."""
