@@ -17,9 +17,9 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, TypeVar
 
-from . import _core
+from ._core import PARAMETERS as _PARAMETERS
 
-PARAMETERS: Mapping[str, Mapping[str, Any]] = _core.PARAMETERS
+PARAMETERS: Mapping[str, Mapping[str, Any]] = _PARAMETERS
 """The core's table of settings: name -> {default, min, max, min_inclusive, max_inclusive,
 integer, choices, unit, doc} (see ``sphwave._core.PARAMETERS``)."""
 

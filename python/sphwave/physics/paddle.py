@@ -22,7 +22,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from .. import _core
+from .._core import goring_motion, rayleigh_motion
 from .constants import GRAVITY
 from .solitary import celerity, k_boussinesq, kappa_rayleigh
 
@@ -32,7 +32,7 @@ LAWS = ("goring", "rayleigh")
 DECAY = 3.8
 """k lambda: the wave starts lambda = DECAY / k ahead of its crest (dimensionless)."""
 
-_MOTIONS = {"goring": _core.goring_motion, "rayleigh": _core.rayleigh_motion}
+_MOTIONS = {"goring": goring_motion, "rayleigh": rayleigh_motion}
 
 
 def _check(law: str) -> None:

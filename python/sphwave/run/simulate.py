@@ -6,12 +6,14 @@ import logging
 import os
 import time
 from pathlib import Path
-from types import ModuleType
+from types import SimpleNamespace
 from typing import Any
 
 import xarray as xr
 
-from .. import _core
+from .._core import Engine, SimulationError
+from .._core import __build__ as _core_build
+from .._core import __version__ as _core_version
 from .._version import __version__
 from ..cases.dambreak import DamBreak, dambreak_scenario
 from ..cases.presets import resolve_case
@@ -43,9 +45,21 @@ REFERENCE = (
 )
 
 
-def _core_module() -> ModuleType:
-    """The compiled engine ``sphwave._core`` (a seam for tests, which put a stand-in here)."""
-    return _core
+CORE = SimpleNamespace(
+    Engine=Engine,
+    SimulationError=SimulationError,
+    __version__=_core_version,
+    __build__=_core_build,
+)
+"""What a run takes from the compiled engine ``sphwave._core``: the engine, its error and its
+version and build (imported by name: to import-linter, which cannot see a compiled module,
+``from .. import _core`` would be an import of the whole package)."""
+
+
+def _core_module() -> Any:
+    """The compiled engine's entry points, :data:`CORE` (a seam for tests, which put a stand-in
+    here)."""
+    return CORE
 
 
 def scenario_of(case: SolverOptions) -> Scenario:
@@ -192,7 +206,7 @@ def output_times(duration: float, interval: float) -> list[float]:
 
 def _run(
     engine: Any,
-    core: ModuleType,
+    core: Any,
     scenario: Scenario,
     recorder: Recorder,
     progress: bool | None,
