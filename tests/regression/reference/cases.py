@@ -1,10 +1,12 @@
-"""The regression suite's cases: small runs whose NetCDF outputs are stored in tests/reference/.
+"""The regression suite's cases: small runs whose NetCDF outputs are stored beside this file
+(tests/regression/reference/).
 
 Each case is small enough for CI (seconds on 2 cores) and together they reach every option of
 the core: both paddle laws, the Shepard filter and delta-SPH, both kernels, the viscous-stress
 factor of the walls, the breaking detector and the dam break's probe. A change that alters
-results on purpose regenerates the files with ``python tests/reference/generate.py`` in a commit
-that says so and why; any other change leaves them bit for bit (tests/test_regression.py).
+results on purpose regenerates the files with ``python tests/regression/reference/generate.py``
+in a commit that says so and why; any other change leaves them bit for bit
+(tests/regression/test_regression.py).
 """
 
 from __future__ import annotations
@@ -82,4 +84,4 @@ CASES: dict[str, Callable[[], Any]] = {
     "breaking_0794": _breaking,
     "dambreak": _dambreak,
 }
-"""Name (the file stem in tests/reference/) -> a function building the case."""
+"""Name (the file stem in tests/regression/reference/) -> a function building the case."""

@@ -1,7 +1,7 @@
-"""The regression suite: every case of tests/reference/cases.py rerun and compared with its stored
-output, every variable bit for bit and every attribute exactly (but the creation time and the
-wall time). A change that alters results on purpose regenerates the files with
-``python tests/reference/generate.py`` in a commit that says so and why."""
+"""The regression suite: every case of tests/regression/reference/cases.py rerun and compared
+with its stored output, every variable bit for bit and every attribute exactly (but the creation
+time and the wall time). A change that alters results on purpose regenerates the files with
+``python tests/regression/reference/generate.py`` in a commit that says so and why."""
 
 from __future__ import annotations
 
@@ -51,7 +51,9 @@ def _same(a: object, b: object) -> bool:
 @pytest.mark.parametrize("name", list(CASES))
 def test_output_is_bit_for_bit_the_reference(name, tmp_path):
     ref = REFERENCE / f"{name}.nc"
-    assert ref.exists(), f"no reference output {ref}: run python tests/reference/generate.py"
+    assert ref.exists(), (
+        f"no reference output {ref}: run python tests/regression/reference/generate.py"
+    )
     out = tmp_path / f"{name}.nc"
     sphwave.simulate(CASES[name](), output=out, progress=False)
     want, got = _contents(ref), _contents(out)

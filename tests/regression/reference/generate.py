@@ -1,4 +1,5 @@
-"""Regenerate the regression suite's reference outputs: ``python tests/reference/generate.py``.
+"""Regenerate the regression suite's reference outputs:
+``python tests/regression/reference/generate.py``.
 
 Run it only in a commit that changes results on purpose, and say in that commit what changed
 and why. ``--only NAME[,NAME]`` regenerates some of the cases.

@@ -140,7 +140,7 @@ def test_core_calls_that_used_to_hang_return(what):
     """Found by the fuzz above; fixed in the core (c099097, 019ac2e). In a subprocess, so that
     a regression fails the test instead of hanging the suite."""
     code = (
-        "import sys\nimport numpy as np\nsys.path.insert(0, 'tests')\n"
+        f"import sys\nimport numpy as np\nsys.path.insert(0, {str(Path(__file__).parent)!r})\n"
         "from test_binding import small_tank, make\nargs, kwargs = small_tank()\n"
         f"try:\n    {HANGS[what]}\nexcept ValueError:\n    pass\n"
     )
