@@ -20,7 +20,7 @@ from .casefile import case_type
 from .limits import check_memory, check_samples
 from .particles import FIXED, FLUID, Particles, combine, drop_fluid_near_boundary
 from .particles import half_lattice as lattice
-from .scenario import FluidInDomain, Scenario, engine_kwargs, n_lost_variable, run_attributes
+from .scenario import FluidInDomain, Scenario, make_scenario, n_lost_variable
 
 MIN_PARTICLES_ACROSS = 10
 """Fewest particles across the column's width and height."""
@@ -52,10 +52,10 @@ class DamBreak(SolverOptions):
         Interval between samples (s, default 0.01).
     snapshot_interval:
         Interval between particle snapshots (s, keyword-only, default None: none), a whole
-        multiple of ``output_interval`` (see :mod:`sphwave.snapshots`).
+        multiple of ``output_interval`` (see :mod:`sphwave.io.snapshots`).
     checkpoint_interval:
         Interval between checkpoints (s, keyword-only, default None: none), a whole multiple
-        of ``output_interval`` (see :class:`~sphwave.Case` and :mod:`sphwave.restart`).
+        of ``output_interval`` (see :class:`~sphwave.Case` and :mod:`sphwave.run.restart`).
     c0:
         Numerical sound speed (m/s, default None: coef_sound * sqrt(g height)).
     coef_sound:
@@ -253,16 +253,12 @@ def dambreak_summary(ds: Any) -> list[str]:
 
 def dambreak_scenario(case: DamBreak) -> Scenario:
     """Particles, engine settings and probe for a :class:`DamBreak`."""
-    particles = dambreak_particles(case)
-    kwargs = engine_kwargs(case, case.sound_speed, particles.domain)
-    kwargs["motions"] = []
-    attrs = run_attributes(case, case.sound_speed, boundary_layers=case.boundary_layers())
-    return Scenario(
-        particles=particles,
-        engine_kwargs=kwargs,
-        probe=DamBreakProbe(case),
-        duration=case.duration,
-        output_interval=case.output_interval,
-        attrs=attrs,
-        title=f"sphwave dam break: column {case.width:g} m x {case.height:g} m",
+    return make_scenario(
+        case,
+        dambreak_particles(case),
+        case.sound_speed,
+        [],
+        DamBreakProbe(case),
+        f"sphwave dam break: column {case.width:g} m x {case.height:g} m",
+        boundary_layers=case.boundary_layers(),
     )

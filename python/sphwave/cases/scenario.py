@@ -9,7 +9,7 @@ from typing import Any, Protocol
 import numpy as np
 
 from ..io.netcdf import Static, Variable
-from ..options import SolverOptions, case_attributes
+from ..options import case_attributes
 from ..physics.constants import GAMMA, GRAVITY, RHO0
 from .particles import FLUID, Particles
 
@@ -63,12 +63,31 @@ def engine_kwargs(
     )
 
 
-def run_attributes(case: SolverOptions, c0: float, **derived: Any) -> dict[str, Any]:
-    """The global attributes recording a case: its every parameter, then c0 (m/s), h (m), the
-    physical constants and the case's ``derived`` quantities, in that order."""
+def make_scenario(
+    case: Any,
+    particles: Particles,
+    c0: float,
+    motions: list[dict[str, Any]],
+    probe: Probe,
+    title: str,
+    **derived: Any,
+) -> Scenario:
+    """The scenario of a case from its particles, sound speed c0 (m/s), paddle motions (specs
+    of the core) and probe. Its attributes record every parameter of the case, then c0, h (m),
+    the physical constants and the case's ``derived`` quantities, in that order."""
+    kwargs = engine_kwargs(case, c0, particles.domain)
+    kwargs["motions"] = motions
     attrs = case_attributes(case)
-    attrs.update(c0=c0, h=case.h, rho0=RHO0, gamma=GAMMA, gravity=GRAVITY, **derived)  # type: ignore[attr-defined]
-    return attrs
+    attrs.update(c0=c0, h=case.h, rho0=RHO0, gamma=GAMMA, gravity=GRAVITY, **derived)
+    return Scenario(
+        particles=particles,
+        engine_kwargs=kwargs,
+        probe=probe,
+        duration=case.duration,
+        output_interval=case.output_interval,
+        attrs=attrs,
+        title=title,
+    )
 
 
 def n_lost_variable() -> Variable:

@@ -35,6 +35,17 @@ SUFFIX = "_snapshots"
 FIELDS = ("velocity", "pressure", "density", "kind", "lost")
 """Point-data arrays of every snapshot file."""
 
+VARIABLES = {
+    "x": ("m", "particle x"),
+    "z": ("m", "particle z (up; bed at 0)"),
+    "u": ("m s-1", "velocity along x"),
+    "w": ("m s-1", "vertical velocity"),
+    "pressure": ("Pa", "pressure"),
+    "density": ("kg m-3", "density"),
+    "lost": ("1", "particle has left the domain"),
+}
+"""Units and long name of each (time, particle) variable of :func:`read_snapshots`."""
+
 _TOL = 1e-6
 
 
@@ -224,20 +235,10 @@ def read_snapshots(
         if kind is None:
             kind = pd["kind"].astype(np.uint8)
             dp = lattice_spacing(mesh.points[kind == 1][:, [0, 2]])
-    units = dict(x="m", z="m", u="m s-1", w="m s-1", pressure="Pa", density="kg m-3", lost="1")
-    names = dict(
-        x="particle x",
-        z="particle z (up; bed at 0)",
-        u="velocity along x",
-        w="vertical velocity",
-        pressure="pressure",
-        density="density",
-        lost="particle has left the domain",
-    )
-    data: dict[str, tuple[tuple[str, ...], np.ndarray, dict[str, Any]]] = {
-        k: (("time", "particle"), np.stack(v), {"units": units[k], "long_name": names[k]})
-        for k, v in cols.items()
-    }
+    data: dict[str, tuple[tuple[str, ...], np.ndarray, dict[str, Any]]] = {}
+    for k, v in cols.items():
+        units, long_name = VARIABLES[k]
+        data[k] = (("time", "particle"), np.stack(v), {"units": units, "long_name": long_name})
     assert kind is not None
     data["kind"] = (
         ("particle",),

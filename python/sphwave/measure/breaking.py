@@ -42,6 +42,12 @@ from numpy.typing import NDArray
 
 from .body import main_body
 
+Points = NDArray[np.float64]
+"""Positions (N, 2) [x, z] (m), or x values (m)."""
+
+Bed = Callable[[Points], Points]
+"""The bed's elevation z (m) at x (m)."""
+
 GAP = 3.0
 """Smallest vertical gap (in dp, centre to centre) under a jet in a column."""
 
@@ -61,12 +67,7 @@ PADDLE_CLEARANCE = 4.0
 """Columns closer than this many h ahead of the paddle face are not examined."""
 
 
-def overhang_columns(
-    points: NDArray[np.float64],
-    dp: float,
-    bed: Callable[[NDArray[np.float64]], NDArray[np.float64]],
-    x_min: float,
-) -> NDArray[np.float64]:
+def overhang_columns(points: Points, dp: float, bed: Bed, x_min: float) -> Points:
     """x (m) of the centres of the columns that overhang (step 3 of the module's definition).
 
     ``points`` (N, 2) are the main body's particles (m); ``bed(x)`` is the bed elevation (m);
@@ -77,12 +78,7 @@ def overhang_columns(
     return np.unique(np.concatenate(both))
 
 
-def _columns(
-    points: NDArray[np.float64],
-    dp: float,
-    bed: Callable[[NDArray[np.float64]], NDArray[np.float64]],
-    x_min: float,
-) -> NDArray[np.float64]:
+def _columns(points: Points, dp: float, bed: Bed, x_min: float) -> Points:
     pts = points[points[:, 0] > x_min]
     if pts.shape[0] == 0:
         return np.zeros(0)
@@ -111,7 +107,7 @@ def _columns(
     return np.asarray(out)
 
 
-def multivalued_x(xs: NDArray[np.float64], dp: float) -> float:
+def multivalued_x(xs: Points, dp: float) -> float:
     """Middle x (m) of the first run of at least MIN_COLUMNS adjacent overhanging columns at
     ``xs`` (m, column centres), or NaN if there is none."""
     if xs.size < MIN_COLUMNS:
@@ -126,11 +122,7 @@ def multivalued_x(xs: NDArray[np.float64], dp: float) -> float:
 
 
 def overhang_x(
-    positions: NDArray[np.float64],
-    fluid: NDArray[np.bool_],
-    dp: float,
-    bed: Callable[[NDArray[np.float64]], NDArray[np.float64]],
-    x_min: float,
+    positions: Points, fluid: NDArray[np.bool_], dp: float, bed: Bed, x_min: float
 ) -> float:
     """x (m) where the free surface is multivalued at this instant, NaN if nowhere.
 

@@ -1,4 +1,4 @@
-"""Checkpointing during a run and restarting from a checkpoint (see :mod:`sphwave.checkpoint`).
+"""Checkpointing during a run and restarting from a checkpoint (see :mod:`sphwave.io.checkpoint`).
 
 Checkpoints are written at output times only, every ``checkpoint_interval`` s of simulated
 time (at t = k * interval, k = 1, 2, ...) and once more at the end of the run, after the health
@@ -66,7 +66,7 @@ def run_files(
     overwrite: bool,
 ) -> tuple[Path | None, Path | None]:
     """(output file, checkpoint file or None) of a run, checked before it starts (see
-    :func:`~sphwave.outpath.check_output_file`). Restarting from ``run.ckpt`` may rewrite its
+    :func:`~sphwave.io.paths.check_output_file`). Restarting from ``run.ckpt`` may rewrite its
     own ``run.nc`` and ``run.ckpt`` without ``overwrite``."""
     interval = getattr(case, "checkpoint_interval", None)
     if output is None:

@@ -95,12 +95,12 @@ class Case(SolverOptions):
     snapshot_interval:
         Interval between particle snapshots (s, default None: none), a whole multiple of
         ``output_interval``; they are written beside the output file (see
-        :mod:`sphwave.snapshots`).
+        :mod:`sphwave.io.snapshots`).
     checkpoint_interval:
         Interval between checkpoints of the run's full state (s of simulated time, default
         None: none), a whole multiple of ``output_interval``; written beside the output file
         (``run.nc`` -> ``run.ckpt``) and at the end of the run, for ``simulate(restart=...)``
-        (see :mod:`sphwave.restart`).
+        (see :mod:`sphwave.run.restart`).
     paddle:
         Piston law (one of :data:`PADDLE_LAWS`): ``"goring"`` (default; Goring 1978, first
         order) or ``"rayleigh"`` (Guizien & Barthelemy 2002: Rayleigh's shape parameter
@@ -235,7 +235,8 @@ class Case(SolverOptions):
     def runup_estimate(self) -> float:
         """Expected maximum run-up R above still water (m), from Synolakis (1987)
         (:func:`sphwave.physics.beach.runup_estimate`)."""
-        return beach.runup_estimate(float(self.H_over_d), self.tan_beta, self.depth)  # type: ignore[arg-type]
+        ratio = float(self.H_over_d)  # type: ignore[arg-type]
+        return beach.runup_estimate(ratio, self.tan_beta, self.depth)
 
     @property
     def crest_z(self) -> float:

@@ -11,9 +11,9 @@ from ...io.netcdf import Static, Variable
 from ...measure.breaking import PADDLE_CLEARANCE, BreakDetector, overhang_x
 from ...measure.gauges import free_surface_elevation
 from ...measure.runup import runup
-from ...physics.constants import RHO0
+from ...physics.constants import GRAVITY, RHO0
 from ...physics.paddle import motion_spec
-from ..scenario import FluidInDomain, Scenario, engine_kwargs, n_lost_variable, run_attributes
+from ..scenario import FluidInDomain, Scenario, make_scenario, n_lost_variable
 from .case import Case
 from .geometry import PADDLE_GROUP, bed_z, tank_particles
 
@@ -158,7 +158,8 @@ class TankProbe:
         }
 
     def run_attrs(self) -> dict[str, float | int]:
-        """``broke``, ``break_x`` (m) and ``break_t`` (s): the first overhang (sphwave.breaking)."""
+        """``broke``, ``break_x`` (m) and ``break_t`` (s): the first overhang
+        (:mod:`sphwave.measure.breaking`)."""
         return self.breaking.attrs()
 
 
@@ -174,27 +175,20 @@ def tank_summary(ds: Any) -> list[str]:
 
 def tank_scenario(case: Case) -> Scenario:
     """Particles, engine settings and probe for a :class:`Case`."""
-    particles = tank_particles(case)
-    kwargs = engine_kwargs(case, case.c0, particles.domain)
-    kwargs["motions"] = [motion_spec(case.paddle, case.height, case.depth, kwargs["gravity"])]
-    attrs = run_attributes(
+    title = (
+        f"sphwave solitary wave tank: H/d = {case.H_over_d:.3g}, d = {case.depth:g} m, "
+        f"beach {float(case.slope):.3g} degrees"
+    )
+    return make_scenario(
         case,
+        tank_particles(case),
         case.c0,
+        [motion_spec(case.paddle, case.height, case.depth, GRAVITY)],
+        TankProbe(case),
+        title,
         crest_z=case.crest_z,
         stroke=case.stroke,
         shoreline_x=case.shoreline_x,
         boundary_layers=case.boundary_layers(),
         parameter_units=PARAMETER_UNITS,
-    )
-    return Scenario(
-        particles=particles,
-        engine_kwargs=kwargs,
-        probe=TankProbe(case),
-        duration=case.duration,
-        output_interval=case.output_interval,
-        attrs=attrs,
-        title=(
-            f"sphwave solitary wave tank: H/d = {case.H_over_d:.3g}, d = {case.depth:g} m, "
-            f"beach {float(case.slope):.3g} degrees"
-        ),
     )
