@@ -6,34 +6,52 @@ the rest of the study names these objects through this module.
 
 Public API (stable): :class:`~sphwave.Case`, :func:`~sphwave.simulate`,
 :func:`~sphwave.open_dataset`, :func:`~sphwave.read_snapshots`, :func:`~sphwave.table1`.
-Internal modules (move with the package's layout): ``analysis`` (crest fits, celerity,
-conservation), ``theory`` (solitary-wave, run-up and breaking formulas), ``goring`` (the
-piston law's constants), ``breaking`` (the break detector), ``case`` (McCowan's limit),
-``geometry`` (particle counts), ``table1`` (the paper's H/d values).
+Internal modules (move with the package's layout): ``sphwave.physics.solitary`` (the solitary
+wave's shape and speed), ``sphwave.physics.beach`` (run-up and breaking laws, McCowan's limit),
+``sphwave.physics.paddle`` (the piston's start offset), ``sphwave.measure.crest`` (crest fits,
+celerity), ``sphwave.measure.runup``, ``sphwave.measure.conservation``,
+``sphwave.measure.breaking`` (the break detector), ``sphwave.cases.tank.geometry`` (particle
+counts), ``sphwave.analysis.table1`` (the paper's H/d values).
 """
 
 from __future__ import annotations
 
-from sphwave import Case, analysis, goring, open_dataset, read_snapshots, simulate, table1, theory
-from sphwave.breaking import BreakDetector
-from sphwave.case import BREAKING_LIMIT
-from sphwave.geometry import estimate_counts
-from sphwave.table1 import PAPER_RATIOS
+import math
 
-GRAVITY = goring.GRAVITY
+from sphwave import Case, open_dataset, read_snapshots, simulate, table1
+from sphwave.analysis.table1 import PAPER_RATIOS
+from sphwave.cases.tank.geometry import estimate_counts
+from sphwave.measure import crest
+from sphwave.measure.breaking import BreakDetector
+from sphwave.measure.conservation import conservation
+from sphwave.measure.runup import max_runup
+from sphwave.physics import beach, solitary
+from sphwave.physics.beach import BREAKING_LIMIT
+from sphwave.physics.constants import GRAVITY
+from sphwave.physics.paddle import DECAY
+
+
+def tan_deg(slope_deg: float) -> float:
+    """tan(beta) of a beach slope given in degrees, as the case's ``slope`` attribute is."""
+    return math.tan(math.radians(slope_deg))
+
 
 __all__ = [
     "BREAKING_LIMIT",
+    "DECAY",
     "GRAVITY",
     "PAPER_RATIOS",
     "BreakDetector",
     "Case",
-    "analysis",
+    "beach",
+    "conservation",
+    "crest",
     "estimate_counts",
-    "goring",
+    "max_runup",
     "open_dataset",
     "read_snapshots",
     "simulate",
+    "solitary",
     "table1",
-    "theory",
+    "tan_deg",
 ]

@@ -9,7 +9,7 @@ from typing import Any
 
 import numpy as np
 
-from _sphwave import analysis, read_snapshots, theory
+from _sphwave import beach, crest, read_snapshots, solitary, tan_deg
 from measurements import Row, convergence_rows, pick
 
 GAUGES = (2.0, 4.0, 6.0, 8.0)
@@ -43,15 +43,15 @@ def gauges_figure(rows: list[Row], path: Path) -> Path | None:
     for ax, r in zip(axes, rows, strict=True):
         ds, h, d = r.ds, r.attrs["wave_height"], r.attrs["depth"]
         t = ds["time"].values
-        xs, _, times, _ = analysis.crests(ds)
-        k1, c = theory.k_first_order(h, d), theory.celerity(h, d)
+        xs, _, times, _ = crest.crests(ds)
+        k1, c = solitary.k_boussinesq(h, d), solitary.celerity(h, d)
         for n, x in enumerate(GAUGES):
             j = int(np.argmin(abs(xs - x)))
             color = f"C{n}"
             ax.plot(t, ds["eta"].values[:, j] / h, color=color, lw=1.0, label=f"x = {x:g} m")
             if math.isfinite(times[j]):
                 ax.plot(
-                    t, theory.profile(c * t, h, k1, c * times[j]) / h, color=color, ls=":", lw=1
+                    t, solitary.profile(c * t, h, k1, c * times[j]) / h, color=color, ls=":", lw=1
                 )
         ax.set_ylabel("eta/H")
         ax.set_ylim(-0.3, 1.3)
@@ -68,7 +68,8 @@ def runup_figure(by_law: dict[str, list[Row]], path: Path) -> Path | None:
     plt = _plt()
     fig, ax = plt.subplots(figsize=(6, 4))
     hd = np.linspace(0.05, 0.75, 50)
-    ax.plot(hd, [theory.synolakis_runup(v, 45.0) for v in hd], "k-", label="Synolakis (1987)")
+    synolakis = [beach.synolakis_runup(v, tan_deg(45.0)) for v in hd]
+    ax.plot(hd, synolakis, "k-", label="Synolakis (1987)")
     for n, (law, rows) in enumerate(by_law.items()):
         if rows:
             ax.plot(

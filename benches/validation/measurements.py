@@ -15,7 +15,16 @@ from typing import Any
 
 import numpy as np
 
-from _sphwave import BreakDetector, analysis, open_dataset, theory
+from _sphwave import (
+    BreakDetector,
+    beach,
+    conservation,
+    crest,
+    max_runup,
+    open_dataset,
+    solitary,
+    tan_deg,
+)
 
 PAPER_GAUGES = (2.0, 4.0, 6.0, 8.0)
 """Gauges of the paper (m)."""
@@ -33,7 +42,7 @@ class Row:
     maxima: dict[float, float]
     celerity: float
     celerity_pairs: list[float]
-    shape: analysis.Shape
+    shape: crest.Shape
     k1: float
     kg: float
     runup: float
@@ -63,31 +72,31 @@ class Row:
     def c_local_ratio(self) -> float:
         """Celerity over sqrt(g (d + H_m)), H_m the mean fitted crest height from 2 to 8 m."""
         hs = [v for x, v in self.heights.items() if 2.0 - 1e-9 <= x <= 8.0 + 1e-9]
-        return self.celerity / theory.celerity(float(np.nanmean(hs)), self.attrs["depth"])
+        return self.celerity / solitary.celerity(float(np.nanmean(hs)), self.attrs["depth"])
 
     @property
     def c_ratio(self) -> float:
         a = self.attrs
-        return self.celerity / theory.celerity(a["wave_height"], a["depth"])
+        return self.celerity / solitary.celerity(a["wave_height"], a["depth"])
 
 
 def measure(name: str, ds: Any) -> Row:
     """All measurements of a non-breaking run."""
     a = ds.attrs
     h, d = float(a["wave_height"]), float(a["depth"])
-    xs, heights, times, maxima = analysis.crests(ds)
+    xs, heights, times, maxima = crest.crests(ds)
     on = {float(x): float(v) for x, v in zip(xs, heights, strict=True)}
     peaks = {float(x): float(v) for x, v in zip(xs, maxima, strict=True)}
     span = (xs >= 2.0 - 1e-9) & (xs <= 8.0 + 1e-9)
-    c = analysis.celerity_fit(xs[span], times[span])
+    c = crest.celerity_fit(xs[span], times[span])
     pairs = []
     for x0, x1 in zip(PAPER_GAUGES[:-1], PAPER_GAUGES[1:], strict=True):
         i0, i1 = int(np.argmin(abs(xs - x0))), int(np.argmin(abs(xs - x1)))
         pairs.append((xs[i1] - xs[i0]) / (times[i1] - times[i0]))
     j4 = int(np.argmin(abs(xs - 4.0)))
     t = ds["time"].values
-    keep = t <= analysis.incident_cutoff(ds)
-    shape = analysis.shape_fit(t[keep], ds["eta"].values[keep, j4], c, h, d)
+    keep = t <= crest.incident_cutoff(ds)
+    shape = crest.shape_fit(t[keep], ds["eta"].values[keep, j4], c, h, d)
     h4 = heights[j4]
     return Row(
         name=name,
@@ -99,11 +108,11 @@ def measure(name: str, ds: Any) -> Row:
         celerity=c,
         celerity_pairs=pairs,
         shape=shape,
-        k1=theory.k_first_order(h4, d) if h4 > 0 else math.nan,
-        kg=theory.k_grimshaw(h4, d) if h4 > 0 else math.nan,
-        runup=analysis.max_runup(ds),
-        runup_theory=theory.synolakis_runup(h / d, float(a["slope"])) * d,
-        cons=analysis.conservation(ds),
+        k1=solitary.k_boussinesq(h4, d) if h4 > 0 else math.nan,
+        kg=solitary.k_grimshaw(h4, d) if h4 > 0 else math.nan,
+        runup=max_runup(ds),
+        runup_theory=beach.synolakis_runup(h / d, tan_deg(float(a["slope"]))) * d,
+        cons=conservation(ds),
         broke=int(a.get("broke", 0)),
         break_t=float(a.get("break_t", math.nan)),
         attrs=dict(a),

@@ -11,7 +11,7 @@ import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
-from _sphwave import PAPER_RATIOS, Case, goring
+from _sphwave import DECAY, PAPER_RATIOS, Case, solitary
 
 COMMAND = "python benches/validation/validate.py"
 """How the study is run (the report quotes it)."""
@@ -79,8 +79,8 @@ def _short_duration(ratio: float) -> float:
     tank: T/2 + 2.5/c + 2.5/(k c), with Rayleigh's (smaller) k, the longer of the two laws,
     and its motion time T (the beach's echo reaches 2.5 m later)."""
     h, d = ratio * 0.3, 0.3
-    k, c = goring.wavenumber(h, d) * (d / (d + h)) ** 0.5, goring.celerity(h, d)
-    return round((goring.DECAY + ratio) / (k * c) + 2.5 / c + 2.5 / (k * c), 2)
+    k, c = solitary.k_boussinesq(h, d) * (d / (d + h)) ** 0.5, solitary.celerity(h, d)
+    return round((DECAY + ratio) / (k * c) + 2.5 / c + 2.5 / (k * c), 2)
 
 
 @dataclass(frozen=True)

@@ -8,7 +8,7 @@ import warnings
 from pathlib import Path
 from typing import Any
 
-from _sphwave import BREAKING_LIMIT, Case, theory
+from _sphwave import BREAKING_LIMIT, Case, beach, tan_deg
 from text_tables import fmt
 
 PAPER_BREAK_X = 4.0
@@ -22,7 +22,7 @@ def breaking_lines(dss: dict[str, Any], figures: dict[str, Path], docs: Path) ->
             continue
         a = ds.attrs
         ratio, slope = float(a["H_over_d"]), float(a["slope"])
-        s0 = theory.grilli_s0(ratio, slope)
+        s0 = beach.grilli_s0(ratio, tan_deg(slope))
         lines += [
             f"### H/d = {ratio:.3f}, flat {a['flat_length']:g} m, 1:10 beach, "
             f"d/dp = {a['depth'] / a['dp']:.0f} ({name})",
@@ -37,10 +37,10 @@ def breaking_lines(dss: dict[str, Any], figures: dict[str, Path], docs: Path) ->
             f"x = {fmt(float(a.get('recorded_break_x', math.nan)), '.2f')} m, "
             f"t = {fmt(float(a.get('recorded_break_t', math.nan)), '.2f')} s)",
             f"- Grilli et al. (1997): S0 = 1.521 tan(beta)/sqrt(H/d) = {s0:.3f} "
-            f"-> {theory.grilli_breaker_type(s0)}",
+            f"-> {beach.grilli_breaker_type(s0)}",
         ]
         if ratio < 1.0:
-            hb = theory.grilli_breaking_depth(ratio, slope) * float(a["depth"])
+            hb = beach.grilli_breaking_depth(ratio, tan_deg(slope)) * float(a["depth"])
             xb = float(a["flat_length"]) + (float(a["depth"]) - hb) / math.tan(math.radians(slope))
             bx = float(a.get("break_x", math.nan))
             lines += [

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 
-from _sphwave import GRAVITY, PAPER_RATIOS, theory
+from _sphwave import GRAVITY, PAPER_RATIOS, solitary
 from measurements import Row, convergence_rows, damping_rows, pick
 
 
@@ -33,7 +33,7 @@ def _max4(r: Row) -> float:
 def _increment(r: Row) -> float:
     d, h = r.attrs["depth"], r.attrs["wave_height"]
     lin = math.sqrt(GRAVITY * d)
-    return (r.celerity - lin) / (theory.celerity(h, d) - lin)
+    return (r.celerity - lin) / (solitary.celerity(h, d) - lin)
 
 
 def explanation_lines(rows: dict[str, Row], res: float) -> list[str]:

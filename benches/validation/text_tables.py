@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from _sphwave import PAPER_RATIOS, analysis, table1, theory
+from _sphwave import PAPER_RATIOS, crest, solitary, table1
 from measurements import PAPER_GAUGES, Row, convergence_rows, pick
 
 
@@ -71,8 +71,8 @@ def laws_lines(dss: dict[str, Any]) -> list[str]:
     ]
     for _, ds in sorted(runs.items(), key=lambda kv: (kv[1].attrs["H_over_d"], kv[0])):
         a = ds.attrs
-        xs, hs, ts, _ = analysis.crests(ds)
-        c = analysis.celerity_fit(xs, ts) / theory.celerity(a["wave_height"], a["depth"])
+        xs, hs, ts, _ = crest.crests(ds)
+        c = crest.celerity_fit(xs, ts) / solitary.celerity(a["wave_height"], a["depth"])
         lines.append(
             f"| {a['paddle']} | {a['H_over_d']:.1f} | {a['depth'] / a['dp']:.0f} | "
             + " | ".join(fmt(h / a["wave_height"]) for h in hs)

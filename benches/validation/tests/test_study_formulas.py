@@ -15,7 +15,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from _sphwave import GRAVITY, analysis, theory
+from _sphwave import GRAVITY, beach, crest, solitary, tan_deg
 from text_explain import nu_art
 
 
@@ -34,11 +34,11 @@ def test_grimshaw_celerity_third_order(eps, expected):
     The brief for this test quoted 1.29384 at e = 0.3; the formula it states gives 1.294343
     (1.29384 is near the value with a fourth-order term added, not the third-order one)."""
     d = 0.3
-    c = theory.celerity_grimshaw(eps * d, d)
+    c = solitary.celerity_grimshaw(eps * d, d)
     assert c**2 / (GRAVITY * d) == pytest.approx(expected, rel=1e-9)
     # the first-order speed sqrt(g (d + H)) is the same series cut after e: 1 + e
-    assert theory.celerity(eps * d, d) ** 2 / (GRAVITY * d) == pytest.approx(1 + eps, rel=1e-12)
-    assert theory.celerity_grimshaw(0.0, d) == pytest.approx(math.sqrt(GRAVITY * d), rel=1e-12)
+    assert solitary.celerity(eps * d, d) ** 2 / (GRAVITY * d) == pytest.approx(1 + eps, rel=1e-12)
+    assert solitary.celerity_grimshaw(0.0, d) == pytest.approx(math.sqrt(GRAVITY * d), rel=1e-12)
 
 
 def test_grimshaw_width_third_order():
@@ -46,10 +46,10 @@ def test_grimshaw_width_third_order():
     sqrt(0.225) = 0.4743416; 1 - 0.1875 + 0.5546875 * 0.09 = 0.8624219;
     0.4743416 * 0.8624219 / 0.3 = 1.363609 1/m; Boussinesq's sqrt(3 H / (4 d^3)) =
     sqrt(0.27 / 0.108) = sqrt(2.5) = 1.581139 1/m."""
-    assert theory.k_grimshaw(0.09, 0.3) == pytest.approx(1.363609, rel=1e-6)
-    assert theory.k_first_order(0.09, 0.3) == pytest.approx(1.581139, rel=1e-6)
+    assert solitary.k_grimshaw(0.09, 0.3) == pytest.approx(1.363609, rel=1e-6)
+    assert solitary.k_boussinesq(0.09, 0.3) == pytest.approx(1.581139, rel=1e-6)
     # to first order in e the two agree: k_Grimshaw / k1 = 1 - 5/8 e + O(e^2)
-    ratio = theory.k_grimshaw(0.003, 0.3) / theory.k_first_order(0.003, 0.3)
+    ratio = solitary.k_grimshaw(0.003, 0.3) / solitary.k_boussinesq(0.003, 0.3)
     assert ratio == pytest.approx(1 - 0.625 * 0.01, abs=1e-4)
 
 
@@ -57,9 +57,9 @@ def test_synolakis_runup():
     """R/d = 2.831 sqrt(cot beta) (H/d)^(5/4): at H/d = 0.3 on 45 degrees, 0.3^1.25 =
     0.3 * 0.3^0.25 = 0.3 * 0.740083 = 0.222025, R/d = 2.831 * 0.222025 = 0.628552; on 1:10
     (cot 10 = 10, beta = atan 0.1 = 5.7106 degrees) sqrt(10) = 3.162278 times that, 1.987643."""
-    assert theory.synolakis_runup(0.3, 45.0) == pytest.approx(0.628552, rel=1e-5)
+    assert beach.synolakis_runup(0.3, tan_deg(45.0)) == pytest.approx(0.628552, rel=1e-5)
     slope = math.degrees(math.atan(0.1))
-    assert theory.synolakis_runup(0.3, slope) == pytest.approx(1.987643, rel=1e-5)
+    assert beach.synolakis_runup(0.3, tan_deg(slope)) == pytest.approx(1.987643, rel=1e-5)
 
 
 def test_grilli_slope_parameter_breaker_type_and_depth():
@@ -68,15 +68,15 @@ def test_grilli_slope_parameter_breaker_type_and_depth():
     figures and the README's run show; H/d = 0.6 on 45 degrees: 1.521 / 0.774597 = 1.963603,
     no breaking (S0 >= 0.37). Breaking depth h_b/d = 0.149 / S0^0.523 at S0 = 0.170694:
     ln S0 = -1.767881, times 0.523 = -0.924602, exp = 0.396689, 0.149 / 0.396689 = 0.375609."""
-    s0 = theory.grilli_s0(0.794, math.degrees(math.atan(0.1)))
+    s0 = beach.grilli_s0(0.794, 0.1)
     assert s0 == pytest.approx(0.170694, rel=1e-5)
-    assert theory.grilli_breaker_type(s0) == "plunging"
-    assert theory.grilli_s0(0.6, 45.0) == pytest.approx(1.963603, rel=1e-6)
-    assert theory.grilli_breaker_type(1.963603) == "no breaking"
-    bd = theory.grilli_breaking_depth(0.794, math.degrees(math.atan(0.1)))
+    assert beach.grilli_breaker_type(s0) == "plunging"
+    assert beach.grilli_s0(0.6, tan_deg(45.0)) == pytest.approx(1.963603, rel=1e-6)
+    assert beach.grilli_breaker_type(1.963603) == "no breaking"
+    bd = beach.grilli_breaking_depth(0.794, 0.1)
     assert bd == pytest.approx(0.375609, rel=1e-5)
     # the classification's bounds (Grilli et al. 1997): 0.025, 0.30, 0.37
-    kinds = [theory.grilli_breaker_type(s) for s in (0.02, 0.03, 0.29, 0.31, 0.36, 0.38)]
+    kinds = [beach.grilli_breaker_type(s) for s in (0.02, 0.03, 0.29, 0.31, 0.36, 0.38)]
     assert kinds == ["spilling", "plunging", "plunging", "surging", "surging", "no breaking"]
 
 
@@ -98,12 +98,12 @@ def test_shape_fit_recovers_an_exact_crest_and_measures_the_target_misfit():
     rms is 0.2 sqrt(mean of sech^4) = 0.2 sqrt(tanh 1 - tanh^3 1 / 3) = 0.2 * 0.783802 =
     0.156760 (over H). A record 1.1 times narrower gives k = 1.1 k1."""
     h, d = 0.09, 0.3
-    c, k1 = theory.celerity(h, d), theory.k_first_order(h, d)
-    shape = analysis.shape_fit(*_record(0.8 * h, k1, c), c, h, d)
+    c, k1 = solitary.celerity(h, d), solitary.k_boussinesq(h, d)
+    shape = crest.shape_fit(*_record(0.8 * h, k1, c), c, h, d)
     assert shape.amplitude == pytest.approx(0.8 * h, rel=1e-6)
     assert shape.k == pytest.approx(k1, rel=1e-6)
     assert shape.fit_rms < 1e-6
     assert shape.target_rms == pytest.approx(0.156760, rel=1e-3)  # 323 samples in the window
-    narrow = analysis.shape_fit(*_record(h, 1.1 * k1, c), c, h, d)
+    narrow = crest.shape_fit(*_record(h, 1.1 * k1, c), c, h, d)
     assert narrow.k == pytest.approx(1.1 * k1, rel=1e-6)
     assert narrow.amplitude == pytest.approx(h, rel=1e-6)

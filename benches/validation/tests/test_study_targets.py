@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from _sphwave import GRAVITY, PAPER_RATIOS, theory
+from _sphwave import GRAVITY, PAPER_RATIOS, solitary
 from measurements import Row, measure
 from plan import STUDY_GAUGES
 from text_targets import target_lines
@@ -28,8 +28,8 @@ DEPTH = 0.3
 def exact_row(law: str, ratio: float, r: float, a2: float, a8: float, res: float = 30.0) -> Row:
     """The report's :class:`Row` of the stand-in run ``hd_<law>_Hd<ratio>_dpd<res>``."""
     h = ratio * DEPTH
-    c = r * theory.celerity(h, DEPTH)
-    w = theory.k_first_order(h, DEPTH) * c  # Boussinesq's width: k1 (x - c t) = k1 c (t - x/c)
+    c = r * solitary.celerity(h, DEPTH)
+    w = solitary.k_boussinesq(h, DEPTH) * c  # Boussinesq's width: k1 (x - c t) = k1 c (t - x/c)
     xs = np.array(STUDY_GAUGES)
     amp = h * (a2 + (a8 - a2) * (xs - 2.0) / 6.0)
     t = np.arange(0.0, 8.0, 0.02)
@@ -82,7 +82,7 @@ def test_the_measurements_recover_the_exact_wave():
     # the shape at 4 m is Boussinesq's exactly: k_fit = k1 of the target H, and at H4 = 1.02 H
     # k1(H4) = sqrt(1.02) k1(H); the target profile H sech^2 differs from it only by 2 % of H
     h = row.attrs["wave_height"]
-    assert row.shape.k == pytest.approx(theory.k_first_order(h, DEPTH), rel=1e-5)
+    assert row.shape.k == pytest.approx(solitary.k_boussinesq(h, DEPTH), rel=1e-5)
     assert row.shape.k / row.k1 == pytest.approx(1 / math.sqrt(1.02), rel=1e-5)
     # target_rms: the record is 1.02 H sech^2(tau), the target H sech^2(tau), over |tau| < 1:
     # 0.02 sqrt(mean of sech^4) = 0.02 sqrt(tanh 1 - tanh^3 1 / 3) = 0.02 * 0.783803 = 0.015676

@@ -1,0 +1,289 @@
+"""Solver parameters shared by every case (the tank and the dam break), and their checks.
+
+Every default and range of a solver setting is the core's: :data:`PARAMETERS` is
+``sphwave._core.PARAMETERS`` (the table of ``rust/sphwave-core/src/params.rs``), and
+:func:`check_parameter` checks a value against its entry. The rest are the generic checks and
+helpers of case dataclasses: unknown keys, replacement, attributes and the case hash.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import difflib
+import hashlib
+import json
+import math
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+from typing import Any, TypeVar
+
+from ._core import PARAMETERS as _PARAMETERS
+
+PARAMETERS: Mapping[str, Mapping[str, Any]] = _PARAMETERS
+"""The core's table of settings: name -> {default, min, max, min_inclusive, max_inclusive,
+integer, choices, unit, doc} (see ``sphwave._core.PARAMETERS``)."""
+
+
+def _spec(name: str) -> Mapping[str, Any]:
+    return PARAMETERS[name]
+
+
+def default(name: str) -> Any:
+    """The core's default of the setting ``name``."""
+    return _spec(name)["default"]
+
+
+def interval_text(name: str) -> str:
+    """The allowed range of the setting ``name`` as messages and docstrings write it:
+    "[0, 1]", "(0, inf)"; "one of cubic, wendland" for a name."""
+    spec = _spec(name)
+    if spec["choices"] is not None:
+        return "one of " + ", ".join(spec["choices"])
+    lo, hi, lo_open, hi_open = _bounds(spec)
+    return _interval(lo, hi, lo_open, hi_open)
+
+
+def _bounds(spec: Mapping[str, Any]) -> tuple[float, float, bool, bool]:
+    """(lo, hi, lo_open, hi_open) of a numeric setting (infinite where unbounded)."""
+    lo = -math.inf if spec["min"] is None else spec["min"]
+    hi = math.inf if spec["max"] is None else spec["max"]
+    return lo, hi, not spec["min_inclusive"], not spec["max_inclusive"]
+
+
+def _interval(lo: float, hi: float, lo_open: bool, hi_open: bool) -> str:
+    return f"{'(' if lo_open else '['}{lo:g}, {hi:g}{')' if hi_open else ']'}"
+
+
+def check_parameter(name: str, value: Any, note: str | None = None) -> Any:
+    """``value`` of the core setting ``name``, checked against its entry of :data:`PARAMETERS`
+    (as float, int or name); ValueError naming the parameter and the range (and ``note``, e.g.
+    "0 = off") otherwise."""
+    spec = _spec(name)
+    if spec["choices"] is not None:
+        if value not in spec["choices"]:
+            raise ValueError(f"{name} must be one of {tuple(spec['choices'])}, got {value!r}")
+        return value
+    lo, hi, lo_open, hi_open = _bounds(spec)
+    if spec["integer"]:
+        if not (_is_int(value) and _inside(value, lo, hi, lo_open, hi_open)):
+            extra = f" ({note})" if note else ""
+            raise ValueError(
+                f"{name} must be an integer in {interval_text(name)}{extra}, got {value!r}"
+            )
+        return value
+    return check_range(name, value, lo, hi, lo_open=lo_open, hi_open=hi_open)
+
+
+def _inside(v: float, lo: float, hi: float, lo_open: bool, hi_open: bool) -> bool:
+    return (v > lo if lo_open else v >= lo) and (v < hi if hi_open else v <= hi)
+
+
+def _is_int(value: Any) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def check_positive(name: str, value: float) -> float:
+    """``value`` as float if finite and > 0, else ValueError naming ``name``."""
+    v = _as_float(name, value)
+    if not v > 0.0 or not math.isfinite(v):
+        raise ValueError(
+            f"{name} must be a finite number > 0 (allowed range (0, inf)), got {value!r}"
+        )
+    return v
+
+
+def check_range(
+    name: str, value: float, lo: float, hi: float, *, lo_open: bool = True, hi_open: bool = False
+) -> float:
+    """``value`` as float if inside the interval lo..hi, else ValueError naming the range."""
+    v = _as_float(name, value)
+    if not (_inside(v, lo, hi, lo_open, hi_open) and math.isfinite(v)):
+        raise ValueError(f"{name} must be in {_interval(lo, hi, lo_open, hi_open)}, got {value!r}")
+    return v
+
+
+def check_output_multiple(
+    name: str, value: float | None, output_interval: float, why: str, tol: float
+) -> float | None:
+    """``value`` (s) as float if None (off) or a whole multiple of ``output_interval`` (s), to
+    relative tolerance ``tol``; else ValueError naming ``name`` and saying ``why`` (e.g.
+    "snapshots are taken at output times")."""
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0:
+        raise ValueError(f"{name} must be None (off) or a number of seconds > 0, got {value!r}")
+    ratio = float(value) / output_interval
+    if not math.isfinite(ratio) or round(ratio) < 1 or abs(ratio - round(ratio)) > tol * ratio:
+        raise ValueError(
+            f"{name} must be a whole multiple of output_interval={output_interval:g} s ({why}), "
+            f"got {value!r}"
+        )
+    return float(value)
+
+
+def _as_float(name: str, value: Any) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ValueError(f"{name} must be a number, got {value!r} ({type(value).__name__})")
+    try:
+        return float(value)
+    except OverflowError:  # an int beyond the float range
+        raise ValueError(
+            f"{name} must be a finite number, got an integer of {int(value).bit_length()} bits"
+        ) from None
+
+
+def check_keys(names: Iterable[str], valid: Iterable[str], where: str) -> None:
+    """ValueError for the first name not in ``valid``, suggesting the nearest valid one."""
+    valid = sorted(valid)
+    for name in names:
+        if name not in valid:
+            near = difflib.get_close_matches(name, valid, n=1, cutoff=0.5)
+            hint = f"; did you mean {near[0]!r}?" if near else ""
+            raise ValueError(
+                f"unknown key {name!r} in {where}{hint} (valid keys: {', '.join(valid)})"
+            )
+
+
+@dataclass(frozen=True, kw_only=True)
+class SolverOptions:
+    """Numerical parameters of the SPH solver (docs/formulation.md, "Options"), common to all cases.
+
+    Defaults and ranges are the core's (:data:`PARAMETERS`, from ``sphwave._core``); a value out
+    of range is refused with a ValueError naming the parameter and the range.
+
+    Parameters
+    ----------
+    alpha:
+        Artificial-viscosity coefficient of Monaghan (1992) (dimensionless, default 0.01, range
+        [0, 1]). 0.01 is the low end of the literature's 0.01-0.1 and the value DualSPHysics
+        uses for wave propagation (Altomare et al. 2015): the viscosity damps the wave on its
+        way along the flat. Measured on the default tank (H = 0.09 m, dp = 0.02 m,
+        coef_sound 10), the crest at x = 9 m is 0.082 m with alpha 0.01 and 0.075 m with 0.02.
+    alpha_boundary_factor:
+        Factor on ``alpha`` for fluid-boundary particle pairs (dimensionless, default 1, range
+        [0, 10]; DualSPHysics' ViscoBoundFactor). 1 is the paper's scheme, where walls, bed
+        and paddle exert the same viscous stress as fluid; 0 lets the water slip along them.
+        The artificial viscosity nu = alpha h c0 / 8 is hundreds of times water's, so at 1
+        the bed's boundary layer damps a solitary wave (see docs/validation.md).
+    delta:
+        Density diffusion coefficient of delta-SPH (Molteni & Colagrossi 2009, with the
+        hydrostatic correction of Fourtakas et al. 2019; fluid pairs only) (dimensionless,
+        default 0 (off), range [0, 1]; 0.1 is the usual value). The modern alternative to the
+        Shepard filter: with it, ``shepard_every = 0`` is the usual choice.
+    coef_h:
+        Smoothing length over particle spacing, h = coef_h * dp (dimensionless, default 1.3,
+        range [0.5, 3]).
+    coef_sound:
+        Numerical sound speed over the shallow-water speed, c0 = coef_sound * sqrt(g d)
+        (dimensionless, default 10, range [2, 100]; d is the still-water depth, or the column
+        height of a dam break). c0 sets the time step, so the cost grows in proportion to it,
+        and Monaghan's viscosity grows with it too. Measured on the default tank (H = 0.09 m,
+        dp = 0.02 m, alpha 0.01, 6 s): crest height at x = 9 m 0.084, 0.082, 0.077, 0.074 m
+        for coef_sound 7, 10, 15, 20, at 15.6k, 21.3k, 31.1k, 40.9k steps. 10 is the lowest
+        value of the usual 10-40 range: c0 = 17 m/s at d = 0.3 m stays more than 10 times the
+        flow speed over the flat (u = c H / (d + H) < 1 m/s for H/d <= 0.7), so density errors
+        (u/c0)^2 stay below 0.5 %; raise it for breaking waves and fast run-up tongues. Below 2
+        the hydrostatic density at the bed, (1 + gamma / coef_sound^2)^(1/gamma) rho0, leaves the
+        health check's band (1.3 rho0 at coef_sound 1.15) before the first step.
+    cfl:
+        Courant number of the variable time step (dimensionless, default 0.2, range
+        [0.01, 1]; below 0.01 a run would take 20 times the default's steps and more).
+    shepard_every:
+        Steps between Shepard density filters (steps, default 30, range [0, 1e+09]; 0 turns
+        the filter off).
+    kernel:
+        Smoothing kernel (default cubic, one of cubic, wendland): ``"cubic"`` is the cubic
+        spline, ``"wendland"`` Wendland C2.
+        Measured on the paper's tank (docs/validation.md): with the default cubic spline at
+        h = 1.3 dp a solitary wave of H/d = 0.3 loses about 10 % of its crest from x = 2 to
+        8 m at every d/dp from 15 to 40 (the loss does not fall with dp at fixed h/dp) and
+        runs about 3 % slow. ``kernel="wendland", coef_h=2.0`` (about 1.5 times the work per
+        simulated second: 2.4 times the neighbours, 0.65 times the steps) brings the celerity
+        within 3 % at every H/d from 0.1 to 0.7 and the loss to 1-5 % for H/d <= 0.3 at
+        d/dp = 15, but not for H/d >= 0.4 (11-17 %). Wendland C2 at h = 1.3 dp is much
+        worse (too few neighbours).
+    threads:
+        Worker threads of the core (default None: all cores; else an integer in [1, 1024]).
+    """
+
+    alpha: float = default("alpha")
+    alpha_boundary_factor: float = default("alpha_boundary_factor")
+    delta: float = default("delta")
+    coef_h: float = default("coef_h")
+    coef_sound: float = default("coef_sound")
+    cfl: float = default("cfl")
+    shepard_every: int = field(default=default("shepard_every"), metadata={"note": "0 = off"})
+    kernel: str = default("kernel")
+    threads: int | None = None  # None: the core's 0, all cores
+
+    def _check_solver(self) -> None:
+        for f in dataclasses.fields(SolverOptions):
+            if f.name != "threads":  # None here stands for the core's 0
+                value = check_parameter(f.name, getattr(self, f.name), f.metadata.get("note"))
+                self._set(f.name, value)
+        most = _spec("threads")["max"]
+        if self.threads is not None and not (_is_int(self.threads) and 1 <= self.threads <= most):
+            raise ValueError(
+                f"threads must be None (all cores) or an integer in [1, {most:g}], got "
+                f"{self.threads!r}"
+            )
+
+    def _set(self, name: str, value: Any) -> None:
+        object.__setattr__(self, name, value)
+
+    def boundary_layers(self) -> int:
+        """Layers of boundary particles: enough to fill the kernel support 2h (at least 2)."""
+        return max(2, math.ceil(2.0 * self.coef_h - 1e-9))
+
+
+T = TypeVar("T", bound="SolverOptions")
+
+
+def replace_checked(obj: T, changes: Mapping[str, Any], where: str = "overrides") -> T:
+    """``dataclasses.replace`` that names unknown keys (with a suggestion) instead of TypeError."""
+    check_keys(changes, parameter_names(type(obj)), where)
+    return dataclasses.replace(obj, **changes)
+
+
+def parameter_names(cls: type) -> list[str]:
+    """Names of the init parameters of a case dataclass."""
+    return [f.name for f in dataclasses.fields(cls) if f.init]
+
+
+def case_hash(case: SolverOptions, exclude: Iterable[str] = ()) -> str:
+    """SHA-256 (hex) of the case's type and every parameter but those in ``exclude``, after
+    validation (so ``slope="1:10"`` and ``slope=5.71...`` degrees hash the same); floats by
+    their exact ``repr``. Callers exclude what may differ between runs they treat as one: a
+    sweep the thread count, a restart also the duration and the intervals."""
+    skip = set(exclude)
+    fields = {
+        f.name: _canonical(getattr(case, f.name))
+        for f in dataclasses.fields(case)
+        if f.name not in skip
+    }
+    text = json.dumps({"type": type(case).__name__, **fields}, sort_keys=True)
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def _canonical(value: Any) -> Any:
+    if isinstance(value, float):
+        return repr(value)  # exact, and NaN/inf safe
+    if isinstance(value, (tuple, list)):
+        return [_canonical(v) for v in value]
+    return value
+
+
+def case_attributes(obj: SolverOptions) -> dict[str, Any]:
+    """Every parameter of a case as NetCDF-safe attribute values (None -> "none")."""
+    out: dict[str, Any] = {}
+    for f in dataclasses.fields(obj):
+        value = getattr(obj, f.name)
+        if value is None:
+            out[f.name] = "none"
+        elif isinstance(value, bool):
+            out[f.name] = int(value)
+        elif isinstance(value, tuple):
+            out[f.name] = [float(v) for v in value]
+        else:
+            out[f.name] = value
+    return out
