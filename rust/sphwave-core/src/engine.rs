@@ -18,7 +18,7 @@ use crate::params::{HealthLimits, SolverParams};
 use crate::particles::{Kind, ParticleInit, Particles};
 use crate::solver::density_diffusion::DensityDiffusion;
 use crate::solver::symplectic::{self, StateMut, StepInputs};
-use crate::solver::{compute_rates, shepard, timestep, FluidView, PairConstants, Rates};
+use crate::solver::{compute_rates, shepard, timestep, ForceInputs, PairConstants, Rates};
 use crate::state::EngineState;
 use crate::Vec2;
 
@@ -352,12 +352,8 @@ impl Engine {
     fn rates_now(&mut self) {
         self.update_eos();
         let n = self.n_active();
-        let view = FluidView {
-            pos: &self.p.pos,
-            vel: &self.p.vel,
-            rho: &self.p.rho,
-            mass: &self.p.mass,
-            kind: &self.p.kind,
+        let view = ForceInputs {
+            particles: self.p.view(),
             p_over_rho2: &self.p_over_rho2,
             sound: &self.sound,
             grid: &self.grid,

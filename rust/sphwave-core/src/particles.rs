@@ -1,4 +1,5 @@
-//! Particle state as a struct of arrays: one `Vec` per field.
+//! Particle state as a struct of arrays: one `Vec` per field, and the one view of them that
+//! every pass reads ([`ParticleView`]) or writes ([`StateMut`]).
 
 use crate::Vec2;
 
@@ -77,4 +78,93 @@ impl Particles {
     pub fn is_empty(&self) -> bool {
         self.pos.is_empty()
     }
+
+    /// A view of every field.
+    pub fn view(&self) -> ParticleView<'_> {
+        ParticleView {
+            pos: &self.pos,
+            vel: &self.vel,
+            rho: &self.rho,
+            mass: &self.mass,
+            kind: &self.kind,
+            group: &self.group,
+            origin: &self.origin,
+        }
+    }
+
+    /// The state of the first `n` particles to write, and a view of the particles whose
+    /// position, velocity and density are `pos`, `vel` and `rho` instead (the integrator's
+    /// stored state of the step's start).
+    pub fn update_from<'a>(
+        &'a mut self,
+        n: usize,
+        pos: &'a [Vec2],
+        vel: &'a [Vec2],
+        rho: &'a [f64],
+    ) -> (StateMut<'a>, ParticleView<'a>) {
+        let state = StateMut {
+            pos: &mut self.pos[..n],
+            vel: &mut self.vel[..n],
+            rho: &mut self.rho[..n],
+        };
+        let view = ParticleView {
+            pos,
+            vel,
+            rho,
+            mass: &self.mass,
+            kind: &self.kind,
+            group: &self.group,
+            origin: &self.origin,
+        };
+        (state, view)
+    }
+}
+
+/// Read-only view of the particle arrays, all of one length, in the engine's cell-sorted
+/// order: what the force pass, the Shepard filter, the integrator and the measurements read.
+#[derive(Debug, Clone, Copy)]
+pub struct ParticleView<'a> {
+    /// Positions (m).
+    pub pos: &'a [Vec2],
+    /// Velocities (m/s).
+    pub vel: &'a [Vec2],
+    /// Densities (kg/m^3).
+    pub rho: &'a [f64],
+    /// Masses (kg/m).
+    pub mass: &'a [f64],
+    /// Kinds.
+    pub kind: &'a [Kind],
+    /// Motion groups (meaningful for `Kind::Moving`).
+    pub group: &'a [u32],
+    /// Rest positions of moving particles (m).
+    pub origin: &'a [Vec2],
+}
+
+impl ParticleView<'_> {
+    /// Every field cut to the length of the positions: in a loop, one bounds check of an
+    /// index then covers all of its fields (a shorter field panics here, not mid-loop).
+    #[inline(always)]
+    pub fn cut(self) -> Self {
+        let m = self.pos.len();
+        ParticleView {
+            pos: &self.pos[..m],
+            vel: &self.vel[..m],
+            rho: &self.rho[..m],
+            mass: &self.mass[..m],
+            kind: &self.kind[..m],
+            group: &self.group[..m],
+            origin: &self.origin[..m],
+        }
+    }
+}
+
+/// The fields a step writes (positions, velocities, densities), for the particles it moves.
+#[derive(Debug)]
+pub struct StateMut<'a> {
+    /// Positions (m).
+    pub pos: &'a mut [Vec2],
+    /// Velocities (m/s).
+    pub vel: &'a mut [Vec2],
+    /// Densities (kg/m^3).
+    pub rho: &'a mut [f64],
 }

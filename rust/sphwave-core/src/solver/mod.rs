@@ -7,4 +7,4 @@ pub mod shepard;
 pub mod symplectic;
 pub mod timestep;
 
-pub use forces::{compute_rates, FluidView, PairConstants, Rates};
+pub use forces::{compute_rates, ForceInputs, PairConstants, Rates};

@@ -1,0 +1,168 @@
+//! The AVX2 build of the force pass: `V4` holds one `__m256d`. Values of this type exist
+//! only inside [`rates_chunk`], which runs only once AVX2 support has been checked.
+use std::arch::x86_64::*;
+use std::ops::{Add, Div, Mul, Sub};
+
+use super::simd::Lane4;
+use super::{ForceInputs, PairConstants, BUF};
+use crate::kernel::Kernel;
+use crate::lanes::Lanes;
+use crate::Vec2;
+
+#[derive(Clone, Copy)]
+pub(super) struct V4(__m256d);
+
+macro_rules! op {
+    ($tr:ident, $m:ident, $f:ident) => {
+        impl $tr for V4 {
+            type Output = V4;
+            #[inline(always)]
+            fn $m(self, o: V4) -> V4 {
+                // SAFETY: V4 values exist only where AVX2 is available (module doc).
+                V4(unsafe { $f(self.0, o.0) })
+            }
+        }
+    };
+}
+op!(Add, add, _mm256_add_pd);
+op!(Sub, sub, _mm256_sub_pd);
+op!(Mul, mul, _mm256_mul_pd);
+op!(Div, div, _mm256_div_pd);
+
+// SAFETY (every block below): V4 values exist only where AVX2 is available.
+impl Lanes for V4 {
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        V4(unsafe { _mm256_set1_pd(x) })
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        V4(unsafe { _mm256_sqrt_pd(self.0) })
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        V4(unsafe { _mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0) })
+    }
+    #[inline(always)]
+    fn lt_select(self, other: Self, a: Self, b: Self) -> Self {
+        V4(unsafe {
+            let m = _mm256_cmp_pd::<_CMP_LT_OQ>(self.0, other.0);
+            _mm256_blendv_pd(b.0, a.0, m)
+        })
+    }
+}
+
+impl Lane4 for V4 {
+    #[inline(always)]
+    fn from_fn(mut f: impl FnMut(usize) -> f64) -> Self {
+        let (a, b, c, d) = (f(0), f(1), f(2), f(3));
+        V4(unsafe { _mm256_set_pd(d, c, b, a) })
+    }
+    #[inline(always)]
+    fn to_array(self) -> [f64; 4] {
+        let mut out = [0.0; 4];
+        unsafe { _mm256_storeu_pd(out.as_mut_ptr(), self.0) };
+        out
+    }
+
+    /// The squared distances of four candidates at once, then a table-driven left-pack
+    /// of the indices inside the support (the same comparisons as the scalar code).
+    #[inline(always)]
+    fn compact4(
+        pos: &[Vec2],
+        j0: usize,
+        i: usize,
+        ri: Vec2,
+        support2: f64,
+        idx: &mut [u32; BUF],
+        cnt: usize,
+    ) -> usize {
+        assert!(pos.len() >= 4 && cnt + 4 <= BUF);
+        unsafe {
+            // Vec2 is two contiguous f64 (x, z): four of them are 8 doubles
+            let p = pos.as_ptr() as *const f64;
+            let p01 = _mm256_loadu_pd(p); // x0 z0 x1 z1
+            let p23 = _mm256_loadu_pd(p.add(4)); // x2 z2 x3 z3
+            let xs = _mm256_unpacklo_pd(p01, p23); // x0 x2 x1 x3
+            let zs = _mm256_unpackhi_pd(p01, p23); // z0 z2 z1 z3
+            let dx = _mm256_sub_pd(_mm256_set1_pd(ri.x), xs);
+            let dz = _mm256_sub_pd(_mm256_set1_pd(ri.y), zs);
+            let r2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dz, dz));
+            let inside = _mm256_cmp_pd::<_CMP_LT_OQ>(r2, _mm256_set1_pd(support2));
+            let mut m = _mm256_movemask_pd(inside) as usize & 15;
+            // the particle itself: clear its lane (lanes hold offsets 0 2 1 3)
+            let own = i.wrapping_sub(j0);
+            if own < 4 {
+                m &= !(1 << [0usize, 2, 1, 3][own]);
+            }
+            let (offsets, n) = PACK[m];
+            let ids = _mm_add_epi32(
+                _mm_set1_epi32(j0 as i32),
+                _mm_loadu_si128(offsets.as_ptr() as *const __m128i),
+            );
+            _mm_storeu_si128(idx.as_mut_ptr().add(cnt) as *mut __m128i, ids);
+            cnt + n
+        }
+    }
+}
+
+/// For each movemask of the lanes (x0 x2 x1 x3), the candidate offsets inside the
+/// support in increasing order, and how many there are.
+const PACK: [([u32; 4], usize); 16] = {
+    let lane_offset = [0u32, 2, 1, 3];
+    let mut t = [([0u32; 4], 0usize); 16];
+    let mut m = 0;
+    while m < 16 {
+        let mut n = 0;
+        let mut off = 0;
+        while off < 4 {
+            // is candidate `off` inside? its lane is the one whose offset is `off`
+            let mut lane = 0;
+            while lane < 4 {
+                if lane_offset[lane] == off && (m >> lane) & 1 == 1 {
+                    t[m].0[n] = off;
+                    n += 1;
+                }
+                lane += 1;
+            }
+            off += 1;
+        }
+        t[m].1 = n;
+        m += 1;
+    }
+    t
+};
+
+/// [`super::gather::rates_chunk`] compiled for AVX2.
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[target_feature(enable = "avx2")]
+pub(super) unsafe fn rates_chunk<K: Kernel, const X: bool>(
+    kernel: &K,
+    c: &PairConstants,
+    v: &ForceInputs<'_>,
+    first: usize,
+    acc: &mut [Vec2],
+    drho: &mut [f64],
+    mu_max: &mut [f64],
+) {
+    super::gather::rates_chunk::<K, V4, X>(kernel, c, v, first, acc, drho, mu_max)
+}
+
+/// The same four-lane code compiled with AVX-512VL available (32 vector registers).
+///
+/// # Safety
+/// The CPU must support AVX-512F and AVX-512VL.
+#[target_feature(enable = "avx2,avx512f,avx512vl")]
+pub(super) unsafe fn rates_chunk_avx512<K: Kernel, const X: bool>(
+    kernel: &K,
+    c: &PairConstants,
+    v: &ForceInputs<'_>,
+    first: usize,
+    acc: &mut [Vec2],
+    drho: &mut [f64],
+    mu_max: &mut [f64],
+) {
+    super::gather::rates_chunk::<K, V4, X>(kernel, c, v, first, acc, drho, mu_max)
+}

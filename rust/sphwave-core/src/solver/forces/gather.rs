@@ -1,0 +1,176 @@
+//! The gather of the force pass: each particle collects the indices of its neighbours
+//! inside the support into a stack buffer and hands them to the pair terms four at a time
+//! (one neighbour per lane), then sums its lanes in a fixed order.
+
+use super::pair_terms::{self, Own, Sums};
+use super::simd::Lane4;
+use super::{ForceInputs, PairConstants, BUF, LANES};
+use crate::kernel::Kernel;
+use crate::particles::Kind;
+use crate::Vec2;
+
+/// Rates of particles `first..first + acc.len()`.
+#[inline(always)]
+pub(super) fn rates_chunk<K: Kernel, V: Lane4, const X: bool>(
+    kernel: &K,
+    c: &PairConstants,
+    v: &ForceInputs<'_>,
+    first: usize,
+    acc: &mut [Vec2],
+    drho: &mut [f64],
+    mu_max: &mut [f64],
+) {
+    // every field cut to the length of the positions: one bounds check per neighbour index
+    // then covers all of its fields (a shorter field panics here, not mid-loop)
+    let view = v.cut();
+    let v = &view;
+    let support2 = kernel.support() * kernel.support();
+    // particles of one cell share their candidate ranges
+    let mut cell = u32::MAX;
+    let mut ranges = [(0usize, 0usize); 3];
+    for (k, ((a, d), m)) in acc
+        .iter_mut()
+        .zip(drho.iter_mut())
+        .zip(mu_max.iter_mut())
+        .enumerate()
+    {
+        let i = first + k;
+        if v.grid.cell[i] != cell {
+            cell = v.grid.cell[i];
+            ranges = v.grid.neighbour_ranges(cell);
+        }
+        let (ai, di, mi) = particle_rates::<K, V, X>(kernel, c, v, i, &ranges, support2);
+        *a = ai;
+        *d = di;
+        *m = mi;
+    }
+}
+
+/// Rates of particle `i`: compacts the indices of its neighbours inside the support (for a
+/// boundary particle, its fluid neighbours only) into a stack buffer, evaluating the pair
+/// terms each time the buffer fills and at the end; the tail is padded to whole lanes with
+/// `i` itself, whose pair terms vanish exactly.
+#[inline(always)]
+fn particle_rates<K: Kernel, V: Lane4, const X: bool>(
+    kernel: &K,
+    c: &PairConstants,
+    v: &ForceInputs<'_>,
+    i: usize,
+    ranges: &[(usize, usize); 3],
+    support2: f64,
+) -> (Vec2, f64, f64) {
+    let fluid = v.particles.kind[i] == Kind::Fluid;
+    let (ri, vi) = (v.particles.pos[i], v.particles.vel[i]);
+    let own = Own {
+        x: V::splat(ri.x),
+        z: V::splat(ri.y),
+        vx: V::splat(vi.x),
+        vz: V::splat(vi.y),
+        rho: V::splat(v.particles.rho[i]),
+        pr: V::splat(v.p_over_rho2[i]),
+        c: V::splat(v.sound[i]),
+    };
+    let zero = V::splat(0.0);
+    let mut s = Sums {
+        ax: zero,
+        az: zero,
+        drho: zero,
+        mu: zero,
+        ddt: zero,
+    };
+    let mut idx = [0u32; BUF];
+    let mut cnt = 0usize;
+    for &(a, b) in ranges {
+        let mut j = a;
+        if fluid {
+            while j + 4 <= b {
+                if cnt + 4 > BUF {
+                    flush::<K, V, X>(kernel, c, v, &own, fluid, &mut idx, &mut cnt, &mut s);
+                }
+                cnt = V::compact4(
+                    &v.particles.pos[j..j + 4],
+                    j,
+                    i,
+                    ri,
+                    support2,
+                    &mut idx,
+                    cnt,
+                );
+                j += 4;
+            }
+        }
+        for (j, pj) in (j..b).zip(v.particles.pos[j..b].iter()) {
+            if cnt == BUF {
+                flush::<K, V, X>(kernel, c, v, &own, fluid, &mut idx, &mut cnt, &mut s);
+            }
+            let dx = ri.x - pj.x;
+            let dz = ri.y - pj.y;
+            let r2 = dx * dx + dz * dz;
+            idx[cnt & (BUF - 1)] = j as u32;
+            cnt += usize::from(
+                r2 < support2 && j != i && (fluid || v.particles.kind[j] == Kind::Fluid),
+            );
+        }
+    }
+    if cnt > 0 {
+        let end = cnt.next_multiple_of(LANES);
+        idx[cnt..end].fill(i as u32);
+        eval_block::<K, V, X>(kernel, c, v, &own, fluid, &idx[..end], &mut s);
+    }
+    let sum = |x: V| {
+        let x = x.to_array();
+        (x[0] + x[1]) + (x[2] + x[3])
+    };
+    let mu = s.mu.to_array();
+    let mx = |a: f64, b: f64| if b > a { b } else { a };
+    let mu = mx(mx(mu[0], mu[1]), mx(mu[2], mu[3]));
+    if fluid {
+        let drho = if X && c.diffusion.is_on() {
+            sum(s.drho) + c.diffusion.coef * sum(s.ddt)
+        } else {
+            sum(s.drho)
+        };
+        (Vec2::new(sum(s.ax), sum(s.az) - c.gravity), drho, mu)
+    } else {
+        (Vec2::zeros(), sum(s.drho), mu)
+    }
+}
+
+/// Evaluates the whole lanes buffered so far and keeps the rest at the front: entry n of the
+/// particle's neighbour sequence always lands in lane n % LANES, wherever flushes fall.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn flush<K: Kernel, V: Lane4, const X: bool>(
+    kernel: &K,
+    c: &PairConstants,
+    v: &ForceInputs<'_>,
+    own: &Own<V>,
+    fluid: bool,
+    idx: &mut [u32; BUF],
+    cnt: &mut usize,
+    s: &mut Sums<V>,
+) {
+    let full = *cnt / LANES * LANES;
+    eval_block::<K, V, X>(kernel, c, v, own, fluid, &idx[..full], s);
+    idx.copy_within(full..*cnt, 0);
+    *cnt -= full;
+}
+
+#[inline(always)]
+fn eval_block<K: Kernel, V: Lane4, const X: bool>(
+    kernel: &K,
+    c: &PairConstants,
+    v: &ForceInputs<'_>,
+    own: &Own<V>,
+    fluid: bool,
+    idx: &[u32],
+    s: &mut Sums<V>,
+) {
+    for js in idx.chunks_exact(LANES) {
+        if fluid {
+            pair_terms::fluid_lanes::<K, V, X>(kernel, c, v, own, js, s);
+        } else {
+            pair_terms::boundary_lanes(kernel, c, v, own, js, s);
+        }
+    }
+}

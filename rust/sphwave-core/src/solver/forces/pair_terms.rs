@@ -1,0 +1,126 @@
+//! The pair terms of the force pass, four neighbours at a time (one per lane): continuity,
+//! momentum with the artificial viscosity, the viscous time-step term and the density
+//! diffusion summand (docs/formulation.md, "Continuity", "Momentum", "Artificial
+//! viscosity", "Density diffusion"; Monaghan 1992; Molteni & Colagrossi 2009).
+
+use super::simd::Lane4;
+use super::{ForceInputs, PairConstants};
+use crate::kernel::Kernel;
+use crate::particles::Kind;
+
+/// The state of the particle whose sums are being gathered, in every lane.
+#[derive(Clone, Copy)]
+pub(super) struct Own<V> {
+    pub(super) x: V,
+    pub(super) z: V,
+    pub(super) vx: V,
+    pub(super) vz: V,
+    pub(super) rho: V,
+    pub(super) pr: V,
+    pub(super) c: V,
+}
+
+/// Per-lane partial sums of one particle.
+#[derive(Clone, Copy)]
+pub(super) struct Sums<V> {
+    pub(super) ax: V,
+    pub(super) az: V,
+    pub(super) drho: V,
+    pub(super) mu: V,
+    /// Density diffusion sum (options only).
+    pub(super) ddt: V,
+}
+
+/// Pair terms of a fluid particle with LANES neighbours, one per lane.
+///
+/// One division per pair: with r_c = max(r, h), e = r^2 + eta^2 and s = rho_i + rho_j,
+/// inv = 1 / (r_c e s) gives 1/r = e s inv (needed for r >= h only), mu = h v.r / e =
+/// h v.r r_c s inv and Pi = -alpha cbar mu / rhobar = -alpha (c_i + c_j) h v.r r_c inv.
+/// With the options (`X`), alpha is alpha_b for boundary neighbours, and the density
+/// diffusion summand uses V_j = 2 m_j / s = 2 m_j r_c e inv.
+#[inline(always)]
+pub(super) fn fluid_lanes<K: Kernel, V: Lane4, const X: bool>(
+    kernel: &K,
+    c: &PairConstants,
+    v: &ForceInputs<'_>,
+    own: &Own<V>,
+    js: &[u32],
+    s: &mut Sums<V>,
+) {
+    let j = |k: usize| js[k] as usize;
+    let xj = V::from_fn(|k| v.particles.pos[j(k)].x);
+    let zj = V::from_fn(|k| v.particles.pos[j(k)].y);
+    let vxj = V::from_fn(|k| v.particles.vel[j(k)].x);
+    let vzj = V::from_fn(|k| v.particles.vel[j(k)].y);
+    let mj = V::from_fn(|k| v.particles.mass[j(k)]);
+    let rhoj = V::from_fn(|k| v.particles.rho[j(k)]);
+    let prj = V::from_fn(|k| v.p_over_rho2[j(k)]);
+    let cj = V::from_fn(|k| v.sound[j(k)]);
+    let h = V::splat(c.h);
+    let zero = V::splat(0.0);
+    let dx = own.x - xj;
+    let dz = own.z - zj;
+    let r2 = dx * dx + dz * dz;
+    let r = r2.sqrt();
+    let r_c = h.lt_select(r, r, h);
+    let e = r2 + V::splat(c.eta2);
+    let rsum = own.rho + rhoj;
+    let inv = V::splat(1.0) / (r_c * e * rsum);
+    let f = kernel.grad_factor_lanes(r, e * rsum * inv);
+    let dvx = own.vx - vxj;
+    let dvz = own.vz - vzj;
+    let vdotr = dvx * dx + dvz * dz;
+    s.drho = s.drho + mj * vdotr * f;
+    let hv = h * vdotr;
+    let mu = (hv * (r_c * rsum * inv)).abs();
+    s.mu = s.mu.lt_select(mu, mu, s.mu);
+    let coef = if X {
+        // 1 for a fluid neighbour, 0 for a boundary one
+        let fl = V::from_fn(|k| f64::from(u8::from(v.particles.kind[j(k)] == Kind::Fluid)));
+        let d = &c.diffusion;
+        let grad = V::splat(d.grad_a) + V::splat(d.grad_b) * rsum;
+        let dynamic = (rhoj - own.rho) - grad * dz;
+        let two_vol = V::splat(2.0) * mj * (r_c * e * inv);
+        s.ddt = s.ddt + fl * dynamic * f * two_vol;
+        V::splat(-c.alpha_boundary) - fl * V::splat(c.alpha - c.alpha_boundary)
+    } else {
+        V::splat(-c.alpha)
+    };
+    let visc_raw = coef * (own.c + cj) * hv * (r_c * inv);
+    let visc = vdotr.lt_select(zero, visc_raw, zero);
+    let sc = mj * (own.pr + prj + visc) * f;
+    s.ax = s.ax - sc * dx;
+    s.az = s.az - sc * dz;
+}
+
+/// Continuity and the viscous time-step term of a boundary particle with LANES fluid
+/// neighbours; one division per pair, inv = 1 / (r_c e) (see [`fluid_lanes`]).
+#[inline(always)]
+pub(super) fn boundary_lanes<K: Kernel, V: Lane4>(
+    kernel: &K,
+    c: &PairConstants,
+    v: &ForceInputs<'_>,
+    own: &Own<V>,
+    js: &[u32],
+    s: &mut Sums<V>,
+) {
+    let j = |k: usize| js[k] as usize;
+    let xj = V::from_fn(|k| v.particles.pos[j(k)].x);
+    let zj = V::from_fn(|k| v.particles.pos[j(k)].y);
+    let vxj = V::from_fn(|k| v.particles.vel[j(k)].x);
+    let vzj = V::from_fn(|k| v.particles.vel[j(k)].y);
+    let mj = V::from_fn(|k| v.particles.mass[j(k)]);
+    let h = V::splat(c.h);
+    let dx = own.x - xj;
+    let dz = own.z - zj;
+    let r2 = dx * dx + dz * dz;
+    let r = r2.sqrt();
+    let r_c = h.lt_select(r, r, h);
+    let e = r2 + V::splat(c.eta2);
+    let inv = V::splat(1.0) / (r_c * e);
+    let f = kernel.grad_factor_lanes(r, e * inv);
+    let vdotr = (own.vx - vxj) * dx + (own.vz - vzj) * dz;
+    s.drho = s.drho + mj * vdotr * f;
+    let mu = (h * vdotr * (r_c * inv)).abs();
+    s.mu = s.mu.lt_select(mu, mu, s.mu);
+}

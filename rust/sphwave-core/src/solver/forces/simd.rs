@@ -1,0 +1,125 @@
+//! The lanes of the force pass and the instruction set they run on: [`Lane4`] (four f64 that
+//! load from the particle arrays and compact neighbour indices), its plain build on
+//! [`F4`] and the AVX2 build of `super::avx2`, and the choice between them at run time. All
+//! builds give the same bits (see [`crate::lanes`]).
+
+use super::gather::rates_chunk;
+use super::{ForceInputs, PairConstants, BUF};
+use crate::kernel::Kernel;
+use crate::lanes::{Lanes, F4};
+use crate::Vec2;
+
+/// Instruction sets the pass can run on (all give the same bits).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Simd {
+    /// x86-64 baseline (SSE2) or any other architecture.
+    Baseline,
+    /// AVX2.
+    Avx2,
+    /// AVX2 code with AVX-512F/VL available (twice the vector registers).
+    Avx512,
+}
+
+/// The instruction set the force pass uses: the best this CPU has, unless the environment
+/// variable `SPHWAVE_SIMD` (read once) asks for `baseline` or `avx2` (for comparisons).
+pub fn simd_level() -> Simd {
+    static LEVEL: std::sync::OnceLock<Simd> = std::sync::OnceLock::new();
+    *LEVEL.get_or_init(|| {
+        let best = best_simd();
+        let wish = std::env::var("SPHWAVE_SIMD").unwrap_or_default();
+        match wish.to_ascii_lowercase().as_str() {
+            "baseline" => Simd::Baseline,
+            "avx2" if best != Simd::Baseline => Simd::Avx2,
+            _ => best,
+        }
+    })
+}
+
+/// The best instruction set of this CPU.
+pub(super) fn best_simd() -> Simd {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f")
+            && std::arch::is_x86_feature_detected!("avx512vl")
+            && std::arch::is_x86_feature_detected!("avx2")
+        {
+            return Simd::Avx512;
+        }
+        if std::arch::is_x86_feature_detected!("avx2") {
+            return Simd::Avx2;
+        }
+    }
+    Simd::Baseline
+}
+
+/// Four lanes that can be loaded from the particle arrays.
+pub(super) trait Lane4: Lanes {
+    /// Lanes from a function of the lane index.
+    fn from_fn(f: impl FnMut(usize) -> f64) -> Self;
+    /// The four lanes.
+    fn to_array(self) -> [f64; 4];
+    /// Appends to `idx[cnt..]` the indices `j0..j0 + 4` of the four candidates `pos` that lie
+    /// within the support of particle `i` at `ri`, in order, `i` itself left out (its pair
+    /// terms vanish); returns the new count. `cnt + 4 <= BUF`.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn compact4(
+        pos: &[Vec2],
+        j0: usize,
+        i: usize,
+        ri: Vec2,
+        support2: f64,
+        idx: &mut [u32; BUF],
+        mut cnt: usize,
+    ) -> usize {
+        for (j, pj) in (j0..).zip(pos.iter().take(4)) {
+            let dx = ri.x - pj.x;
+            let dz = ri.y - pj.y;
+            let r2 = dx * dx + dz * dz;
+            idx[cnt & (BUF - 1)] = j as u32;
+            cnt += usize::from(r2 < support2 && j != i);
+        }
+        cnt
+    }
+}
+
+impl Lane4 for F4 {
+    #[inline(always)]
+    fn from_fn(f: impl FnMut(usize) -> f64) -> Self {
+        F4::from_fn(f)
+    }
+    #[inline(always)]
+    fn to_array(self) -> [f64; 4] {
+        self.0
+    }
+}
+
+/// Rates of particles `first..first + acc.len()` on the instruction set `level` (see
+/// [`rates_chunk`]).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(super) fn rates_chunk_on<K: Kernel, const X: bool>(
+    level: Simd,
+    kernel: &K,
+    c: &PairConstants,
+    v: &ForceInputs<'_>,
+    first: usize,
+    acc: &mut [Vec2],
+    drho: &mut [f64],
+    mu_max: &mut [f64],
+) {
+    #[cfg(target_arch = "x86_64")]
+    if level == Simd::Avx512 {
+        // SAFETY: the CPU supports AVX-512F/VL (checked at run time by `simd_level`).
+        unsafe { super::avx2::rates_chunk_avx512::<K, X>(kernel, c, v, first, acc, drho, mu_max) };
+        return;
+    }
+    #[cfg(target_arch = "x86_64")]
+    if level == Simd::Avx2 {
+        // SAFETY: the CPU supports AVX2 (checked at run time by `simd_level`).
+        unsafe { super::avx2::rates_chunk::<K, X>(kernel, c, v, first, acc, drho, mu_max) };
+        return;
+    }
+    let _ = level; // one build only off x86-64
+    rates_chunk::<K, F4, X>(kernel, c, v, first, acc, drho, mu_max);
+}

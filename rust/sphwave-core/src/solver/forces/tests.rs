@@ -1,0 +1,366 @@
+use super::gather::rates_chunk;
+use super::simd::best_simd;
+use super::*;
+use crate::eos::Tait;
+use crate::kernel::{CubicSpline, WendlandC2};
+use crate::lanes::F4;
+use crate::params::Domain;
+use crate::particles::Kind;
+
+struct Cluster {
+    pos: Vec<Vec2>,
+    vel: Vec<Vec2>,
+    rho: Vec<f64>,
+    mass: Vec<f64>,
+    kind: Vec<Kind>,
+    grid: CellGrid,
+    /// Motion groups and rest positions (unused by the pass).
+    group: Vec<u32>,
+    origin: Vec<Vec2>,
+}
+
+impl Cluster {
+    fn particles(&self) -> ParticleView<'_> {
+        ParticleView {
+            pos: &self.pos,
+            vel: &self.vel,
+            rho: &self.rho,
+            mass: &self.mass,
+            kind: &self.kind,
+            group: &self.group,
+            origin: &self.origin,
+        }
+    }
+}
+
+/// A jittered lattice of fluid particles with random velocities and densities, sorted.
+fn cluster(dp: f64, h: f64) -> Cluster {
+    let mut seed = 12345u64;
+    let mut rnd = || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    let (mut pos, mut vel, mut rho) = (Vec::new(), Vec::new(), Vec::new());
+    for i in 0..15 {
+        for j in 0..15 {
+            pos.push(Vec2::new(
+                (i as f64 + 0.3 * rnd()) * dp,
+                (j as f64 + 0.3 * rnd()) * dp,
+            ));
+            vel.push(Vec2::new(rnd(), rnd()));
+            rho.push(1000.0 + 10.0 * rnd());
+        }
+    }
+    let n = pos.len();
+    let domain = Domain {
+        x_min: -dp,
+        x_max: 16.0 * dp,
+        z_min: -dp,
+        z_max: 16.0 * dp,
+    };
+    let mut grid = CellGrid::new(&domain, 2.0 * h);
+    grid.build(&pos, &vec![false; n]);
+    let perm = grid.perm.clone();
+    let take = |v: &Vec<Vec2>| perm.iter().map(|&k| v[k as usize]).collect::<Vec<_>>();
+    Cluster {
+        origin: take(&pos),
+        pos: take(&pos),
+        vel: take(&vel),
+        rho: perm.iter().map(|&k| rho[k as usize]).collect(),
+        mass: vec![1000.0 * dp * dp; n],
+        kind: vec![Kind::Fluid; n],
+        grid,
+        group: vec![0; n],
+    }
+}
+
+fn rates_of<K: Kernel>(c: &Cluster, h: f64, alpha: f64) -> Rates {
+    let tait = Tait::new(1000.0, 7.0, 20.0);
+    let n = c.pos.len();
+    let pr: Vec<f64> = c.rho.iter().map(|&r| tait.pressure(r) / (r * r)).collect();
+    let cs: Vec<f64> = c.rho.iter().map(|&r| tait.sound_speed(r)).collect();
+    let view = view_of(c, &pr, &cs);
+    let consts = PairConstants::plain(h, alpha, 0.0);
+    let mut out = Rates::default();
+    out.resize(n);
+    compute_rates(K::new(h), consts, view, n, &mut out);
+    out
+}
+
+fn view_of<'a>(c: &'a Cluster, pr: &'a [f64], cs: &'a [f64]) -> ForceInputs<'a> {
+    ForceInputs {
+        particles: c.particles(),
+        p_over_rho2: pr,
+        sound: cs,
+        grid: &c.grid,
+    }
+}
+
+fn eos_of(c: &Cluster) -> (Vec<f64>, Vec<f64>) {
+    let tait = Tait::new(1000.0, 7.0, 20.0);
+    (
+        c.rho.iter().map(|&r| tait.pressure(r) / (r * r)).collect(),
+        c.rho.iter().map(|&r| tait.sound_speed(r)).collect(),
+    )
+}
+
+/// The vectorised pass (one division per pair, lane-wise sums) agrees with the plain
+/// scalar formulas to round-off, fluid and boundary particles alike.
+#[test]
+fn vectorised_pass_matches_the_scalar_reference() {
+    let (dp, h) = (0.01, 0.013);
+    let mut c = cluster(dp, h);
+    for (k, kind) in c.kind.iter_mut().enumerate() {
+        if k % 5 == 0 {
+            *kind = Kind::Fixed;
+        }
+    }
+    let (pr, cs) = eos_of(&c);
+    let n = c.pos.len();
+    fn check<K: Kernel>(c: &Cluster, view: ForceInputs<'_>, consts: PairConstants, n: usize) {
+        let h = consts.h;
+        let (mut fast, mut slow) = (Rates::default(), Rates::default());
+        fast.resize(n);
+        slow.resize(n);
+        compute_rates(K::new(h), consts, view, n, &mut fast);
+        reference::compute_rates(K::new(h), consts, view, n, &mut slow);
+        let a_scale = slow.acc.iter().map(|a| a.norm()).fold(0.0, f64::max);
+        let d_scale = slow.drho.iter().map(|d| d.abs()).fold(0.0, f64::max);
+        let m_scale = slow.mu_max.iter().copied().fold(0.0, f64::max);
+        assert!(a_scale > 0.0 && d_scale > 0.0 && m_scale > 0.0);
+        for i in 0..n {
+            let what = format!("particle {i} ({:?})", c.kind[i]);
+            assert!(
+                (fast.acc[i] - slow.acc[i]).norm() <= 1e-12 * a_scale,
+                "{what}: acc {:?} vs {:?}",
+                fast.acc[i],
+                slow.acc[i]
+            );
+            assert!(
+                (fast.drho[i] - slow.drho[i]).abs() <= 1e-12 * d_scale,
+                "{what}: drho {} vs {}",
+                fast.drho[i],
+                slow.drho[i]
+            );
+            assert!(
+                (fast.mu_max[i] - slow.mu_max[i]).abs() <= 1e-12 * m_scale,
+                "{what}: mu {} vs {}",
+                fast.mu_max[i],
+                slow.mu_max[i]
+            );
+        }
+    }
+    for consts in [PairConstants::plain(h, 0.1, 9.81), with_options(h)] {
+        check::<CubicSpline>(&c, view_of(&c, &pr, &cs), consts, n);
+        check::<WendlandC2>(&c, view_of(&c, &pr, &cs), consts, n);
+    }
+}
+
+/// Both options on: boundary pairs with a third of alpha, delta = 0.1.
+fn with_options(h: f64) -> PairConstants {
+    PairConstants {
+        alpha_boundary: 0.03,
+        diffusion: DensityDiffusion::new(0.1, h, 20.0, 1000.0, 7.0, 9.81),
+        ..PairConstants::plain(h, 0.1, 9.81)
+    }
+}
+
+/// The density diffusion moves density between fluid particles without creating any:
+/// sum_i m_i D_i = 0; and it smooths: the densest particle loses density to its
+/// neighbours. Boundary particles take no part.
+#[test]
+fn density_diffusion_conserves_and_smooths() {
+    let (dp, h) = (0.01, 0.013);
+    let mut c = cluster(dp, h);
+    c.kind[7] = Kind::Fixed;
+    let (pr, cs) = eos_of(&c);
+    let n = c.pos.len();
+    let plain = PairConstants::plain(h, 0.1, 0.0);
+    let diffusing = PairConstants {
+        diffusion: DensityDiffusion::new(0.1, h, 20.0, 1000.0, 7.0, 0.0),
+        ..plain
+    };
+    let (mut a, mut b) = (Rates::default(), Rates::default());
+    a.resize(n);
+    b.resize(n);
+    compute_rates(CubicSpline::new(h), plain, view_of(&c, &pr, &cs), n, &mut a);
+    compute_rates(
+        CubicSpline::new(h),
+        diffusing,
+        view_of(&c, &pr, &cs),
+        n,
+        &mut b,
+    );
+    let d: Vec<f64> = (0..n).map(|i| b.drho[i] - a.drho[i]).collect();
+    let net: f64 = (0..n).map(|i| c.mass[i] * d[i]).sum();
+    let scale: f64 = (0..n).map(|i| (c.mass[i] * d[i]).abs()).sum();
+    assert!(scale > 0.0);
+    assert!(net.abs() < 1e-12 * scale, "net {net} vs scale {scale}");
+    assert_eq!(d[7], 0.0, "a boundary particle gets no diffusion");
+    let densest = (0..n)
+        .filter(|&i| c.kind[i] == Kind::Fluid)
+        .max_by(|&i, &j| c.rho[i].total_cmp(&c.rho[j]))
+        .unwrap_or(0);
+    assert!(d[densest] < 0.0, "the densest particle loses density");
+    assert_eq!(a.acc, b.acc, "the diffusion touches density only");
+}
+
+/// More neighbours than one buffer holds (a compressed clump): the flush keeps every
+/// pair, against the scalar reference.
+#[test]
+fn buffer_flush_keeps_every_neighbour() {
+    let (dp, h) = (0.004, 0.013);
+    let c = cluster(dp, h);
+    let (pr, cs) = eos_of(&c);
+    let n = c.pos.len();
+    let consts = PairConstants::plain(h, 0.1, 0.0);
+    let view = view_of(&c, &pr, &cs);
+    let (mut fast, mut slow) = (Rates::default(), Rates::default());
+    fast.resize(n);
+    slow.resize(n);
+    compute_rates(CubicSpline::new(h), consts, view, n, &mut fast);
+    reference::compute_rates(CubicSpline::new(h), consts, view, n, &mut slow);
+    let scale = slow.drho.iter().map(|d| d.abs()).fold(0.0, f64::max);
+    for i in 0..n {
+        assert!((fast.drho[i] - slow.drho[i]).abs() <= 1e-12 * scale);
+    }
+}
+
+/// The AVX2 build and the baseline build give the same bits.
+#[cfg(target_arch = "x86_64")]
+#[test]
+fn instruction_sets_agree_bit_for_bit() {
+    if !std::arch::is_x86_feature_detected!("avx2") {
+        return;
+    }
+    let (dp, h) = (0.01, 0.013);
+    let mut c = cluster(dp, h);
+    c.kind[3] = Kind::Fixed;
+    let (pr, cs) = eos_of(&c);
+    let view = view_of(&c, &pr, &cs);
+    let n = c.pos.len();
+    for consts in [PairConstants::plain(h, 0.1, 9.81), with_options(h)] {
+        if consts.extended() {
+            same_bits::<true>(&view, consts, n);
+        } else {
+            same_bits::<false>(&view, consts, n);
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+fn same_bits<const X: bool>(view: &ForceInputs<'_>, consts: PairConstants, n: usize) {
+    let k = CubicSpline::new(consts.h);
+    let view = *view;
+    let (mut a1, mut d1, mut m1) = (vec![Vec2::zeros(); n], vec![0.0; n], vec![0.0; n]);
+    let (mut a2, mut d2, mut m2) = (a1.clone(), d1.clone(), m1.clone());
+    rates_chunk::<CubicSpline, F4, X>(&k, &consts, &view, 0, &mut a1, &mut d1, &mut m1);
+    // SAFETY: AVX2 support checked by the caller.
+    unsafe { avx2::rates_chunk::<_, X>(&k, &consts, &view, 0, &mut a2, &mut d2, &mut m2) };
+    let (mut a3, mut d3, mut m3) = (a1.clone(), d1.clone(), m1.clone());
+    if best_simd() == Simd::Avx512 {
+        // SAFETY: AVX-512F/VL support checked.
+        unsafe {
+            avx2::rates_chunk_avx512::<_, X>(&k, &consts, &view, 0, &mut a3, &mut d3, &mut m3)
+        };
+    } else {
+        (a3, d3, m3) = (a2.clone(), d2.clone(), m2.clone());
+    }
+    for i in 0..n {
+        assert_eq!(a1[i].x.to_bits(), a3[i].x.to_bits());
+        assert_eq!(d1[i].to_bits(), d3[i].to_bits());
+        assert_eq!(m1[i].to_bits(), m3[i].to_bits());
+        assert_eq!(a1[i].x.to_bits(), a2[i].x.to_bits());
+        assert_eq!(a1[i].y.to_bits(), a2[i].y.to_bits());
+        assert_eq!(d1[i].to_bits(), d2[i].to_bits());
+        assert_eq!(m1[i].to_bits(), m2[i].to_bits());
+    }
+}
+
+/// Pairwise antisymmetric forces: total momentum change is zero, with viscosity too.
+#[test]
+fn momentum_is_conserved_pairwise() {
+    let (dp, h) = (0.01, 0.013);
+    let c = cluster(dp, h);
+    for alpha in [0.0, 0.1] {
+        for r in [
+            rates_of::<CubicSpline>(&c, h, alpha),
+            rates_of::<WendlandC2>(&c, h, alpha),
+        ] {
+            let total: Vec2 = r.acc.iter().zip(&c.mass).map(|(a, m)| a * *m).sum();
+            let scale: f64 = r.acc.iter().zip(&c.mass).map(|(a, m)| a.norm() * m).sum();
+            assert!(scale > 0.0);
+            assert!(
+                total.norm() < 1e-12 * scale,
+                "net force {total:?} vs scale {scale}"
+            );
+        }
+    }
+}
+
+/// Continuity against a direct double loop over all pairs.
+#[test]
+fn continuity_matches_a_brute_force_sum() {
+    let (dp, h) = (0.01, 0.013);
+    let c = cluster(dp, h);
+    let r = rates_of::<CubicSpline>(&c, h, 0.0);
+    let k = CubicSpline::new(h);
+    for i in 0..c.pos.len() {
+        let mut d = 0.0;
+        for j in 0..c.pos.len() {
+            let dx = c.pos[i] - c.pos[j];
+            let f = k.grad_factor(dx.norm());
+            d += c.mass[j] * (c.vel[i] - c.vel[j]).dot(&dx) * f;
+        }
+        assert!(
+            (d - r.drho[i]).abs() < 1e-9 * (1.0 + d.abs()),
+            "{i}: {d} vs {}",
+            r.drho[i]
+        );
+    }
+}
+
+/// Two particles approaching each other: density rises, they push apart, viscosity adds.
+#[test]
+fn approaching_pair_compresses_and_repels() {
+    let (dp, h) = (0.01, 0.013);
+    let domain = Domain {
+        x_min: -0.1,
+        x_max: 0.1,
+        z_min: -0.1,
+        z_max: 0.1,
+    };
+    let pos = vec![Vec2::new(0.0, 0.0), Vec2::new(dp, 0.0)];
+    let mut grid = CellGrid::new(&domain, 2.0 * h);
+    grid.build(&pos, &[false, false]);
+    let c = Cluster {
+        pos: grid.perm.iter().map(|&k| pos[k as usize]).collect(),
+        vel: vec![Vec2::new(0.5, 0.0), Vec2::new(-0.5, 0.0)],
+        rho: vec![1001.0; 2],
+        mass: vec![0.1; 2],
+        kind: vec![Kind::Fluid; 2],
+        grid,
+        group: vec![0; 2],
+        origin: pos.clone(),
+    };
+    // make velocities point at each other whatever the sorted order
+    let mut c = c;
+    if c.pos[0].x > c.pos[1].x {
+        c.vel.swap(0, 1);
+    }
+    let no_visc = rates_of::<CubicSpline>(&c, h, 0.0);
+    let visc = rates_of::<CubicSpline>(&c, h, 0.1);
+    assert!(no_visc.drho[0] > 0.0 && no_visc.drho[1] > 0.0);
+    let left = if c.pos[0].x < c.pos[1].x { 0 } else { 1 };
+    assert!(
+        no_visc.acc[left].x < 0.0,
+        "pressure pushes the left one left"
+    );
+    assert!(
+        visc.acc[left].x < no_visc.acc[left].x,
+        "viscosity resists approach"
+    );
+    assert!(no_visc.mu_max[0] > 0.0);
+}
