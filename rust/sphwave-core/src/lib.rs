@@ -1,11 +1,14 @@
 //! # sphwave-core
 //!
 //! The weakly compressible SPH (WCSPH) engine of the sphwave numerical wave tank, in 2D
-//! (the x-z plane, gravity along -z). Formulation: `shared/design/physics.md`, after
+//! (the x-z plane, gravity along -z). Formulation: `docs/formulation.md`, after
 //! Ghadimi, Abtahi & Dashtimanesh (2012) with their typos corrected, and the DualSPHysics
 //! choices of Crespo et al. (2007, 2015) for boundaries and time stepping.
 //!
 //! Layout, one concept per module:
+//! - [`params`]: every setting's default, range and unit (the one source of them), the
+//!   solver parameters and the health limits;
+//! - [`particles`]: the particle state as a struct of arrays and its one view;
 //! - [`kernel`]: cubic spline (Monaghan & Lattanzio 1985) and Wendland C2 smoothing kernels;
 //! - [`eos`]: the Tait equation of state;
 //! - [`neighbours`]: the cell-linked list with particles sorted by cell;
@@ -14,7 +17,10 @@
 //! - [`motion`]: prescribed motions of boundary particles: the Goring (1978) piston and the
 //!   Rayleigh-type piston of Guizien & Barthelemy (2002);
 //! - [`measure`]: kernel interpolation at arbitrary points and the free-surface rule of gauges;
-//! - [`engine`]: the [`Engine`] that owns the state and runs the loop.
+//! - [`engine`]: the [`Engine`] that owns the state and runs the loop (construction, step,
+//!   state in and out, health checks, measurements);
+//! - [`state`]: the engine's complete dynamic state, for checkpoints; [`error`]: the one
+//!   error type; [`lanes`]: the SIMD-width arithmetic of the pair loops.
 //!
 //! The core never prints; it logs through the `log` crate.
 

@@ -87,41 +87,13 @@ impl Particles {
             rho: &self.rho,
             mass: &self.mass,
             kind: &self.kind,
-            group: &self.group,
-            origin: &self.origin,
         }
-    }
-
-    /// The state of the first `n` particles to write, and a view of the particles whose
-    /// position, velocity and density are `pos`, `vel` and `rho` instead (the integrator's
-    /// stored state of the step's start).
-    pub fn update_from<'a>(
-        &'a mut self,
-        n: usize,
-        pos: &'a [Vec2],
-        vel: &'a [Vec2],
-        rho: &'a [f64],
-    ) -> (StateMut<'a>, ParticleView<'a>) {
-        let state = StateMut {
-            pos: &mut self.pos[..n],
-            vel: &mut self.vel[..n],
-            rho: &mut self.rho[..n],
-        };
-        let view = ParticleView {
-            pos,
-            vel,
-            rho,
-            mass: &self.mass,
-            kind: &self.kind,
-            group: &self.group,
-            origin: &self.origin,
-        };
-        (state, view)
     }
 }
 
-/// Read-only view of the particle arrays, all of one length, in the engine's cell-sorted
-/// order: what the force pass, the Shepard filter, the integrator and the measurements read.
+/// Read-only view of the particle state, all arrays of one length, in the engine's
+/// cell-sorted order: what the force pass, the Shepard filter, the integrator and the
+/// measurements read (the motion of moving particles is [`crate::motion::Prescribed`]).
 #[derive(Debug, Clone, Copy)]
 pub struct ParticleView<'a> {
     /// Positions (m).
@@ -134,10 +106,6 @@ pub struct ParticleView<'a> {
     pub mass: &'a [f64],
     /// Kinds.
     pub kind: &'a [Kind],
-    /// Motion groups (meaningful for `Kind::Moving`).
-    pub group: &'a [u32],
-    /// Rest positions of moving particles (m).
-    pub origin: &'a [Vec2],
 }
 
 impl ParticleView<'_> {
@@ -152,8 +120,6 @@ impl ParticleView<'_> {
             rho: &self.rho[..m],
             mass: &self.mass[..m],
             kind: &self.kind[..m],
-            group: &self.group[..m],
-            origin: &self.origin[..m],
         }
     }
 }

@@ -1,4 +1,5 @@
-//! Tait equation of state (Monaghan 1994; Batchelor 1967).
+//! Tait equation of state (docs/formulation.md, "Equation of state"; Monaghan 1994;
+//! Batchelor 1967).
 //!
 //! ```text
 //! P   = B ((rho / rho0)^gamma - 1),   B = c0^2 rho0 / gamma

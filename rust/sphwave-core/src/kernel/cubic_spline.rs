@@ -1,4 +1,4 @@
-//! Cubic spline kernel of Monaghan & Lattanzio (1985), 2D.
+//! Cubic spline kernel of Monaghan & Lattanzio (1985), 2D (docs/formulation.md, "Kernels").
 //!
 //! With q = r/h and a_D = 10 / (7 pi h^2) (the paper's 10/(pi h^2) is a typo):
 //!

@@ -42,6 +42,29 @@ impl KernelKind {
     }
 }
 
+/// Evaluates `$body` with `$k` bound to the kernel `$kind` (a [`KernelKind`]) at smoothing
+/// length `$h`: the one place where the run-time choice of kernel becomes a kernel type, so
+/// that every loop in `$body` is compiled for a concrete kernel.
+///
+/// ```ignore
+/// with_kernel!(params.kernel, params.h, |k| compute_rates(k, c, inputs, n, &mut rates))
+/// ```
+macro_rules! with_kernel {
+    ($kind:expr, $h:expr, |$k:ident| $body:expr) => {
+        match $kind {
+            $crate::kernel::KernelKind::CubicSpline => {
+                let $k = <$crate::kernel::CubicSpline as $crate::kernel::Kernel>::new($h);
+                $body
+            }
+            $crate::kernel::KernelKind::WendlandC2 => {
+                let $k = <$crate::kernel::WendlandC2 as $crate::kernel::Kernel>::new($h);
+                $body
+            }
+        }
+    };
+}
+pub(crate) use with_kernel;
+
 /// A radially symmetric 2D smoothing kernel of compact support.
 pub trait Kernel: Copy + Send + Sync {
     /// Builds the kernel for smoothing length `h` (m).

@@ -1,4 +1,5 @@
-//! Wendland (1995) C2 kernel, 2D, support 2h (as in DualSPHysics).
+//! Wendland (1995) C2 kernel, 2D, support 2h, as in DualSPHysics (docs/formulation.md,
+//! "Kernels").
 //!
 //! With q = r/h and a_D = 7 / (4 pi h^2):
 //!

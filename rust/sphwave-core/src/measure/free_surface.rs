@@ -1,5 +1,5 @@
-//! Free-surface elevation at a gauge (physics.md, Measurements): along the vertical line at x,
-//! the highest z where the fluid fraction is >= 0.5.
+//! Free-surface elevation at a gauge (docs/formulation.md, "Measurements"): along the
+//! vertical line at x, the highest z where the fluid fraction is >= 0.5.
 //!
 //! The line is scanned downward from `z_max` in steps of dp/4 (finer than the kernel's
 //! variation), then the crossing is refined by bisection to 1e-6 dp. An isolated particle
@@ -8,15 +8,19 @@
 
 use rayon::prelude::*;
 
-use super::interpolate::{fraction_at, FieldView};
+use super::interpolate::fraction_at;
 use crate::kernel::Kernel;
+use crate::neighbours::CellGrid;
+use crate::particles::ParticleView;
 use crate::Vec2;
 
 /// Highest z in `[z_min[g], z_max]` on the line x = `xs[g]` with fraction >= 0.5, for every
-/// gauge g; NaN where the whole line is below 0.5 (a dry gauge).
+/// gauge g; NaN where the whole line is below 0.5 (a dry gauge). `v` must be sorted by
+/// `grid`.
 pub fn free_surface<K: Kernel>(
     kernel: K,
-    v: FieldView<'_>,
+    v: ParticleView<'_>,
+    grid: &CellGrid,
     xs: &[f64],
     z_min: &[f64],
     z_max: f64,
@@ -26,12 +30,12 @@ pub fn free_surface<K: Kernel>(
     // fluid lies inside the domain: farther than the support from it the fraction is 0, so
     // the search is clipped to the domain grown by the support (the answer is unchanged, and
     // a search asked for far outside ends at once instead of stepping for ever)
-    let d = v.grid.domain();
+    let d = grid.domain();
     let s = kernel.support();
     xs.par_iter()
         .zip(z_min.par_iter())
         .map(|(&x, &z_lo)| {
-            let f = |z: f64| fraction_at(&kernel, &v, &Vec2::new(x, z));
+            let f = |z: f64| fraction_at(&kernel, &v, grid, &Vec2::new(x, z));
             if f(z_max) >= 0.5 {
                 return z_max;
             }

@@ -1,4 +1,5 @@
-//! Kernel interpolation at arbitrary points over fluid particles (Monaghan 1992):
+//! Kernel interpolation at arbitrary points over fluid particles (docs/formulation.md,
+//! "Measurements"; Monaghan 1992, Annu. Rev. Astron. Astrophys. 30, 543-574):
 //!
 //! ```text
 //! fraction(x) = sum_j (m_j / rho_j) W(x - x_j)
@@ -13,7 +14,7 @@ use rayon::prelude::*;
 use crate::eos::Tait;
 use crate::kernel::Kernel;
 use crate::neighbours::CellGrid;
-use crate::particles::Kind;
+use crate::particles::{Kind, ParticleView};
 use crate::Vec2;
 
 /// Interpolated fields at one point.
@@ -27,60 +28,50 @@ pub struct Sample {
     pub pressure: f64,
 }
 
-/// The sorted fluid state that interpolation reads.
-#[derive(Clone, Copy)]
-pub struct FieldView<'a> {
-    /// Positions (m).
-    pub pos: &'a [Vec2],
-    /// Velocities (m/s).
-    pub vel: &'a [Vec2],
-    /// Densities (kg/m^3).
-    pub rho: &'a [f64],
-    /// Masses (kg/m).
-    pub mass: &'a [f64],
-    /// Kinds.
-    pub kind: &'a [Kind],
-    /// Equation of state for pressure.
-    pub eos: Tait,
-    /// Neighbour grid (must match the positions).
-    pub grid: &'a CellGrid,
+/// Calls `add(j, w_j)` for every fluid particle j within the support of `p`, with
+/// w_j = (m_j / rho_j) W(p - x_j), in the grid's order.
+#[inline(always)]
+fn each_fluid_neighbour<K: Kernel>(
+    kernel: &K,
+    v: &ParticleView<'_>,
+    grid: &CellGrid,
+    p: &Vec2,
+    mut add: impl FnMut(usize, f64),
+) {
+    let s2 = kernel.support() * kernel.support();
+    for (a, b) in grid.ranges_around(p) {
+        for j in a..b {
+            if v.kind[j] != Kind::Fluid {
+                continue;
+            }
+            let r2 = (p - v.pos[j]).norm_squared();
+            if r2 < s2 {
+                add(j, v.mass[j] / v.rho[j] * kernel.w(r2.sqrt()));
+            }
+        }
+    }
 }
 
 /// Fluid fraction alone at `p` (the inner loop of the free-surface search).
-pub fn fraction_at<K: Kernel>(kernel: &K, v: &FieldView<'_>, p: &Vec2) -> f64 {
-    let s2 = kernel.support() * kernel.support();
+pub fn fraction_at<K: Kernel>(kernel: &K, v: &ParticleView<'_>, grid: &CellGrid, p: &Vec2) -> f64 {
     let mut f = 0.0;
-    for (a, b) in v.grid.ranges_around(p) {
-        for j in a..b {
-            if v.kind[j] != Kind::Fluid {
-                continue;
-            }
-            let r2 = (p - v.pos[j]).norm_squared();
-            if r2 < s2 {
-                f += v.mass[j] / v.rho[j] * kernel.w(r2.sqrt());
-            }
-        }
-    }
+    each_fluid_neighbour(kernel, v, grid, p, |_, w| f += w);
     f
 }
 
-fn sample_at<K: Kernel>(kernel: &K, v: &FieldView<'_>, p: &Vec2) -> Sample {
-    let s2 = kernel.support() * kernel.support();
+fn sample_at<K: Kernel>(
+    kernel: &K,
+    v: &ParticleView<'_>,
+    eos: &Tait,
+    grid: &CellGrid,
+    p: &Vec2,
+) -> Sample {
     let (mut f, mut vel, mut pr) = (0.0, Vec2::zeros(), 0.0);
-    for (a, b) in v.grid.ranges_around(p) {
-        for j in a..b {
-            if v.kind[j] != Kind::Fluid {
-                continue;
-            }
-            let r2 = (p - v.pos[j]).norm_squared();
-            if r2 < s2 {
-                let w = v.mass[j] / v.rho[j] * kernel.w(r2.sqrt());
-                f += w;
-                vel += v.vel[j] * w;
-                pr += v.eos.pressure(v.rho[j]) * w;
-            }
-        }
-    }
+    each_fluid_neighbour(kernel, v, grid, p, |j, w| {
+        f += w;
+        vel += v.vel[j] * w;
+        pr += eos.pressure(v.rho[j]) * w;
+    });
     if f > 0.0 {
         Sample {
             fraction: f,
@@ -98,10 +89,17 @@ fn sample_at<K: Kernel>(kernel: &K, v: &FieldView<'_>, p: &Vec2) -> Sample {
 
 /// Interpolates at every point, in parallel (in blocks of at least 128 points: a point is
 /// well under a microsecond of work, too little to hand to another thread alone).
-pub fn interpolate<K: Kernel>(kernel: K, v: FieldView<'_>, points: &[Vec2]) -> Vec<Sample> {
+/// `v` must be sorted by `grid`; `eos` gives the pressure.
+pub fn interpolate<K: Kernel>(
+    kernel: K,
+    v: ParticleView<'_>,
+    eos: Tait,
+    grid: &CellGrid,
+    points: &[Vec2],
+) -> Vec<Sample> {
     points
         .par_iter()
         .with_min_len(128)
-        .map(|p| sample_at(&kernel, &v, p))
+        .map(|p| sample_at(&kernel, &v, &eos, grid, p))
         .collect()
 }

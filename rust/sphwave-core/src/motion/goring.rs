@@ -1,5 +1,5 @@
-//! Goring (1978) first-order piston law for a solitary wave (paper eq. 22-23, corrected as in
-//! physics.md).
+//! Goring (1978) first-order piston law for a solitary wave (docs/formulation.md, "Wave
+//! makers"; the paper's eq. 22-23, corrected).
 //!
 //! With k = sqrt(3H / (4 d^3)) (1/m), c = sqrt(g (d + H)), lambda = 3.8 / k:
 //!

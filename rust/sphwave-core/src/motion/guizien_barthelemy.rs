@@ -1,5 +1,6 @@
 //! Rayleigh-type piston law of Guizien & Barthelemy (2002), "Accuracy of solitary wave
-//! generation by a piston wave maker", J. Hydraulic Res. 40(3), 321-331.
+//! generation by a piston wave maker", J. Hydraulic Res. 40(3), 321-331 (docs/formulation.md,
+//! "Wave makers").
 //!
 //! The paddle follows the depth-averaged velocity of the solitary wave, dX/dt = c eta/(d + eta),
 //! as in Goring (1978), but with Rayleigh's (1876) solitary wave in place of Boussinesq's:

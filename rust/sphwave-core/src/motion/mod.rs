@@ -29,3 +29,24 @@ impl Motion for Still {
         Vec2::zeros()
     }
 }
+
+/// Where the moving boundary particles are at one instant: each particle's motion group and
+/// rest position, and the (displacement, velocity) of every group at that time.
+#[derive(Debug, Clone, Copy)]
+pub struct Prescribed<'a> {
+    /// Motion group of each particle (meaningful for `Kind::Moving`).
+    pub group: &'a [u32],
+    /// Rest position of each particle at t = 0 (m).
+    pub origin: &'a [Vec2],
+    /// (displacement (m), velocity (m/s)) of each group.
+    pub motion: &'a [(Vec2, Vec2)],
+}
+
+impl Prescribed<'_> {
+    /// Position origin_i + displacement(t) (m) and velocity (m/s) of moving particle `i`.
+    #[inline]
+    pub fn place(&self, i: usize) -> (Vec2, Vec2) {
+        let (d, u) = self.motion[self.group[i] as usize];
+        (self.origin[i] + d, u)
+    }
+}

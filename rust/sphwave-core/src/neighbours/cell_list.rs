@@ -1,4 +1,5 @@
-//! Cell-linked list (Monaghan & Lattanzio 1985; Dominguez et al. 2011 for the sorted layout).
+//! Cell-linked list (docs/formulation.md, "Neighbour search"; Monaghan & Lattanzio 1985;
+//! Dominguez et al. 2011 for the sorted layout).
 //!
 //! The domain is cut into square cells of side >= the kernel support 2h, numbered row by row
 //! (x fastest). A stable counting sort puts particles in cell order, so that the particles of
@@ -207,7 +208,7 @@ impl CellGrid {
     }
 }
 
-/// Reorders `field` by `perm` (new[k] = old[perm[k]]) using `scratch` of the same length,
+/// Reorders `field` by `perm` (`new[k] = old[perm[k]]`) using `scratch` of the same length,
 /// in parallel; no allocation once `scratch` has grown to size.
 pub fn permute<T: Copy + Send + Sync>(field: &mut Vec<T>, scratch: &mut Vec<T>, perm: &[u32]) {
     if scratch.len() != field.len() {

@@ -1,5 +1,5 @@
-//! Density diffusion, "delta-SPH" (Molteni & Colagrossi 2009), with the hydrostatic
-//! correction of Fourtakas et al. (2019): an option (off by default) that damps the
+//! Density diffusion, "delta-SPH" (docs/formulation.md, "Density diffusion"; Molteni &
+//! Colagrossi 2009), with the hydrostatic correction of Fourtakas et al. (2019): an option (off by default) that damps the
 //! particle-scale density noise of weakly compressible SPH in place of the Shepard filter.
 //!
 //! For a fluid particle i, summed over its fluid neighbours j (boundary pairs are left out,

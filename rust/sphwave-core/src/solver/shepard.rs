@@ -1,5 +1,5 @@
-//! Shepard density filter (zeroth-order kernel correction; Panizzo 2004, Crespo 2008;
-//! paper eq. 7 with its normalisation restored, physics.md):
+//! Shepard density filter (docs/formulation.md, "Density filter"; zeroth-order kernel
+//! correction, Panizzo 2004, Crespo 2008; the paper's eq. 7 with its normalisation restored):
 //!
 //! ```text
 //! rho_i <- sum_j m_j W_ij / sum_j (m_j / rho_j) W_ij
@@ -12,22 +12,24 @@ use rayon::prelude::*;
 
 use crate::kernel::Kernel;
 use crate::neighbours::CellGrid;
-use crate::particles::Kind;
-use crate::Vec2;
+use crate::particles::{Kind, ParticleView};
 
-/// Writes the filtered density of each of the first `n` particles into `out` (boundary
-/// particles keep their density).
-#[allow(clippy::too_many_arguments)]
+/// Writes the filtered density of each of the first `n` particles of `v` (sorted by `grid`)
+/// into `out` (boundary particles keep their density).
 pub fn shepard_filter<K: Kernel>(
     kernel: K,
+    v: ParticleView<'_>,
     grid: &CellGrid,
-    pos: &[Vec2],
-    rho: &[f64],
-    mass: &[f64],
-    kind: &[Kind],
     n: usize,
     out: &mut [f64],
 ) {
+    let ParticleView {
+        pos,
+        rho,
+        mass,
+        kind,
+        ..
+    } = v;
     let support2 = kernel.support() * kernel.support();
     out[..n]
         .par_iter_mut()
@@ -59,6 +61,7 @@ mod tests {
     use super::*;
     use crate::kernel::CubicSpline;
     use crate::params::Domain;
+    use crate::Vec2;
 
     fn lattice(n: usize, dp: f64) -> Vec<Vec2> {
         let mut v = Vec::new();
@@ -86,8 +89,16 @@ mod tests {
         let r: Vec<f64> = grid.perm.iter().map(|&k| rho[k as usize]).collect();
         let m = vec![1000.0 * dp * dp; n];
         let kind = vec![Kind::Fluid; n];
+        let vel = vec![Vec2::zeros(); n];
+        let view = ParticleView {
+            pos: &p,
+            vel: &vel,
+            rho: &r,
+            mass: &m,
+            kind: &kind,
+        };
         let mut out = vec![0.0; n];
-        shepard_filter(CubicSpline::new(h), &grid, &p, &r, &m, &kind, n, &mut out);
+        shepard_filter(CubicSpline::new(h), view, &grid, n, &mut out);
         let mut back = vec![0.0; n];
         for (k, &id) in grid.perm.iter().enumerate() {
             back[id as usize] = out[k];

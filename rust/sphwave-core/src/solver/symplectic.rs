@@ -1,5 +1,5 @@
-//! Symplectic position-Verlet updates (Leimkuhler et al. 1996; DualSPHysics, Crespo et al. 2015;
-//! physics.md). Predictor with the rates of step n:
+//! Symplectic position-Verlet updates (docs/formulation.md, "Time integration"; Leimkuhler
+//! et al. 1996; DualSPHysics, Crespo et al. 2015). Predictor with the rates of step n:
 //!
 //! ```text
 //! r^{n+1/2} = r^n + dt/2 v^n,  v^{n+1/2} = v^n + dt/2 F^n,  rho^{n+1/2} = rho^n + dt/2 D^n
@@ -17,75 +17,76 @@
 
 use rayon::prelude::*;
 
-use crate::particles::Kind;
+use crate::motion::Prescribed;
+use crate::particles::{Kind, ParticleView, StateMut};
 use crate::solver::Rates;
 use crate::Vec2;
 
-/// Mutable view of the sorted state that the updates write.
-pub struct StateMut<'a> {
-    /// Positions (m).
-    pub pos: &'a mut [Vec2],
-    /// Velocities (m/s).
-    pub vel: &'a mut [Vec2],
-    /// Densities (kg/m^3).
-    pub rho: &'a mut [f64],
-}
-
-/// The state at the start of the step and what the updates need besides.
-pub struct StepInputs<'a> {
-    /// r^n (m).
-    pub pos_n: &'a [Vec2],
-    /// v^n (m/s).
-    pub vel_n: &'a [Vec2],
-    /// rho^n (kg/m^3).
-    pub rho_n: &'a [f64],
-    /// Kinds.
-    pub kind: &'a [Kind],
-    /// Motion groups.
-    pub group: &'a [u32],
-    /// Rest positions of moving particles (m).
-    pub origin: &'a [Vec2],
-    /// (displacement, velocity) of each motion group at the stage's time.
-    pub motion: &'a [(Vec2, Vec2)],
-    /// Reference density, the floor of boundary densities (kg/m^3).
-    pub rho0: f64,
-}
-
 /// Predictor: advances the state by half a step with the rates of step n: writes every
-/// half-step value into `state` from the state n in `inp` (fixed boundary particles copy
-/// theirs), so that `state` may be a spare buffer as well as the state n itself.
-pub fn predictor(state: StateMut<'_>, inp: &StepInputs<'_>, rates: &Rates, dt: f64) {
+/// half-step value into `state` from the state n in `start` (fixed boundary particles copy
+/// theirs), so that `state` may be a spare buffer as well as the state n itself. Boundary
+/// densities are floored at `rho0` (kg/m^3).
+pub fn predictor(
+    state: StateMut<'_>,
+    start: ParticleView<'_>,
+    moving: Prescribed<'_>,
+    rho0: f64,
+    rates: &Rates,
+    dt: f64,
+) {
     let half = 0.5 * dt;
-    state
-        .pos
-        .par_iter_mut()
-        .zip(state.vel.par_iter_mut())
-        .zip(state.rho.par_iter_mut())
-        .enumerate()
-        .with_min_len(1024)
-        .for_each(|(i, ((r, v), rho))| match inp.kind[i] {
+    update_each(state, |i, r, v, rho| match start.kind[i] {
+        Kind::Fluid => {
+            *r = start.pos[i] + start.vel[i] * half;
+            *v = start.vel[i] + rates.acc[i] * half;
+            *rho = start.rho[i] + rates.drho[i] * half;
+        }
+        kind => {
+            *rho = (start.rho[i] + rates.drho[i] * half).max(rho0);
+            if kind == Kind::Moving {
+                (*r, *v) = moving.place(i);
+            } else {
+                *r = start.pos[i];
+                *v = start.vel[i];
+            }
+        }
+    });
+}
+
+/// Corrector: completes the step from the stored state n in `start` and the half-step rates,
+/// writing into `state`, which holds the half-step state.
+pub fn corrector(
+    state: StateMut<'_>,
+    start: ParticleView<'_>,
+    moving: Prescribed<'_>,
+    rho0: f64,
+    rates: &Rates,
+    dt: f64,
+) {
+    let half = 0.5 * dt;
+    update_each(state, |i, r, v, rho| {
+        let eps = -(rates.drho[i] / *rho) * dt;
+        let rho_new = start.rho[i] * (2.0 - eps) / (2.0 + eps);
+        match start.kind[i] {
             Kind::Fluid => {
-                *r = inp.pos_n[i] + inp.vel_n[i] * half;
-                *v = inp.vel_n[i] + rates.acc[i] * half;
-                *rho = inp.rho_n[i] + rates.drho[i] * half;
+                let v_new = start.vel[i] + rates.acc[i] * dt;
+                *r = start.pos[i] + (start.vel[i] + v_new) * half;
+                *v = v_new;
+                *rho = rho_new;
             }
             kind => {
-                *rho = (inp.rho_n[i] + rates.drho[i] * half).max(inp.rho0);
+                *rho = rho_new.max(rho0);
                 if kind == Kind::Moving {
-                    let (d, u) = inp.motion[inp.group[i] as usize];
-                    *r = inp.origin[i] + d;
-                    *v = u;
-                } else {
-                    *r = inp.pos_n[i];
-                    *v = inp.vel_n[i];
+                    (*r, *v) = moving.place(i);
                 }
             }
-        });
+        }
+    });
 }
 
-/// Corrector: completes the step from the stored state n and the half-step rates.
-pub fn corrector(state: StateMut<'_>, inp: &StepInputs<'_>, rates: &Rates, dt: f64) {
-    let half = 0.5 * dt;
+/// Runs `update(i, r_i, v_i, rho_i)` for every particle of `state`, in parallel.
+#[inline(always)]
+fn update_each(state: StateMut<'_>, update: impl Fn(usize, &mut Vec2, &mut Vec2, &mut f64) + Sync) {
     state
         .pos
         .par_iter_mut()
@@ -93,24 +94,5 @@ pub fn corrector(state: StateMut<'_>, inp: &StepInputs<'_>, rates: &Rates, dt: f
         .zip(state.rho.par_iter_mut())
         .enumerate()
         .with_min_len(1024)
-        .for_each(|(i, ((r, v), rho))| {
-            let eps = -(rates.drho[i] / *rho) * dt;
-            let rho_new = inp.rho_n[i] * (2.0 - eps) / (2.0 + eps);
-            match inp.kind[i] {
-                Kind::Fluid => {
-                    let v_new = inp.vel_n[i] + rates.acc[i] * dt;
-                    *r = inp.pos_n[i] + (inp.vel_n[i] + v_new) * half;
-                    *v = v_new;
-                    *rho = rho_new;
-                }
-                kind => {
-                    *rho = rho_new.max(inp.rho0);
-                    if kind == Kind::Moving {
-                        let (d, u) = inp.motion[inp.group[i] as usize];
-                        *r = inp.origin[i] + d;
-                        *v = u;
-                    }
-                }
-            }
-        });
+        .for_each(|(i, ((r, v), rho))| update(i, r, v, rho));
 }

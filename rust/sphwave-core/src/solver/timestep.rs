@@ -1,4 +1,5 @@
-//! Variable time step (Monaghan & Kos 1999, as in DualSPHysics; physics.md):
+//! Variable time step (docs/formulation.md, "Time step"; Monaghan & Kos 1999, J. Waterway
+//! Port Coastal Ocean Eng. 125(3), 145-154, as in DualSPHysics):
 //!
 //! ```text
 //! dt    = CFL min(dt_f, dt_cv)

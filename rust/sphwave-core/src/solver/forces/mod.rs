@@ -22,9 +22,9 @@
 //! Every particle sums its own neighbours in sorted order: no atomics, and bit-identical for
 //! any thread count.
 //!
-//! Layout: this file is the pass's interface and its split into parallel chunks; [`gather`]
-//! collects each particle's neighbours into lanes; [`pair_terms`] holds the pair formulas;
-//! [`simd`] the lanes' instruction sets and their choice at run time (the AVX2 intrinsics in
+//! Layout: this file is the pass's interface and its split into parallel chunks; `gather`
+//! collects each particle's neighbours into lanes; `pair_terms` holds the pair formulas;
+//! `simd` the lanes' instruction sets and their choice at run time (the AVX2 intrinsics in
 //! `avx2`); `reference` the plain scalar form the tests compare against.
 
 mod gather;

@@ -14,9 +14,6 @@ struct Cluster {
     mass: Vec<f64>,
     kind: Vec<Kind>,
     grid: CellGrid,
-    /// Motion groups and rest positions (unused by the pass).
-    group: Vec<u32>,
-    origin: Vec<Vec2>,
 }
 
 impl Cluster {
@@ -27,8 +24,6 @@ impl Cluster {
             rho: &self.rho,
             mass: &self.mass,
             kind: &self.kind,
-            group: &self.group,
-            origin: &self.origin,
         }
     }
 }
@@ -65,14 +60,12 @@ fn cluster(dp: f64, h: f64) -> Cluster {
     let perm = grid.perm.clone();
     let take = |v: &Vec<Vec2>| perm.iter().map(|&k| v[k as usize]).collect::<Vec<_>>();
     Cluster {
-        origin: take(&pos),
         pos: take(&pos),
         vel: take(&vel),
         rho: perm.iter().map(|&k| rho[k as usize]).collect(),
         mass: vec![1000.0 * dp * dp; n],
         kind: vec![Kind::Fluid; n],
         grid,
-        group: vec![0; n],
     }
 }
 
@@ -342,8 +335,6 @@ fn approaching_pair_compresses_and_repels() {
         mass: vec![0.1; 2],
         kind: vec![Kind::Fluid; 2],
         grid,
-        group: vec![0; 2],
-        origin: pos.clone(),
     };
     // make velocities point at each other whatever the sorted order
     let mut c = c;

@@ -1,0 +1,167 @@
+//! Construction of the [`Engine`] from the caller's particles, with every input checked
+//! before anything is allocated for the run.
+
+use std::sync::Arc;
+
+use super::Engine;
+use crate::eos::Tait;
+use crate::error::{Result, SphError};
+use crate::motion::Motion;
+use crate::neighbours::CellGrid;
+use crate::params::SolverParams;
+use crate::particles::{Kind, ParticleInit, Particles};
+use crate::solver::Rates;
+use crate::Vec2;
+
+fn check_field<T>(name: &str, v: &[T], n: usize) -> Result<()> {
+    if v.len() != n {
+        return Err(SphError::invalid(
+            name,
+            format!(
+                "has length {} but the positions have length {n}: every particle array must have the same length",
+                v.len()
+            ),
+        ));
+    }
+    Ok(())
+}
+
+pub(super) fn check_finite(name: &str, v: &[f64], positive: bool) -> Result<()> {
+    for (i, &x) in v.iter().enumerate() {
+        if !x.is_finite() {
+            return Err(SphError::invalid(
+                name,
+                format!("has a non-finite value {x} at index {i}"),
+            ));
+        }
+        if positive && x <= 0.0 {
+            return Err(SphError::invalid(
+                name,
+                format!("must be > 0, got {x} at index {i}"),
+            ));
+        }
+    }
+    Ok(())
+}
+
+impl Engine {
+    /// Builds an engine from the caller's particles, solver parameters and the motion laws of
+    /// moving boundary groups (`init.group[i]` indexes `motions`). Checks every input first.
+    pub fn new(
+        init: ParticleInit,
+        params: SolverParams,
+        motions: Vec<Box<dyn Motion>>,
+    ) -> Result<Engine> {
+        params.validate()?;
+        let n = init.pos.len();
+        if n == 0 {
+            return Err(SphError::invalid(
+                "positions",
+                "is empty: at least one particle is needed",
+            ));
+        }
+        if n > u32::MAX as usize / 2 {
+            return Err(SphError::invalid(
+                "positions",
+                format!("has {n} particles; at most {} are supported", u32::MAX / 2),
+            ));
+        }
+        check_field("velocities", &init.vel, n)?;
+        check_field("mass", &init.mass, n)?;
+        check_field("density", &init.rho, n)?;
+        check_field("kind", &init.kind, n)?;
+        check_field("group", &init.group, n)?;
+        let xs: Vec<f64> = init.pos.iter().flat_map(|p| [p.x, p.y]).collect();
+        check_finite("positions", &xs, false)?;
+        let vs: Vec<f64> = init.vel.iter().flat_map(|p| [p.x, p.y]).collect();
+        check_finite("velocities", &vs, false)?;
+        check_finite("mass", &init.mass, true)?;
+        check_finite("density", &init.rho, true)?;
+        for (i, (&k, &g)) in init.kind.iter().zip(init.group.iter()).enumerate() {
+            if k == Kind::Moving && g as usize >= motions.len() {
+                return Err(SphError::invalid(
+                    "group",
+                    format!(
+                        "particle {i} is moving with group {g}, but only {} motion(s) are given",
+                        motions.len()
+                    ),
+                ));
+            }
+        }
+        if !init.kind.contains(&Kind::Fluid) {
+            return Err(SphError::invalid(
+                "kind",
+                "has no fluid particle (kind 0): nothing to simulate",
+            ));
+        }
+        let threads = if params.threads == 0 {
+            std::thread::available_parallelism().map_or(1, |t| t.get())
+        } else {
+            params.threads
+        };
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .thread_name(|i| format!("sphwave-{i}"))
+            .build()
+            .map_err(|e| SphError::invalid("threads", format!("cannot start the pool: {e}")))?;
+        let tait = Tait::new(params.rho0, params.gamma, params.c0);
+        let rho = init
+            .rho
+            .iter()
+            .zip(init.kind.iter())
+            .map(|(&r, &k)| {
+                if k == Kind::Fluid {
+                    r
+                } else {
+                    r.max(params.rho0)
+                }
+            })
+            .collect();
+        let p = Particles {
+            origin: init.pos.clone(),
+            pos: init.pos,
+            vel: init.vel,
+            rho,
+            mass: init.mass,
+            kind: init.kind,
+            group: init.group,
+            id: (0..n as u32).collect(),
+            lost: vec![false; n],
+        };
+        let grid = CellGrid::new(&params.domain, 2.0 * params.h);
+        let mut rates = Rates::default();
+        rates.resize(n);
+        let n_motions = motions.len();
+        let mut engine = Engine {
+            tait,
+            p,
+            grid,
+            motions,
+            motion_now: vec![(Vec2::zeros(), Vec2::zeros()); n_motions],
+            rates,
+            p_over_rho2: vec![0.0; n],
+            sound: vec![0.0; n],
+            pos_n: vec![Vec2::zeros(); n],
+            vel_n: vec![Vec2::zeros(); n],
+            rho_n: vec![0.0; n],
+            scratch_u32: vec![0; n],
+            scratch_kind: vec![Kind::Fluid; n],
+            scratch_bool: vec![false; n],
+            time: 0.0,
+            steps: 0,
+            dt_last: 0.0,
+            dt_min: f64::INFINITY,
+            dt_max: 0.0,
+            n_lost: 0,
+            sorted: false,
+            lost_note: None,
+            pool: Arc::new(pool),
+            params,
+        };
+        // moving particles start where their law puts them at t = 0
+        engine.set_motion(0.0);
+        engine.place_moving();
+        engine.with_pool(|e| e.sort());
+        Ok(engine)
+    }
+}

@@ -1,0 +1,182 @@
+//! The engine: owns the particle state, the neighbour grid and every work buffer, and runs
+//! the symplectic WCSPH step. Nothing is allocated inside the step once the buffers exist.
+//!
+//! Layout: this file holds the [`Engine`] and its accessors; `build` its construction and
+//! the checks of the caller's input; `step` the step loop (sort, rates, predictor and
+//! corrector, Shepard filter); `state` the state in and out (the caller-order getters and
+//! the checkpoint state); `health` the health checks; `measure` the measurements at points.
+
+mod build;
+mod health;
+mod measure;
+mod state;
+mod step;
+
+use std::sync::Arc;
+
+use crate::eos::Tait;
+use crate::motion::Motion;
+use crate::neighbours::CellGrid;
+use crate::params::SolverParams;
+use crate::particles::{Kind, Particles};
+use crate::solver::Rates;
+use crate::Vec2;
+
+/// Why [`Engine::advance`] returned.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Advance {
+    /// Simulated time reached the requested end.
+    Reached,
+    /// The wall-clock deadline passed first (call again to continue).
+    Deadline,
+}
+
+/// The WCSPH engine.
+pub struct Engine {
+    params: SolverParams,
+    tait: Tait,
+    p: Particles,
+    grid: CellGrid,
+    motions: Vec<Box<dyn Motion>>,
+    motion_now: Vec<(Vec2, Vec2)>,
+    rates: Rates,
+    p_over_rho2: Vec<f64>,
+    sound: Vec<f64>,
+    // state at the start of the step; doubles as the permutation scratch of the sort
+    pos_n: Vec<Vec2>,
+    vel_n: Vec<Vec2>,
+    rho_n: Vec<f64>,
+    scratch_u32: Vec<u32>,
+    scratch_kind: Vec<Kind>,
+    scratch_bool: Vec<bool>,
+    time: f64,
+    steps: u64,
+    dt_last: f64,
+    dt_min: f64,
+    dt_max: f64,
+    n_lost: usize,
+    /// True while the particle order and the grid match the positions (set by the sort,
+    /// cleared when the step moves particles): measurements then need no re-sort.
+    sorted: bool,
+    /// (time, count) of particles that left the domain since the last log record.
+    lost_note: Option<(f64, usize)>,
+    pool: Arc<rayon::ThreadPool>,
+}
+
+impl std::fmt::Debug for Engine {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Engine")
+            .field("particles", &self.p.len())
+            .field("time", &self.time)
+            .field("steps", &self.steps)
+            .finish()
+    }
+}
+
+impl Engine {
+    /// Solver parameters.
+    pub fn params(&self) -> &SolverParams {
+        &self.params
+    }
+
+    /// Simulated time (s).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Steps taken.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// Last time step (s); 0 before the first step.
+    pub fn dt(&self) -> f64 {
+        self.dt_last
+    }
+
+    /// Smallest and largest step so far (s); (inf, 0) before the first step.
+    pub fn dt_range(&self) -> (f64, f64) {
+        (self.dt_min, self.dt_max)
+    }
+
+    /// Number of particles, lost ones included.
+    pub fn n_particles(&self) -> usize {
+        self.p.len()
+    }
+
+    /// Number of particles that left the domain.
+    pub fn n_lost(&self) -> usize {
+        self.n_lost
+    }
+
+    /// Worker threads of the engine's pool.
+    pub fn threads(&self) -> usize {
+        self.pool.current_num_threads()
+    }
+
+    /// The Tait law in use.
+    pub fn eos(&self) -> Tait {
+        self.tait
+    }
+
+    /// (displacement, velocity) of motion `group` at time `t`, or None for an unknown group.
+    pub fn motion_at(&self, group: usize, t: f64) -> Option<(Vec2, Vec2)> {
+        self.motions
+            .get(group)
+            .map(|m| (m.displacement(t), m.velocity(t)))
+    }
+
+    fn n_active(&self) -> usize {
+        self.grid.n_inside()
+    }
+
+    fn with_pool<T: Send>(&mut self, f: impl FnOnce(&mut Self) -> T + Send) -> T {
+        let pool = self.pool.clone();
+        let out = pool.install(|| f(self));
+        self.flush_notes();
+        out
+    }
+
+    /// Logs what the pool's work noted. Log records are emitted here, on the caller's
+    /// thread, never from a worker: a logger that needs the caller's lock (pyo3-log needs
+    /// the GIL, which a Python caller holds while it waits) would deadlock on a worker.
+    fn flush_notes(&mut self) {
+        if let Some((t, newly)) = self.lost_note.take() {
+            log::info!(
+                "t = {t:.4} s: {newly} particle(s) left the domain ({} lost in all)",
+                self.n_lost
+            );
+        }
+    }
+
+    /// Bytes held by the engine's per-particle and per-cell buffers (sum of `Vec`
+    /// capacities; the thread pool and the motion laws excluded).
+    pub fn memory_bytes(&self) -> usize {
+        fn cap<T>(v: &Vec<T>) -> usize {
+            v.capacity() * std::mem::size_of::<T>()
+        }
+        let p = &self.p;
+        cap(&p.pos)
+            + cap(&p.vel)
+            + cap(&p.rho)
+            + cap(&p.mass)
+            + cap(&p.kind)
+            + cap(&p.group)
+            + cap(&p.origin)
+            + cap(&p.id)
+            + cap(&p.lost)
+            + self.grid.memory_bytes()
+            + cap(&self.motion_now)
+            + cap(&self.rates.acc)
+            + cap(&self.rates.drho)
+            + cap(&self.rates.mu_max)
+            + cap(&self.p_over_rho2)
+            + cap(&self.sound)
+            + cap(&self.pos_n)
+            + cap(&self.vel_n)
+            + cap(&self.rho_n)
+            + cap(&self.scratch_u32)
+            + cap(&self.scratch_kind)
+            + cap(&self.scratch_bool)
+    }
+}

@@ -1,0 +1,275 @@
+//! The step loop (docs/formulation.md, "Time integration", "Time step", "Neighbour
+//! search"): sort by cell, equation of state and force pass, CFL step, predictor, force pass
+//! again, corrector, and the Shepard filter every `shepard_every` steps.
+
+use std::time::Instant;
+
+use rayon::prelude::*;
+
+use super::{Advance, Engine};
+use crate::error::{Result, SphError};
+use crate::kernel::with_kernel;
+use crate::motion::Prescribed;
+use crate::neighbours::cell_list::permute;
+use crate::particles::{Kind, ParticleView, StateMut};
+use crate::solver::density_diffusion::DensityDiffusion;
+use crate::solver::{compute_rates, shepard, symplectic, timestep, ForceInputs, PairConstants};
+
+impl Engine {
+    pub(super) fn set_motion(&mut self, t: f64) {
+        for (slot, m) in self.motion_now.iter_mut().zip(self.motions.iter()) {
+            *slot = (m.displacement(t), m.velocity(t));
+        }
+    }
+
+    pub(super) fn place_moving(&mut self) {
+        let p = &mut self.p;
+        let moving = Prescribed {
+            group: &p.group,
+            origin: &p.origin,
+            motion: &self.motion_now,
+        };
+        for i in 0..p.pos.len() {
+            if p.kind[i] == Kind::Moving {
+                (p.pos[i], p.vel[i]) = moving.place(i);
+            }
+        }
+    }
+
+    /// Sorts the particles by cell and flags those that left the domain.
+    pub(super) fn sort(&mut self) {
+        self.grid.build(&self.p.pos, &self.p.lost);
+        let perm = &self.grid.perm;
+        permute(&mut self.p.pos, &mut self.pos_n, perm);
+        permute(&mut self.p.vel, &mut self.vel_n, perm);
+        permute(&mut self.p.origin, &mut self.pos_n, perm);
+        permute(&mut self.p.rho, &mut self.rho_n, perm);
+        permute(&mut self.p.mass, &mut self.rho_n, perm);
+        permute(&mut self.p.kind, &mut self.scratch_kind, perm);
+        permute(&mut self.p.group, &mut self.scratch_u32, perm);
+        permute(&mut self.p.id, &mut self.scratch_u32, perm);
+        permute(&mut self.p.lost, &mut self.scratch_bool, perm);
+        let inside = self.grid.n_inside();
+        let newly = self.p.lost[inside..].iter().filter(|l| !**l).count();
+        if newly > 0 {
+            self.p.lost[inside..].iter_mut().for_each(|l| *l = true);
+            self.n_lost += newly;
+            // logged by the calling thread once the pool is done (see `with_pool`)
+            let before = self.lost_note.map_or(0, |(_, k)| k);
+            self.lost_note = Some((self.time, before + newly));
+        }
+        self.sorted = true;
+    }
+
+    fn update_eos(&mut self) {
+        let n = self.n_active();
+        let tait = self.tait;
+        self.p_over_rho2[..n]
+            .par_iter_mut()
+            .zip(self.sound[..n].par_iter_mut())
+            .zip(self.p.rho[..n].par_iter())
+            .with_min_len(1024)
+            .for_each(|((pr, c), &rho)| {
+                *pr = tait.pressure(rho) / (rho * rho);
+                *c = tait.sound_speed(rho);
+            });
+    }
+
+    fn pair_constants(&self) -> PairConstants {
+        let p = &self.params;
+        PairConstants {
+            alpha_boundary: p.alpha * p.alpha_boundary_factor,
+            diffusion: DensityDiffusion::new(p.delta, p.h, p.c0, p.rho0, p.gamma, p.gravity),
+            ..PairConstants::plain(p.h, p.alpha, p.gravity)
+        }
+    }
+
+    fn rates_now(&mut self) {
+        self.update_eos();
+        let n = self.n_active();
+        let inputs = ForceInputs {
+            particles: self.p.view(),
+            p_over_rho2: &self.p_over_rho2,
+            sound: &self.sound,
+            grid: &self.grid,
+        };
+        let c = self.pair_constants();
+        with_kernel!(self.params.kernel, self.params.h, |k| {
+            compute_rates(k, c, inputs, n, &mut self.rates)
+        })
+    }
+
+    /// One symplectic step; `t_limit` clips the step so that time does not pass it.
+    fn step_inner(&mut self, t_limit: f64) -> Result<()> {
+        if let Some(i) = self.first_non_finite() {
+            return Err(self.blow_up("non-finite or non-positive state".into(), i));
+        }
+        if !self.sorted {
+            self.sort();
+        }
+        let n = self.n_active();
+        if n == 0 {
+            // everything has left the domain: nothing to integrate, time just passes
+            if !t_limit.is_finite() {
+                return Err(self.blow_up("every particle has left the domain".into(), 0));
+            }
+            self.time = t_limit;
+            self.steps += 1;
+            return Ok(());
+        }
+        self.rates_now();
+        let dt_cfl = timestep::cfl_step(
+            &self.rates,
+            &self.p.kind,
+            &self.sound,
+            self.params.h,
+            self.params.cfl,
+            n,
+        );
+        if dt_cfl.is_nan() || dt_cfl < self.params.dt_floor {
+            let worst = (0..n)
+                .max_by(|&a, &b| {
+                    let fa = self.rates.acc[a].norm();
+                    let fb = self.rates.acc[b].norm();
+                    fa.partial_cmp(&fb).unwrap_or(std::cmp::Ordering::Greater)
+                })
+                .unwrap_or(0);
+            return Err(self.blow_up(
+                format!(
+                    "time step {dt_cfl:.3e} s fell below the floor {:.3e} s",
+                    self.params.dt_floor
+                ),
+                worst,
+            ));
+        }
+        let dt = if t_limit - self.time < dt_cfl {
+            (t_limit - self.time).max(0.0)
+        } else {
+            dt_cfl
+        };
+        // predictor: the half-step state is written into the spare buffers, which then swap
+        // with the live ones, so that pos_n / vel_n / rho_n hold state n without a copy
+        self.set_motion(self.time + 0.5 * dt);
+        {
+            let p = &self.p;
+            let half_step = StateMut {
+                pos: &mut self.pos_n[..n],
+                vel: &mut self.vel_n[..n],
+                rho: &mut self.rho_n[..n],
+            };
+            let moving = Prescribed {
+                group: &p.group,
+                origin: &p.origin,
+                motion: &self.motion_now,
+            };
+            let (rho0, rates) = (self.params.rho0, &self.rates);
+            symplectic::predictor(half_step, p.view(), moving, rho0, rates, dt);
+        }
+        // particles that left the domain (after the first n) keep their values
+        self.pos_n[n..].copy_from_slice(&self.p.pos[n..]);
+        self.vel_n[n..].copy_from_slice(&self.p.vel[n..]);
+        self.rho_n[n..].copy_from_slice(&self.p.rho[n..]);
+        std::mem::swap(&mut self.p.pos, &mut self.pos_n);
+        std::mem::swap(&mut self.p.vel, &mut self.vel_n);
+        std::mem::swap(&mut self.p.rho, &mut self.rho_n);
+        self.sorted = false;
+        self.rates_now();
+        self.set_motion(self.time + dt);
+        {
+            // the half-step state in p is completed in place from the state n in the spares
+            let p = &mut self.p;
+            let state = StateMut {
+                pos: &mut p.pos[..n],
+                vel: &mut p.vel[..n],
+                rho: &mut p.rho[..n],
+            };
+            let start = ParticleView {
+                pos: &self.pos_n,
+                vel: &self.vel_n,
+                rho: &self.rho_n,
+                mass: &p.mass,
+                kind: &p.kind,
+            };
+            let moving = Prescribed {
+                group: &p.group,
+                origin: &p.origin,
+                motion: &self.motion_now,
+            };
+            let (rho0, rates) = (self.params.rho0, &self.rates);
+            symplectic::corrector(state, start, moving, rho0, rates, dt);
+        }
+        self.time += dt;
+        self.steps += 1;
+        self.dt_last = dt;
+        self.dt_min = self.dt_min.min(dt_cfl);
+        self.dt_max = self.dt_max.max(dt_cfl);
+        let every = self.params.shepard_every as u64;
+        if every > 0 && self.steps % every == 0 {
+            self.shepard();
+        }
+        Ok(())
+    }
+
+    fn shepard(&mut self) {
+        let n = self.n_active();
+        let (view, grid, out) = (self.p.view(), &self.grid, &mut self.rho_n);
+        with_kernel!(self.params.kernel, self.params.h, |k| {
+            shepard::shepard_filter(k, view, grid, n, out)
+        });
+        self.rho_n[n..].copy_from_slice(&self.p.rho[n..]);
+        std::mem::swap(&mut self.p.rho, &mut self.rho_n);
+    }
+
+    /// Takes one step (its length set by the CFL condition).
+    pub fn step(&mut self) -> Result<()> {
+        self.with_pool(|e| e.step_inner(f64::INFINITY))
+    }
+
+    /// Steps until the simulated time reaches `t_end` (s), the last step clipped to land on it,
+    /// or until the wall-clock `deadline` passes. Returns which happened.
+    pub fn advance(&mut self, t_end: f64, deadline: Option<Instant>) -> Result<Advance> {
+        if t_end.is_nan() {
+            return Err(SphError::invalid("t_end", "must be a number, got NaN"));
+        }
+        self.with_pool(|e| {
+            // landing within 1e-12 s of t_end counts as reaching it
+            while e.time < t_end - 1e-12 {
+                e.step_inner(t_end)?;
+                if let Some(d) = deadline {
+                    if Instant::now() >= d && e.time < t_end - 1e-12 {
+                        return Ok(Advance::Deadline);
+                    }
+                }
+            }
+            Ok(Advance::Reached)
+        })
+    }
+
+    /// Re-sorts the particles so that the grid matches the current positions (measurements
+    /// need it; the trajectory is unchanged, the sort being stable and idempotent).
+    pub(super) fn refresh(&mut self) {
+        if !self.sorted {
+            self.with_pool(|e| e.sort());
+        }
+    }
+
+    /// Diagnostic entry point (benchmarks, profiling): sorts the particles by cell and
+    /// rebuilds the grid now, as a step does first, even if the order is already current.
+    /// The trajectory does not change: the sort is stable and idempotent.
+    pub fn sort_now(&mut self) {
+        self.with_pool(|e| e.sort());
+    }
+
+    /// Diagnostic entry point (benchmarks, profiling): one force evaluation (equation of
+    /// state, then continuity + momentum + viscosity in one pass) at the current state, into
+    /// the engine's rate buffers; sorts first if particles moved since the last sort. The
+    /// trajectory does not change: a step evaluates its own rates.
+    pub fn evaluate_rates(&mut self) {
+        self.with_pool(|e| {
+            if !e.sorted {
+                e.sort();
+            }
+            e.rates_now();
+        });
+    }
+}
