@@ -13,7 +13,8 @@ use crate::motion::Prescribed;
 use crate::neighbours::cell_list::permute;
 use crate::particles::{Kind, ParticleView, StateMut};
 use crate::solver::density_diffusion::DensityDiffusion;
-use crate::solver::{compute_rates, shepard, symplectic, timestep, ForceInputs, PairConstants};
+use crate::solver::symplectic::{self, Stage};
+use crate::solver::{compute_rates, shepard, timestep, ForceInputs, PairConstants};
 
 impl Engine {
     pub(super) fn set_motion(&mut self, t: f64) {
@@ -162,8 +163,13 @@ impl Engine {
                 origin: &p.origin,
                 motion: &self.motion_now,
             };
-            let (rho0, rates) = (self.params.rho0, &self.rates);
-            symplectic::predictor(half_step, p.view(), moving, rho0, rates, dt);
+            let stage = Stage {
+                start: p.view(),
+                moving,
+                rates: &self.rates,
+                rho0: self.params.rho0,
+            };
+            symplectic::predictor(half_step, &stage, dt);
         }
         // particles that left the domain (after the first n) keep their values
         self.pos_n[n..].copy_from_slice(&self.p.pos[n..]);
@@ -195,8 +201,13 @@ impl Engine {
                 origin: &p.origin,
                 motion: &self.motion_now,
             };
-            let (rho0, rates) = (self.params.rho0, &self.rates);
-            symplectic::corrector(state, start, moving, rho0, rates, dt);
+            let stage = Stage {
+                start,
+                moving,
+                rates: &self.rates,
+                rho0: self.params.rho0,
+            };
+            symplectic::corrector(state, &stage, dt);
         }
         self.time += dt;
         self.steps += 1;

@@ -8,46 +8,33 @@
 //!   = 0                              q >= 2
 //! ```
 
-use super::Kernel;
+use super::{Kernel, Scales};
 use crate::lanes::Lanes;
 
 /// The cubic spline with its constants precomputed.
 #[derive(Debug, Clone, Copy)]
-pub struct CubicSpline {
-    inv_h: f64,
-    a_d: f64,
-    /// a_D / h^2, the scale of (1/r) dW/dr.
-    g_scale: f64,
-    support: f64,
-}
+pub struct CubicSpline(Scales);
 
 impl Kernel for CubicSpline {
     fn new(h: f64) -> Self {
-        let a_d = 10.0 / (7.0 * std::f64::consts::PI * h * h);
-        CubicSpline {
-            inv_h: 1.0 / h,
-            a_d,
-            g_scale: a_d / (h * h),
-            support: 2.0 * h,
-        }
+        CubicSpline(Scales::new(h, 10.0 / (7.0 * std::f64::consts::PI * h * h)))
     }
 
     #[inline]
-    fn support(&self) -> f64 {
-        self.support
+    fn scales(&self) -> &Scales {
+        &self.0
     }
 
     #[inline]
     fn w(&self, r: f64) -> f64 {
-        if r >= self.support {
+        let Some(q) = self.0.q(r) else {
             return 0.0;
-        }
-        let q = r * self.inv_h;
+        };
         if q < 1.0 {
-            self.a_d * (1.0 - 1.5 * q * q + 0.75 * q * q * q)
+            self.0.a_d * (1.0 - 1.5 * q * q + 0.75 * q * q * q)
         } else if q < 2.0 {
             let t = 2.0 - q;
-            self.a_d * 0.25 * t * t * t
+            self.0.a_d * 0.25 * t * t * t
         } else {
             0.0
         }
@@ -57,32 +44,27 @@ impl Kernel for CubicSpline {
     /// for 1 <= q < 2.
     #[inline]
     fn grad_factor(&self, r: f64) -> f64 {
-        if r >= self.support {
+        let Some(q) = self.0.q(r) else {
             return 0.0;
-        }
-        let q = r * self.inv_h;
+        };
         if q < 1.0 {
-            self.g_scale * (-3.0 + 2.25 * q)
+            self.0.g_scale * (-3.0 + 2.25 * q)
         } else if q < 2.0 {
             let t = 2.0 - q;
-            -self.g_scale * 0.75 * t * t / q
+            -self.0.g_scale * 0.75 * t * t / q
         } else {
             0.0
         }
     }
 
-    #[inline]
-    fn h(&self) -> f64 {
-        0.5 * self.support
-    }
-
     /// Both pieces evaluated, one selected; 1/q = h inv_r in the outer one (q >= 1).
     #[inline(always)]
     fn grad_factor_lanes<V: Lanes>(&self, r: V, inv_r: V) -> V {
-        let q = r * V::splat(self.inv_h);
-        let inner = V::splat(self.g_scale) * (V::splat(-3.0) + V::splat(2.25) * q);
+        let q = r * V::splat(self.0.inv_h);
+        let inner = V::splat(self.0.g_scale) * (V::splat(-3.0) + V::splat(2.25) * q);
         let t = V::splat(2.0) - q;
-        let outer = V::splat(-self.g_scale * 0.75) * t * t * (V::splat(0.5 * self.support) * inv_r);
+        let outer =
+            V::splat(-self.0.g_scale * 0.75) * t * t * (V::splat(0.5 * self.0.support) * inv_r);
         q.lt_select(V::splat(1.0), inner, outer)
     }
 }
@@ -92,32 +74,11 @@ mod tests {
     use super::*;
     use crate::kernel::tests::*;
 
+    /// Normalised over the plane, grad_factor the derivative of W, both zero from 2h on, and
+    /// the branch-free gradient equal to the plain one.
     #[test]
-    fn normalised_over_the_plane() {
-        for h in [0.013, 1.0, 3.7] {
-            let k = CubicSpline::new(h);
-            assert!((integral_polar(&k, h) - 1.0).abs() < 1e-12);
-            assert!((integral_cartesian(&k, h / 400.0) - 1.0).abs() < 1e-6);
-        }
-    }
-
-    #[test]
-    fn gradient_matches_numerical_derivative() {
-        let h = 0.02;
-        check_gradient(&CubicSpline::new(h), h);
-    }
-
-    #[test]
-    fn vanishes_at_and_beyond_two_h() {
-        let h = 0.013;
-        check_support(&CubicSpline::new(h), h);
-    }
-
-    #[test]
-    fn branch_free_gradient_matches() {
-        for h in [0.013, 1.0] {
-            check_inside(&CubicSpline::new(h), h);
-        }
+    fn has_the_properties_of_a_kernel() {
+        check_kernel::<CubicSpline>(&[0.013, 1.0, 3.7]);
     }
 
     #[test]

@@ -65,18 +65,61 @@ macro_rules! with_kernel {
 }
 pub(crate) use with_kernel;
 
+/// The constants a kernel precomputes from its smoothing length h.
+#[derive(Debug, Clone, Copy)]
+pub struct Scales {
+    /// 1/h (1/m).
+    pub inv_h: f64,
+    /// The normalisation a_D (1/m^2).
+    pub a_d: f64,
+    /// a_D / h^2, the scale of (1/r) dW/dr (1/m^4).
+    pub g_scale: f64,
+    /// Support radius 2h (m).
+    pub support: f64,
+}
+
+impl Scales {
+    /// The constants for smoothing length `h` (m) and normalisation `a_d` (1/m^2).
+    pub fn new(h: f64, a_d: f64) -> Self {
+        Scales {
+            inv_h: 1.0 / h,
+            a_d,
+            g_scale: a_d / (h * h),
+            support: 2.0 * h,
+        }
+    }
+
+    /// q = r / h inside the support (computed as r (1/h)), None from 2h on.
+    #[inline(always)]
+    pub fn q(&self, r: f64) -> Option<f64> {
+        if r < self.support {
+            Some(r * self.inv_h)
+        } else {
+            None
+        }
+    }
+}
+
 /// A radially symmetric 2D smoothing kernel of compact support.
 pub trait Kernel: Copy + Send + Sync {
     /// Builds the kernel for smoothing length `h` (m).
     fn new(h: f64) -> Self;
+    /// Its constants.
+    fn scales(&self) -> &Scales;
     /// Support radius (m): W = 0 for r >= support.
-    fn support(&self) -> f64;
+    #[inline]
+    fn support(&self) -> f64 {
+        self.scales().support
+    }
+    /// Smoothing length h (m).
+    #[inline]
+    fn h(&self) -> f64 {
+        0.5 * self.scales().support
+    }
     /// W(r) (1/m^2).
     fn w(&self, r: f64) -> f64;
     /// (1/r) dW/dr (1/m^4); finite at r = 0.
     fn grad_factor(&self, r: f64) -> f64;
-    /// Smoothing length h (m).
-    fn h(&self) -> f64;
     /// (1/r) dW/dr for 0 <= r < support, lane-wise and without branches (for vectorised
     /// loops): the formula of [`Kernel::grad_factor`], where a division by r is needed
     /// taking `inv_r` = 1/r instead. `inv_r` must be 1/r wherever r >= h and finite below h.
@@ -86,6 +129,23 @@ pub trait Kernel: Copy + Send + Sync {
 #[cfg(test)]
 pub(crate) mod tests {
     use super::Kernel;
+
+    /// The properties every kernel must have, at each smoothing length of `hs`: W integrates
+    /// to 1 over the plane, grad_factor is (1/r) dW/dr, both vanish from 2h on, and the
+    /// branch-free gradient agrees with the plain one.
+    pub fn check_kernel<K: Kernel>(hs: &[f64]) {
+        for &h in hs {
+            let k = K::new(h);
+            assert!((integral_polar(&k, h) - 1.0).abs() < 1e-12, "h = {h}");
+            assert!(
+                (integral_cartesian(&k, h / 400.0) - 1.0).abs() < 1e-6,
+                "h = {h}"
+            );
+            check_gradient(&k, h);
+            check_support(&k, h);
+            check_inside(&k, h);
+        }
+    }
 
     /// Midpoint-rule integral of W over a square grid of spacing `step` covering the support.
     pub fn integral_cartesian<K: Kernel>(k: &K, step: f64) -> f64 {

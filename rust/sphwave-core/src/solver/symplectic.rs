@@ -22,18 +22,24 @@ use crate::particles::{Kind, ParticleView, StateMut};
 use crate::solver::Rates;
 use crate::Vec2;
 
+/// What an update reads besides the state it writes.
+#[derive(Debug, Clone, Copy)]
+pub struct Stage<'a> {
+    /// The state at the start of the step (n).
+    pub start: ParticleView<'a>,
+    /// Where the moving boundary particles are at the stage's time.
+    pub moving: Prescribed<'a>,
+    /// The rates: of step n for the predictor, of the half step for the corrector.
+    pub rates: &'a Rates,
+    /// Reference density, the floor of boundary densities (kg/m^3).
+    pub rho0: f64,
+}
+
 /// Predictor: advances the state by half a step with the rates of step n: writes every
-/// half-step value into `state` from the state n in `start` (fixed boundary particles copy
-/// theirs), so that `state` may be a spare buffer as well as the state n itself. Boundary
-/// densities are floored at `rho0` (kg/m^3).
-pub fn predictor(
-    state: StateMut<'_>,
-    start: ParticleView<'_>,
-    moving: Prescribed<'_>,
-    rho0: f64,
-    rates: &Rates,
-    dt: f64,
-) {
+/// half-step value into `state` from the state n (fixed boundary particles copy theirs), so
+/// that `state` may be a spare buffer as well as the state n itself.
+pub fn predictor(state: StateMut<'_>, stage: &Stage<'_>, dt: f64) {
+    let (start, moving, rates, rho0) = (stage.start, stage.moving, stage.rates, stage.rho0);
     let half = 0.5 * dt;
     update_each(state, |i, r, v, rho| match start.kind[i] {
         Kind::Fluid => {
@@ -53,16 +59,10 @@ pub fn predictor(
     });
 }
 
-/// Corrector: completes the step from the stored state n in `start` and the half-step rates,
-/// writing into `state`, which holds the half-step state.
-pub fn corrector(
-    state: StateMut<'_>,
-    start: ParticleView<'_>,
-    moving: Prescribed<'_>,
-    rho0: f64,
-    rates: &Rates,
-    dt: f64,
-) {
+/// Corrector: completes the step from the stored state n and the half-step rates, writing
+/// into `state`, which holds the half-step state.
+pub fn corrector(state: StateMut<'_>, stage: &Stage<'_>, dt: f64) {
+    let (start, moving, rates, rho0) = (stage.start, stage.moving, stage.rates, stage.rho0);
     let half = 0.5 * dt;
     update_each(state, |i, r, v, rho| {
         let eps = -(rates.drho[i] / *rho) * dt;

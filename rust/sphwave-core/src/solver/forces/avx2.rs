@@ -3,8 +3,8 @@
 use std::arch::x86_64::*;
 use std::ops::{Add, Div, Mul, Sub};
 
-use super::simd::Lane4;
-use super::{ForceInputs, PairConstants, BUF};
+use super::simd::{Centre, Lane4};
+use super::{Pass, RatesMut, BUF};
 use crate::kernel::Kernel;
 use crate::lanes::Lanes;
 use crate::Vec2;
@@ -68,15 +68,8 @@ impl Lane4 for V4 {
     /// The squared distances of four candidates at once, then a table-driven left-pack
     /// of the indices inside the support (the same comparisons as the scalar code).
     #[inline(always)]
-    fn compact4(
-        pos: &[Vec2],
-        j0: usize,
-        i: usize,
-        ri: Vec2,
-        support2: f64,
-        idx: &mut [u32; BUF],
-        cnt: usize,
-    ) -> usize {
+    fn compact4(o: &Centre, pos: &[Vec2], j0: usize, idx: &mut [u32; BUF], cnt: usize) -> usize {
+        let Centre { i, ri, support2 } = *o;
         assert!(pos.len() >= 4 && cnt + 4 <= BUF);
         unsafe {
             // Vec2 is two contiguous f64 (x, z): four of them are 8 doubles
@@ -139,15 +132,11 @@ const PACK: [([u32; 4], usize); 16] = {
 /// The CPU must support AVX2.
 #[target_feature(enable = "avx2")]
 pub(super) unsafe fn rates_chunk<K: Kernel, const X: bool>(
-    kernel: &K,
-    c: &PairConstants,
-    v: &ForceInputs<'_>,
+    pass: &Pass<'_, K>,
     first: usize,
-    acc: &mut [Vec2],
-    drho: &mut [f64],
-    mu_max: &mut [f64],
+    out: RatesMut<'_>,
 ) {
-    super::gather::rates_chunk::<K, V4, X>(kernel, c, v, first, acc, drho, mu_max)
+    super::gather::rates_chunk::<K, V4, X>(pass, first, out)
 }
 
 /// The same four-lane code compiled with AVX-512VL available (32 vector registers).
@@ -156,13 +145,9 @@ pub(super) unsafe fn rates_chunk<K: Kernel, const X: bool>(
 /// The CPU must support AVX-512F and AVX-512VL.
 #[target_feature(enable = "avx2,avx512f,avx512vl")]
 pub(super) unsafe fn rates_chunk_avx512<K: Kernel, const X: bool>(
-    kernel: &K,
-    c: &PairConstants,
-    v: &ForceInputs<'_>,
+    pass: &Pass<'_, K>,
     first: usize,
-    acc: &mut [Vec2],
-    drho: &mut [f64],
-    mu_max: &mut [f64],
+    out: RatesMut<'_>,
 ) {
-    super::gather::rates_chunk::<K, V4, X>(kernel, c, v, first, acc, drho, mu_max)
+    super::gather::rates_chunk::<K, V4, X>(pass, first, out)
 }

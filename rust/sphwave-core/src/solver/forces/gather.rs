@@ -3,8 +3,8 @@
 //! (one neighbour per lane), then sums its lanes in a fixed order.
 
 use super::pair_terms::{self, Own, Sums};
-use super::simd::Lane4;
-use super::{ForceInputs, PairConstants, BUF, LANES};
+use super::simd::{Centre, Lane4};
+use super::{Pass, RatesMut, BUF, LANES};
 use crate::kernel::Kernel;
 use crate::particles::Kind;
 use crate::Vec2;
@@ -12,26 +12,26 @@ use crate::Vec2;
 /// Rates of particles `first..first + acc.len()`.
 #[inline(always)]
 pub(super) fn rates_chunk<K: Kernel, V: Lane4, const X: bool>(
-    kernel: &K,
-    c: &PairConstants,
-    v: &ForceInputs<'_>,
+    pass: &Pass<'_, K>,
     first: usize,
-    acc: &mut [Vec2],
-    drho: &mut [f64],
-    mu_max: &mut [f64],
+    out: RatesMut<'_>,
 ) {
     // every field cut to the length of the positions: one bounds check per neighbour index
     // then covers all of its fields (a shorter field panics here, not mid-loop)
-    let view = v.cut();
-    let v = &view;
+    let pass = &Pass {
+        v: pass.v.cut(),
+        ..*pass
+    };
+    let (kernel, v) = (&pass.kernel, &pass.v);
     let support2 = kernel.support() * kernel.support();
     // particles of one cell share their candidate ranges
     let mut cell = u32::MAX;
     let mut ranges = [(0usize, 0usize); 3];
-    for (k, ((a, d), m)) in acc
+    for (k, ((a, d), m)) in out
+        .acc
         .iter_mut()
-        .zip(drho.iter_mut())
-        .zip(mu_max.iter_mut())
+        .zip(out.drho.iter_mut())
+        .zip(out.mu_max.iter_mut())
         .enumerate()
     {
         let i = first + k;
@@ -39,7 +39,7 @@ pub(super) fn rates_chunk<K: Kernel, V: Lane4, const X: bool>(
             cell = v.grid.cell[i];
             ranges = v.grid.neighbour_ranges(cell);
         }
-        let (ai, di, mi) = particle_rates::<K, V, X>(kernel, c, v, i, &ranges, support2);
+        let (ai, di, mi) = particle_rates::<K, V, X>(pass, i, &ranges, support2);
         *a = ai;
         *d = di;
         *m = mi;
@@ -52,13 +52,12 @@ pub(super) fn rates_chunk<K: Kernel, V: Lane4, const X: bool>(
 /// `i` itself, whose pair terms vanish exactly.
 #[inline(always)]
 fn particle_rates<K: Kernel, V: Lane4, const X: bool>(
-    kernel: &K,
-    c: &PairConstants,
-    v: &ForceInputs<'_>,
+    pass: &Pass<'_, K>,
     i: usize,
     ranges: &[(usize, usize); 3],
     support2: f64,
 ) -> (Vec2, f64, f64) {
+    let Pass { c, v, .. } = pass;
     let fluid = v.particles.kind[i] == Kind::Fluid;
     let (ri, vi) = (v.particles.pos[i], v.particles.vel[i]);
     let own = Own {
@@ -78,6 +77,7 @@ fn particle_rates<K: Kernel, V: Lane4, const X: bool>(
         mu: zero,
         ddt: zero,
     };
+    let centre = Centre { i, ri, support2 };
     let mut idx = [0u32; BUF];
     let mut cnt = 0usize;
     for &(a, b) in ranges {
@@ -85,23 +85,15 @@ fn particle_rates<K: Kernel, V: Lane4, const X: bool>(
         if fluid {
             while j + 4 <= b {
                 if cnt + 4 > BUF {
-                    flush::<K, V, X>(kernel, c, v, &own, fluid, &mut idx, &mut cnt, &mut s);
+                    flush::<K, V, X>(pass, &own, fluid, &mut idx, &mut cnt, &mut s);
                 }
-                cnt = V::compact4(
-                    &v.particles.pos[j..j + 4],
-                    j,
-                    i,
-                    ri,
-                    support2,
-                    &mut idx,
-                    cnt,
-                );
+                cnt = V::compact4(&centre, &v.particles.pos[j..j + 4], j, &mut idx, cnt);
                 j += 4;
             }
         }
         for (j, pj) in (j..b).zip(v.particles.pos[j..b].iter()) {
             if cnt == BUF {
-                flush::<K, V, X>(kernel, c, v, &own, fluid, &mut idx, &mut cnt, &mut s);
+                flush::<K, V, X>(pass, &own, fluid, &mut idx, &mut cnt, &mut s);
             }
             let dx = ri.x - pj.x;
             let dz = ri.y - pj.y;
@@ -115,7 +107,7 @@ fn particle_rates<K: Kernel, V: Lane4, const X: bool>(
     if cnt > 0 {
         let end = cnt.next_multiple_of(LANES);
         idx[cnt..end].fill(i as u32);
-        eval_block::<K, V, X>(kernel, c, v, &own, fluid, &idx[..end], &mut s);
+        eval_block::<K, V, X>(pass, &own, fluid, &idx[..end], &mut s);
     }
     let sum = |x: V| {
         let x = x.to_array();
@@ -138,12 +130,9 @@ fn particle_rates<K: Kernel, V: Lane4, const X: bool>(
 
 /// Evaluates the whole lanes buffered so far and keeps the rest at the front: entry n of the
 /// particle's neighbour sequence always lands in lane n % LANES, wherever flushes fall.
-#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn flush<K: Kernel, V: Lane4, const X: bool>(
-    kernel: &K,
-    c: &PairConstants,
-    v: &ForceInputs<'_>,
+    pass: &Pass<'_, K>,
     own: &Own<V>,
     fluid: bool,
     idx: &mut [u32; BUF],
@@ -151,16 +140,14 @@ fn flush<K: Kernel, V: Lane4, const X: bool>(
     s: &mut Sums<V>,
 ) {
     let full = *cnt / LANES * LANES;
-    eval_block::<K, V, X>(kernel, c, v, own, fluid, &idx[..full], s);
+    eval_block::<K, V, X>(pass, own, fluid, &idx[..full], s);
     idx.copy_within(full..*cnt, 0);
     *cnt -= full;
 }
 
 #[inline(always)]
 fn eval_block<K: Kernel, V: Lane4, const X: bool>(
-    kernel: &K,
-    c: &PairConstants,
-    v: &ForceInputs<'_>,
+    pass: &Pass<'_, K>,
     own: &Own<V>,
     fluid: bool,
     idx: &[u32],
@@ -168,9 +155,9 @@ fn eval_block<K: Kernel, V: Lane4, const X: bool>(
 ) {
     for js in idx.chunks_exact(LANES) {
         if fluid {
-            pair_terms::fluid_lanes::<K, V, X>(kernel, c, v, own, js, s);
+            pair_terms::fluid_lanes::<K, V, X>(pass, own, js, s);
         } else {
-            pair_terms::boundary_lanes(kernel, c, v, own, js, s);
+            pair_terms::boundary_lanes(pass, own, js, s);
         }
     }
 }

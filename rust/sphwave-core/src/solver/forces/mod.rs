@@ -134,6 +134,21 @@ impl Rates {
     }
 }
 
+/// Everything the pass reads: the kernel, the pair constants and the inputs.
+#[derive(Debug, Clone, Copy)]
+struct Pass<'a, K> {
+    kernel: K,
+    c: PairConstants,
+    v: ForceInputs<'a>,
+}
+
+/// The rates of a chunk of consecutive particles, which the pass writes.
+struct RatesMut<'a> {
+    acc: &'a mut [Vec2],
+    drho: &'a mut [f64],
+    mu_max: &'a mut [f64],
+}
+
 /// Lanes of the vectorised pair loop (4 doubles: one AVX2 register, two SSE2 ones).
 const LANES: usize = 4;
 /// Neighbours buffered per flush of the compaction (a power of two, a multiple of LANES).
@@ -173,13 +188,18 @@ fn compute_rates_with<K: Kernel, const X: bool>(
     out: &mut Rates,
 ) {
     let level = simd_level();
+    let pass = Pass {
+        kernel,
+        c,
+        v: inputs,
+    };
     out.acc[..n_active]
         .par_chunks_mut(CHUNK)
         .zip(out.drho[..n_active].par_chunks_mut(CHUNK))
         .zip(out.mu_max[..n_active].par_chunks_mut(CHUNK))
         .enumerate()
         .for_each(|(k, ((acc, drho), mu_max))| {
-            let first = k * CHUNK;
-            simd::rates_chunk_on::<K, X>(level, &kernel, &c, &inputs, first, acc, drho, mu_max);
+            let out = RatesMut { acc, drho, mu_max };
+            simd::rates_chunk_on::<K, X>(level, &pass, k * CHUNK, out);
         });
 }

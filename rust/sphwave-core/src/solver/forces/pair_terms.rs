@@ -4,7 +4,7 @@
 //! viscosity", "Density diffusion"; Monaghan 1992; Molteni & Colagrossi 2009).
 
 use super::simd::Lane4;
-use super::{ForceInputs, PairConstants};
+use super::{ForceInputs, PairConstants, Pass};
 use crate::kernel::Kernel;
 use crate::particles::Kind;
 
@@ -31,6 +31,45 @@ pub(super) struct Sums<V> {
     pub(super) ddt: V,
 }
 
+/// What a pair's terms share: the neighbour's mass, the separation r_ij = (dx, dz), r, the
+/// clipped distance r_c = max(r, h), e = r^2 + eta^2 and v_ij . r_ij, lane-wise.
+struct Pair<V> {
+    mj: V,
+    dx: V,
+    dz: V,
+    r: V,
+    r_c: V,
+    e: V,
+    vdotr: V,
+}
+
+#[inline(always)]
+fn pair<V: Lane4>(c: &PairConstants, v: &ForceInputs<'_>, own: &Own<V>, js: &[u32]) -> Pair<V> {
+    let j = |k: usize| js[k] as usize;
+    let xj = V::from_fn(|k| v.particles.pos[j(k)].x);
+    let zj = V::from_fn(|k| v.particles.pos[j(k)].y);
+    let vxj = V::from_fn(|k| v.particles.vel[j(k)].x);
+    let vzj = V::from_fn(|k| v.particles.vel[j(k)].y);
+    let mj = V::from_fn(|k| v.particles.mass[j(k)]);
+    let h = V::splat(c.h);
+    let dx = own.x - xj;
+    let dz = own.z - zj;
+    let r2 = dx * dx + dz * dz;
+    let r = r2.sqrt();
+    let r_c = h.lt_select(r, r, h);
+    let e = r2 + V::splat(c.eta2);
+    let vdotr = (own.vx - vxj) * dx + (own.vz - vzj) * dz;
+    Pair {
+        mj,
+        dx,
+        dz,
+        r,
+        r_c,
+        e,
+        vdotr,
+    }
+}
+
 /// Pair terms of a fluid particle with LANES neighbours, one per lane.
 ///
 /// One division per pair: with r_c = max(r, h), e = r^2 + eta^2 and s = rho_i + rho_j,
@@ -40,38 +79,31 @@ pub(super) struct Sums<V> {
 /// diffusion summand uses V_j = 2 m_j / s = 2 m_j r_c e inv.
 #[inline(always)]
 pub(super) fn fluid_lanes<K: Kernel, V: Lane4, const X: bool>(
-    kernel: &K,
-    c: &PairConstants,
-    v: &ForceInputs<'_>,
+    pass: &Pass<'_, K>,
     own: &Own<V>,
     js: &[u32],
     s: &mut Sums<V>,
 ) {
+    let Pass { kernel, c, v } = pass;
     let j = |k: usize| js[k] as usize;
-    let xj = V::from_fn(|k| v.particles.pos[j(k)].x);
-    let zj = V::from_fn(|k| v.particles.pos[j(k)].y);
-    let vxj = V::from_fn(|k| v.particles.vel[j(k)].x);
-    let vzj = V::from_fn(|k| v.particles.vel[j(k)].y);
-    let mj = V::from_fn(|k| v.particles.mass[j(k)]);
+    let Pair {
+        mj,
+        dx,
+        dz,
+        r,
+        r_c,
+        e,
+        vdotr,
+    } = pair(c, v, own, js);
     let rhoj = V::from_fn(|k| v.particles.rho[j(k)]);
     let prj = V::from_fn(|k| v.p_over_rho2[j(k)]);
     let cj = V::from_fn(|k| v.sound[j(k)]);
-    let h = V::splat(c.h);
     let zero = V::splat(0.0);
-    let dx = own.x - xj;
-    let dz = own.z - zj;
-    let r2 = dx * dx + dz * dz;
-    let r = r2.sqrt();
-    let r_c = h.lt_select(r, r, h);
-    let e = r2 + V::splat(c.eta2);
     let rsum = own.rho + rhoj;
     let inv = V::splat(1.0) / (r_c * e * rsum);
     let f = kernel.grad_factor_lanes(r, e * rsum * inv);
-    let dvx = own.vx - vxj;
-    let dvz = own.vz - vzj;
-    let vdotr = dvx * dx + dvz * dz;
     s.drho = s.drho + mj * vdotr * f;
-    let hv = h * vdotr;
+    let hv = V::splat(c.h) * vdotr;
     let mu = (hv * (r_c * rsum * inv)).abs();
     s.mu = s.mu.lt_select(mu, mu, s.mu);
     let coef = if X {
@@ -97,30 +129,23 @@ pub(super) fn fluid_lanes<K: Kernel, V: Lane4, const X: bool>(
 /// neighbours; one division per pair, inv = 1 / (r_c e) (see [`fluid_lanes`]).
 #[inline(always)]
 pub(super) fn boundary_lanes<K: Kernel, V: Lane4>(
-    kernel: &K,
-    c: &PairConstants,
-    v: &ForceInputs<'_>,
+    pass: &Pass<'_, K>,
     own: &Own<V>,
     js: &[u32],
     s: &mut Sums<V>,
 ) {
-    let j = |k: usize| js[k] as usize;
-    let xj = V::from_fn(|k| v.particles.pos[j(k)].x);
-    let zj = V::from_fn(|k| v.particles.pos[j(k)].y);
-    let vxj = V::from_fn(|k| v.particles.vel[j(k)].x);
-    let vzj = V::from_fn(|k| v.particles.vel[j(k)].y);
-    let mj = V::from_fn(|k| v.particles.mass[j(k)]);
-    let h = V::splat(c.h);
-    let dx = own.x - xj;
-    let dz = own.z - zj;
-    let r2 = dx * dx + dz * dz;
-    let r = r2.sqrt();
-    let r_c = h.lt_select(r, r, h);
-    let e = r2 + V::splat(c.eta2);
+    let Pass { kernel, c, v } = pass;
+    let Pair {
+        mj,
+        r,
+        r_c,
+        e,
+        vdotr,
+        ..
+    } = pair(c, v, own, js);
     let inv = V::splat(1.0) / (r_c * e);
     let f = kernel.grad_factor_lanes(r, e * inv);
-    let vdotr = (own.vx - vxj) * dx + (own.vz - vzj) * dz;
     s.drho = s.drho + mj * vdotr * f;
-    let mu = (h * vdotr * (r_c * inv)).abs();
+    let mu = (V::splat(c.h) * vdotr * (r_c * inv)).abs();
     s.mu = s.mu.lt_select(mu, mu, s.mu);
 }

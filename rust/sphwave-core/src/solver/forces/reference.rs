@@ -7,6 +7,7 @@ use crate::kernel::Kernel;
 use crate::particles::Kind;
 use crate::Vec2;
 
+/// [`super::compute_rates`], one particle and one pair at a time.
 pub fn compute_rates<K: Kernel>(
     kernel: K,
     c: PairConstants,
@@ -14,104 +15,65 @@ pub fn compute_rates<K: Kernel>(
     n_active: usize,
     out: &mut Rates,
 ) {
-    let support2 = kernel.support() * kernel.support();
     for i in 0..n_active {
-        let (a, d, m) = if view.particles.kind[i] == Kind::Fluid {
-            fluid_particle(&kernel, &c, &view, i, support2)
-        } else {
-            boundary_particle(&kernel, &c, &view, i, support2)
-        };
+        let (a, d, m) = particle_rates(&kernel, &c, &view, i);
         out.acc[i] = a;
         out.drho[i] = d;
         out.mu_max[i] = m;
     }
 }
 
-#[inline(always)]
-fn fluid_particle<K: Kernel>(
+/// (dv/dt, d rho/dt, max_j |mu_ij|) of particle i: a fluid particle sums over all its
+/// neighbours, itself included (its terms vanish); a boundary particle sums continuity and
+/// mu over its fluid neighbours.
+fn particle_rates<K: Kernel>(
     kernel: &K,
     c: &PairConstants,
     v: &ForceInputs<'_>,
     i: usize,
-    support2: f64,
 ) -> (Vec2, f64, f64) {
-    let (ri, vi, rhoi, pri, ci) = (
-        v.particles.pos[i],
-        v.particles.vel[i],
-        v.particles.rho[i],
-        v.p_over_rho2[i],
-        v.sound[i],
-    );
-    let mut ax = 0.0;
-    let mut az = 0.0;
-    let mut drho = 0.0;
-    let mut ddt = 0.0;
+    let p = &v.particles;
+    let fluid = p.kind[i] == Kind::Fluid;
+    let (ri, vi, rhoi, pri, ci) = (p.pos[i], p.vel[i], p.rho[i], v.p_over_rho2[i], v.sound[i]);
+    let support2 = kernel.support() * kernel.support();
+    let (mut ax, mut az, mut drho, mut ddt) = (0.0, 0.0, 0.0, 0.0);
     let mut mu_max: f64 = 0.0;
     for (a, b) in v.grid.neighbour_ranges(v.grid.cell[i]) {
         for j in a..b {
-            let dx = ri.x - v.particles.pos[j].x;
-            let dz = ri.y - v.particles.pos[j].y;
+            let fluid_j = p.kind[j] == Kind::Fluid;
+            let dx = ri.x - p.pos[j].x;
+            let dz = ri.y - p.pos[j].y;
             let r2 = dx * dx + dz * dz;
-            if r2 >= support2 {
+            if r2 >= support2 || !(fluid || fluid_j) {
                 continue;
             }
             let f = kernel.grad_factor(r2.sqrt());
-            let dvx = vi.x - v.particles.vel[j].x;
-            let dvz = vi.y - v.particles.vel[j].y;
-            let vdotr = dvx * dx + dvz * dz;
-            let mj = v.particles.mass[j];
+            let vdotr = (vi.x - p.vel[j].x) * dx + (vi.y - p.vel[j].y) * dz;
+            let mj = p.mass[j];
             drho += mj * vdotr * f;
             let mu = c.h * vdotr / (r2 + c.eta2);
             mu_max = mu_max.max(mu.abs());
-            let fluid_j = v.particles.kind[j] == Kind::Fluid;
+            if !fluid {
+                continue;
+            }
             let alpha = if fluid_j { c.alpha } else { c.alpha_boundary };
             let visc = if vdotr < 0.0 {
-                -alpha * 0.5 * (ci + v.sound[j]) * mu / (0.5 * (rhoi + v.particles.rho[j]))
+                -alpha * 0.5 * (ci + v.sound[j]) * mu / (0.5 * (rhoi + p.rho[j]))
             } else {
                 0.0
             };
             if fluid_j && c.diffusion.is_on() {
-                ddt += c.diffusion.pair(rhoi, v.particles.rho[j], dz, f, mj);
+                ddt += c.diffusion.pair(rhoi, p.rho[j], dz, f, mj);
             }
             let s = mj * (pri + v.p_over_rho2[j] + visc) * f;
             ax -= s * dx;
             az -= s * dz;
         }
     }
-    (
-        Vec2::new(ax, az - c.gravity),
-        drho + c.diffusion.coef * ddt,
-        mu_max,
-    )
-}
-
-#[inline(always)]
-fn boundary_particle<K: Kernel>(
-    kernel: &K,
-    c: &PairConstants,
-    v: &ForceInputs<'_>,
-    i: usize,
-    support2: f64,
-) -> (Vec2, f64, f64) {
-    let (ri, vi) = (v.particles.pos[i], v.particles.vel[i]);
-    let mut drho = 0.0;
-    let mut mu_max: f64 = 0.0;
-    for (a, b) in v.grid.neighbour_ranges(v.grid.cell[i]) {
-        for j in a..b {
-            if v.particles.kind[j] != Kind::Fluid {
-                continue;
-            }
-            let dx = ri.x - v.particles.pos[j].x;
-            let dz = ri.y - v.particles.pos[j].y;
-            let r2 = dx * dx + dz * dz;
-            if r2 >= support2 {
-                continue;
-            }
-            let f = kernel.grad_factor(r2.sqrt());
-            let vdotr = (vi.x - v.particles.vel[j].x) * dx + (vi.y - v.particles.vel[j].y) * dz;
-            drho += v.particles.mass[j] * vdotr * f;
-            mu_max = mu_max.max((c.h * vdotr / (r2 + c.eta2)).abs());
-        }
+    if fluid {
+        let acc = Vec2::new(ax, az - c.gravity);
+        (acc, drho + c.diffusion.coef * ddt, mu_max)
+    } else {
+        (Vec2::zeros(), drho, mu_max)
     }
-    (Vec2::zeros(), drho, mu_max)
 }

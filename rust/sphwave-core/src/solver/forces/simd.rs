@@ -4,7 +4,7 @@
 //! builds give the same bits (see [`crate::lanes`]).
 
 use super::gather::rates_chunk;
-use super::{ForceInputs, PairConstants, BUF};
+use super::{Pass, RatesMut, BUF};
 use crate::kernel::Kernel;
 use crate::lanes::{Lanes, F4};
 use crate::Vec2;
@@ -52,6 +52,15 @@ pub(super) fn best_simd() -> Simd {
     Simd::Baseline
 }
 
+/// The particle whose neighbours are being compacted: its index, its position and the
+/// squared support radius.
+#[derive(Clone, Copy)]
+pub(super) struct Centre {
+    pub(super) i: usize,
+    pub(super) ri: Vec2,
+    pub(super) support2: f64,
+}
+
 /// Four lanes that can be loaded from the particle arrays.
 pub(super) trait Lane4: Lanes {
     /// Lanes from a function of the lane index.
@@ -59,19 +68,12 @@ pub(super) trait Lane4: Lanes {
     /// The four lanes.
     fn to_array(self) -> [f64; 4];
     /// Appends to `idx[cnt..]` the indices `j0..j0 + 4` of the four candidates `pos` that lie
-    /// within the support of particle `i` at `ri`, in order, `i` itself left out (its pair
-    /// terms vanish); returns the new count. `cnt + 4 <= BUF`.
-    #[allow(clippy::too_many_arguments)]
+    /// within the support of the centre particle, in order, the centre itself left out (its
+    /// pair terms vanish); returns the new count. `cnt + 4 <= BUF`.
     #[inline(always)]
-    fn compact4(
-        pos: &[Vec2],
-        j0: usize,
-        i: usize,
-        ri: Vec2,
-        support2: f64,
-        idx: &mut [u32; BUF],
-        mut cnt: usize,
-    ) -> usize {
+    fn compact4(o: &Centre, pos: &[Vec2], j0: usize, idx: &mut [u32; BUF], cnt: usize) -> usize {
+        let Centre { i, ri, support2 } = *o;
+        let mut cnt = cnt;
         for (j, pj) in (j0..).zip(pos.iter().take(4)) {
             let dx = ri.x - pj.x;
             let dz = ri.y - pj.y;
@@ -94,32 +96,27 @@ impl Lane4 for F4 {
     }
 }
 
-/// Rates of particles `first..first + acc.len()` on the instruction set `level` (see
+/// Rates of particles `first..first + out.acc.len()` on the instruction set `level` (see
 /// [`rates_chunk`]).
-#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(super) fn rates_chunk_on<K: Kernel, const X: bool>(
     level: Simd,
-    kernel: &K,
-    c: &PairConstants,
-    v: &ForceInputs<'_>,
+    pass: &Pass<'_, K>,
     first: usize,
-    acc: &mut [Vec2],
-    drho: &mut [f64],
-    mu_max: &mut [f64],
+    out: RatesMut<'_>,
 ) {
     #[cfg(target_arch = "x86_64")]
     if level == Simd::Avx512 {
         // SAFETY: the CPU supports AVX-512F/VL (checked at run time by `simd_level`).
-        unsafe { super::avx2::rates_chunk_avx512::<K, X>(kernel, c, v, first, acc, drho, mu_max) };
+        unsafe { super::avx2::rates_chunk_avx512::<K, X>(pass, first, out) };
         return;
     }
     #[cfg(target_arch = "x86_64")]
     if level == Simd::Avx2 {
         // SAFETY: the CPU supports AVX2 (checked at run time by `simd_level`).
-        unsafe { super::avx2::rates_chunk::<K, X>(kernel, c, v, first, acc, drho, mu_max) };
+        unsafe { super::avx2::rates_chunk::<K, X>(pass, first, out) };
         return;
     }
     let _ = level; // one build only off x86-64
-    rates_chunk::<K, F4, X>(kernel, c, v, first, acc, drho, mu_max);
+    rates_chunk::<K, F4, X>(pass, first, out);
 }

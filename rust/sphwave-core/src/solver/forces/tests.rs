@@ -5,27 +5,12 @@ use crate::eos::Tait;
 use crate::kernel::{CubicSpline, WendlandC2};
 use crate::lanes::F4;
 use crate::params::Domain;
-use crate::particles::Kind;
+use crate::particles::{Kind, Particles};
 
+/// Particles sorted by `grid`.
 struct Cluster {
-    pos: Vec<Vec2>,
-    vel: Vec<Vec2>,
-    rho: Vec<f64>,
-    mass: Vec<f64>,
-    kind: Vec<Kind>,
+    p: Particles,
     grid: CellGrid,
-}
-
-impl Cluster {
-    fn particles(&self) -> ParticleView<'_> {
-        ParticleView {
-            pos: &self.pos,
-            vel: &self.vel,
-            rho: &self.rho,
-            mass: &self.mass,
-            kind: &self.kind,
-        }
-    }
 }
 
 /// A jittered lattice of fluid particles with random velocities and densities, sorted.
@@ -59,21 +44,26 @@ fn cluster(dp: f64, h: f64) -> Cluster {
     grid.build(&pos, &vec![false; n]);
     let perm = grid.perm.clone();
     let take = |v: &Vec<Vec2>| perm.iter().map(|&k| v[k as usize]).collect::<Vec<_>>();
-    Cluster {
+    let p = Particles {
         pos: take(&pos),
         vel: take(&vel),
         rho: perm.iter().map(|&k| rho[k as usize]).collect(),
         mass: vec![1000.0 * dp * dp; n],
         kind: vec![Kind::Fluid; n],
-        grid,
-    }
+        ..Particles::default()
+    };
+    Cluster { p, grid }
 }
 
 fn rates_of<K: Kernel>(c: &Cluster, h: f64, alpha: f64) -> Rates {
     let tait = Tait::new(1000.0, 7.0, 20.0);
-    let n = c.pos.len();
-    let pr: Vec<f64> = c.rho.iter().map(|&r| tait.pressure(r) / (r * r)).collect();
-    let cs: Vec<f64> = c.rho.iter().map(|&r| tait.sound_speed(r)).collect();
+    let n = c.p.pos.len();
+    let pr: Vec<f64> =
+        c.p.rho
+            .iter()
+            .map(|&r| tait.pressure(r) / (r * r))
+            .collect();
+    let cs: Vec<f64> = c.p.rho.iter().map(|&r| tait.sound_speed(r)).collect();
     let view = view_of(c, &pr, &cs);
     let consts = PairConstants::plain(h, alpha, 0.0);
     let mut out = Rates::default();
@@ -84,7 +74,7 @@ fn rates_of<K: Kernel>(c: &Cluster, h: f64, alpha: f64) -> Rates {
 
 fn view_of<'a>(c: &'a Cluster, pr: &'a [f64], cs: &'a [f64]) -> ForceInputs<'a> {
     ForceInputs {
-        particles: c.particles(),
+        particles: c.p.view(),
         p_over_rho2: pr,
         sound: cs,
         grid: &c.grid,
@@ -94,8 +84,11 @@ fn view_of<'a>(c: &'a Cluster, pr: &'a [f64], cs: &'a [f64]) -> ForceInputs<'a> 
 fn eos_of(c: &Cluster) -> (Vec<f64>, Vec<f64>) {
     let tait = Tait::new(1000.0, 7.0, 20.0);
     (
-        c.rho.iter().map(|&r| tait.pressure(r) / (r * r)).collect(),
-        c.rho.iter().map(|&r| tait.sound_speed(r)).collect(),
+        c.p.rho
+            .iter()
+            .map(|&r| tait.pressure(r) / (r * r))
+            .collect(),
+        c.p.rho.iter().map(|&r| tait.sound_speed(r)).collect(),
     )
 }
 
@@ -105,13 +98,13 @@ fn eos_of(c: &Cluster) -> (Vec<f64>, Vec<f64>) {
 fn vectorised_pass_matches_the_scalar_reference() {
     let (dp, h) = (0.01, 0.013);
     let mut c = cluster(dp, h);
-    for (k, kind) in c.kind.iter_mut().enumerate() {
+    for (k, kind) in c.p.kind.iter_mut().enumerate() {
         if k % 5 == 0 {
             *kind = Kind::Fixed;
         }
     }
     let (pr, cs) = eos_of(&c);
-    let n = c.pos.len();
+    let n = c.p.pos.len();
     fn check<K: Kernel>(c: &Cluster, view: ForceInputs<'_>, consts: PairConstants, n: usize) {
         let h = consts.h;
         let (mut fast, mut slow) = (Rates::default(), Rates::default());
@@ -124,7 +117,7 @@ fn vectorised_pass_matches_the_scalar_reference() {
         let m_scale = slow.mu_max.iter().copied().fold(0.0, f64::max);
         assert!(a_scale > 0.0 && d_scale > 0.0 && m_scale > 0.0);
         for i in 0..n {
-            let what = format!("particle {i} ({:?})", c.kind[i]);
+            let what = format!("particle {i} ({:?})", c.p.kind[i]);
             assert!(
                 (fast.acc[i] - slow.acc[i]).norm() <= 1e-12 * a_scale,
                 "{what}: acc {:?} vs {:?}",
@@ -167,9 +160,9 @@ fn with_options(h: f64) -> PairConstants {
 fn density_diffusion_conserves_and_smooths() {
     let (dp, h) = (0.01, 0.013);
     let mut c = cluster(dp, h);
-    c.kind[7] = Kind::Fixed;
+    c.p.kind[7] = Kind::Fixed;
     let (pr, cs) = eos_of(&c);
-    let n = c.pos.len();
+    let n = c.p.pos.len();
     let plain = PairConstants::plain(h, 0.1, 0.0);
     let diffusing = PairConstants {
         diffusion: DensityDiffusion::new(0.1, h, 20.0, 1000.0, 7.0, 0.0),
@@ -187,14 +180,14 @@ fn density_diffusion_conserves_and_smooths() {
         &mut b,
     );
     let d: Vec<f64> = (0..n).map(|i| b.drho[i] - a.drho[i]).collect();
-    let net: f64 = (0..n).map(|i| c.mass[i] * d[i]).sum();
-    let scale: f64 = (0..n).map(|i| (c.mass[i] * d[i]).abs()).sum();
+    let net: f64 = (0..n).map(|i| c.p.mass[i] * d[i]).sum();
+    let scale: f64 = (0..n).map(|i| (c.p.mass[i] * d[i]).abs()).sum();
     assert!(scale > 0.0);
     assert!(net.abs() < 1e-12 * scale, "net {net} vs scale {scale}");
     assert_eq!(d[7], 0.0, "a boundary particle gets no diffusion");
     let densest = (0..n)
-        .filter(|&i| c.kind[i] == Kind::Fluid)
-        .max_by(|&i, &j| c.rho[i].total_cmp(&c.rho[j]))
+        .filter(|&i| c.p.kind[i] == Kind::Fluid)
+        .max_by(|&i, &j| c.p.rho[i].total_cmp(&c.p.rho[j]))
         .unwrap_or(0);
     assert!(d[densest] < 0.0, "the densest particle loses density");
     assert_eq!(a.acc, b.acc, "the diffusion touches density only");
@@ -207,7 +200,7 @@ fn buffer_flush_keeps_every_neighbour() {
     let (dp, h) = (0.004, 0.013);
     let c = cluster(dp, h);
     let (pr, cs) = eos_of(&c);
-    let n = c.pos.len();
+    let n = c.p.pos.len();
     let consts = PairConstants::plain(h, 0.1, 0.0);
     let view = view_of(&c, &pr, &cs);
     let (mut fast, mut slow) = (Rates::default(), Rates::default());
@@ -230,10 +223,10 @@ fn instruction_sets_agree_bit_for_bit() {
     }
     let (dp, h) = (0.01, 0.013);
     let mut c = cluster(dp, h);
-    c.kind[3] = Kind::Fixed;
+    c.p.kind[3] = Kind::Fixed;
     let (pr, cs) = eos_of(&c);
     let view = view_of(&c, &pr, &cs);
-    let n = c.pos.len();
+    let n = c.p.pos.len();
     for consts in [PairConstants::plain(h, 0.1, 9.81), with_options(h)] {
         if consts.extended() {
             same_bits::<true>(&view, consts, n);
@@ -245,24 +238,32 @@ fn instruction_sets_agree_bit_for_bit() {
 
 #[cfg(target_arch = "x86_64")]
 fn same_bits<const X: bool>(view: &ForceInputs<'_>, consts: PairConstants, n: usize) {
-    let k = CubicSpline::new(consts.h);
-    let view = *view;
-    let (mut a1, mut d1, mut m1) = (vec![Vec2::zeros(); n], vec![0.0; n], vec![0.0; n]);
-    let (mut a2, mut d2, mut m2) = (a1.clone(), d1.clone(), m1.clone());
-    rates_chunk::<CubicSpline, F4, X>(&k, &consts, &view, 0, &mut a1, &mut d1, &mut m1);
+    let pass = Pass {
+        kernel: CubicSpline::new(consts.h),
+        c: consts,
+        v: *view,
+    };
+    let run = |f: &dyn Fn(RatesMut<'_>)| {
+        let (mut a, mut d, mut m) = (vec![Vec2::zeros(); n], vec![0.0; n], vec![0.0; n]);
+        f(RatesMut {
+            acc: &mut a,
+            drho: &mut d,
+            mu_max: &mut m,
+        });
+        (a, d, m)
+    };
+    let (a1, d1, m1) = run(&|out| rates_chunk::<CubicSpline, F4, X>(&pass, 0, out));
     // SAFETY: AVX2 support checked by the caller.
-    unsafe { avx2::rates_chunk::<_, X>(&k, &consts, &view, 0, &mut a2, &mut d2, &mut m2) };
-    let (mut a3, mut d3, mut m3) = (a1.clone(), d1.clone(), m1.clone());
-    if best_simd() == Simd::Avx512 {
+    let (a2, d2, m2) = run(&|out| unsafe { avx2::rates_chunk::<_, X>(&pass, 0, out) });
+    let (a3, d3, m3) = if best_simd() == Simd::Avx512 {
         // SAFETY: AVX-512F/VL support checked.
-        unsafe {
-            avx2::rates_chunk_avx512::<_, X>(&k, &consts, &view, 0, &mut a3, &mut d3, &mut m3)
-        };
+        run(&|out| unsafe { avx2::rates_chunk_avx512::<_, X>(&pass, 0, out) })
     } else {
-        (a3, d3, m3) = (a2.clone(), d2.clone(), m2.clone());
-    }
+        (a2.clone(), d2.clone(), m2.clone())
+    };
     for i in 0..n {
         assert_eq!(a1[i].x.to_bits(), a3[i].x.to_bits());
+        assert_eq!(a1[i].y.to_bits(), a3[i].y.to_bits());
         assert_eq!(d1[i].to_bits(), d3[i].to_bits());
         assert_eq!(m1[i].to_bits(), m3[i].to_bits());
         assert_eq!(a1[i].x.to_bits(), a2[i].x.to_bits());
@@ -282,8 +283,8 @@ fn momentum_is_conserved_pairwise() {
             rates_of::<CubicSpline>(&c, h, alpha),
             rates_of::<WendlandC2>(&c, h, alpha),
         ] {
-            let total: Vec2 = r.acc.iter().zip(&c.mass).map(|(a, m)| a * *m).sum();
-            let scale: f64 = r.acc.iter().zip(&c.mass).map(|(a, m)| a.norm() * m).sum();
+            let total: Vec2 = r.acc.iter().zip(&c.p.mass).map(|(a, m)| a * *m).sum();
+            let scale: f64 = r.acc.iter().zip(&c.p.mass).map(|(a, m)| a.norm() * m).sum();
             assert!(scale > 0.0);
             assert!(
                 total.norm() < 1e-12 * scale,
@@ -300,12 +301,12 @@ fn continuity_matches_a_brute_force_sum() {
     let c = cluster(dp, h);
     let r = rates_of::<CubicSpline>(&c, h, 0.0);
     let k = CubicSpline::new(h);
-    for i in 0..c.pos.len() {
+    for i in 0..c.p.pos.len() {
         let mut d = 0.0;
-        for j in 0..c.pos.len() {
-            let dx = c.pos[i] - c.pos[j];
+        for j in 0..c.p.pos.len() {
+            let dx = c.p.pos[i] - c.p.pos[j];
             let f = k.grad_factor(dx.norm());
-            d += c.mass[j] * (c.vel[i] - c.vel[j]).dot(&dx) * f;
+            d += c.p.mass[j] * (c.p.vel[i] - c.p.vel[j]).dot(&dx) * f;
         }
         assert!(
             (d - r.drho[i]).abs() < 1e-9 * (1.0 + d.abs()),
@@ -328,23 +329,24 @@ fn approaching_pair_compresses_and_repels() {
     let pos = vec![Vec2::new(0.0, 0.0), Vec2::new(dp, 0.0)];
     let mut grid = CellGrid::new(&domain, 2.0 * h);
     grid.build(&pos, &[false, false]);
-    let c = Cluster {
+    let p = Particles {
         pos: grid.perm.iter().map(|&k| pos[k as usize]).collect(),
         vel: vec![Vec2::new(0.5, 0.0), Vec2::new(-0.5, 0.0)],
         rho: vec![1001.0; 2],
         mass: vec![0.1; 2],
         kind: vec![Kind::Fluid; 2],
-        grid,
+        ..Particles::default()
     };
+    let c = Cluster { p, grid };
     // make velocities point at each other whatever the sorted order
     let mut c = c;
-    if c.pos[0].x > c.pos[1].x {
-        c.vel.swap(0, 1);
+    if c.p.pos[0].x > c.p.pos[1].x {
+        c.p.vel.swap(0, 1);
     }
     let no_visc = rates_of::<CubicSpline>(&c, h, 0.0);
     let visc = rates_of::<CubicSpline>(&c, h, 0.1);
     assert!(no_visc.drho[0] > 0.0 && no_visc.drho[1] > 0.0);
-    let left = if c.pos[0].x < c.pos[1].x { 0 } else { 1 };
+    let left = if c.p.pos[0].x < c.p.pos[1].x { 0 } else { 1 };
     assert!(
         no_visc.acc[left].x < 0.0,
         "pressure pushes the left one left"
