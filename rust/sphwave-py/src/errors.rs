@@ -1,4 +1,8 @@
 //! The one place where core errors become Python exceptions.
+//!
+//! A Rust panic is not converted here: pyo3 catches it at every call from Python and raises
+//! `pyo3_runtime.PanicException` (a `BaseException`), which `sphwave.simulate` turns into
+//! `sphwave.InternalError`.
 
 use pyo3::create_exception;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
@@ -24,4 +28,21 @@ pub fn to_py(err: SphError) -> PyErr {
 /// A `ValueError` naming the argument, for checks made in the binding itself.
 pub fn invalid(name: &str, message: impl std::fmt::Display) -> PyErr {
     to_py(SphError::invalid(name, message.to_string()))
+}
+
+/// Converts an error of the engine's construction, naming the arrays as the caller passed
+/// them (the core names positions and velocities by their pair, and the density `density`).
+pub fn engine_input(err: SphError) -> PyErr {
+    match err {
+        SphError::InvalidInput { name, message } => {
+            let name = match name.as_str() {
+                "positions" => "x/z",
+                "velocities" => "vx/vz",
+                "density" => "rho",
+                other => other,
+            };
+            to_py(SphError::invalid(name, message))
+        }
+        other => to_py(other),
+    }
 }

@@ -5,8 +5,11 @@ use pyo3::prelude::*;
 
 mod engine;
 mod errors;
+mod measure;
 mod motion;
 mod params;
+mod particles;
+mod state;
 
 /// The compiled core of sphwave (Rust). Use the `sphwave` package rather than this module.
 #[pymodule]

@@ -1,13 +1,27 @@
-//! Prescribed motions: the Goring piston as plain functions, and the conversion of the
-//! Python motion specifications (`{"law": "goring", ...}`) into core motions.
+//! Prescribed motions: the piston laws as plain functions, and the Python motion
+//! specifications (`{"law": "goring", ...}`) into core motions.
 
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyList};
 use sphwave_core::motion::Still;
 use sphwave_core::params::GRAVITY;
 use sphwave_core::{GoringPiston, Motion, RayleighPiston};
 
 use crate::errors::{invalid, to_py};
+
+/// (X_p (m), U_p (m/s)) at time t (s) of the piston law `new` builds for a solitary wave of
+/// height `wave_height` (m) in depth `depth` (m), `gravity` (m/s^2) `None` being the core's.
+fn piston_at<M: Motion>(
+    new: fn(f64, f64, f64) -> sphwave_core::error::Result<M>,
+    t: f64,
+    wave_height: f64,
+    depth: f64,
+    gravity: Option<f64>,
+) -> PyResult<(f64, f64)> {
+    let g = gravity.unwrap_or(GRAVITY.default_f64());
+    let law = new(wave_height, depth, g).map_err(to_py)?;
+    Ok((law.displacement(t).x, law.velocity(t).x))
+}
 
 /// Goring (1978) piston position X_p (m) and velocity U_p (m/s) at time t (s) for a
 /// solitary wave of height `wave_height` (m) in depth `depth` (m); `gravity` (m/s^2) `None`
@@ -20,12 +34,11 @@ pub fn goring_motion(
     depth: f64,
     gravity: Option<f64>,
 ) -> PyResult<(f64, f64)> {
-    let g = gravity.unwrap_or(GRAVITY.default_f64());
-    let p = GoringPiston::new(wave_height, depth, g).map_err(to_py)?;
-    Ok((p.position(t), p.speed(t)))
+    piston_at(GoringPiston::new, t, wave_height, depth, gravity)
 }
 
-/// Rayleigh-type piston (Guizien & Barthelemy 2002) position X_p (m) and velocity U_p (m/s).
+/// Rayleigh-type piston (Guizien & Barthelemy 2002) position X_p (m) and velocity U_p (m/s),
+/// arguments as [`goring_motion`].
 #[pyfunction]
 #[pyo3(signature = (t, wave_height, depth, gravity = None))]
 pub fn rayleigh_motion(
@@ -34,9 +47,7 @@ pub fn rayleigh_motion(
     depth: f64,
     gravity: Option<f64>,
 ) -> PyResult<(f64, f64)> {
-    let g = gravity.unwrap_or(GRAVITY.default_f64());
-    let p = RayleighPiston::new(wave_height, depth, g).map_err(to_py)?;
-    Ok((p.position(t), p.speed(t)))
+    piston_at(RayleighPiston::new, t, wave_height, depth, gravity)
 }
 
 /// Goring piston stroke sqrt(16 H d / 3) (m).
@@ -59,8 +70,17 @@ fn number(spec: &Bound<'_, PyDict>, key: &str, index: usize) -> PyResult<Option<
     }
 }
 
+/// The core motions of a list of specification dicts; `gravity` (m/s^2) is the engine's,
+/// used where a dict gives none.
+pub fn laws(list: &Bound<'_, PyList>, gravity: f64) -> PyResult<Vec<Box<dyn Motion>>> {
+    list.iter()
+        .enumerate()
+        .map(|(i, spec)| from_spec(&spec, i, gravity))
+        .collect()
+}
+
 /// Builds the core motion of one specification dict.
-pub fn from_spec(spec: &Bound<'_, PyAny>, index: usize, gravity: f64) -> PyResult<Box<dyn Motion>> {
+fn from_spec(spec: &Bound<'_, PyAny>, index: usize, gravity: f64) -> PyResult<Box<dyn Motion>> {
     let spec = spec.cast::<PyDict>().map_err(|_| {
         invalid(
             "motions",

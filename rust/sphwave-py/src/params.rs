@@ -1,9 +1,16 @@
-//! `PARAMETERS`: the core's table of settings ([`sphwave_core::params::specs`]) as a dict of
-//! dicts, for the Python package to read its defaults and ranges from.
+//! The core's settings: `PARAMETERS`, its table ([`sphwave_core::params::specs`]) as a dict
+//! of dicts for the Python package to read its defaults and ranges from, and the Engine's
+//! optional arguments into [`SolverParams`] and [`HealthLimits`] (`None` = the core's
+//! default; no default is written here).
 
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
-use sphwave_core::params::{specs, ParamSpec, Value};
+use sphwave_core::params::{
+    specs, Domain, HealthLimits, ParamSpec, SolverParams, Value, SHEPARD_EVERY, THREADS,
+};
+use sphwave_core::KernelKind;
+
+use crate::errors::{invalid, to_py};
 
 /// One entry: default, bounds (None when unbounded), integer flag, choices, unit and doc.
 fn entry<'py>(py: Python<'py>, s: &ParamSpec) -> PyResult<Bound<'py, PyDict>> {
@@ -34,4 +41,93 @@ pub fn parameters(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
         out.set_item(s.name, entry(py, s)?)?;
     }
     Ok(out)
+}
+
+/// The Engine's optional settings as given (`None`: the core's default).
+pub struct Settings<'a> {
+    pub rho0: Option<f64>,
+    pub gamma: Option<f64>,
+    pub gravity: Option<f64>,
+    pub alpha: Option<f64>,
+    pub alpha_boundary_factor: Option<f64>,
+    pub delta: Option<f64>,
+    pub cfl: Option<f64>,
+    pub shepard_every: Option<i64>,
+    pub kernel: Option<&'a str>,
+    pub threads: Option<i64>,
+    pub dt_floor: Option<f64>,
+}
+
+/// A whole-number setting in the core's integer type, checked against its range first.
+fn whole<T: TryFrom<i64>>(spec: &ParamSpec, v: i64) -> PyResult<T> {
+    spec.check(v as f64).map_err(to_py)?;
+    T::try_from(v).map_err(|_| invalid(spec.name, format!("{v} is out of range")))
+}
+
+impl Settings<'_> {
+    /// The solver parameters: these settings over the core's defaults, with the case's
+    /// spacing, smoothing length, sound speed and domain (x_min, x_max, z_min, z_max).
+    /// The core checks the ranges ([`SolverParams::validate`]).
+    pub fn solver_params(
+        &self,
+        dp: f64,
+        h: f64,
+        c0: f64,
+        domain: (f64, f64, f64, f64),
+    ) -> PyResult<SolverParams> {
+        let d = SolverParams::default();
+        let kernel = match self.kernel {
+            None => d.kernel,
+            Some(name) => KernelKind::parse(name).ok_or_else(|| {
+                invalid(
+                    "kernel",
+                    format!(
+                        "unknown kernel {name:?}: allowed are {:?}",
+                        KernelKind::NAMES
+                    ),
+                )
+            })?,
+        };
+        Ok(SolverParams {
+            dp,
+            h,
+            rho0: self.rho0.unwrap_or(d.rho0),
+            gamma: self.gamma.unwrap_or(d.gamma),
+            c0,
+            gravity: self.gravity.unwrap_or(d.gravity),
+            alpha: self.alpha.unwrap_or(d.alpha),
+            alpha_boundary_factor: self
+                .alpha_boundary_factor
+                .unwrap_or(d.alpha_boundary_factor),
+            delta: self.delta.unwrap_or(d.delta),
+            cfl: self.cfl.unwrap_or(d.cfl),
+            shepard_every: self
+                .shepard_every
+                .map_or(Ok(d.shepard_every), |v| whole(&SHEPARD_EVERY, v))?,
+            kernel,
+            domain: Domain {
+                x_min: domain.0,
+                x_max: domain.1,
+                z_min: domain.2,
+                z_max: domain.3,
+            },
+            dt_floor: self.dt_floor.unwrap_or(d.dt_floor),
+            threads: self.threads.map_or(Ok(d.threads), |v| whole(&THREADS, v))?,
+        })
+    }
+}
+
+/// The health limits: those given over the core's defaults (checked by the core).
+pub fn health_limits(
+    rho_min: Option<f64>,
+    rho_max: Option<f64>,
+    max_lost_fraction: Option<f64>,
+) -> HealthLimits {
+    let d = HealthLimits::default();
+    HealthLimits {
+        rho_min: rho_min.unwrap_or(d.rho_min),
+        rho_max: rho_max.unwrap_or(d.rho_max),
+        max_lost_fraction: max_lost_fraction.unwrap_or(d.max_lost_fraction),
+        ..d
+    }
 }
