@@ -64,19 +64,19 @@ class Engine:
     def positions(self) -> np.ndarray:
         return self._pos.copy()
 
-    def kind(self) -> np.ndarray:
+    def kinds(self) -> np.ndarray:
         return self._kind.copy()
 
     def lost(self) -> np.ndarray:
         return np.zeros(self._kind.size, dtype=bool)
 
-    def density(self) -> np.ndarray:
+    def densities(self) -> np.ndarray:
         return self._rho.copy()
 
     def velocities(self) -> np.ndarray:
         return np.zeros_like(self._pos)
 
-    def pressure(self) -> np.ndarray:
+    def pressures(self) -> np.ndarray:
         return 1000.0 * 9.81 * (self._rho - 1000.0)  # any smooth function of density
 
     def free_surface(self, xs: Any, z_min: Any, z_max: float) -> np.ndarray:
@@ -88,7 +88,7 @@ class Engine:
                 out[i] = col[:, 1].max() + 0.5 * self.dp
         return out
 
-    def paddle_motion(self, group: int, t: float) -> tuple[float, float, float, float]:
+    def motion_at(self, group: int, t: float) -> tuple[float, float, float, float]:
         m = self.motions[group]
         x, u = goring.motion(t, m["wave_height"], m["depth"])
         return x, 0.0, u, 0.0

@@ -64,12 +64,12 @@ def test_round_trip_keeps_every_array():
     np.testing.assert_array_equal(pos[:, 0], args["x"])
     np.testing.assert_array_equal(pos[:, 1], args["z"])
     np.testing.assert_array_equal(e.velocities()[:, 0], args["vx"])
-    np.testing.assert_array_equal(e.mass(), args["mass"])
-    np.testing.assert_array_equal(e.kind(), args["kind"])
+    np.testing.assert_array_equal(e.masses(), args["mass"])
+    np.testing.assert_array_equal(e.kinds(), args["kind"])
     fluid = args["kind"] == 0
-    np.testing.assert_array_equal(e.density()[fluid], args["rho"][fluid])
+    np.testing.assert_array_equal(e.densities()[fluid], args["rho"][fluid])
     # boundary densities are clamped at rho0 from below, never changed above
-    assert np.all(e.density()[~fluid] >= 1000.0)
+    assert np.all(e.densities()[~fluid] >= 1000.0)
     assert not e.lost().any()
     assert e.n_particles == args["x"].size and e.n_lost == 0 and e.time == 0.0
 
@@ -87,7 +87,7 @@ def test_advance_moves_time_and_keeps_order():
     np.testing.assert_array_equal(e.positions()[bound, 0], args["x"][bound])
     np.testing.assert_array_equal(e.positions()[bound, 1], args["z"][bound])
     # still water gets pressure from its weight
-    assert np.all(np.isfinite(e.pressure()))
+    assert np.all(np.isfinite(e.pressures()))
 
 
 def test_lists_and_integer_arrays_are_accepted():
@@ -177,7 +177,7 @@ def test_bad_motion_specs_are_refused():
         with pytest.raises(ValueError, match="motion"):
             make(args, dict(kwargs, motions=[spec]))
     e = make(args, dict(kwargs, motions=[{"law": "goring", "wave_height": 0.03, "depth": 0.1}]))
-    dx, dz, u, w = e.paddle_motion(0, 0.5)
+    dx, dz, u, w = e.motion_at(0, 0.5)
     assert (dx, u) == _core.goring_motion(0.5, 0.03, 0.1)
     assert dz == 0.0 and w == 0.0
 
@@ -247,14 +247,14 @@ def test_state_round_trip_continues_bit_identically():
     straight.step(60)
     first = make(args, kwargs)
     first.step(30)
-    state = first.get_state()
+    state = first.state()
     second = make(args, kwargs)
     second.set_state(state)
     second.step(30)
     assert second.time == straight.time and second.steps == straight.steps
     np.testing.assert_array_equal(second.positions(), straight.positions())
     np.testing.assert_array_equal(second.velocities(), straight.velocities())
-    np.testing.assert_array_equal(second.density(), straight.density())
+    np.testing.assert_array_equal(second.densities(), straight.densities())
     # a state with the wrong length or a missing key is refused with a message
     bad = dict(state, rho=state["rho"][:-1])
     with pytest.raises(ValueError, match="rho"):
@@ -276,7 +276,7 @@ def test_health_check_raises_simulation_error_with_time_and_place():
     args, kwargs = small_tank()
     e = make(args, kwargs)
     e.check_health()
-    state = e.get_state()
+    state = e.state()
     fluid = np.flatnonzero(state["kind"] == 0)[0]
     state["rho"][fluid] = 2000.0
     e.set_state(state)
@@ -290,7 +290,7 @@ def test_engine_accepts_the_rayleigh_law():
     args["kind"][-1] = 2
     spec = {"law": "rayleigh", "wave_height": 0.03, "depth": 0.1}
     e = make(args, dict(kwargs, motions=[spec]))
-    dx, _, u, _ = e.paddle_motion(0, 0.5)
+    dx, _, u, _ = e.motion_at(0, 0.5)
     assert (dx, u) == _core.rayleigh_motion(0.5, 0.03, 0.1)
 
 
@@ -309,7 +309,7 @@ def test_density_diffusion_and_wall_viscosity_reach_the_core():
     }.items():
         e = make(args, {**kwargs, **extra})
         e.step(20)
-        runs[name] = (e.density(), e.velocities())
+        runs[name] = (e.densities(), e.velocities())
     assert np.array_equal(runs["plain"][0], runs["explicit"][0])
     assert np.array_equal(runs["plain"][1], runs["explicit"][1])
     assert not np.array_equal(runs["plain"][0], runs["delta"][0])
@@ -376,7 +376,7 @@ def test_omitted_settings_are_the_tables_defaults():
     for extra in ({}, explicit):
         e = make(args, {**kwargs, **extra})
         e.step(15)
-        runs.append((e.positions(), e.density(), e.dt))
+        runs.append((e.positions(), e.densities(), e.dt))
     np.testing.assert_array_equal(runs[0][0], runs[1][0])
     np.testing.assert_array_equal(runs[0][1], runs[1][1])
     assert runs[0][2] == runs[1][2]
@@ -410,7 +410,7 @@ def test_health_limits_default_to_the_tables():
     passes, one just outside it fails; a bad limit is refused naming it."""
     args, kwargs = small_tank()
     e = make(args, kwargs)
-    state = e.get_state()
+    state = e.state()
     fluid = np.flatnonzero(state["kind"] == 0)[0]
     hi = _core.PARAMETERS["rho_max"]["default"] * 1000.0
     for rho, ok in ((hi - 1e-6, True), (hi + 1e-6, False)):

@@ -37,7 +37,7 @@ def sabotage(monkeypatch, hurt):
         def advance(self, t_end):
             n = self._e.advance(t_end)
             if t_end > AFTER + 1e-9:
-                state = self._e.get_state()
+                state = self._e.state()
                 fluid = np.flatnonzero(state["kind"] == 0)
                 hurt(state, fluid, self._domain)
                 self._e.set_state(state)

@@ -100,10 +100,10 @@ def test_fuzzed_engine_input_never_panics(kwargs, arrays, points):
         lambda: e.step(2),
         lambda: e.advance(e.time + 1e-4),
         e.check_health,
-        lambda: e.set_state(e.get_state()),
+        lambda: e.set_state(e.state()),
         lambda: e.interpolate(pts),
         lambda: e.free_surface(pts[:, 0], pts[:, 1], 0.2),
-        lambda: e.paddle_motion(0, points[0]),
+        lambda: e.motion_at(0, points[0]),
     ):
         try:
             call()

@@ -78,6 +78,6 @@ def test_paddle_particles_follow_goring(core):
     np.testing.assert_allclose(pos[paddle, 0], p.x[paddle] + x, rtol=0, atol=1e-12)
     np.testing.assert_allclose(pos[paddle, 1], p.z[paddle], rtol=0, atol=1e-12)
     np.testing.assert_allclose(vel[paddle, 0], u, rtol=1e-12)
-    dx, dz, pu, pw = engine.paddle_motion(0, engine.time)
+    dx, dz, pu, pw = engine.motion_at(0, engine.time)
     assert (dx, dz, pw) == (pytest.approx(x, abs=1e-15), 0.0, 0.0)
     assert pu == pytest.approx(u, rel=1e-12)

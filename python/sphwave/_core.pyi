@@ -127,13 +127,13 @@ class Engine:
         """Positions (N, 2) [x, z] (m)."""
     def velocities(self) -> npt.NDArray[np.float64]:
         """Velocities (N, 2) [u, w] (m/s)."""
-    def density(self) -> npt.NDArray[np.float64]:
+    def densities(self) -> npt.NDArray[np.float64]:
         """Densities (N,) (kg/m^3)."""
-    def pressure(self) -> npt.NDArray[np.float64]:
+    def pressures(self) -> npt.NDArray[np.float64]:
         """Pressures (N,) (Pa)."""
-    def mass(self) -> npt.NDArray[np.float64]:
+    def masses(self) -> npt.NDArray[np.float64]:
         """Masses (N,) (kg/m)."""
-    def kind(self) -> npt.NDArray[np.uint8]:
+    def kinds(self) -> npt.NDArray[np.uint8]:
         """Kind codes (N,): 0 fluid, 1 fixed boundary, 2 moving boundary."""
     def lost(self) -> npt.NDArray[np.bool_]:
         """True for particles that have left the domain."""
@@ -152,11 +152,11 @@ class Engine:
         """Raise SimulationError on non-finite values, fluid density outside
         [rho_min, rho_max] x rho0, or more than ``max_lost_fraction`` of the fluid lost; None
         takes the core's limit (``PARAMETERS``)."""
-    def get_state(self) -> dict[str, Any]:
+    def state(self) -> dict[str, Any]:
         """The complete dynamic state (scalars and 1-D arrays, internal order) for checkpoints."""
     def set_state(self, state: dict[str, Any]) -> None:
-        """Restore a ``get_state`` dict into an engine built for the same case."""
-    def paddle_motion(self, group: int, t: float) -> tuple[float, float, float, float]:
+        """Restore a ``state`` dict into an engine built for the same case."""
+    def motion_at(self, group: int, t: float) -> tuple[float, float, float, float]:
         """(dx, dz, u, w) of motion ``group`` at time t (s): displacement (m), velocity (m/s)."""
 
 def goring_motion(

@@ -6,7 +6,7 @@ Layout of a ``.ckpt`` file (format 1)::
     header length              8 bytes, little-endian unsigned
     header                     UTF-8 JSON: format, versions, case hash and parameters, time, steps
     payload                    a NumPy ``.npz`` archive (no pickles): ``state/<name>`` for every
-                               entry of ``Engine.get_state()``, ``times`` and ``record/<name>``
+                               entry of ``Engine.state()``, ``times`` and ``record/<name>``
                                for the samples recorded so far
     digest                     32 bytes: SHA-256 of everything before it
 
@@ -60,7 +60,7 @@ class CheckpointError(ValueError):
 
 @dataclass
 class Checkpoint:
-    """A loaded checkpoint: its ``header``, the engine ``state`` (as ``Engine.get_state``
+    """A loaded checkpoint: its ``header``, the engine ``state`` (as ``Engine.state``
     returns it), the sample ``times`` (s) and the recorded variables (``records``, one row per
     time)."""
 

@@ -238,7 +238,7 @@ class DamBreakProbe:
     def sample(self, engine: Any, t: float) -> dict[str, Any]:
         dp = self.case.dp
         if self._fluid is None:
-            self._fluid = np.asarray(engine.kind()) == FLUID
+            self._fluid = np.asarray(engine.kinds()) == FLUID
         fluid = self._fluid & ~np.asarray(engine.lost(), dtype=bool)
         pts = np.asarray(engine.positions())[fluid]
         body = pts[main_body(pts, dp)]

@@ -123,7 +123,7 @@ class Checkpointer:
         ds = recorder.dataset()
         records = {v.name: ds[v.name].values for v in recorder.variables}
         write_checkpoint(
-            self.path, self.case, engine.get_state(), ds["time"].values, records, self.version
+            self.path, self.case, engine.state(), ds["time"].values, records, self.version
         )
         self.written += 1
         self.next_k = math.floor(engine.time / self.interval + _TOL) + 1

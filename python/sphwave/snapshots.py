@@ -133,9 +133,9 @@ class SnapshotWriter:
         points = np.column_stack([pos[:, 0], zeros, pos[:, 1]]).astype(np.float32)
         point_data = {
             "velocity": np.column_stack([vel[:, 0], zeros, vel[:, 1]]).astype(np.float32),
-            "pressure": np.asarray(engine.pressure(), dtype=np.float32),
-            "density": np.asarray(engine.density(), dtype=np.float32),
-            "kind": np.asarray(engine.kind(), dtype=np.uint8),
+            "pressure": np.asarray(engine.pressures(), dtype=np.float32),
+            "density": np.asarray(engine.densities(), dtype=np.float32),
+            "kind": np.asarray(engine.kinds(), dtype=np.uint8),
             "lost": np.asarray(engine.lost(), dtype=np.uint8),
         }
         mesh = meshio.Mesh(

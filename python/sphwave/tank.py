@@ -137,7 +137,7 @@ class TankProbe:
     def sample(self, engine: Any, t: float) -> dict[str, Any]:
         case = self.case
         if self._fluid is None:
-            self._fluid = np.asarray(engine.kind()) == FLUID
+            self._fluid = np.asarray(engine.kinds()) == FLUID
         fluid = self._fluid & ~np.asarray(engine.lost(), dtype=bool)
         eta = free_surface_elevation(engine, self.xs, self.z_bed, self.z_top, case.depth)
         positions = np.asarray(engine.positions())
@@ -149,7 +149,7 @@ class TankProbe:
             depth=case.depth,
             dp=case.dp,
         )
-        dx, _, u, _ = engine.paddle_motion(PADDLE_GROUP, t)
+        dx, _, u, _ = engine.motion_at(PADDLE_GROUP, t)
         x_jet = overhang_x(
             positions, fluid, case.dp, lambda x: bed_z(case, x), dx + PADDLE_CLEARANCE * case.h
         )
@@ -160,7 +160,8 @@ class TankProbe:
             "paddle_x": dx,
             "paddle_u": u,
             "overhang_x": x_jet,
-            "fluid_volume": float(np.sum(RHO0 / np.asarray(engine.density())[fluid])) * case.dp**2,
+            "fluid_volume": float(np.sum(RHO0 / np.asarray(engine.densities())[fluid]))
+            * case.dp**2,
             "n_lost": float(engine.n_lost),
         }
 

@@ -158,19 +158,19 @@ impl PyEngine {
         particles::vec2_array(py, &self.inner.velocities())
     }
     /// Densities (N,) in kg/m^3.
-    fn density<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+    fn densities<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         self.inner.densities().into_pyarray(py)
     }
     /// Pressures (N,) in Pa, from the Tait equation.
-    fn pressure<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+    fn pressures<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         self.inner.pressures().into_pyarray(py)
     }
     /// Masses (N,) in kg/m.
-    fn mass<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+    fn masses<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         self.inner.masses().into_pyarray(py)
     }
     /// Kind codes (N,) uint8: 0 fluid, 1 fixed boundary, 2 moving boundary.
-    fn kind<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<u8>> {
+    fn kinds<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<u8>> {
         self.inner.kinds().into_pyarray(py)
     }
     /// Lost flags (N,) bool: True once a particle has left the domain.
@@ -210,7 +210,7 @@ impl PyEngine {
     }
 
     /// (dx, dz, u, w) of motion `group` at time t (s): displacement (m) and velocity (m/s).
-    fn paddle_motion(&self, group: usize, t: f64) -> PyResult<(f64, f64, f64, f64)> {
+    fn motion_at(&self, group: usize, t: f64) -> PyResult<(f64, f64, f64, f64)> {
         let (d, u) = self
             .inner
             .motion_at(group, t)
@@ -236,11 +236,11 @@ impl PyEngine {
     /// The complete dynamic state as a dict of scalars and 1-D arrays in the engine's internal
     /// order (for checkpoints; restore it with `set_state` into an engine built for the same
     /// case to continue bit-identically).
-    fn get_state<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+    fn state<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         state::to_dict(py, self.inner.state())
     }
 
-    /// Restores a dict from `get_state` (every key required); refuses a state that does not
+    /// Restores a dict from `state` (every key required); refuses a state that does not
     /// belong to this engine's case, leaving the engine unchanged.
     fn set_state(&mut self, state: &Bound<'_, PyDict>) -> PyResult<()> {
         let s = state::from_dict(state)?;
