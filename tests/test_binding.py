@@ -423,3 +423,46 @@ def test_health_limits_default_to_the_tables():
                 e.check_health()
     with pytest.raises(ValueError, match="max_lost_fraction"):
         e.check_health(max_lost_fraction=2.0)
+
+
+RAISING_LOG_FILTER = """
+import io, logging, sys
+import numpy as np
+sys.path.insert(0, {tests!r})
+from test_binding import make, small_tank
+
+class Refused(Exception):
+    pass
+
+def refuse(record):
+    raise Refused(record.getMessage())
+
+handler = logging.StreamHandler(io.StringIO())
+handler.addFilter(refuse)
+logging.getLogger("sphwave_core").addHandler(handler)
+logging.getLogger("sphwave_core").setLevel(logging.INFO)
+args, kwargs = small_tank()
+args["x"] = args["x"].copy()
+args["x"][0] = 0.45  # fluid particle 0 flies out of the domain (x < 0.5) at once
+args["vx"] = np.where(np.arange(args["x"].size) == 0, 50.0, 0.0)
+e = make(args, kwargs)  # nothing lost yet: no log record
+try:
+    e.advance(0.01)
+except Refused as err:
+    print("raised:", err)
+"""
+
+
+def test_an_exception_raised_by_logging_during_a_call_is_raised_by_it():
+    """The core's log record ("left the domain") runs Python's logging inside ``advance``: an
+    exception raised there (here by a filter; in a run, the KeyboardInterrupt that a Ctrl-C
+    arriving then becomes) is raised by ``advance``, not lost or left set behind its result.
+    In a fresh interpreter: the logging binding caches the levels it has seen."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    code = RAISING_LOG_FILTER.format(tests=str(Path(__file__).resolve().parent))
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert "raised: t = " in out.stdout and "left the domain" in out.stdout, out.stdout

@@ -10,7 +10,7 @@ use pyo3::types::{PyDict, PyList};
 use sphwave_core::engine::Advance;
 use sphwave_core::Engine;
 
-use crate::errors::{engine_input, invalid, to_py};
+use crate::errors::{engine_input, invalid, pending, to_py};
 use crate::particles::{self, Floats, Ints};
 use crate::{measure, motion, params, state};
 
@@ -22,6 +22,21 @@ const SIGNAL_CHECK: Duration = Duration::from_millis(100);
 #[pyclass(name = "Engine", module = "sphwave._core")]
 pub struct PyEngine {
     inner: Engine,
+}
+
+impl PyEngine {
+    /// Runs `f` on the core engine with the GIL released, then raises what Python code run
+    /// meanwhile (the core's log records) left pending (see [`pending`]).
+    fn detached<T: Send>(
+        &mut self,
+        py: Python<'_>,
+        f: impl FnOnce(&mut Engine) -> T + Send,
+    ) -> PyResult<T> {
+        let engine = &mut self.inner;
+        let out = py.detach(|| f(engine));
+        pending(py)?;
+        Ok(out)
+    }
 }
 
 #[pymethods]
@@ -37,6 +52,7 @@ impl PyEngine {
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
+        py: Python<'_>,
         x: Floats<'_>,
         z: Floats<'_>,
         vx: Floats<'_>,
@@ -82,6 +98,7 @@ impl PyEngine {
             Some(list) => motion::laws(&list, params.gravity)?,
         };
         let inner = Engine::new(init, params, laws).map_err(engine_input)?;
+        pending(py)?;
         Ok(PyEngine { inner })
     }
 
@@ -93,8 +110,8 @@ impl PyEngine {
         }
         let start = self.inner.steps();
         loop {
-            let engine = &mut self.inner;
-            let outcome = py.detach(|| engine.advance(t_end, Some(Instant::now() + SIGNAL_CHECK)));
+            let deadline = Instant::now() + SIGNAL_CHECK;
+            let outcome = self.detached(py, |e| e.advance(t_end, Some(deadline)))?;
             match outcome.map_err(to_py)? {
                 Advance::Reached => break,
                 Advance::Deadline => py.check_signals()?,
@@ -107,8 +124,7 @@ impl PyEngine {
     #[pyo3(signature = (n = 1))]
     fn step(&mut self, py: Python<'_>, n: u64) -> PyResult<()> {
         for _ in 0..n {
-            let engine = &mut self.inner;
-            py.detach(|| engine.step()).map_err(to_py)?;
+            self.detached(py, Engine::step)?.map_err(to_py)?;
         }
         Ok(())
     }
@@ -187,8 +203,7 @@ impl PyEngine {
         points: PyArrayLike2<'py, f64, AllowTypeChange>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let pts = measure::points_of(&points)?;
-        let engine = &mut self.inner;
-        let samples = py.detach(|| engine.interpolate(&pts));
+        let samples = self.detached(py, |e| e.interpolate(&pts))?;
         measure::samples_dict(py, &samples)
     }
 
@@ -202,11 +217,8 @@ impl PyEngine {
         z_max: f64,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let (xs, zl) = (particles::vec_of(&xs), particles::vec_of(&z_min));
-        let engine = &mut self.inner;
-        let z = py
-            .detach(|| engine.free_surface(&xs, &zl, z_max))
-            .map_err(to_py)?;
-        Ok(z.into_pyarray(py))
+        let z = self.detached(py, |e| e.free_surface(&xs, &zl, z_max))?;
+        Ok(z.map_err(to_py)?.into_pyarray(py))
     }
 
     /// (dx, dz, u, w) of motion `group` at time t (s): displacement (m) and velocity (m/s).
@@ -242,9 +254,10 @@ impl PyEngine {
 
     /// Restores a dict from `state` (every key required); refuses a state that does not
     /// belong to this engine's case, leaving the engine unchanged.
-    fn set_state(&mut self, state: &Bound<'_, PyDict>) -> PyResult<()> {
+    fn set_state(&mut self, py: Python<'_>, state: &Bound<'_, PyDict>) -> PyResult<()> {
         let s = state::from_dict(state)?;
-        self.inner.set_state(s).map_err(to_py)
+        self.inner.set_state(s).map_err(to_py)?;
+        pending(py)
     }
 
     fn __repr__(&self) -> String {

@@ -6,7 +6,7 @@
 
 use pyo3::create_exception;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
-use pyo3::PyErr;
+use pyo3::{PyErr, PyResult, Python};
 use sphwave_core::SphError;
 
 create_exception!(
@@ -45,4 +45,15 @@ pub fn engine_input(err: SphError) -> PyErr {
         }
         other => to_py(other),
     }
+}
+
+/// Raises the exception that Python code run during a core call left pending, if any.
+///
+/// The core logs through pyo3-log, which runs Python's `logging` on the calling thread; when
+/// that raises (a filter that fails, or the `KeyboardInterrupt` that a Ctrl-C arriving just
+/// then turns into), pyo3-log leaves the exception set instead of dropping it. Unraised, a
+/// Ctrl-C consumed that way was lost (`advance` then ran on for ever) and any other error
+/// surfaced later as a `SystemError`.
+pub fn pending(py: Python<'_>) -> PyResult<()> {
+    PyErr::take(py).map_or(Ok(()), Err)
 }
