@@ -46,7 +46,7 @@ impl KernelKind {
 /// length `$h`: the one place where the run-time choice of kernel becomes a kernel type, so
 /// that every loop in `$body` is compiled for a concrete kernel.
 ///
-/// ```ignore
+/// ```text
 /// with_kernel!(params.kernel, params.h, |k| compute_rates(k, c, inputs, n, &mut rates))
 /// ```
 macro_rules! with_kernel {
