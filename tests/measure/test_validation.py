@@ -1,10 +1,10 @@
 """Validation at CI scale (issue 4, level 1): shortened tanks at d/dp = 15 for H/d = 0.2 and 0.5.
 
-The full study (``python benches/validation/validate.py``) runs the paper's 10 m tank; here the flat is cut
-to 3.5 m and the run stops before the wave reflected by the beach returns to the gauges, so the
-pair of runs costs about a minute on one core. Checks: crest height at the gauges against the
-target H, celerity against sqrt(g (d + H)), mass and volume conservation, no lost particles, no
-breaking detected, and the paddle record following the chosen law.
+The full study (``python benches/validation/validate.py``) runs the paper's 10 m tank; here the
+flat is cut to 3.5 m and the run stops before the wave reflected by the beach returns to the
+gauges, so the pair of runs costs about a minute on one core. Checks: crest height at the gauges
+against the target H, celerity against sqrt(g (d + H)), mass and volume conservation, no lost
+particles, no breaking detected, and the paddle record following the chosen law.
 """
 
 from __future__ import annotations

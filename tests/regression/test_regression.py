@@ -51,9 +51,7 @@ def _same(a: object, b: object) -> bool:
 @pytest.mark.parametrize("name", list(CASES))
 def test_output_is_bit_for_bit_the_reference(name, tmp_path):
     ref = REFERENCE / f"{name}.nc"
-    assert ref.exists(), (
-        f"no reference output {ref}: run python tests/reference/generate.py"
-    )
+    assert ref.exists(), f"no reference output {ref}: run python tests/reference/generate.py"
     out = tmp_path / f"{name}.nc"
     sphwave.simulate(CASES[name](), output=out, progress=False)
     want, got = _contents(ref), _contents(out)

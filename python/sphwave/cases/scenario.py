@@ -105,5 +105,5 @@ class FluidInDomain:
 
     def __call__(self, engine: Any) -> np.ndarray:
         if self._fluid is None:
-            self._fluid = np.asarray(engine.kind()) == FLUID
+            self._fluid = np.asarray(engine.kinds()) == FLUID
         return self._fluid & ~np.asarray(engine.lost(), dtype=bool)

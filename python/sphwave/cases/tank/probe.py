@@ -142,7 +142,7 @@ class TankProbe:
             depth=case.depth,
             dp=case.dp,
         )
-        dx, _, u, _ = engine.paddle_motion(PADDLE_GROUP, t)
+        dx, _, u, _ = engine.motion_at(PADDLE_GROUP, t)
         x_jet = overhang_x(
             positions, fluid, case.dp, lambda x: bed_z(case, x), dx + PADDLE_CLEARANCE * case.h
         )
@@ -153,7 +153,8 @@ class TankProbe:
             "paddle_x": dx,
             "paddle_u": u,
             "overhang_x": x_jet,
-            "fluid_volume": float(np.sum(RHO0 / np.asarray(engine.density())[fluid])) * case.dp**2,
+            "fluid_volume": float(np.sum(RHO0 / np.asarray(engine.densities())[fluid]))
+            * case.dp**2,
             "n_lost": float(engine.n_lost),
         }
 
