@@ -215,7 +215,9 @@ def compose(
         "",
         f"Detection (`{DETECTOR}`): the free surface of the main body of water is "
         "multivalued, some 2 dp wide column holding particles above a vertical gap of more than "
-        "3 dp (a jet over air), sampled every output interval (0.02 s).",
+        "3 dp (a jet over air), the jet clear of the bed by more than 2 dp, over air that opens "
+        "towards the shore, moving shoreward faster than sqrt(g h) (docs/formulation.md, "
+        '"Breaking detection"), sampled every output interval (0.02 s).',
         "",
         *breaking_lines(dss, figures, docs),
         "## Figures",

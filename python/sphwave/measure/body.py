@@ -12,6 +12,11 @@ from scipy.spatial import cKDTree  # type: ignore[import-untyped]
 LINK_DISTANCE = 1.5
 """Two fluid particles closer than LINK_DISTANCE * dp belong to the same body of water."""
 
+TONGUE_DISTANCE = 2.0
+"""Water within TONGUE_DISTANCE * dp of the bed, normal to it, lies on the bed: there it forms
+the run-up tongue on the beach (:mod:`sphwave.measure.runup`), and a breaking jet must be
+clear of it (:mod:`sphwave.measure.breaking`)."""
+
 
 def main_body(points: NDArray[np.float64], dp: float) -> NDArray[np.bool_]:
     """Mask of the largest connected set of ``points`` ((N, 2), m), linking pairs closer than

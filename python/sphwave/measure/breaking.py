@@ -2,18 +2,40 @@
 
 Definition (used for ``break_x`` and ``break_t`` of a run)
 ----------------------------------------------------------
-A wave has broken when its front face has passed vertical, so that some vertical line crosses
-the free surface more than once: a jet overhangs air. On the particles, at one instant:
+Grilli, Svendsen & Subramanya (1997), J. Waterway Port Coastal Ocean Eng. 123(3), 102-112,
+take as the breaking point the place where the front face of the wave first becomes vertical;
+past it, some vertical line crosses the free surface more than once: a jet overhangs air. On
+the particles, at one instant:
 
 1. keep the fluid particles of the main body of water (:func:`sphwave.measure.body.main_body`:
    particles linked within 1.5 dp; detached spray and droplets are not part of it);
 2. cut the tank ahead of the paddle (x > X_p + ``PADDLE_CLEARANCE`` h) into columns
    ``COLUMN_WIDTH`` dp wide, twice: once from x_min and once shifted by half a column, so that
    the result does not hang on where the column edges fall;
-3. in each column, sort the particles' z; a column *overhangs* when, counting from the bed, a
-   vertical gap between consecutive particles (or the lowest particle's distance from the bed,
-   normal to the bed at its own x, plus dp/2) exceeds ``GAP`` dp with at least ``MIN_ABOVE``
-   particles above it (the jet) in that column;
+3. in each column, sort the particles' z; a column *overhangs* when a vertical gap between
+   consecutive particles (or the lowest particle's distance from the bed, normal to the bed at
+   its own x, plus dp/2) exceeds ``GAP`` dp and the particles of the column above it, the jet,
+   are
+   a. at least ``MIN_ABOVE`` (a jet, not a stray particle);
+   b. clear of the bed: each farther than ``CONTACT`` dp from it, normal to the bed (water on
+      the beach, such as the run-up tongue or a sheet sliding down a steep beach, is held by
+      the bed, not by air; the band is the run-up tongue's,
+      :data:`sphwave.measure.body.TONGUE_DISTANCE`);
+   c. over air that opens towards the shore (+x), where the incident wave's front face looks:
+      going shoreward from the column at the gap's mid-height, one reaches a vertical line with
+      no water above that height (the particles above it leave a gap wider than the main
+      body's linking distance) before meeting water at that height. A void inside the water, a
+      surface layer of particles lifted off the layer under it, and the front of a wave
+      reflected from the beach (running seaward, its overhang open seaward) are not jets;
+   d. thrown forward by the wave: their mean horizontal velocity exceeds sqrt(g h), with h =
+      d - z_b the still-water depth at the column (0 above the still shoreline). The jet of a
+      breaker leaves the crest at least at the wave's speed c (the kinematic criterion of
+      breaking, u >= c: Perlin, Choi & Tian 2013, Annu. Rev. Fluid Mech. 45, 115-145), and a
+      wave of elevation is faster than the linear long wave, c > sqrt(g h). Water the run-down
+      leaves standing at the toe of a steep beach, splash up the paddle or a wall, and a
+      surface layer drifting with the water under it move slower (the depth-averaged velocity
+      of a wave of permanent form, c eta / (h + eta) by continuity with c^2 <= g (h + H), is
+      below sqrt(g h) for any H/h < (1 + sqrt 5)/2 = 1.6);
 4. the surface is multivalued when at least ``MIN_COLUMNS`` adjacent columns overhang (one: at
    d/dp = 15 the jet of the paper's H/d = 0.794 breaker is one or two particles thick).
 
@@ -21,14 +43,17 @@ The first time this holds at ``PERSIST`` consecutive samples is ``break_t`` (s) 
 middle of the first run of overhanging columns then is ``break_x`` (m): a jet lasts a few
 tenths of a second, a particle briefly lifted off a steep crest one sample.
 
-Thresholds: still water and a non-breaking wave keep particles within about dp of their
-neighbours (the lattice spacing), so a gap of 3 dp in a 2 dp wide column (about 6 particles
-expected in that area) does not occur by particle disorder alone; a jet leaves a gap as tall as
-the air pocket it encloses. Cost per sample: a k-d tree over the fluid and a sort, O(N log N),
-in numpy and scipy.
-
-Grilli, Svendsen & Subramanya (1997), J. Waterway Port Coastal Ocean Eng. 123(3), 102-112,
-take as the breaking point the place where the front face first becomes vertical.
+Thresholds and resolution: every length is a fixed number of particle spacings (GAP,
+COLUMN_WIDTH, CONTACT in dp; PADDLE_CLEARANCE in h = coef_h dp), because what they must
+reject, the particles' disorder about their lattice, scales with dp: still water and a
+non-breaking wave keep particles within about dp of their neighbours, so a gap of 3 dp in a 2
+dp wide column (about 6 particles expected in that area) does not occur by disorder alone,
+whereas a jet leaves a gap as tall as the air pocket it encloses. As dp falls, the detector
+therefore sees smaller overhangs: it converges on the vertical front face of the definition,
+and a spilling crest (a thin layer running ahead of the crest and over its front) counts as
+soon as it is resolved. The speed sqrt(g h) of step 3d is physical and does not depend on
+the resolution. Cost per sample: a k-d tree over the fluid and a sort, O(N log N), plus O(N)
+per candidate gap, in numpy and scipy.
 """
 
 from __future__ import annotations
@@ -40,13 +65,11 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-from .body import main_body
+from ..physics.constants import GRAVITY
+from .body import LINK_DISTANCE, TONGUE_DISTANCE, main_body
 
 Points = NDArray[np.float64]
 """Positions (N, 2) [x, z] (m), or x values (m)."""
-
-Bed = Callable[[Points], Points]
-"""The bed's elevation z (m) at x (m)."""
 
 GAP = 3.0
 """Smallest vertical gap (in dp, centre to centre) under a jet in a column."""
@@ -66,20 +89,46 @@ PERSIST = 2
 PADDLE_CLEARANCE = 4.0
 """Columns closer than this many h ahead of the paddle face are not examined."""
 
+CONTACT = TONGUE_DISTANCE
+"""Jet particles must be farther than this many dp from the bed, normal to it (the band of the
+run-up tongue: water within it lies on the bed). The boundary's stand-off grows with h: water
+running up a 45 degree beach keeps 1.3-1.4 dp off it at h = 1.3 dp, 2.0-2.1 dp at h = 2 dp, at
+the edge of this band (the run-up tongue's band is to scale with h: issue 13)."""
 
-def overhang_columns(points: Points, dp: float, bed: Bed, x_min: float) -> Points:
+
+Bed = Callable[[Points], Points]
+"""The bed's elevation z (m) at x (m)."""
+
+
+def overhang_columns(
+    points: Points,
+    u: Points,
+    dp: float,
+    bed: Bed,
+    x_min: float,
+    depth: float,
+) -> Points:
     """x (m) of the centres of the columns that overhang (step 3 of the module's definition).
 
-    ``points`` (N, 2) are the main body's particles (m); ``bed(x)`` is the bed elevation (m);
-    only columns with x > ``x_min`` (m) are examined.
+    ``points`` (N, 2) are the main body's particles (m) and ``u`` (N) their horizontal velocity
+    (m/s); ``bed(x)`` is the bed elevation (m) and ``depth`` the still-water level (m, the
+    tank's depth d); only columns with x > ``x_min`` (m) are examined.
     """
     width = COLUMN_WIDTH * dp
-    both = [_columns(points, dp, bed, x_min + shift * width) for shift in (0.0, 0.5)]
+    both = [_columns(points, u, dp, bed, x_min + shift * width, depth) for shift in (0.0, 0.5)]
     return np.unique(np.concatenate(both))
 
 
-def _columns(points: Points, dp: float, bed: Bed, x_min: float) -> Points:
-    pts = points[points[:, 0] > x_min]
+def _columns(
+    points: Points,
+    u: Points,
+    dp: float,
+    bed: Bed,
+    x_min: float,
+    depth: float,
+) -> Points:
+    ahead = points[:, 0] > x_min
+    pts, vel = points[ahead], u[ahead]
     if pts.shape[0] == 0:
         return np.zeros(0)
     width = COLUMN_WIDTH * dp
@@ -91,20 +140,37 @@ def _columns(points: Points, dp: float, bed: Bed, x_min: float) -> Points:
     slope = (bed(x + 0.5 * dp) - bed(x - 0.5 * dp)) / dp
     above_bed = (pts[:, 1] - bed(x)) / np.sqrt(1.0 + slope**2)
     order = np.lexsort((pts[:, 1], col))
-    col, z, hb = col[order], pts[order, 1], above_bed[order]
+    col, z, hb, vel = col[order], pts[order, 1], above_bed[order], vel[order]
     first = np.r_[True, col[1:] != col[:-1]]
     gap = np.where(first, hb + 0.5 * dp, np.r_[0.0, np.diff(z)])
-    big = gap > GAP * dp
-    # particles above the highest big gap of each column
-    idx = np.arange(col.size)
     starts = np.flatnonzero(first)
     ends = np.r_[starts[1:], col.size]
-    out = []
-    for s, e in zip(starts, ends, strict=True):
-        hits = idx[s:e][big[s:e]]
-        if hits.size and e - hits[-1] >= MIN_ABOVE:
-            out.append(x_min + (col[s] + 0.5) * width)
-    return np.asarray(out)
+    out: list[float] = []
+    for k in np.flatnonzero(gap > GAP * dp)[::-1]:  # highest gap of each column first
+        c = np.searchsorted(starts, k, side="right") - 1
+        s, e = starts[c], ends[c]
+        xc = x_min + (col[s] + 0.5) * width
+        if (out and out[-1] == xc) or e - k < MIN_ABOVE or hb[k:e].min() <= CONTACT * dp:
+            continue
+        z_bed = float(bed(np.array([xc]))[0])
+        if vel[k:e].mean() <= math.sqrt(GRAVITY * max(depth - z_bed, 0.0)):
+            continue
+        z_low = z[k - 1] if k > s else z_bed
+        if _opens_shoreward(points, xc, 0.5 * (z_low + z[k]), dp):
+            out.append(xc)
+    return np.unique(np.asarray(out))
+
+
+def _opens_shoreward(points: Points, xc: float, z: float, dp: float) -> bool:
+    """Whether the air at height ``z`` (m) under a jet in the column centred at ``xc`` (m) opens
+    towards the shore (step 3c): going shoreward from the column at that height, some vertical
+    line with no water above ``z`` (the particles above ``z`` leave a gap wider than the
+    linking distance, LINK_DISTANCE dp) comes before the first water at ``z`` (within dp/2)."""
+    ahead = points[points[:, 0] >= xc - 0.5 * COLUMN_WIDTH * dp]
+    hit = ahead[np.abs(ahead[:, 1] - z) < 0.5 * dp, 0]
+    end = hit.min() if hit.size else math.inf
+    over = np.sort(ahead[(ahead[:, 1] > z) & (ahead[:, 0] < end), 0])
+    return bool(np.any(np.diff(np.r_[over, end]) > LINK_DISTANCE * dp))
 
 
 def multivalued_x(xs: Points, dp: float) -> float:
@@ -122,17 +188,25 @@ def multivalued_x(xs: Points, dp: float) -> float:
 
 
 def overhang_x(
-    positions: Points, fluid: NDArray[np.bool_], dp: float, bed: Bed, x_min: float
+    positions: Points,
+    velocities: Points,
+    fluid: NDArray[np.bool_],
+    dp: float,
+    bed: Bed,
+    x_min: float,
+    depth: float,
 ) -> float:
     """x (m) where the free surface is multivalued at this instant, NaN if nowhere.
 
-    ``positions`` (N, 2) in m, ``fluid`` marks the fluid particles still in the domain.
+    ``positions`` (N, 2) in m and ``velocities`` (N, 2) in m/s of all particles; ``fluid``
+    marks the fluid particles still in the domain; ``bed``, ``x_min`` and ``depth`` as in
+    :func:`overhang_columns`.
     """
-    pts = positions[fluid]
+    pts, u = positions[fluid], velocities[fluid, 0]
     if pts.shape[0] == 0:
         return math.nan
-    body = pts[main_body(pts, dp)]
-    return multivalued_x(overhang_columns(body, dp, bed, x_min), dp)
+    body = main_body(pts, dp)
+    return multivalued_x(overhang_columns(pts[body], u[body], dp, bed, x_min, depth), dp)
 
 
 @dataclass

@@ -9,10 +9,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from .body import main_body
-
-TONGUE_DISTANCE = 2.0
-"""Fluid particles within TONGUE_DISTANCE * dp of the beach surface form the run-up tongue."""
+from .body import TONGUE_DISTANCE, main_body
 
 
 def runup(

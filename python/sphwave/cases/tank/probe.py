@@ -144,7 +144,13 @@ class TankProbe:
         )
         dx, _, u, _ = engine.motion_at(PADDLE_GROUP, t)
         x_jet = overhang_x(
-            positions, fluid, case.dp, lambda x: bed_z(case, x), dx + PADDLE_CLEARANCE * case.h
+            positions,
+            np.asarray(engine.velocities()),
+            fluid,
+            case.dp,
+            lambda x: bed_z(case, x),
+            dx + PADDLE_CLEARANCE * case.h,
+            case.depth,
         )
         self.breaking.update(t, x_jet)
         return {
