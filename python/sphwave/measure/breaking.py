@@ -119,14 +119,7 @@ def overhang_columns(
     return np.unique(np.concatenate(both))
 
 
-def _columns(
-    points: Points,
-    u: Points,
-    dp: float,
-    bed: Bed,
-    x_min: float,
-    depth: float,
-) -> Points:
+def _columns(points: Points, u: Points, dp: float, bed: Bed, x_min: float, depth: float) -> Points:
     ahead = points[:, 0] > x_min
     pts, vel = points[ahead], u[ahead]
     if pts.shape[0] == 0:

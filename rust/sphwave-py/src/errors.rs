@@ -10,7 +10,7 @@ use pyo3::{PyErr, PyResult, Python};
 use sphwave_core::SphError;
 
 create_exception!(
-    _core,
+    sphwave._core,
     SimulationError,
     PyRuntimeError,
     "The simulation became unphysical (non-finite state or collapsing time step). The \
