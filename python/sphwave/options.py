@@ -13,6 +13,7 @@ import difflib
 import hashlib
 import json
 import math
+import sys
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, TypeVar
@@ -112,7 +113,7 @@ def check_output_multiple(
         return None
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0:
         raise ValueError(f"{name} must be None (off) or a number of seconds > 0, got {value!r}")
-    ratio = float(value) / output_interval
+    ratio = check_positive(name, value) / output_interval  # 10**400: ValueError
     if not math.isfinite(ratio) or round(ratio) < 1 or abs(ratio - round(ratio)) > tol * ratio:
         raise ValueError(
             f"{name} must be a whole multiple of output_interval={output_interval:g} s ({why}), "
@@ -128,7 +129,8 @@ def _as_float(name: str, value: Any) -> float:
         return float(value)
     except OverflowError:  # an int beyond the float range
         raise ValueError(
-            f"{name} must be a finite number, got an integer of {int(value).bit_length()} bits"
+            f"{name} must be a finite number (at most {sys.float_info.max:.4g}), got an integer "
+            f"of {int(value).bit_length()} bits"
         ) from None
 
 

@@ -125,6 +125,10 @@ class DamBreak(SolverOptions):
                 )
         self._check_solver()
         check_samples(self.duration, self.output_interval)
+        sizes = (
+            f"width={self.width!r}, height={self.height!r}, tank_length={self.tank_length!r}, "
+            f"tank_height={self.tank_height!r}, dp={self.dp!r} (m)"
+        )
         layers = self.boundary_layers()
         try:
             n = (
@@ -136,11 +140,10 @@ class DamBreak(SolverOptions):
             n_particles = int(n)
         except (OverflowError, ZeroDivisionError):
             raise ValueError(
-                f"the tank's size is out of range for its particle spacing: width={self.width!r}, "
-                f"height={self.height!r}, tank_length={self.tank_length!r}, tank_height="
-                f"{self.tank_height!r}, dp={self.dp!r} (m) overflow the particle count"
+                f"the tank's size is out of range for its particle spacing: {sizes} overflow the "
+                "particle count"
             ) from None
-        check_memory(n_particles, cells, "dp")
+        check_memory(n_particles, cells, "dp", sizes)
 
     def replace(self, **changes: Any) -> DamBreak:
         """A copy with some parameters changed (unknown names raise ValueError)."""

@@ -25,15 +25,18 @@ def check_samples(duration: float, output_interval: float) -> None:
         )
 
 
-def check_memory(n_particles: int, n_cells: int, what: str = "dp") -> None:
-    """Refuse (ValueError naming ``what``) a run whose estimated memory exceeds what is free."""
+def check_memory(n_particles: int, n_cells: int, what: str = "dp", sizes: str = "") -> None:
+    """Refuse (ValueError naming ``what`` and the case's ``sizes``, e.g. "depth=0.3 m, ...") a
+    run whose estimated memory exceeds what is free."""
     need = n_particles * BYTES_PER_PARTICLE + n_cells * BYTES_PER_CELL
     have = available_memory()
     if need > 0.8 * have:
+        tank = f" for this tank ({sizes})" if sizes else ""
         raise ValueError(
-            f"{what} is too fine for this machine's memory: about {n_particles:,} particles and "
-            f"{n_cells:,} cells would need about {need / 2**30:.1f} GiB, but only "
+            f"{what} is too fine for this machine's memory{tank}: about {n_particles:,} particles "
+            f"and {n_cells:,} cells would need about {need / 2**30:.1f} GiB, but only "
             f"{have / 2**30:.1f} GiB is available (allowed: at most 80 % of it); increase {what}"
+            + (" or make the tank smaller" if sizes else "")
         )
 
 

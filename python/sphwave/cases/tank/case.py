@@ -179,15 +179,19 @@ class Case(SolverOptions):
     def _check_size(self) -> None:
         """Refuse a tank the machine cannot hold (before building anything, e.g. the default
         gauges every 1 m along the flat)."""
+        sizes = (
+            f"depth={self.depth!r} m, H_over_d={self.H_over_d!r}, wave_height="
+            f"{self.wave_height!r} m, flat_length={self.flat_length!r} m, slope={self.slope!r} "
+            f"degrees, dp={self.dp!r} m"
+        )
         try:
             n_particles, n_cells = estimate_counts(self)
         except (OverflowError, ZeroDivisionError):
             raise ValueError(
-                f"the tank's size is out of range for its particle spacing: depth={self.depth!r} "
-                f"m, wave_height={self.wave_height!r} m, flat_length={self.flat_length!r} m, "
-                f"slope={self.slope!r} degrees, dp={self.dp!r} m overflow the particle count"
+                f"the tank's size is out of range for its particle spacing: {sizes} overflow the "
+                "particle count"
             ) from None
-        check_memory(n_particles, n_cells, "dp")
+        check_memory(n_particles, n_cells, "dp", sizes)
 
     def _checked_gauges(self) -> tuple[float, ...]:
         shore = self.shoreline_x
@@ -197,7 +201,13 @@ class Case(SolverOptions):
             raise ValueError(f"gauges must be a sequence of x positions in m, got {self.gauges!r}")
         out = []
         for i, x in enumerate(self.gauges):
-            v = check_range(f"gauges[{i}]", x, 0.0, shore, hi_open=True)
+            try:
+                v = check_range(f"gauges[{i}]", x, 0.0, shore, hi_open=True)
+            except ValueError as err:
+                raise ValueError(
+                    f"{err} (the wet tank: 0 < x < shoreline = flat_length + depth / tan(slope) "
+                    f"= {self.flat_length!r} + {self.depth!r} / tan({self.slope!r} degrees) m)"
+                ) from None
             out.append(v)
         if not out:
             raise ValueError("gauges must hold at least one x position (m)")
