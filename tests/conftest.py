@@ -1,4 +1,5 @@
-"""Shared fixtures: the compiled core (tests skip without it) and the fake core."""
+"""Shared fixtures: the compiled core (a test that needs it fails, never skips, without it) and
+the fake core."""
 
 from __future__ import annotations
 
@@ -13,10 +14,19 @@ sys.path.insert(0, str(Path(__file__).parent))
 import fakecore  # noqa: E402
 
 
-@pytest.fixture
+@pytest.fixture(scope="session")
 def core():
-    """``sphwave._core``, or skip the test if the extension is not built."""
-    return pytest.importorskip("sphwave._core")
+    """``sphwave._core``; a test that asks for it fails with the import error if the extension
+    is missing or broken (in CI a broken build must fail the run, not skip the physics)."""
+    try:
+        from sphwave import _core
+    except ImportError as err:
+        pytest.fail(
+            f"the compiled core sphwave._core does not import ({err}); build it with "
+            "`pip install -e .` (the tests of the physics need it and are not skipped)",
+            pytrace=False,
+        )
+    return _core
 
 
 @pytest.fixture

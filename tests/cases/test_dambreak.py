@@ -62,8 +62,7 @@ G = 9.81
 
 
 @pytest.fixture(scope="module")
-def run():
-    pytest.importorskip("sphwave._core")
+def run(core):
     case = sphwave.DamBreak(
         width=A,
         height=2 * A,

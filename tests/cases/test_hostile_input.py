@@ -93,8 +93,8 @@ def run_tiny(case) -> None:
 
 
 @pytest.fixture(scope="module")
-def _built():
-    pytest.importorskip("sphwave._core")
+def _built(core):
+    """The compiled core (accepted cases are run on it)."""
 
 
 @HOSTILE

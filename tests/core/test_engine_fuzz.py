@@ -14,12 +14,11 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from test_binding import make, small_tank
 
 import sphwave
+from sphwave import _core  # a missing core fails the run, never skips
 from sphwave.run.health import no_panics
-
-_core = pytest.importorskip("sphwave._core")
-from test_binding import make, small_tank  # noqa: E402
 
 ALLOWED = (ValueError, TypeError, OverflowError, _core.SimulationError)
 FLOATS = st.one_of(

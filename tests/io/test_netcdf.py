@@ -166,7 +166,7 @@ def test_output_times_end_at_duration():
     assert output_times(0.3, 0.1) == pytest.approx([0.0, 0.1, 0.2, 0.3])
 
 
-def test_killed_run_leaves_a_readable_file(tmp_path):
+def test_killed_run_leaves_a_readable_file(core, tmp_path):
     """SIGKILL mid-run (no chance to close): the file, synced at each sample, still opens and
     holds the samples written before the kill."""
     import os
@@ -175,7 +175,6 @@ def test_killed_run_leaves_a_readable_file(tmp_path):
     import sys
     import time
 
-    pytest.importorskip("sphwave._core")
     path = tmp_path / "killed.nc"
     code = (
         "import sphwave; sphwave.simulate(flat_length=1.0, dp=0.03, duration=600.0, "

@@ -16,7 +16,6 @@ TINY = dict(flat_length=1.0, dp=0.03, duration=0.3, output_interval=0.05, gauges
 
 def vtk_read(path):
     """Point arrays of a .vtu file read by VTK's own XML reader (not meshio)."""
-    pytest.importorskip("vtkmodules")
     from vtkmodules.util.numpy_support import vtk_to_numpy
     from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 

@@ -25,8 +25,7 @@ DURATION = {0.2: 3.3, 0.5: 2.6}
 
 
 @pytest.fixture(scope="module", params=[0.2, 0.5])
-def run(request):
-    pytest.importorskip("sphwave._core")
+def run(core, request):
     ratio = request.param
     case = sphwave.Case(H_over_d=ratio, duration=DURATION[ratio], **SHORT)
     return case, sphwave.simulate(case, progress=False)

@@ -55,7 +55,8 @@ def mtimes(directory, names):
 
 
 def test_dask_cluster_gives_the_local_results_bit_for_bit(core, base, tmp_path):
-    distributed = pytest.importorskip("distributed")
+    import distributed  # a dependency of sphwave (dask[distributed]): never skipped
+
     local = sphwave.sweep(base, output_dir=tmp_path / "local", H_over_d=H, progress=False)
     with (
         distributed.LocalCluster(

@@ -11,9 +11,8 @@ import pytest
 
 import sphwave
 import sphwave.run.simulate
+from sphwave import _core as core  # a missing core fails the run, never skips
 from sphwave.io.checkpoint import read_checkpoint
-
-core = pytest.importorskip("sphwave._core")
 
 TINY = dict(
     flat_length=1.0, dp=0.03, duration=0.12, output_interval=0.02, gauges=[0.5], progress=False

@@ -8,7 +8,7 @@ from ncompare import assert_same_variables
 
 import sphwave
 
-pytest.importorskip("sphwave._core")
+pytestmark = pytest.mark.usefixtures("core")
 
 TANK = dict(flat_length=1.0, dp=0.03, duration=0.2, output_interval=0.02, gauges=[0.3, 0.7])
 DAM = dict(width=0.3, height=0.6, tank_length=1.0, tank_height=0.8, dp=0.03, duration=0.1)

@@ -14,7 +14,7 @@ import sphwave
 from sphwave.errors import CheckpointError
 from sphwave.io.checkpoint import read_checkpoint
 
-pytest.importorskip("sphwave._core")
+pytestmark = pytest.mark.usefixtures("core")
 
 TOML = (
     "flat_length = 1.0\ndp = 0.03\ngauges = [0.4, 0.8]\noutput_interval = 0.02\n"

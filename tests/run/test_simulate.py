@@ -15,8 +15,7 @@ SHORT = dict(flat_length=4.0, dp=0.03, duration=2.8, output_interval=0.02, gauge
 
 
 @pytest.fixture(scope="module")
-def short_run(tmp_path_factory):
-    pytest.importorskip("sphwave._core")
+def short_run(core, tmp_path_factory):
     path = tmp_path_factory.mktemp("run") / "short.nc"
     return sphwave.simulate(output=path, progress=False, **SHORT), path
 
