@@ -136,9 +136,27 @@ def test_bed_profile():
 
 
 def test_default_case_counts():
-    p = tank_particles(Case())
-    # 9.7 m x 0.3 m flat + 0.045 m^2 triangle at dp = 0.02: 7387.5 cells of dp^2
+    c = Case()
+    p = tank_particles(c)
+    # Regression counts, beside an estimate from the geometry alone (not from the code that
+    # builds it). Fluid: the wet area over dp^2, 9.7 m x 0.3 m flat + 0.045 m^2 triangle at
+    # dp = 0.02 m: 7387.5 cells. The lattice's staircase along the wet beach (0.3 m / sin 45
+    # = 0.42 m, 21 cells along it) may gain or lose up to one row of cells: tolerance 21.
+    d, dp, beta = 0.3, 0.02, math.radians(45.0)
+    fluid_estimate = (d * 9.7 + 0.5 * d * d / math.tan(beta)) / dp**2
+    assert abs(p.n_fluid - fluid_estimate) <= d / math.sin(beta) / dp
     assert p.n_fluid == 7380
+    # Boundary: layers x wall length / dp. Layers fill the kernel support: ceil(2h/dp) =
+    # ceil(2.6) = 3. Walls (m): bed from the back wall's outer face to the toe, 9.7 + 0.14
+    # (back wall one dp behind the paddle's 3 layers, itself 3 layers thick); the beach up to
+    # the crest, crest_z / sin 45; the back wall and the paddle, crest_z each; crest_z =
+    # d + 1.5 R rounded up to dp (Synolakis: R = 2.831 (0.3)^1.25 d = 0.189 m) = 0.6 m. That
+    # is 1783.3; each of the 4 walls x 3 layers may round by one particle: tolerance 12.
+    layers = math.ceil(2 * 1.3)
+    crest = d + math.ceil(1.5 * 2.831 * 0.3**1.25 * d / dp) * dp
+    assert crest == pytest.approx(c.crest_z)
+    walls = (9.7 + (2 * layers + 1) * dp) + crest / math.sin(beta) + 2 * crest
+    assert abs(p.n_boundary - layers * walls / dp) <= 4 * layers
     assert p.n_boundary == 1785
 
 
