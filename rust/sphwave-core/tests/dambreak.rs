@@ -7,23 +7,23 @@ use common::{fluid_indices, Box2d};
 /// Martin, J.C. & Moyce, W.J. (1952), "An experimental study of the collapse of liquid
 /// columns on a rigid horizontal plane", Phil. Trans. R. Soc. A 244, 312-324, Table 2
 /// (n^2 = 2, a = 2.25 in): surge-front position Z = x_front/a against T = t sqrt(2g/a).
-const MARTIN_MOYCE_TABLE2: [(f64, f64); 15] = [
-    (0.41, 1.11),
-    (0.84, 1.22),
-    (1.19, 1.44),
-    (1.43, 1.67),
-    (1.63, 1.89),
-    (1.83, 2.11),
-    (1.98, 2.33),
-    (2.20, 2.56),
-    (2.32, 2.78),
-    (2.51, 3.00),
-    (2.65, 3.22),
-    (2.83, 3.44),
-    (2.98, 3.67),
-    (3.11, 3.89),
-    (3.33, 4.11),
-];
+/// The published table, copied unchanged (tests/data/README.md).
+const MARTIN_MOYCE_TABLE2: &str =
+    include_str!("data/martin_moyce_1952_n2_2_a2.25in_table2_front.csv");
+
+/// (T, Z) rows of a two-column CSV with a header line.
+fn table(csv: &str) -> Vec<(f64, f64)> {
+    csv.lines()
+        .skip(1)
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| {
+            let mut cols = l
+                .split(',')
+                .map(|c| c.trim().parse::<f64>().expect("a number"));
+            (cols.next().expect("T"), cols.next().expect("Z"))
+        })
+        .collect()
+}
 
 fn dam_break(a: f64, threads: usize) -> (sphwave_core::Engine, sphwave_core::ParticleInit) {
     Box2d {
@@ -39,35 +39,104 @@ fn dam_break(a: f64, threads: usize) -> (sphwave_core::Engine, sphwave_core::Par
     .build(threads)
 }
 
-/// Compared from T = 1.8 on. Before that the model's front leads the data by 10-15 %
-/// (measured: +13.6 % at T = 1.19, +10.2 % at 1.63 with dp = a/25). The lead is a shift of
-/// about 0.2 a that does not shrink with resolution (+15 % at T = 1.19 with dp = a/40), which
-/// points at the experiment's finite release time of the column (an instantaneous release
-/// runs ahead of it, as other SPH and mesh codes report) rather than at a numerical error.
-/// From T = 1.8 to the far wall the front stays within 10 %.
+/// Linear interpolation of the samples (xs increasing) at x, clamped at the ends.
+fn interp(xs: &[f64], ys: &[f64], x: f64) -> f64 {
+    let k = xs.partition_point(|&v| v < x).clamp(1, xs.len() - 1);
+    let (x0, x1, y0, y1) = (xs[k - 1], xs[k], ys[k - 1], ys[k]);
+    y0 + (y1 - y0) * ((x - x0) / (x1 - x0)).clamp(0.0, 1.0)
+}
+
+/// The whole front curve, the method of tests/test_dambreak.py: the measured front lags an
+/// instantaneous release by a nearly constant time (the experiment's finite release of the
+/// column; the lead is a shift of about 0.2 a that does not shrink with resolution, +15 % at
+/// T = 1.19 with dp = a/40 as with a/25, as other SPH and mesh codes report). So: the best
+/// single time shift s in [0, 0.5] (bounded: s <= 0.3), then the RMS of Z(T - s) - Z_data
+/// over every row with T in [0.8, 3] (12 rows), at most 0.05 (Table 2 itself scatters about a
+/// straight line over T in [1.4, 3] by an RMS of 0.030, at most 0.060: a tighter bound would
+/// test the table's noise); and the front speed dZ/dT over T in [1.4, 3] within 5 % of the
+/// table's. Measured at this commit (dp = a/25, a = 0.1 m): shift 0.169, RMS 0.036, speed
+/// -0.3 % (the old pointwise check from T = 1.8 on had 0.3 points of margin). With the
+/// viscosity ten times (alpha 0.2) the run gives RMS 0.055 and speed -6.7 %: both fail.
+/// Without the Shepard filter it passes (0.040, -1.8 %): the front does not depend on it.
 #[test]
 fn surge_front_follows_martin_and_moyce() {
     let a = 0.1;
     let g: f64 = 9.81;
+    let data = table(MARTIN_MOYCE_TABLE2);
+    assert_eq!(data.len(), 15, "Table 2 has 15 rows");
     let (mut engine, init) = dam_break(a, 0);
     let fluid = fluid_indices(&init);
+    let dp = a / 25.0;
     let scale = (2.0 * g / a).sqrt();
-    let mut compared = 0;
-    let mut report = String::new();
-    for &(t_star, z_exp) in MARTIN_MOYCE_TABLE2.iter().filter(|(t, _)| *t >= 1.8) {
+    let (mut ts, mut zs) = (Vec::new(), Vec::new());
+    let dt_star = 0.02;
+    for k in 0..=155 {
+        let t_star = k as f64 * dt_star;
         engine.advance(t_star / scale, None).unwrap();
         let pos = engine.positions();
-        let front = fluid.iter().map(|&i| pos[i].x).fold(f64::MIN, f64::max) / a;
-        let err = (front - z_exp).abs() / z_exp;
+        // the front of the leading particle's dp x dp cell
+        let front = fluid.iter().map(|&i| pos[i].x).fold(f64::MIN, f64::max) + 0.5 * dp;
+        ts.push(t_star);
+        zs.push(front / a);
+    }
+    assert!((zs[0] - 1.0).abs() < 1e-12, "the column starts at Z = 1");
+    let window: Vec<(f64, f64)> = data
+        .iter()
+        .copied()
+        .filter(|&(t, _)| (0.8..=3.0).contains(&t))
+        .collect();
+    assert_eq!(window.len(), 12);
+    let rms_at = |s: f64| {
+        let sum: f64 = window
+            .iter()
+            .map(|&(t, z)| (interp(&ts, &zs, t - s) - z).powi(2))
+            .sum();
+        (sum / window.len() as f64).sqrt()
+    };
+    let (best_shift, best_rms) = (0..=500)
+        .map(|k| k as f64 * 0.001)
+        .map(|s| (s, rms_at(s)))
+        .fold((0.0, f64::INFINITY), |b, c| if c.1 < b.1 { c } else { b });
+    let fit = |pts: &[(f64, f64)]| {
+        let n = pts.len() as f64;
+        let (mx, my) = (
+            pts.iter().map(|p| p.0).sum::<f64>() / n,
+            pts.iter().map(|p| p.1).sum::<f64>() / n,
+        );
+        let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+        let sxx: f64 = pts.iter().map(|p| (p.0 - mx).powi(2)).sum();
+        sxy / sxx
+    };
+    let table_speed = fit(&data
+        .iter()
+        .copied()
+        .filter(|&(t, _)| (1.4..=3.0).contains(&t))
+        .collect::<Vec<_>>());
+    let run: Vec<(f64, f64)> = ts
+        .iter()
+        .zip(&zs)
+        .map(|(&t, &z)| (t, z))
+        .filter(|&(t, _)| (1.4..=3.0).contains(&t))
+        .collect();
+    let speed = fit(&run);
+    let mut report = format!(
+        "best shift {best_shift:.3}, RMS {best_rms:.4} a; front speed {speed:.4} vs table {table_speed:.4} ({:+.1} %)\n",
+        100.0 * (speed / table_speed - 1.0)
+    );
+    for &(t, z) in &data {
         report.push_str(&format!(
-            "T = {t_star}: Z = {front:.3} vs {z_exp} ({:+.1} %)\n",
-            100.0 * (front - z_exp) / z_exp
+            "T = {t}: Z = {:.3} (shifted {:.3}) vs {z}\n",
+            interp(&ts, &zs, t),
+            interp(&ts, &zs, t - best_shift)
         ));
-        assert!(err < 0.10, "front off by more than 10 %:\n{report}");
-        compared += 1;
     }
     eprintln!("{report}");
-    assert!(compared >= 3);
+    assert!(best_shift <= 0.3, "release delay out of bounds:\n{report}");
+    assert!(best_rms <= 0.05, "front curve off the data:\n{report}");
+    assert!(
+        (speed / table_speed - 1.0).abs() <= 0.05,
+        "front speed off by more than 5 %:\n{report}"
+    );
 }
 
 #[test]
