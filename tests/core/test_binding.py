@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 
+import sphwave
 from sphwave import _core
 
 DP = 0.02
@@ -57,7 +58,7 @@ def test_round_trip_keeps_every_array():
     args, kwargs = small_tank()
     rng = np.random.default_rng(1)
     args["vx"] = rng.normal(size=args["x"].size) * 1e-3
-    args["rho"] = 1000.0 + rng.random(args["x"].size)
+    args["rho"] = 1000.0 + rng.random(args["x"].size) - 0.5  # half of them below rho0
     e = make(args, kwargs)
     pos = e.positions()
     assert pos.shape == (args["x"].size, 2)
@@ -69,7 +70,11 @@ def test_round_trip_keeps_every_array():
     fluid = args["kind"] == 0
     np.testing.assert_array_equal(e.densities()[fluid], args["rho"][fluid])
     # boundary densities are clamped at rho0 from below, never changed above
-    assert np.all(e.densities()[~fluid] >= 1000.0)
+    below = ~fluid & (args["rho"] < 1000.0)
+    above = ~fluid & (args["rho"] >= 1000.0)
+    assert below.sum() >= 3 and above.sum() >= 3
+    assert np.all(e.densities()[below] == 1000.0)
+    np.testing.assert_array_equal(e.densities()[above], args["rho"][above])
     assert not e.lost().any()
     assert e.n_particles == args["x"].size and e.n_lost == 0 and e.time == 0.0
 
@@ -86,8 +91,31 @@ def test_advance_moves_time_and_keeps_order():
     bound = args["kind"] == 1
     np.testing.assert_array_equal(e.positions()[bound, 0], args["x"][bound])
     np.testing.assert_array_equal(e.positions()[bound, 1], args["z"][bound])
-    # still water gets pressure from its weight
-    assert np.all(np.isfinite(e.pressures()))
+
+
+def tait_pressure(rho, c0, rho0=1000.0, gamma=7.0):
+    """Tait's equation of state, p = B ((rho / rho0)^gamma - 1), B = c0^2 rho0 / gamma (Pa),
+    written out here independently of the core."""
+    return c0**2 * rho0 / gamma * ((np.asarray(rho) / rho0) ** gamma - 1.0)
+
+
+def test_pressure_is_tait_and_still_water_gets_it_from_its_weight():
+    """Started at the hydrostatic density (Tait's inverse at p = rho0 g (d - z)), every fluid
+    particle's pressure is its weight's, rho0 g (d - z), to round-off; after stepping, the
+    pressure is still Tait's of the density. Catches an engine built with gamma = 6 (both
+    checks fail by percents)."""
+    args, kwargs = small_tank(n_fluid_x=20, n_fluid_z=10)
+    d, g, c0 = 10 * DP, 9.81, kwargs["c0"]
+    b = c0**2 * 1000.0 / 7.0
+    depth = np.maximum(d - args["z"], 0.0)
+    args["rho"] = 1000.0 * (1.0 + 1000.0 * g * depth / b) ** (1.0 / 7.0)
+    e = make(args, kwargs)
+    fluid = args["kind"] == 0
+    np.testing.assert_allclose(e.pressures()[fluid], 1000.0 * g * depth[fluid], rtol=1e-9)
+    e.advance(0.01)
+    p = e.pressures()
+    np.testing.assert_allclose(p, tait_pressure(e.densities(), c0), rtol=1e-9, atol=1e-9 * b)
+    assert p[fluid].max() > 500.0  # ~rho0 g d = 981 Pa at the bed: not all zero
 
 
 def test_lists_and_integer_arrays_are_accepted():
@@ -292,6 +320,35 @@ def test_engine_accepts_the_rayleigh_law():
     e = make(args, dict(kwargs, motions=[spec]))
     dx, _, u, _ = e.motion_at(0, 0.5)
     assert (dx, u) == _core.rayleigh_motion(0.5, 0.03, 0.1)
+
+
+def test_shepard_every_and_kernel_reach_the_core():
+    """Through the tank's own path (Case -> tank_scenario -> Engine), a still tank: the
+    densities after 29 steps are the same with the filter every 30 steps or off, and differ
+    after the 30th (measured: up to 3.8 kg/m^3); the Wendland kernel changes them at the first
+    step.
+    Catches engine_kwargs (cases/scenario.py) dropping shepard_every or kernel (the core's
+    defaults would run)."""
+    from sphwave.cases.tank.probe import tank_scenario
+
+    def densities(steps, **options):
+        case = sphwave.Case(flat_length=1.0, dp=0.03, duration=0.3, gauges=[0.5], **options)
+        sc = tank_scenario(case)
+        sc.engine_kwargs["motions"] = [{"law": "still"}]
+        e = _core.Engine(**sc.particles.engine_arrays(), **sc.engine_kwargs)
+        out = []
+        for n in steps:
+            e.step(n - e.steps)
+            out.append(e.densities())
+        return out
+
+    on29, on30 = densities([29, 30], shepard_every=30, threads=1)
+    off29, off30 = densities([29, 30], shepard_every=0, threads=1)
+    np.testing.assert_array_equal(on29, off29)
+    assert np.abs(on30 - off30).max() > 0.1  # kg/m^3: the filter ran at step 30
+    (cubic1,) = densities([1], threads=1)
+    (wendland1,) = densities([1], kernel="wendland", threads=1)
+    assert np.abs(cubic1 - wendland1).max() > 1e-4  # measured 9e-3 kg/m^3; round-off 1e-13
 
 
 def test_density_diffusion_and_wall_viscosity_reach_the_core():
