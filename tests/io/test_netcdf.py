@@ -1,14 +1,14 @@
 """NetCDF output: round trip, CF-1.8 attributes and checker, files left by failed runs.
 
-These use the still-water fake core (tests/fakecore.py) so they check the Python layer's
-bookkeeping; the end-to-end runs with the real engine are in test_simulate.py.
+Most use the still-water fake core (tests/fakecore.py) to check the Python layer's bookkeeping
+(failure, interruption, live reading); the CF checker reads the files of real tiny runs. The
+paddle record of a real run is checked against Goring's law in test_simulate.py.
 """
 
 from __future__ import annotations
 
 import json
 
-import goring_closed_form as goring
 import numpy as np
 import pytest
 import xarray as xr
@@ -77,13 +77,6 @@ def test_round_trip_keeps_values_and_cf_attributes(fake_core, tmp_path):
             np.testing.assert_equal(np.asarray(a[key]), np.asarray(value), err_msg=key)
 
 
-def test_paddle_record_is_goring(fake_core):
-    ds = sphwave.simulate(progress=False, **TINY)
-    c = Case(**TINY)
-    for t, x in zip(ds["time"].values, ds["paddle_x"].values, strict=True):
-        assert x == pytest.approx(goring.motion(t, c.wave_height, c.depth)[0], abs=1e-15)
-
-
 def _cf_report(path):
     from compliance_checker.runner import CheckSuite, ComplianceChecker
 
@@ -106,9 +99,12 @@ POINT = "is not a timeseries, it is detected as a point"
 
 
 @pytest.mark.parametrize("case", [Case(**TINY), DamBreak(dp=0.1, duration=0.05)])
-def test_cf_checker_passes(fake_core, tmp_path, case):
+def test_cf_checker_passes(core, tmp_path, case):
+    """The file of a real tiny run (the compiled core, not the fake: every variable and
+    attribute the real probes write) passes compliance-checker's CF-1.8 suite, offline."""
     path = tmp_path / "run.nc"
-    sphwave.simulate(case, output=path, progress=False)
+    ds = sphwave.simulate(case, output=path, progress=False)
+    assert ds.attrs["status"] == "complete" and ds.attrs["steps"] > 0
     msgs = _cf_report(path)
     assert msgs["high"] == []
     assert [m for m in msgs["medium"] if POINT not in m] == []
