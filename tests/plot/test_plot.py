@@ -135,6 +135,42 @@ def test_snapshot_colourings_and_zoom(still_run, tmp_path):
         plot.snapshot(out, "vorticity")
 
 
+@pytest.fixture(scope="module")
+def real_run(core, tmp_path_factory):
+    """A real tiny run with snapshots: the path of run.nc."""
+    out = tmp_path_factory.mktemp("plot") / "run.nc"
+    sphwave.simulate(output=out, snapshot_interval=0.1, progress=False, **TINY)
+    return out
+
+
+def test_real_snapshot_picture_and_colourings(real_run):
+    """On a real run's last snapshot (the paddle has pushed the water for 0.2 s): the kind
+    picture has the areas of the particles, as for still water (the particles keep their
+    dp x dp cells to within the compression); speed and pressure each spread over many
+    colours (still water would give one colour for speed). Catches a colouring by the
+    wrong field (kind or a constant)."""
+    snaps = sphwave.read_snapshots(real_run)
+    last = snaps.isel(time=-1)
+    fluid = last.kind.values == 0
+    speed = np.hypot(last.u.values, last.w.values)[fluid]
+    assert speed.max() > 0.05 and speed.std() > 0.01  # m/s: the water moves, unevenly
+    fig = plot.snapshot(last, "kind")
+    x0, x1 = fig.axes[0].get_xlim()
+    z0, z1 = fig.axes[0].get_ylim()
+    img = pixels(fig)
+    dp = snaps.attrs["dp"]
+    for k in (0, 1, 2):
+        expected = np.count_nonzero(last.kind.values == k) * dp**2 / ((x1 - x0) * (z1 - z0))
+        assert fraction_of(img, plot.COLORS[k]) == pytest.approx(expected, rel=0.15), k
+    for color in ("speed", "pressure"):
+        fig = plot.snapshot(real_run, color)
+        assert fig.axes[0].get_title() == "t = 0.20 s"
+        img = pixels(fig)
+        _, counts = np.unique(img.reshape(-1, 3), axis=0, return_counts=True)
+        colours = int(np.count_nonzero(counts > 0.002 * counts.sum()))
+        assert colours > 10, (color, colours)
+
+
 def test_runup_from_a_mapping_a_frame_and_runs(tmp_path):
     table = {"H_over_d": [0.1, 0.3, 0.5], "runup_max": [0.04, 0.15, 0.28]}
     fig = plot.runup(table, depth=0.3, slope=45.0)
