@@ -70,7 +70,10 @@ def test_no_breaking_detected(run):
 
 def test_rayleigh_paddle_follows_its_law(core):
     """Case.paddle = "rayleigh" drives the paddle by Guizien & Barthelemy's law: the record
-    matches ``_core.rayleigh_motion`` and the run records the law."""
+    matches the law's closed form solved in the tests (tests/rayleigh_closed_form.py, not the
+    core's function that moved the paddle) and the run records the law."""
+    import rayleigh_closed_form as rayleigh
+
     case = sphwave.Case(
         H_over_d=0.5, paddle="rayleigh", flat_length=1.0, dp=0.03, duration=0.3, gauges=[0.5]
     )
@@ -79,7 +82,7 @@ def test_rayleigh_paddle_follows_its_law(core):
     assert ds.attrs["stroke"] == pytest.approx(np.sqrt(16 * 0.15 * 0.45 / 3))
     rec = zip(ds["time"].values, ds["paddle_x"].values, ds["paddle_u"].values, strict=True)
     for t, x, u in rec:
-        rx, ru = core.rayleigh_motion(t, case.wave_height, case.depth)
+        rx, ru = rayleigh.motion(t, case.wave_height, case.depth)
         assert x == pytest.approx(rx, abs=1e-12) and u == pytest.approx(ru, abs=1e-12)
 
 

@@ -1,4 +1,5 @@
-"""Table 1 of the paper (2 pi / k row) and the Goring piston law against its closed form."""
+"""Table 1 of the paper (2 pi / k row) and the piston laws (Goring; Rayleigh after Guizien &
+Barthelemy) against their closed forms, written out here independently of the core."""
 
 from __future__ import annotations
 
@@ -7,6 +8,7 @@ import math
 import goring_closed_form as goring
 import numpy as np
 import pytest
+import rayleigh_closed_form as rayleigh
 
 import sphwave
 
@@ -81,3 +83,35 @@ def test_paddle_particles_follow_goring(core):
     dx, dz, pu, pw = engine.motion_at(0, engine.time)
     assert (dx, dz, pw) == (pytest.approx(x, abs=1e-15), 0.0, 0.0)
     assert pu == pytest.approx(u, rel=1e-12)
+
+
+def test_core_rayleigh_matches_the_closed_form(core):
+    for ratio in (0.1, 0.5, 0.7):
+        h, d = ratio * 0.3, 0.3
+        for t in np.linspace(0, 8, 41):
+            x, u = rayleigh.motion(t, h, d)
+            cx, cu = core.rayleigh_motion(t, h, d)
+            assert cx == pytest.approx(x, rel=1e-12, abs=1e-15)
+            assert cu == pytest.approx(u, rel=1e-12, abs=1e-15)
+
+
+def test_paddle_particles_follow_rayleigh(core):
+    """Case(paddle="rayleigh"): in a running engine the paddle's particles sit at their rest
+    position + the Rayleigh law's X_p(t) (tests/rayleigh_closed_form.py), with its velocity.
+    Catches motion_spec handing the core Goring's law for "rayleigh" (another X_p at t = 1 s)."""
+    from sphwave.cases.particles import MOVING
+    from sphwave.cases.tank.probe import tank_scenario
+
+    case = sphwave.Case(H_over_d=0.5, paddle="rayleigh", flat_length=1.0, dp=0.03, gauges=[0.5])
+    sc = tank_scenario(case)
+    p = sc.particles
+    engine = core.Engine(**p.engine_arrays(), **sc.engine_kwargs)
+    engine.advance(1.0)
+    x, u = rayleigh.motion(engine.time, case.wave_height, case.depth)
+    assert x > 0.1  # m: the paddle is mid-stroke
+    paddle = p.kind == MOVING
+    pos, vel = engine.positions(), engine.velocities()
+    np.testing.assert_allclose(pos[paddle, 0], p.x[paddle] + x, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(pos[paddle, 1], p.z[paddle], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(vel[paddle, 0], u, rtol=1e-12)
+    np.testing.assert_array_equal(vel[paddle, 1], 0.0)
