@@ -8,7 +8,9 @@ import numpy as np
 import pytest
 
 import sphwave
+from sphwave.cases.tank.geometry import bed_z
 from sphwave.measure.body import main_body
+from sphwave.measure.gauges import free_surface_elevation
 from sphwave.measure.runup import runup
 
 
@@ -35,6 +37,82 @@ def test_still_water_reads_zero_within_a_quarter_dp_for_one_second(core):
     assert np.all(np.isfinite(eta))
     assert np.abs(eta).max() <= case.dp / 4
     assert ds.attrs["n_lost"] == 0
+
+
+def _columns(core, top, dp=0.02, n_columns=150):
+    """An engine (never stepped) holding fluid columns of width dp whose heights are
+    ``top(x)`` (m) rounded to whole cells, on three rows of bed: (engine, column x, column
+    top), the tops being the upper edges of the columns' top cells (m)."""
+    xs = (np.arange(n_columns) + 0.5) * dp
+    cells = np.rint(np.array([top(x) for x in xs]) / dp).astype(int)
+    fx = np.repeat(xs, cells)
+    fz = np.concatenate([(np.arange(n) + 0.5) * dp for n in cells])
+    bx = np.tile((np.arange(-5, n_columns + 5) + 0.5) * dp, 3)
+    bz = np.repeat(-(np.arange(3) + 0.5) * dp, n_columns + 10)
+    x, z = np.concatenate([fx, bx]), np.concatenate([fz, bz])
+    kind = np.concatenate([np.zeros(fx.size), np.ones(bx.size)]).astype(np.uint8)
+    n = x.size
+    engine = core.Engine(
+        x, z, np.zeros(n), np.zeros(n), np.full(n, 1000.0 * dp * dp), np.full(n, 1000.0), kind,
+        dp=dp, h=1.3 * dp, c0=17.0, domain=(-1.0, 4.0, -1.0, 2.0), threads=1,
+    )  # fmt: skip
+    return engine, xs, cells * dp
+
+
+@pytest.mark.parametrize("shape", ["slope", "hump"])
+def test_gauges_read_a_known_non_flat_surface(core, shape):
+    """A surface sloping at 1:10, and a solitary-wave hump of 0.09 m on 0.3 m, made of
+    particle columns: every gauge (at column centres over 2.2 m) reads the columns' tops
+    within dp/4 (the still-water tolerance). The kernel (support 2.6 dp) sees the staircase
+    smoothed, so the truth is the tops averaged over the column and its two neighbours;
+    measured 0.12 dp (0.22 dp against the column's own top). A 0.3 contour instead of 0.5
+    reads 0.37 dp high and fails."""
+    d, dp = 0.3, 0.02
+    k = math.sqrt(3 * 0.09 / (4 * d**3))
+    tops = {
+        "slope": lambda x: d + 0.1 * (x - 1.5),
+        "hump": lambda x: d + 0.09 / math.cosh(k * (x - 1.5)) ** 2,
+    }
+    engine, xs, top = _columns(core, tops[shape], dp)
+    idx = np.arange(20, 130)
+    eta = free_surface_elevation(engine, xs[idx], np.zeros(idx.size), 1.0, d)
+    truth = (top[idx - 1] + top[idx] + top[idx + 1]) / 3 - d
+    assert np.ptp(truth) > 2.5 * dp  # relief of several cells (3 to 11 dp)
+    np.testing.assert_allclose(eta, truth, rtol=0, atol=dp / 4)
+
+
+@pytest.mark.parametrize("slope", [45.0, "1:10"])
+def test_gauges_over_the_beach_read_still_water(core, slope):
+    """The tank at rest: gauges over the beach, searched from the beach surface up, read
+    eta = 0 wherever the still water is at least 3 dp deep (measured within 0.001 dp)."""
+    from sphwave.cases.tank.probe import tank_scenario
+
+    case = sphwave.Case(flat_length=1.0, dp=0.02, slope=slope, duration=0.1, gauges=[0.5])
+    sc = tank_scenario(case)
+    engine = core.Engine(**sc.particles.engine_arrays(), **sc.engine_kwargs)
+    xs = np.linspace(case.flat_length, case.shoreline_x - 3 * case.dp / case.tan_beta, 20)
+    z_bed = bed_z(case, xs)
+    assert z_bed.max() > case.depth / 2  # half-way up the wet beach and beyond
+    eta = free_surface_elevation(engine, xs, z_bed, case.crest_z + case.depth, case.depth)
+    np.testing.assert_allclose(eta, 0.0, atol=0.01 * case.dp)
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="target: a gauge over the beach reads still water as eta = 0 where it is wet; "
+    "today one in 1.3 dp of still water reads dry (NaN), and one in 2 dp reads -0.25 dp on "
+    "1:10: the fluid fraction counts fluid particles only, so within 2h of the bed it stays "
+    "below 0.5",
+)
+def test_gauge_in_shallow_still_water_over_the_beach_reads_zero(core):
+    from sphwave.cases.tank.probe import tank_scenario
+
+    case = sphwave.Case(flat_length=1.0, dp=0.02, slope="1:10", duration=0.1, gauges=[0.5])
+    sc = tank_scenario(case)
+    engine = core.Engine(**sc.particles.engine_arrays(), **sc.engine_kwargs)
+    xs = case.shoreline_x - np.array([2.0, 1.3]) * case.dp / case.tan_beta
+    eta = free_surface_elevation(engine, xs, bed_z(case, xs), case.crest_z + case.depth, case.depth)
+    np.testing.assert_allclose(eta, 0.0, atol=0.1 * case.dp)
 
 
 def _tank_of_particles(dp=0.02, depth=0.3, toe=1.0, slope=45.0, tongue_top=0.45):
