@@ -3,6 +3,7 @@ and half-written files, the grid and the command line. Cases are tiny (~0.5 s ea
 
 from __future__ import annotations
 
+import math
 import os
 
 import netCDF4
@@ -138,6 +139,57 @@ def test_failing_case_is_reported_and_the_others_run(core, base, tmp_path, calls
     ds = sphwave.sweep(base, output_dir=tmp_path, H_over_d=[0.2, 0.3, -1.0, 0.4], progress=False)
     assert calls.n == 1 and list(ds["reused"].values) == [1, 0, 0, 1]
     assert list(ds["status"].values) == ["complete", "complete", "failed", "complete"]
+
+
+def test_failures_on_a_dask_cluster_are_reported_and_the_others_run(
+    core, base, tmp_path, monkeypatch
+):
+    """The failure path on Dask (an in-process LocalCluster, so that the patches reach its
+    worker threads): a run that raises SimulationError on the worker, a task that dies on it
+    (the future raises), and invalid parameters (never submitted) each become a "failed"
+    case with its error; the others complete; a rerun retries only the failed ones. Catches
+    run_dask letting one task's exception end the sweep (it would raise here)."""
+    import distributed
+
+    import sphwave.parametric.sweep
+
+    real_simulate = sphwave.run.simulate.simulate
+    real_task = sphwave.parametric.sweep.run_case_on_worker
+
+    def simulate(case, /, **kwargs):
+        if math.isclose(case.H_over_d, 0.3):
+            raise core.SimulationError("density out of band at t = 0.05 s")
+        return real_simulate(case, **kwargs)
+
+    def task(case, name, output_dir):
+        if math.isclose(case.H_over_d, 0.4):
+            raise RuntimeError("worker lost mid-task")
+        return real_task(case, name, output_dir)
+
+    monkeypatch.setattr(sphwave.run.simulate, "simulate", simulate)
+    monkeypatch.setattr(sphwave.parametric.sweep, "run_case_on_worker", task)
+    axis = [0.2, 0.3, -1.0, 0.4]
+    with (
+        distributed.LocalCluster(
+            n_workers=1, threads_per_worker=1, processes=False, dashboard_address=None
+        ) as cluster,
+        distributed.Client(cluster) as client,
+    ):
+        ds = sphwave.sweep(base, output_dir=tmp_path, client=client, H_over_d=axis)
+        assert list(ds["status"].values) == ["complete", "failed", "failed", "failed"]
+        errors = list(ds["error"].values)
+        assert errors[0] == ""
+        assert errors[1].startswith("SimulationError: density out of band")
+        assert "H_over_d must be a finite number > 0" in errors[2]
+        assert errors[3] == "RuntimeError: worker lost mid-task"
+        assert ds.attrs["n_failed"] == 3 and len(ds.attrs["failures"]) == 3
+        assert np.all(np.isnan(ds["eta"].values[1:])) and np.all(np.isfinite(ds["eta"][0]))
+        back = sphwave.open_dataset(tmp_path / "sweep.nc")
+        assert list(back["status"].values) == list(ds["status"].values)
+        monkeypatch.undo()
+        again = sphwave.sweep(base, output_dir=tmp_path, client=client, H_over_d=axis)
+    assert list(again["reused"].values) == [1, 0, 0, 0]
+    assert list(again["status"].values) == ["complete", "complete", "failed", "complete"]
 
 
 def test_corrupt_half_written_or_stale_files_are_rerun(core, base, tmp_path, calls):
