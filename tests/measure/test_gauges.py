@@ -14,8 +14,9 @@ from sphwave.measure.gauges import free_surface_elevation
 from sphwave.measure.runup import runup
 
 
-def test_still_water_reads_zero_within_a_quarter_dp_for_one_second(core):
-    """Paddle held still: every gauge reads |eta| <= dp/4 at every sample over 1 s."""
+@pytest.fixture(scope="module")
+def still_tank(core):
+    """The paddle held still for 1 s, d/dp = 15, 45 degree beach: (case, Dataset)."""
     from sphwave.cases.tank.probe import tank_scenario
     from sphwave.io.netcdf import Recorder
     from sphwave.run.simulate import _run
@@ -31,12 +32,28 @@ def test_still_water_reads_zero_within_a_quarter_dp_for_one_second(core):
     sc.engine_kwargs["motions"] = [{"law": "still"}]
     engine = core.Engine(**sc.particles.engine_arrays(), **sc.engine_kwargs)
     rec = Recorder(None, sc.probe.variables, sc.probe.statics, {})
-    ds = _run(engine, core, sc, rec, progress=False)
+    return case, _run(engine, core, sc, rec, progress=False)
+
+
+def test_still_water_reads_zero_within_a_quarter_dp_for_one_second(still_tank):
+    """Paddle held still: every gauge reads |eta| <= dp/4 at every sample over 1 s."""
+    case, ds = still_tank
     eta = ds["eta"].values
     assert eta.shape == (21, 10)
     assert np.all(np.isfinite(eta))
     assert np.abs(eta).max() <= case.dp / 4
     assert ds.attrs["n_lost"] == 0
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="target: still water's run-up stays within dp/2 of 0; today the shoreline's wedge "
+    "of particles climbs the 45 degree beach: 1.08 dp at t = 0.55 s (d/dp = 15; 1.2 dp at "
+    "d/dp = 10, 0.4 dp on 1:10), pushed up by the boundary particles",
+)
+def test_still_water_runup_stays_at_zero(still_tank):
+    case, ds = still_tank
+    assert np.abs(ds["runup"].values).max() <= case.dp / 2
 
 
 def _columns(core, top, dp=0.02, n_columns=150):
