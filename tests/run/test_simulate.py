@@ -11,7 +11,9 @@ import pytest
 
 import sphwave
 
-SHORT = dict(flat_length=4.0, dp=0.03, duration=2.8, output_interval=0.02, gauges=[1.5, 2.5])
+SHORT = dict(flat_length=4.0, dp=0.03, duration=4.0, output_interval=0.02, gauges=[1.5, 2.5])
+"""The wave runs up the 45 degree beach (shoreline at 4.3 m) and back by t = 4 s; its reflection
+is still on the beach."""
 
 
 @pytest.fixture(scope="module")
@@ -41,7 +43,7 @@ def test_wave_has_the_target_height_and_celerity(short_run):
 
 def test_run_records_everything(short_run):
     ds, path = short_run
-    assert ds.sizes["time"] == 141
+    assert ds.sizes["time"] == 201
     assert ds.attrs["status"] == "complete" and ds.attrs["n_lost"] == 0
     assert ds.attrs["steps"] > 0 and 0 < ds.attrs["dt_min"] <= ds.attrs["dt_max"]
     case = sphwave.Case(**SHORT)
@@ -54,6 +56,31 @@ def test_run_records_everything(short_run):
     back = sphwave.open_dataset(path)
     np.testing.assert_array_equal(back["eta"].values, ds["eta"].values)
     assert back.attrs["wall_time"] == ds.attrs["wall_time"]
+
+
+def test_runup_of_the_wave_on_the_beach(short_run):
+    """The run-up record of a real run: 0 at rest, a maximum near Synolakis' law
+    R = 2.831 sqrt(cot beta) (H/d)^(5/4) d after the crest has passed the last gauge, and
+    run-down after it. Bound: within 10 % of the law (its fit to the laboratory data), plus up
+    to 1.5 dp above it: the still shoreline's wedge of particles climbs the beach by about
+    one dp before any wave arrives (test_gauges' xfail), and the tongue's tip is read to a
+    particle. Measured at this commit: R_max = 0.209 m at t = 3.68 s, Synolakis 0.189 m
+    (+10.7 %); at dp = 0.03 on a 2 m flat, 0.223 m (+18 %), with alpha x10 0.210 m: the
+    run-up depends little on the viscosity. A run-up read over every particle (the beach's
+    boundary particles taken for water) reads 0.28 m at rest and fails; one with the beach's
+    angle taken as radians passes (the tongue's highest particle is the same)."""
+    ds, _ = short_run
+    case = sphwave.Case(**SHORT)
+    t, r = ds["time"].values, ds["runup"].values
+    assert r[0] == pytest.approx(0.0, abs=1e-12)  # the still shoreline: tip at z = d
+    i = int(np.nanargmax(r))
+    law = 2.831 * math.sqrt(1 / case.tan_beta) * case.H_over_d**1.25 * case.depth
+    assert law == pytest.approx(case.runup_estimate)
+    msg = f"R_max = {r[i]:.4f} m at t = {t[i]:.2f} s; Synolakis {law:.4f} m"
+    assert 0.9 * law <= r[i] <= 1.1 * law + 1.5 * case.dp, msg
+    crest_at_last_gauge = t[int(np.nanargmax(ds["eta"].values[:, -1]))]
+    assert crest_at_last_gauge < t[i] < t[-1], msg
+    assert r[-1] < 0.8 * r[i], msg  # the tongue is on its way back down (0.63 R_max at 4 s)
 
 
 def test_breaking_height_warns_and_runs(core):
