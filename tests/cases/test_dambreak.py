@@ -69,7 +69,9 @@ def run(core):
         tank_length=5 * A,
         tank_height=3 * A,
         dp=A / 25,
-        duration=3.1 / np.sqrt(2 * G / A),
+        # to tau = t sqrt(g/a) = 3.1 (T = 4.4), when the surge reaches the far wall at 5 a:
+        # its reflection would change the flow after that (Martin & Moyce's plane had none)
+        duration=3.1 / np.sqrt(G / A),
         output_interval=0.005,
     )
     return sphwave.simulate(case, progress=False)
@@ -105,11 +107,27 @@ def test_front_position_matches_martin_moyce_up_to_the_release_delay(run):
 
 
 def test_wall_height_matches_martin_moyce(run):
-    """Residual column height at the wall within 4 % of Table 6 for tau <= 1.9."""
+    """Residual column height at the wall against Table 6, its 13 rows up to tau = 3.1 (the
+    run's end: the surge reaches the far wall then; the table's last four rows, to
+    tau = 7.4, would need a longer tank and 2.4 times the run, a bench's job).
+
+    Falling phase, tau <= 1.9 (8 rows): within 4 % (measured at this commit: at most 2.7 %).
+    Draining phase, tau 2.0 to 3.1 (5 rows): the run's column stands higher than the
+    experiment's by 0.031 to 0.042 (in H = h/(2a); +7 to +13 %), so the bound there is
+    stated openly as 0.05 in H. The excess is viscous: the column drains through a thin
+    layer along the bed, where the artificial viscosity (alpha h c0 / 8, hundreds of times
+    water's) and the walls' viscous stress hold it back; measured once at this commit, walls
+    without viscous stress (alpha_boundary_factor = 0) give 0.020 to 0.029, ten times alpha
+    0.069 to 0.100 (which also fails the falling phase, up to 8.4 %)."""
     tau = run["time"].values * np.sqrt(G / A)
     h = run["h_wall"].values / (2 * A)
-    data = MM_HEIGHT[MM_HEIGHT[:, 0] <= 1.9]
-    np.testing.assert_allclose(np.interp(data[:, 0], tau, h), data[:, 1], rtol=0.04)
+    assert tau[-1] >= 3.06
+    falling = MM_HEIGHT[MM_HEIGHT[:, 0] <= 1.9]
+    assert len(falling) == 8
+    np.testing.assert_allclose(np.interp(falling[:, 0], tau, h), falling[:, 1], rtol=0.04)
+    draining = MM_HEIGHT[(MM_HEIGHT[:, 0] > 1.9) & (MM_HEIGHT[:, 0] <= 3.1)]
+    assert len(draining) == 5
+    np.testing.assert_allclose(np.interp(draining[:, 0], tau, h), draining[:, 1], atol=0.05)
 
 
 def test_dambreak_dataset(run):
