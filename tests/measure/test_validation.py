@@ -19,7 +19,7 @@ from sphwave.physics import solitary as theory
 from sphwave.physics.paddle import motion_spec
 
 GAUGES = (1.0, 1.5, 2.0, 2.5)
-SHORT = dict(flat_length=3.5, dp=0.02, output_interval=0.02, gauges=GAUGES, threads=1)
+SHORT = dict(flat_length=3.5, dp=0.02, output_interval=0.02, gauges=GAUGES)
 DURATION = {0.2: 3.3, 0.5: 2.6}
 """Simulated time (s): the crest has passed x = 2.5 m, the beach's reflection has not."""
 
@@ -31,17 +31,38 @@ def run(core, request):
     return case, sphwave.simulate(case, progress=False)
 
 
+CREST_TOLERANCE = {0.2: 0.10, 0.5: 0.05}
+"""Relative tolerance on the fitted crest height at each gauge. H/d = 0.5: H is 7.5 dp and the
+surface read fluctuates by about dp/4 = 3.3 % of H, so 5 % (measured at this commit: 0.970
+to 0.979 H). H/d = 0.2: issue 4's 10 % target, not widened: measured 1.063 to 1.089 H, 1.1
+points inside it. That excess does not fall with dp (1.027 to 1.070 H at d/dp = 20 in the
+same tank, measured once), so it is not the read's resolution; the d/dp = 30 study's long
+tank has 1.011 H at x = 2 m. Reported here, to be explained."""
+
+
 def test_crest_height_at_the_gauges(run):
     case, ds = run
     xs, heights, _, maxima = analysis.crests(ds)
-    # The target is 10 % at d/dp = 30; the crest height is the amplitude of a sech^2 fit over
-    # the crest, which averages the surface's noise, and holds it at d/dp = 15 (measured at the
-    # commit of this test: 1.06 to 1.09 H at H/d = 0.2, 0.97 to 0.98 H at H/d = 0.5).
-    np.testing.assert_allclose(heights, case.wave_height, rtol=0.10)
+    # The crest height is the amplitude of a sech^2 fit over the crest, which averages the
+    # surface's noise (tolerances: CREST_TOLERANCE). Ten times the viscosity (alpha 0.1)
+    # gives 0.931 to 0.962 H at H/d = 0.5 and fails.
+    np.testing.assert_allclose(
+        heights, case.wave_height, rtol=CREST_TOLERANCE[round(case.H_over_d, 9)]
+    )
     # The largest sample is biased up by that noise: H = 0.06 m is 3 dp at H/d = 0.2 and the
     # surface read on a particle-resolved crest fluctuates by about dp/4 (8 % of H there);
     # measured 1.07 to 1.12 H at H/d = 0.2, so 15 % for it.
     np.testing.assert_allclose(maxima, case.wave_height, rtol=0.15)
+
+
+def test_crest_keeps_its_height_from_gauge_to_gauge(run):
+    """The crest loses at most 4 % from x = 1 to 2.5 m: the d/dp = 30 study loses 10 % over
+    the 6 m from 2 to 8 m (1.7 % a metre, 2.5 % over these 1.5 m). Measured at this commit:
+    0.1 % (H/d = 0.2) and 0.7 % (0.5). Ten times the viscosity loses 9.1 % at H/d = 0.2 and
+    fails."""
+    case, ds = run
+    _, heights, _, _ = analysis.crests(ds)
+    assert heights[-1] / heights[0] >= 0.96, heights / case.wave_height
 
 
 def test_celerity_between_gauges(run):
@@ -56,7 +77,10 @@ def test_celerity_between_gauges(run):
 def test_mass_volume_and_no_lost_particles(run):
     _, ds = run
     cons = conservation.conservation(ds)
-    assert cons["lost"] == 0 and cons["mass"] == 1.0
+    # particles carry fixed masses, so the fluid's mass is conserved exactly unless particles
+    # leave the domain: none may, at any sample (the engine's own count; conservation's "mass" is
+    # (n - lost) / n, the same number, so asserting it too would test nothing new)
+    assert np.all(ds["n_lost"].values == 0) and cons["lost"] == 0
     # weakly compressible: the volume sum m/rho moves with the mean density error, of order
     # (U/c0)^2 ~ 1e-3 (measured 0.07 % and 0.10 %)
     assert cons["volume_drift"] < 0.005
