@@ -1,0 +1,102 @@
+"""Accuracy targets that CI's validation (test_validation.py: H/d = 0.2 and 0.5, gauges to 2.5 m)
+does not reach, as strict xfail tests: each fails today, with the target and today's value in
+its reason, and passes (so, being strict, fails the run and gets noticed) when the accuracy
+work of issue 13 lands; then drop its mark.
+
+The paper's tank (9.7 m flat, 45 degree beach), the Rayleigh paddle of Guizien & Barthelemy
+(issue 13's law), gauges at x = 2, 4, 6, 8 m, at d/dp = 10 (dp = 0.03 m): the resolution CI
+can afford for a wave that travels 6 m (the targets are set for d/dp = 30; today's scheme
+gives about the same decay at d/dp = 10 to 40, docs/validation.md). One run per H/d, shared
+by the module; each runs until the crest has passed x = 8 m and the sech^2 fit's window."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+import sphwave
+from sphwave.measure import crest as analysis
+
+DURATION = {0.1: 8.2, 0.3: 6.5}
+"""Simulated time (s): the crest passes x = 8 m at 7.2 s (H/d = 0.1) and 5.5 s (0.3)."""
+
+
+@pytest.fixture(scope="module")
+def crests(core):
+    """crests(H/d) -> (case, gauge x (m), fitted crest heights (m), crest times (s)); each
+    H/d is run once."""
+    done = {}
+
+    def get(ratio):
+        if ratio not in done:
+            case = sphwave.Case(
+                H_over_d=ratio,
+                paddle="rayleigh",
+                dp=0.03,
+                duration=DURATION[ratio],
+                output_interval=0.02,
+                gauges=[2.0, 4.0, 6.0, 8.0],
+            )
+            ds = sphwave.simulate(case, progress=False)
+            xs, heights, times, _ = analysis.crests(ds)
+            done[ratio] = case, xs, heights, times
+        return done[ratio]
+
+    return get
+
+
+def exact_celerity(amplitude, depth, g=9.81):
+    """The solitary wave's speed to third order (Fenton 1972; Grimshaw 1971):
+    c^2 / (g d) = 1 + e - e^2 / 20 - 3 e^3 / 70, e = A / d (m/s)."""
+    e = amplitude / depth
+    return math.sqrt(g * depth * (1 + e - e**2 / 20 - 3 * e**3 / 70))
+
+
+def xfail(reason):
+    return pytest.mark.xfail(strict=True, reason=reason)
+
+
+@pytest.mark.parametrize(
+    "ratio",
+    [
+        pytest.param(
+            0.1, marks=xfail("target (issue 13): |H(8)/H(2) - 1| < 2 %; today 34.8 % lost")
+        ),
+        pytest.param(
+            0.3, marks=xfail("target (issue 13): |H(8)/H(2) - 1| < 2 %; today 9.0 % lost")
+        ),
+    ],
+)
+def test_crest_keeps_its_height_from_2_to_8_m_within_2_percent(crests, ratio):
+    _, _, heights, _ = crests(ratio)
+    assert abs(heights[-1] / heights[0] - 1) < 0.02, heights / heights[0]
+
+
+@pytest.mark.parametrize(
+    "ratio",
+    [
+        pytest.param(0.1, marks=xfail("target (issue 4): decay 2 -> 8 m < 5 %; today 34.8 %")),
+        pytest.param(0.3, marks=xfail("target (issue 4): decay 2 -> 8 m < 5 %; today 9.0 %")),
+    ],
+)
+def test_crest_decay_from_2_to_8_m_below_5_percent(crests, ratio):
+    _, _, heights, _ = crests(ratio)
+    assert 1 - heights[-1] / heights[0] < 0.05, heights / heights[0]
+
+
+@xfail(
+    "target (issue 13): celerity within 1 % of the exact (third-order) speed at the measured "
+    "amplitude, H/d = 0.1; today 5.0 % slow (c = 1.702 m/s against 1.792)"
+)
+def test_celerity_at_h_over_d_0_1_within_1_percent_of_the_exact_speed(crests):
+    case, xs, heights, times = crests(0.1)
+    c = analysis.celerity_fit(xs, times)
+    assert c == pytest.approx(exact_celerity(heights.mean(), case.depth), rel=0.01)
+
+
+@xfail("target (issue 13): crest at x = 4 m within 3 % of H, H/d = 0.1; today +4.8 %")
+def test_crest_at_4_m_within_3_percent_at_h_over_d_0_1(crests):
+    case, xs, heights, _ = crests(0.1)
+    assert list(xs) == [2.0, 4.0, 6.0, 8.0]
+    assert heights[1] == pytest.approx(case.wave_height, rel=0.03)
