@@ -2,9 +2,11 @@
 
 The full study (``python benches/validation/validate.py``) runs the paper's 10 m tank; here the
 flat is cut to 3.5 m and the run stops before the wave reflected by the beach returns to the
-gauges, so the pair of runs costs about a minute on one core. Checks: crest height at the gauges
-against the target H, celerity against sqrt(g (d + H)), mass and volume conservation, no lost
-particles, no breaking detected, and the paddle record following the chosen law.
+gauges, so the pair of runs costs about two minutes of CPU. Checks: crest height at the gauges
+against the target H and its loss from gauge to gauge, celerity against sqrt(g (d + H)), mass
+and volume conservation, no lost particles, no breaking detected, and the paddle record
+following the chosen law. The measures this misses (decay from 2 to 8 m, H/d = 0.1) are strict
+xfail tests in test_accuracy_targets.py.
 """
 
 from __future__ import annotations
