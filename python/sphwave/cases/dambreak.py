@@ -17,7 +17,7 @@ from ..options import SolverOptions, check_positive, replace_checked
 from ..physics.constants import RHO0
 from ..physics.solitary import long_wave_speed
 from .casefile import case_type
-from .limits import check_memory, check_samples
+from .limits import check_samples, check_size
 from .particles import FIXED, FLUID, Particles, combine, drop_fluid_near_boundary
 from .particles import half_lattice as lattice
 from .scenario import FluidInDomain, Scenario, make_scenario, n_lost_variable
@@ -129,21 +129,18 @@ class DamBreak(SolverOptions):
             f"width={self.width!r}, height={self.height!r}, tank_length={self.tank_length!r}, "
             f"tank_height={self.tank_height!r}, dp={self.dp!r} (m)"
         )
+        check_size(self._estimate_counts, sizes)
+
+    def _estimate_counts(self) -> tuple[int, int]:
+        """(particles, cells) of this tank, estimated from its sizes (may overflow)."""
         layers = self.boundary_layers()
-        try:
-            n = (
-                self.width * self.height / self.dp**2
-                + layers * (self.tank_length + 2 * self.tank_height) / self.dp
-            )
-            xmin, xmax, zmin, zmax = self.domain
-            cells = int((xmax - xmin) * (zmax - zmin) / (2 * self.h) ** 2)
-            n_particles = int(n)
-        except (OverflowError, ZeroDivisionError):
-            raise ValueError(
-                f"the tank's size is out of range for its particle spacing: {sizes} overflow the "
-                "particle count"
-            ) from None
-        check_memory(n_particles, cells, "dp", sizes)
+        n = (
+            self.width * self.height / self.dp**2
+            + layers * (self.tank_length + 2 * self.tank_height) / self.dp
+        )
+        xmin, xmax, zmin, zmax = self.domain
+        cells = int((xmax - xmin) * (zmax - zmin) / (2 * self.h) ** 2)
+        return int(n), cells
 
     def replace(self, **changes: Any) -> DamBreak:
         """A copy with some parameters changed (unknown names raise ValueError)."""

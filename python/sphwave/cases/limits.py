@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 
 BYTES_PER_PARTICLE = 1024
 """Memory budget per particle (bytes): the core's state, its sort buffers and the Python side's
@@ -23,6 +24,20 @@ def check_samples(duration: float, output_interval: float) -> None:
             f"output_interval={output_interval!r} s gives {n:.3g} samples over duration="
             f"{duration!r} s; at most {MAX_SAMPLES:.0e} are allowed: increase output_interval"
         )
+
+
+def check_size(count: Callable[[], tuple[int, int]], sizes: str) -> None:
+    """Refuse a tank whose particle and cell counts, ``count()`` -> (n_particles, n_cells), overflow
+    or would not fit in memory (:func:`check_memory`): ValueError naming dp and listing the
+    case's ``sizes`` (e.g. "depth=0.3 m, ..."), before anything is built."""
+    try:
+        n_particles, n_cells = count()
+    except (OverflowError, ZeroDivisionError):
+        raise ValueError(
+            f"the tank's size is out of range for its particle spacing: {sizes} overflow the "
+            "particle count"
+        ) from None
+    check_memory(n_particles, n_cells, "dp", sizes)
 
 
 def check_memory(n_particles: int, n_cells: int, what: str = "dp", sizes: str = "") -> None:

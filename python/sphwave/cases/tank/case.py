@@ -24,7 +24,7 @@ from ...physics import beach, paddle
 from ...physics.beach import BREAKING_LIMIT
 from ...physics.solitary import long_wave_speed
 from ..casefile import case_type, load_case
-from ..limits import check_memory, check_samples
+from ..limits import check_samples, check_size
 from .geometry import estimate_counts
 
 MIN_PARTICLES_PER_DEPTH = 10
@@ -184,14 +184,7 @@ class Case(SolverOptions):
             f"{self.wave_height!r} m, flat_length={self.flat_length!r} m, slope={self.slope!r} "
             f"degrees, dp={self.dp!r} m"
         )
-        try:
-            n_particles, n_cells = estimate_counts(self)
-        except (OverflowError, ZeroDivisionError):
-            raise ValueError(
-                f"the tank's size is out of range for its particle spacing: {sizes} overflow the "
-                "particle count"
-            ) from None
-        check_memory(n_particles, n_cells, "dp", sizes)
+        check_size(lambda: estimate_counts(self), sizes)
 
     def _checked_gauges(self) -> tuple[float, ...]:
         shore = self.shoreline_x
