@@ -11,6 +11,9 @@ except :func:`long_wave_speed` (floats).
 - Grimshaw (1971), J. Fluid Mech. 46, 611-622, third order (as given by Fenton 1972, J. Fluid
   Mech. 53, 257-271): width parameter alpha d = sqrt(3 eps / 4) (1 - 5/8 eps + 71/128 eps^2);
   celerity c^2 / (g d) = 1 + eps - eps^2/20 - 3 eps^3/70.
+- The weakly compressible fluid's own long-wave speed, :func:`long_wave_speed_compressible`:
+  c^2 = (c0^2 / gamma) (s - s^(-1/(gamma - 1))), s = 1 + (gamma - 1) g d / c0^2, about
+  g d (1 - g d / (2 c0^2)).
 """
 
 from __future__ import annotations
@@ -21,12 +24,56 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .constants import GRAVITY
+from .constants import GAMMA, GRAVITY
 
 
 def long_wave_speed(depth: float, gravity: float = GRAVITY) -> float:
     """Speed of linear long waves in shallow water, sqrt(g d) (m/s), for depth d (m)."""
     return math.sqrt(gravity * depth)
+
+
+def long_wave_speed_compressible(
+    depth: Any, c0: Any, gamma: float = GAMMA, gravity: Any = GRAVITY
+) -> Any:
+    """Speed (m/s) of linear long waves on a still layer of depth d (m) of a weakly
+    compressible fluid with Tait's law p = (rho0 c0^2 / gamma) ((rho/rho0)^gamma - 1), c0 (m/s)
+    its sound speed at the surface (docs/formulation.md, "Equation of state"), over a rigid bed:
+
+        c^2 = (c0^2 / gamma) (s - s^(-1/(gamma - 1))),   s = 1 + (gamma - 1) g d / c0^2,
+
+    and c^2 = c0^2 (1 - exp(-g d / c0^2)) for a constant sound speed (``gamma`` = 1, the limit).
+    With eps = g d / c0^2: c^2 / (g d) = 1 - eps/2 + (2 gamma - 1) eps^2 / 6 + O(eps^3), so
+    c / sqrt(g d) = 1 - eps/4 + ...: 0.24 % slow at coef_sound 10 (c0 = 10 sqrt(g d), eps =
+    0.01; 0.99760 for gamma = 7), 0.06 % at coef_sound 20. It is a property of the weakly
+    compressible model (WCSPH), not an error of the scheme: an SPH wave can be no faster.
+    The form c^2 = g d / (1 + g d / c0^2) quoted in issue 13 gives 1 - eps/2 in c, twice this.
+
+    Derivation (linear, hydrostatic long waves; a barotropic fluid p = p(rho), local sound
+    speed a(z)^2 = dp/drho, z up from the bed). At rest dp_s/dz = -g rho_s, so rho_s' =
+    -g rho_s / a^2. A perturbation p', rho' = p' / a^2, velocity (u, w): the vertical momentum
+    balance of a long wave is hydrostatic, dp'/dz = -g rho' = -g p' / a^2, hence
+    (p' / rho_s)_z = 0: p' = rho_s phi(x, t) and the horizontal momentum rho_s u_t = -p'_x
+    gives u_t = -phi_x, the same at every z. The surface z = d + eta keeps p = 0:
+    p'(d) + p_s'(d) eta = 0, phi = g eta, so u_t = -g eta_x as in an incompressible fluid.
+    Continuity rho'_t + (rho_s u)_x + (rho_s w)_z = 0, integrated from the bed (w = 0) to the
+    surface (w = eta_t), with rho' = rho_s g eta / a^2 = -rho_s' eta: (rho_s(0) - rho_s(d))
+    eta_t + M u_x + rho_s(d) eta_t = 0, M = integral of rho_s dz the column's mass, i.e.
+    rho_s(0) eta_t + M u_x = 0. Together: eta_tt = c^2 eta_xx with
+
+        c^2 = g M / rho_s(0) = g d (mean density of the column) / (density at the bed),
+
+    less than g d because the compressed water at the bed is denser than the column's mean.
+    For Tait's law the still state is rho_s = rho0 s(z)^(1/(gamma - 1)), s(z) = 1 +
+    (gamma - 1) g (d - z) / c0^2 (docs/formulation.md, "Initial state"), whose integral gives
+    the formula above; for a constant a = c0, rho_s = rho_b exp(-g z / c0^2) and M g / rho_b =
+    c0^2 (1 - exp(-g d / c0^2)). Checked against the non-hydrostatic dispersion relation of
+    the stratified column solved numerically at small k (tests/physics/test_solitary.py).
+    """
+    eps = gravity * depth / c0**2
+    if gamma == 1.0:
+        return np.sqrt(c0**2 * -np.expm1(-eps))
+    s = 1.0 + (gamma - 1.0) * eps
+    return np.sqrt(c0**2 / gamma * (s - s ** (-1.0 / (gamma - 1.0))))
 
 
 def k_boussinesq(wave_height: Any, depth: Any) -> Any:
