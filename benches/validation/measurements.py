@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from _sphwave import (
+    GRAVITY,
     BreakDetector,
     beach,
     conservation,
@@ -28,6 +29,33 @@ from _sphwave import (
 
 PAPER_GAUGES = (2.0, 4.0, 6.0, 8.0)
 """Gauges of the paper (m)."""
+
+SEGMENTS = ((2.0, 4.0), (4.0, 6.0), (6.0, 8.0))
+"""The 2 m segments (m) over which the celerity is compared with the exact speed at the
+amplitude fitted there (issue 13)."""
+
+
+@dataclass
+class Segment:
+    """One 2 m segment: the least-squares celerity over its gauges (m/s) and their mean fitted
+    amplitude A (m)."""
+
+    x0: float
+    x1: float
+    celerity: float
+    amplitude: float
+
+
+def segments(xs: np.ndarray, amps: np.ndarray, times: np.ndarray) -> list[Segment]:
+    """The :data:`SEGMENTS`' celerity (slope of x against crest time, gauges x0 <= x <= x1)
+    and mean fitted A (NaN with fewer than two gauges)."""
+    out = []
+    for x0, x1 in SEGMENTS:
+        on = (xs >= x0 - 1e-9) & (xs <= x1 + 1e-9) & np.isfinite(amps) & np.isfinite(times)
+        c = crest.celerity_fit(xs[on], times[on])
+        a = float(np.mean(amps[on])) if on.sum() >= 2 else math.nan
+        out.append(Segment(x0, x1, c, a))
+    return out
 
 
 @dataclass
@@ -47,6 +75,12 @@ class Row:
     kg: float
     runup: float
     runup_theory: float
+    toe_x: float
+    toe_height: float
+    runup_theory_toe: float
+    datums: dict[float, float]
+    shelves: dict[float, float]
+    segments: list[Segment]
     cons: dict[str, float]
     broke: int
     break_t: float
@@ -79,12 +113,50 @@ class Row:
         a = self.attrs
         return self.celerity / solitary.celerity(a["wave_height"], a["depth"])
 
+    @property
+    def h_mean(self) -> float:
+        """Mean fitted crest amplitude A (m) over the gauges from 2 to 8 m."""
+        hs = [v for x, v in self.heights.items() if 2.0 - 1e-9 <= x <= 8.0 + 1e-9]
+        return float(np.nanmean(hs)) if hs else math.nan
+
+    @property
+    def c_grimshaw_ratio(self) -> float:
+        """Celerity over Grimshaw's third-order speed at the mean fitted amplitude A_m."""
+        return self.celerity / solitary.celerity_grimshaw(self.h_mean, self.attrs["depth"])
+
+    @property
+    def c_segment_ratios(self) -> list[float]:
+        """Each 2 m segment's celerity over Grimshaw's speed at the segment's fitted A."""
+        d = self.attrs["depth"]
+        return [s.celerity / solitary.celerity_grimshaw(s.amplitude, d) for s in self.segments]
+
+    @property
+    def c_compressible_ratio(self) -> float:
+        """The weakly compressible fluid's own long-wave speed over sqrt(g d), for the run's c0
+        (:func:`sphwave.physics.solitary.long_wave_speed_compressible`)."""
+        a = self.attrs
+        d, c0, g = float(a["depth"]), float(a["c0"]), float(a.get("gravity", GRAVITY))
+        c = solitary.long_wave_speed_compressible(d, c0, float(a["gamma"]), g)
+        return float(c / math.sqrt(g * d))
+
+    def shelf_mean(self) -> float:
+        """Mean shelf behind the crest (m, over the datum) over the gauges from 2 to 8 m."""
+        vs = [v for x, v in self.shelves.items() if 2.0 - 1e-9 <= x <= 8.0 + 1e-9]
+        vs = [v for v in vs if math.isfinite(v)]
+        return float(np.mean(vs)) if vs else math.nan
+
 
 def measure(name: str, ds: Any) -> Row:
     """All measurements of a non-breaking run."""
     a = ds.attrs
     h, d = float(a["wave_height"]), float(a["depth"])
     xs, heights, times, maxima = crest.crests(ds)
+    _, fits, _ = crest.gauge_fits(ds)
+    nan = math.nan
+    datums = {float(x): f.datum if f else nan for x, f in zip(xs, fits, strict=True)}
+    shelves = {float(x): f.shelf if f else nan for x, f in zip(xs, fits, strict=True)}
+    toe_x, toe_h = toe_crest(xs, fits, float(a["flat_length"]))
+    tan_beta = tan_deg(float(a["slope"]))
     on = {float(x): float(v) for x, v in zip(xs, heights, strict=True)}
     peaks = {float(x): float(v) for x, v in zip(xs, maxima, strict=True)}
     span = (xs >= 2.0 - 1e-9) & (xs <= 8.0 + 1e-9)
@@ -111,13 +183,26 @@ def measure(name: str, ds: Any) -> Row:
         k1=solitary.k_boussinesq(h4, d) if h4 > 0 else math.nan,
         kg=solitary.k_grimshaw(h4, d) if h4 > 0 else math.nan,
         runup=max_runup(ds),
-        runup_theory=beach.synolakis_runup(h / d, tan_deg(float(a["slope"]))) * d,
+        runup_theory=beach.synolakis_runup(h / d, tan_beta) * d,
+        toe_x=toe_x,
+        toe_height=toe_h,
+        runup_theory_toe=beach.synolakis_runup(toe_h / d, tan_beta) * d,
+        datums=datums,
+        shelves=shelves,
+        segments=segments(xs, heights, times),
         cons=conservation(ds),
         broke=int(a.get("broke", 0)),
         break_t=float(a.get("break_t", math.nan)),
         attrs=dict(a),
         ds=ds,
     )
+
+
+def toe_crest(xs: np.ndarray, fits: list[Any], toe: float) -> tuple[float, float]:
+    """(x (m), fitted A (m)) at the last gauge on the flat (x < ``toe``, the beach's toe)
+    whose crest fit succeeded: the wave height nearest the beach; NaN, NaN if none."""
+    on = [(float(x), f.amplitude) for x, f in zip(xs, fits, strict=True) if x < toe and f]
+    return on[-1] if on else (math.nan, math.nan)
 
 
 def break_from_record(ds: Any) -> dict[str, float | int]:

@@ -21,7 +21,14 @@ from plan import COMMAND, FULL_COMMAND, plan
 from text_breaking import breaking_lines
 from text_explain import explanation_lines
 from text_probes import damping_lines, kernel_lines, scheme_explanation, scheme_lines
-from text_tables import convergence_lines, hd_table, laws_lines, run_table, table1_lines
+from text_tables import (
+    convergence_lines,
+    hd_table,
+    laws_lines,
+    run_table,
+    speed_table,
+    table1_lines,
+)
 from text_targets import target_lines
 
 DETECTOR = BreakDetector.__module__
@@ -171,7 +178,19 @@ def compose(
         "profile H sech^2(k1 (x - c t)) within 1/(k1 c) of the crest, over H; maximum run-up "
         "against Synolakis' 2.831 sqrt(cot beta) (H/d)^(5/4); fluid mass kept (fixed-mass "
         "particles less lost ones); largest drift of the volume sum m/rho; lost particles; "
-        f"the first break detected (`{DETECTOR}`).",
+        f"the first break detected (`{DETECTOR}`). H_toe is the fitted A at the last gauge "
+        "before the beach's toe, and Synolakis' law is evaluated at it as well as at H.",
+        "",
+        'Celerity and levels (docs/formulation.md, "Measurements"): each gauge\'s datum is '
+        "its mean level before the wave arrives (t < t0 - 3/w) and the crest is fitted as "
+        "eta - datum = A sech^2(w (t - t0)) + b; A_m is the mean A from 2 to 8 m. The "
+        "celerity is compared with Grimshaw's (1971) third-order speed c3, c3^2/(g d) = 1 + e "
+        "- e^2/20 - 3 e^3/70 with e = A/d, at A_m over 2-8 m and at each 2 m segment's own "
+        "mean A. c_wc is the weakly compressible fluid's own long-wave speed, c_wc^2 = (c0^2/"
+        "gamma) (s - s^(-1/(gamma-1))), s = 1 + (gamma-1) g d/c0^2 (about 1 - g d/(4 c0^2) in "
+        "c/sqrt(g d); the form g d/(1 + g d/c0^2) overstates the slowing twice): a property of "
+        "WCSPH, not an error; the next column divides it out. The shelf is the mean level "
+        "after the crest has passed (t > t0 + 3/w, to the incident cutoff) over the datum.",
         "",
     ]
     for law in ("goring", "rayleigh"):
@@ -179,6 +198,9 @@ def compose(
         out += [f"### {law.capitalize()} paddle, d/dp = {res:g}", ""]
         out += hd_table(rs) if rs else ["Not run yet."]
         out += [""]
+        if rs:
+            out += [f"Celerity and levels, {law.capitalize()} paddle, d/dp = {res:g}:", ""]
+            out += [*speed_table(rs), ""]
     out += [
         "### The two paddle laws in a short tank (3.5 m flat, crest measured to x = 2.5 m)",
         "",

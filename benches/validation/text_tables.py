@@ -37,9 +37,9 @@ def hd_table(rows: list[Row]) -> list[str]:
     lines = [
         "| H/d | H(2)/H | H(4)/H | H(6)/H | H(8)/H | max eta(4)/H | decay 2-8 m | "
         "c/sqrt(g(d+H)) | c/sqrt(g(d+H_m)) | c 2-4, 4-6, 6-8 m (m/s) | k_fit/k1 | "
-        "k_fit/k_Grimshaw | rms fit | rms vs target | R/d | R/d Synolakis | mass | "
-        "max volume drift | lost | break |",
-        "|" + "---|" * 20,
+        "k_fit/k_Grimshaw | rms fit | rms vs target | R/d | R/d Synolakis | H_toe/H | "
+        "R/d Synolakis at H_toe | mass | max volume drift | lost | break |",
+        "|" + "---|" * 22,
     ]
     for r in rows:
         h = r.attrs["wave_height"]
@@ -53,9 +53,33 @@ def hd_table(rows: list[Row]) -> list[str]:
             + ", ".join(fmt(c, ".3f") for c in r.celerity_pairs)
             + f" | {fmt(r.shape.k / r.k1)} | {fmt(r.shape.k / r.kg)} | "
             f"{fmt(r.shape.fit_rms)} | {fmt(r.shape.target_rms)} | {fmt(r.runup / d)} | "
-            f"{fmt(r.runup_theory / d)} | {fmt(r.cons['mass'], '.4f')} | "
+            f"{fmt(r.runup_theory / d)} | {fmt(r.toe_height / h)} | "
+            f"{fmt(r.runup_theory_toe / d)} | {fmt(r.cons['mass'], '.4f')} | "
             f"{fmt(r.cons['volume_drift'], '.2e')} | {r.cons['lost']:.0f} | "
             f"{'t = ' + fmt(r.break_t, '.2f') + ' s' if r.broke else 'none'} |"
+        )
+    return lines
+
+
+def speed_table(rows: list[Row]) -> list[str]:
+    """Celerity against the exact (third-order) speed at the measured amplitude, the weakly
+    compressible fluid's own long-wave speed, and the gauges' datum and shelf."""
+    lines = [
+        "| H/d | A_m/H | c/sqrt(g(d+H)) | c/c3(A_m) | c/c3(A) 2-4, 4-6, 6-8 m | "
+        "c_wc/sqrt(gd) | c/(c3(A_m) c_wc/sqrt(gd)) | datum(2)/H | shelf(4)/H | "
+        "shelf 2-8 m/H |",
+        "|" + "---|" * 10,
+    ]
+    for r in rows:
+        h = r.attrs["wave_height"]
+        wc = r.c_compressible_ratio
+        lines.append(
+            f"| {r.ratio:.1f} | {fmt(r.h_mean / h)} | {fmt(r.c_ratio)} | "
+            f"{fmt(r.c_grimshaw_ratio)} | "
+            + ", ".join(fmt(v) for v in r.c_segment_ratios)
+            + f" | {fmt(wc, '.4f')} | {fmt(r.c_grimshaw_ratio / wc)} | "
+            f"{fmt(r.datums.get(2.0, math.nan) / h, '.4f')} | "
+            f"{fmt(r.shelves.get(4.0, math.nan) / h, '.4f')} | {fmt(r.shelf_mean() / h, '.4f')} |"
         )
     return lines
 

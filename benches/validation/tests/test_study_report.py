@@ -92,6 +92,18 @@ def sech2_fit(t: np.ndarray, eta: np.ndarray, level: float = 0.3) -> tuple[float
     return a, w, t0
 
 
+def datum_fit(t: np.ndarray, eta: np.ndarray) -> tuple[tuple[float, float, float], float, float]:
+    """(A, w, t0) of :func:`sech2_fit` of eta - datum, the datum (m: the mean, before t0 - 3/w,
+    of eta less a first fit A sech^2(w (t - t0)) of the raw record) and the shelf (m: that
+    mean after t0 + 3/w, less the datum), the report's definitions, by this file's own fit."""
+    a, w, t0 = sech2_fit(t, eta)
+    rest = eta - a / np.cosh(w * (t - t0)) ** 2  # the levels without the crest's tail
+    datum = float(rest[t < t0 - 3.0 / w].mean())
+    after = rest[t > t0 + 3.0 / w]
+    shelf = float(after.mean()) - datum if after.size else math.nan
+    return sech2_fit(t, eta - datum), datum, shelf
+
+
 def test_plan_covers_the_study():
     names = [r.name for r in plan(30.0, [15.0, 20.0, 30.0, 40.0])]
     for law in ("goring", "rayleigh"):
@@ -129,7 +141,8 @@ def test_report_numbers_match_an_independent_fit_of_the_gauges(study):
     text, ds, _ = study
     h, d = float(ds.attrs["wave_height"]), float(ds.attrs["depth"])
     t, xs = ds["time"].values, ds["gauge_x"].values
-    fits = [sech2_fit(t, ds["eta"].values[:, j]) for j in range(xs.size)]
+    t = t[t <= 3.5251358]  # the report's incident cutoff (the whole 3.5 s record here)
+    fits = [datum_fit(t, ds["eta"].values[:, j])[0] for j in range(xs.size)]
     heights = np.array([f[0] for f in fits])
     c = float(np.polyfit([f[2] for f in fits], xs, 1)[0])  # slope of x against crest time
     row = table_row(text, "| H/d | H(2)/H |", "0.5")
@@ -162,3 +175,29 @@ def test_the_entry_point_runs_as_a_script(tmp_path):
     assert f"Written by `python benches/validation/validate.py --report-only --runs {runs}" in text
     n = len(plan(30.0, [15.0, 20.0, 30.0, 40.0]))  # the full study's runs, none finished
     assert f"- Runs of the study not finished ({n}): " in text
+
+
+def test_speed_table_against_the_exact_speed_and_the_levels(study):
+    """The "Celerity and levels" table of the report against this file's own fits: c over
+    Grimshaw's third-order speed at the mean fitted A (2 to 4 m here), the weakly compressible
+    fluid's long-wave speed at coef_sound 10 (0.9976, by hand in tests/physics), and the
+    datum at 2 m and the shelf at 4 m over H."""
+    text, ds, _ = study
+    h, d = float(ds.attrs["wave_height"]), float(ds.attrs["depth"])
+    t, xs = ds["time"].values, ds["gauge_x"].values
+    got = [datum_fit(t, ds["eta"].values[:, j]) for j in range(xs.size)]
+    amps = np.array([g[0][0] for g in got])
+    c = float(np.polyfit([g[0][2] for g in got], xs, 1)[0])
+    e = float(np.mean(amps)) / d
+    c3 = math.sqrt(9.81 * d * (1 + e - e**2 / 20 - 3 * e**3 / 70))
+    row = table_row(text, "| H/d | A_m/H |", "0.5")
+    assert float(row["A_m/H"]) == pytest.approx(np.mean(amps) / h, abs=0.002)
+    assert float(row["c/c3(A_m)"]) == pytest.approx(c / c3, abs=0.002)
+    seg = [float(v) for v in row["c/c3(A) 2-4, 4-6, 6-8 m"].split(", ")[:1]]
+    assert seg[0] == pytest.approx(c / c3, abs=0.002)  # the gauges 2-4 m are the whole span
+    assert row["c/c3(A) 2-4, 4-6, 6-8 m"].endswith("n/a, n/a")
+    assert row["c_wc/sqrt(gd)"] == "0.9976"
+    assert float(row["datum(2)/H"]) == pytest.approx(got[0][1] / h, abs=2e-4)
+    shelf = got[-1][2]
+    cell = row["shelf(4)/H"]
+    assert cell == "n/a" if math.isnan(shelf) else float(cell) == pytest.approx(shelf / h, abs=2e-4)

@@ -50,6 +50,9 @@ def exact_row(law: str, ratio: float, r: float, a2: float, a8: float, res: float
             "paddle": law,
             "slope": 45.0,
             "shoreline_x": 10.0,
+            "flat_length": 9.7,  # the last gauge before the toe is x = 9.5 m
+            "c0": 10.0 * math.sqrt(GRAVITY * DEPTH),  # coef_sound 10
+            "gamma": 7.0,
             "n_fluid": 1000,
             "n_lost": 0,
             "broke": 0,
@@ -94,6 +97,30 @@ def test_the_measurements_recover_the_exact_wave():
     # = 0.553173 * (1 - 0.255 + 0.0923355) / 0.3 = 0.553173 * 0.8373355 / 0.3 = 1.54397 1/m
     assert row.kg == pytest.approx(1.54397, rel=1e-5)
     assert row.celerity == pytest.approx(0.97 * math.sqrt(GRAVITY * 0.42), rel=1e-6)  # d + H
+
+
+def test_the_new_measures_on_the_exact_wave():
+    """Issue 13, section 1, on the stand-in H/d = 0.4 run (r = 0.97, A from 1.06 H at 2 m to
+    0.94 H at 8 m, linear in x, no level change): datum and shelf 0; A_m = 1.00 H (the mean
+    over the 13 gauges from 2 to 8 m); c over Grimshaw's c3 at e = A_m/d = 0.4: c3^2/(g d) = 1
+    + 0.4 - 0.008 - 3 * 0.064/70 = 1.3892571, c/c3 = 0.97 sqrt(1.4 / 1.3892571) = 0.973743;
+    per 2 m segment, e = 1.04 * 0.4, 1.00 * 0.4, 0.96 * 0.4 (the segments' mean A); H at the
+    toe: the last gauge on the flat, x = 9.5 m, A = 1.06 - 0.12 * 7.5 / 6 = 0.91 H; run-up by
+    Synolakis at it, 2.831 (0.91 * 0.4)^1.25 = 2.831 * 0.364 * 0.364^0.25 = 2.831 * 0.364 *
+    0.776739 = 0.800418 d; the WCSPH column 0.997601."""
+    row = exact_row("goring", 0.4, 0.97, 1.06, 0.94)
+    h = row.attrs["wave_height"]
+    assert max(abs(v) for v in row.datums.values()) < 1e-12
+    assert max(abs(v) for v in row.shelves.values() if math.isfinite(v)) < 1e-12
+    assert row.h_mean / h == pytest.approx(1.0, rel=1e-6)
+    assert row.c_grimshaw_ratio == pytest.approx(0.973743, rel=1e-6)
+    for seg, a in zip(row.c_segment_ratios, (1.04, 1.00, 0.96), strict=True):
+        e = a * 0.4
+        c3 = math.sqrt(GRAVITY * DEPTH * (1 + e - e**2 / 20 - 3 * e**3 / 70))
+        assert seg == pytest.approx(0.97 * math.sqrt(GRAVITY * 0.42) / c3, rel=1e-6)
+    assert row.toe_x == 9.5 and row.toe_height / h == pytest.approx(0.91, rel=1e-6)
+    assert row.runup_theory_toe / DEPTH == pytest.approx(0.800418, rel=1e-5)
+    assert row.c_compressible_ratio == pytest.approx(0.997601, abs=1e-6)
 
 
 def test_every_target_met():

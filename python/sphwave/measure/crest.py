@@ -9,6 +9,9 @@
 - :func:`fit_sech2`: the amplitude A and centre t0 of eta(t) = A sech^2(w (t - t0)) fitted over
   the crest; on a particle-resolved crest the largest sample is biased up by the surface's
   sample-to-sample noise (about dp/4) and its time is noisy, the fit averages both;
+- :func:`crest_fit`: the study's fit at a gauge: the datum (the level before the wave
+  arrives), A sech^2(w (t - t0)) above it, and the shelf (the level left behind the crest,
+  over the datum);
 - :func:`celerity_fit`: least-squares slope of gauge x against crest time;
 - :func:`crests` (the study's incident crests at every gauge, before the beach's reflection can
   arrive) and :func:`shape_fit` (the crest's shape against the target profile).
@@ -34,6 +37,12 @@ eta exceeds this fraction of the target H (dimensionless); a reflected wave come
 FIT_LEVEL = 0.3
 """The sech^2 fit uses the contiguous samples around the crest with eta above this fraction of
 the crest height."""
+
+DATUM_LEAD = 3.0
+"""The datum of a gauge is the mean level over the record before t0 - DATUM_LEAD / w, where the
+fitted sech^2 is below sech^2(3) = 1 % of the crest; the shelf is the mean level over the
+record after t0 + DATUM_LEAD / w, minus the datum (dimensionless, in units of 1/w). Both are
+taken on the record less the fitted sech^2, so that its tail does not count as a level."""
 
 Array = NDArray[np.float64]
 
@@ -126,6 +135,54 @@ def fit_sech2(t: Array, eta: Array) -> tuple[float, float, float, NDArray[np.boo
     return float(a), abs(float(w)), float(t0), mask
 
 
+@dataclass
+class CrestFit:
+    """The crest at one gauge (:func:`crest_fit`): eta(t) - datum = A sech^2(w (t - t0)) near
+    the crest. ``amplitude`` A (m), ``w`` (1/s), ``t0`` (s), ``datum`` (m above still water;
+    NaN where the record starts inside the wave, the fit then takes 0), ``shelf`` (m above the
+    datum, NaN with no record after the crest), ``used`` the mask of the samples fitted."""
+
+    amplitude: float
+    w: float
+    t0: float
+    datum: float
+    shelf: float
+    used: NDArray[np.bool_]
+
+
+def _level(eta: Array, where: NDArray[np.bool_]) -> float:
+    """Mean of the finite ``eta`` samples selected by ``where``; NaN if there are none."""
+    vals = eta[where & np.isfinite(eta)]
+    return float(vals.mean()) if vals.size else math.nan
+
+
+def crest_fit(t: Array, eta: Array) -> CrestFit | None:
+    """The crest at a gauge, in two passes: :func:`fit_sech2` of the raw record places the
+    wave (A1, t0, w); the datum is the mean of eta - A1 sech^2(w (t - t0)) (the record less
+    that fit's tail) before t0 - DATUM_LEAD / w, and the shelf its mean after t0 + DATUM_LEAD /
+    w less the datum; then :func:`fit_sech2` of eta - datum gives A, w and t0. None where
+    either fit fails.
+
+    No constant b is fitted beside A: over the crest's samples (eta > 0.3 of it) b is nearly
+    degenerate with A and absorbs the crest's departure from sech^2 (at d/dp = 10, H/d = 0.5,
+    b took 0.15-0.26 H and lowered A by as much, and moved with the window: 0.02-0.12 H for
+    samples above 0.05 of the crest); the datum and the shelf measure the levels instead."""
+    first = fit_sech2(t, eta)
+    if first is None:
+        return None
+    a1, w1, t01, _ = first
+    lead = DATUM_LEAD / w1
+    rest = eta - profile(t, a1, w1, t01)  # without the first fit's sech^2 tail
+    datum = _level(rest, t < t01 - lead)
+    base = datum if math.isfinite(datum) else 0.0
+    shelf = _level(rest, t > t01 + lead) - base
+    second = fit_sech2(t, eta - base)
+    if second is None:
+        return None
+    a, w, t0, used = second
+    return CrestFit(a, w, t0, datum, shelf, used)
+
+
 def incident_cutoff(ds: Any) -> float:
     """Time (s) after which a gauge on the flat may see the wave reflected by the beach: the
     target crest's arrival at the shoreline, T/2 + x_shore / c, with T the duration of Goring's
@@ -136,22 +193,30 @@ def incident_cutoff(ds: Any) -> float:
     return half_motion + float(a["shoreline_x"]) / celerity(h, d)
 
 
-def crests(ds: Any) -> tuple[Array, Array, Array, Array]:
-    """Gauge x (m), incident crest height (m, fitted A) and time (s, fitted t0), and the largest
-    eta sample refined by :func:`peak` (m), at every gauge of a tank run's Dataset, over the
-    record before :func:`incident_cutoff` (the peak's values where the fit fails)."""
+def gauge_fits(ds: Any) -> tuple[Array, list[CrestFit | None], Array]:
+    """Gauge x (m), :func:`crest_fit` at every gauge of a tank run's Dataset over the record
+    before :func:`incident_cutoff`, and the largest eta sample refined by :func:`peak` (m)."""
     t = ds["time"].values
     keep = t <= incident_cutoff(ds)
+    eta = ds["eta"].values[keep]
     xs = ds["gauge_x"].values
-    eta = ds["eta"].values
-    heights, times, maxima = [], [], []
-    for j in range(xs.size):
-        h, tc = crest(t[keep], eta[keep, j])
-        fit = fit_sech2(t[keep], eta[keep, j])
-        maxima.append(h)
-        heights.append(fit[0] if fit is not None else h)
-        times.append(fit[2] if fit is not None else tc)
-    return xs, np.array(heights), np.array(times), np.array(maxima)
+    fits = [crest_fit(t[keep], eta[:, j]) for j in range(xs.size)]
+    maxima = np.array([crest(t[keep], eta[:, j])[0] for j in range(xs.size)])
+    return xs, fits, maxima
+
+
+def crests(ds: Any) -> tuple[Array, Array, Array, Array]:
+    """Gauge x (m), incident crest height (m, fitted A of :func:`crest_fit`, over the datum)
+    and time (s, fitted t0), and the largest eta sample refined by :func:`peak` (m), at
+    every gauge of a tank run's Dataset, before :func:`incident_cutoff` (the peak's height
+    and time where the fit fails)."""
+    t = ds["time"].values
+    keep = t <= incident_cutoff(ds)
+    xs, fits, maxima = gauge_fits(ds)
+    peaks = [crest(t[keep], ds["eta"].values[keep, j]) for j in range(xs.size)]
+    heights = [f.amplitude if f else p[0] for f, p in zip(fits, peaks, strict=True)]
+    times = [f.t0 if f else p[1] for f, p in zip(fits, peaks, strict=True)]
+    return xs, np.array(heights), np.array(times), maxima
 
 
 @dataclass
@@ -166,14 +231,16 @@ class Shape:
 
 
 def shape_fit(t: Array, eta: Array, c: float, wave_height: float, depth: float) -> Shape:
-    """Fit eta(t) = A sech^2(k c (t - t0)) to the crest (:func:`fit_sech2`); ``c`` (m/s) turns
-    time into distance. ``target_rms`` is the rms of eta - H sech^2(k1 c (t - t0)) over
-    |t - t0| < 1 / (k1 c), with Boussinesq's k1 = sqrt(3 H / (4 d^3)) of the target H (m)."""
-    fit = fit_sech2(t, eta)
+    """Fit eta(t) = datum + A sech^2(k c (t - t0)) to the crest (:func:`crest_fit`);
+    ``c`` (m/s) turns time into distance. ``target_rms`` is the rms of eta - H sech^2(k1 c
+    (t - t0)) over |t - t0| < 1 / (k1 c), with Boussinesq's k1 = sqrt(3 H / (4 d^3)) of the
+    target H (m)."""
+    fit = crest_fit(t, eta)
     if fit is None or not math.isfinite(c):
         return Shape(math.nan, math.nan, math.nan, math.nan)
-    a, w, t0, used = fit
-    fit_rms = float(np.sqrt(np.mean((profile(t[used], a, w, t0) - eta[used]) ** 2)))
+    a, w, t0, used = fit.amplitude, fit.w, fit.t0, fit.used
+    base = fit.datum if math.isfinite(fit.datum) else 0.0
+    fit_rms = float(np.sqrt(np.mean((profile(t[used], a, w, t0) + base - eta[used]) ** 2)))
     k1 = k_boussinesq(wave_height, depth)
     near = np.abs(t - t0) < 1.0 / (k1 * c)
     target = profile(c * t[near], wave_height, k1, c * t0)
