@@ -157,6 +157,23 @@ def test_water_on_a_steep_beach_is_not_a_jet():
     assert overhang_columns(points, u, DP, beach45, 0.1, DEPTH).size == 0
 
 
+def test_the_bed_band_scales_with_h():
+    """The same sparse tongue as above, its two upper particles 2.6 dp off the beach: beyond
+    the 2 dp band of h = 1.3 dp they are over air, a jet; at h = 2 dp the band, the run-up
+    tongue's (2 h / 1.3 = 3.08 dp), holds them on the bed, as the boundary's stand-off there
+    is 2.0-2.1 dp."""
+    x0 = 1.4 + 0.02 * DP
+    along = np.array([0.05, 1.5, 1.95]) * DP
+    normal = np.array([0.5, 2.6, 2.6]) * DP * math.sqrt(2)
+    tongue = np.column_stack([x0 + along, beach45(x0 + along) + normal])
+    water = block(0.0, 1.3, 0.0, 0.3)
+    water = water[water[:, 1] - beach45(water[:, 0]) >= DP]
+    points = np.vstack([water, tongue])
+    u = np.r_[np.zeros(len(water)), np.ones(len(tongue))]
+    assert overhang_columns(points, u, DP, beach45, 0.1, DEPTH).size > 0
+    assert overhang_columns(points, u, DP, beach45, 0.1, DEPTH, coef_h=2.0).size == 0
+
+
 def test_one_sample_is_not_a_break_two_are():
     det = BreakDetector()
     for t, x in [(1.0, math.nan), (1.02, 3.0), (1.04, math.nan), (1.06, 3.5), (1.08, 3.6)]:

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import sphwave
-from sphwave.measure.body import main_body
+from sphwave.measure.body import main_body, tongue_band
 from sphwave.measure.runup import runup
 
 
@@ -74,3 +74,34 @@ def test_main_body_is_the_largest_linked_set():
     blob = block[:4] + [1.0, 1.0]
     mask = main_body(np.vstack([block, blob]), dp)
     assert mask[:100].all() and not mask[100:].any()
+
+
+def _standing_tongue(normal, dp=0.02, depth=0.3, toe=1.0, tongue_top=0.42):
+    """Still water to the shoreline and a tongue one particle thick running up a 45 degree
+    beach ``normal`` (m) off it, normal to the beach: where the water runs up at h = 2 dp."""
+    xs = np.arange(dp / 2, toe + depth, dp)
+    zs = np.arange(dp / 2, depth, dp)
+    gx, gz = (a.ravel() for a in np.meshgrid(xs, zs, indexing="ij"))
+    keep = (gx < toe) | (gz - (gx - toe) > dp / 2)
+    s = np.arange((depth - 3 * dp) * math.sqrt(2), (tongue_top - normal) * math.sqrt(2), dp / 2)
+    c = math.sqrt(0.5)  # cos 45 = sin 45
+    tongue = np.column_stack([toe + s * c - normal * c, s * c + normal * c])
+    return np.vstack([np.column_stack([gx[keep], gz[keep]]), tongue]), tongue
+
+
+def test_runup_band_scales_with_h():
+    """A tongue 2.05 dp off the beach (its stand-off at h = 2 dp) is read with the band scaled
+    to h = 2 dp (2 h / 1.3 = 3.08 dp) and missed by the 2 dp band of h = 1.3 dp, which then
+    sees only the still water (run-up near 0, against the tongue's 0.12 m)."""
+    dp, depth = 0.02, 0.3
+    pts, tongue = _standing_tongue(2.05 * dp)
+    fluid = np.ones(len(pts), dtype=bool)
+    kw = dict(toe_x=1.0, slope_deg=45.0, depth=depth, dp=dp)
+    tip = tongue[:, 1].max() + dp / 2 - depth
+    assert tip > 0.1
+    assert runup(pts, fluid, coef_h=2.0, **kw) == pytest.approx(tip, abs=1e-12)
+    assert runup(pts, fluid, **kw) < dp
+    assert runup(pts, fluid, coef_h=1.3, **kw) == runup(pts, fluid, **kw)
+    # at the default h the band is exactly the former fixed 2 dp, bit for bit
+    assert tongue_band(dp) == 2.0 * dp and tongue_band(dp, 1.3) == 2.0 * dp
+    assert tongue_band(dp, 2.0) == pytest.approx(2.0 * dp * 2.0 / 1.3, rel=1e-15)

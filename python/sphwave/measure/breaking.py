@@ -17,10 +17,10 @@ the particles, at one instant:
    its own x, plus dp/2) exceeds ``GAP`` dp and the particles of the column above it, the jet,
    are
    a. at least ``MIN_ABOVE`` (a jet, not a stray particle);
-   b. clear of the bed: each farther than ``CONTACT`` dp from it, normal to the bed (water on
-      the beach, such as the run-up tongue or a sheet sliding down a steep beach, is held by
-      the bed, not by air; the band is the run-up tongue's,
-      :data:`sphwave.measure.body.TONGUE_DISTANCE`);
+   b. clear of the bed: each farther than the run-up tongue's band from it, normal to the bed
+      (water on the beach, such as the run-up tongue or a sheet sliding down a steep beach, is
+      held by the bed, not by air; :func:`sphwave.measure.body.tongue_band`, 2 h / 1.3: 2 dp
+      at the default h = 1.3 dp);
    c. over air that opens towards the shore (+x), where the incident wave's front face looks:
       going shoreward from the column at the gap's mid-height, one reaches a vertical line with
       no water above that height (the particles above it leave a gap wider than the main
@@ -44,7 +44,7 @@ middle of the first run of overhanging columns then is ``break_x`` (m): a jet la
 tenths of a second, a particle briefly lifted off a steep crest one sample.
 
 Thresholds and resolution: every length is a fixed number of particle spacings (GAP,
-COLUMN_WIDTH, CONTACT in dp; PADDLE_CLEARANCE in h = coef_h dp), because what they must
+COLUMN_WIDTH in dp; the bed band and PADDLE_CLEARANCE in h = coef_h dp), because what they must
 reject, the particles' disorder about their lattice, scales with dp: still water and a
 non-breaking wave keep particles within about dp of their neighbours, so a gap of 3 dp in a 2
 dp wide column (about 6 particles expected in that area) does not occur by disorder alone,
@@ -66,7 +66,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..physics.constants import GRAVITY
-from .body import LINK_DISTANCE, TONGUE_DISTANCE, main_body
+from .body import LINK_DISTANCE, TONGUE_COEF_H, main_body, tongue_band
 
 Points = NDArray[np.float64]
 """Positions (N, 2) [x, z] (m), or x values (m)."""
@@ -89,12 +89,6 @@ PERSIST = 2
 PADDLE_CLEARANCE = 4.0
 """Columns closer than this many h ahead of the paddle face are not examined."""
 
-CONTACT = TONGUE_DISTANCE
-"""Jet particles must be farther than this many dp from the bed, normal to it (the band of the
-run-up tongue: water within it lies on the bed). The boundary's stand-off grows with h: water
-running up a 45 degree beach keeps 1.3-1.4 dp off it at h = 1.3 dp, 2.0-2.1 dp at h = 2 dp, at
-the edge of this band (the run-up tongue's band is to scale with h: issue 13)."""
-
 
 Bed = Callable[[Points], Points]
 """The bed's elevation z (m) at x (m)."""
@@ -107,15 +101,20 @@ def overhang_columns(
     bed: Bed,
     x_min: float,
     depth: float,
+    coef_h: float = TONGUE_COEF_H,
 ) -> Points:
     """x (m) of the centres of the columns that overhang (step 3 of the module's definition).
 
     ``points`` (N, 2) are the main body's particles (m) and ``u`` (N) their horizontal velocity
     (m/s); ``bed(x)`` is the bed elevation (m) and ``depth`` the still-water level (m, the
-    tank's depth d); only columns with x > ``x_min`` (m) are examined.
+    tank's depth d); only columns with x > ``x_min`` (m) are examined; ``coef_h`` = h/dp sets
+    the bed band (:func:`~sphwave.measure.body.tongue_band`).
     """
     width = COLUMN_WIDTH * dp
-    both = [_columns(points, u, dp, bed, x_min + shift * width, depth) for shift in (0.0, 0.5)]
+    band = tongue_band(dp, coef_h)
+    both = [
+        _columns(points, u, dp, bed, x_min + shift * width, depth, band) for shift in (0.0, 0.5)
+    ]
     return np.unique(np.concatenate(both))
 
 
@@ -126,6 +125,7 @@ def _columns(
     bed: Bed,
     x_min: float,
     depth: float,
+    band: float,
 ) -> Points:
     ahead = points[:, 0] > x_min
     pts, vel = points[ahead], u[ahead]
@@ -150,7 +150,7 @@ def _columns(
         c = np.searchsorted(starts, k, side="right") - 1
         s, e = starts[c], ends[c]
         xc = x_min + (col[s] + 0.5) * width
-        if (out and out[-1] == xc) or e - k < MIN_ABOVE or hb[k:e].min() <= CONTACT * dp:
+        if (out and out[-1] == xc) or e - k < MIN_ABOVE or hb[k:e].min() <= band:
             continue
         z_bed = float(bed(np.array([xc]))[0])
         if vel[k:e].mean() <= math.sqrt(GRAVITY * max(depth - z_bed, 0.0)):
@@ -195,18 +195,20 @@ def overhang_x(
     bed: Bed,
     x_min: float,
     depth: float,
+    coef_h: float = TONGUE_COEF_H,
 ) -> float:
     """x (m) where the free surface is multivalued at this instant, NaN if nowhere.
 
     ``positions`` (N, 2) in m and ``velocities`` (N, 2) in m/s of all particles; ``fluid``
-    marks the fluid particles still in the domain; ``bed``, ``x_min`` and ``depth`` as in
-    :func:`overhang_columns`.
+    marks the fluid particles still in the domain; ``bed``, ``x_min``, ``depth`` and
+    ``coef_h`` as in :func:`overhang_columns`.
     """
     pts, u = positions[fluid], velocities[fluid, 0]
     if pts.shape[0] == 0:
         return math.nan
     body = main_body(pts, dp)
-    return multivalued_x(overhang_columns(pts[body], u[body], dp, bed, x_min, depth), dp)
+    cols = overhang_columns(pts[body], u[body], dp, bed, x_min, depth, coef_h)
+    return multivalued_x(cols, dp)
 
 
 @dataclass

@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from .body import TONGUE_DISTANCE, main_body
+from .body import TONGUE_COEF_H, main_body, tongue_band
 
 
 def runup(
@@ -20,12 +20,14 @@ def runup(
     slope_deg: float,
     depth: float,
     dp: float,
+    coef_h: float = TONGUE_COEF_H,
 ) -> float:
     """Run-up (m): elevation above still water of the tip of the water tongue on the beach.
 
     ``positions`` (N, 2) in m; ``fluid`` marks the fluid particles still in the domain. The
     tongue is the part of the main body of water (see :func:`~sphwave.measure.body.main_body`)
-    within TONGUE_DISTANCE * dp of the beach surface (toe at ``toe_x`` m, angle ``slope_deg``);
+    within :func:`~sphwave.measure.body.tongue_band` (2 h / 1.3, h = ``coef_h`` dp) of the
+    beach surface (toe at ``toe_x`` m, angle ``slope_deg``);
     its highest particle's top (its centre + dp/2, as a particle stands for a dp x dp cell),
     minus ``depth``, is the run-up (about 0 in still water, negative during run-down). NaN if no
     water touches the beach.
@@ -36,7 +38,7 @@ def runup(
     beta = math.radians(slope_deg)
     on_beach = pts[:, 0] > toe_x
     height = (pts[:, 1] - (pts[:, 0] - toe_x) * math.tan(beta)) * math.cos(beta)
-    near = on_beach & (height <= TONGUE_DISTANCE * dp) & (height >= -dp)
+    near = on_beach & (height <= tongue_band(dp, coef_h)) & (height >= -dp)
     if not near.any():
         return math.nan
     body = main_body(pts, dp)
