@@ -105,3 +105,33 @@ def test_runup_band_scales_with_h():
     # at the default h the band is exactly the former fixed 2 dp, bit for bit
     assert tongue_band(dp) == 2.0 * dp and tongue_band(dp, 1.3) == 2.0 * dp
     assert tongue_band(dp, 2.0) == pytest.approx(2.0 * dp * 2.0 / 1.3, rel=1e-15)
+
+
+@pytest.mark.parametrize(("disorder", "mean_bound"), [(0.0, 0.001), (0.2, 0.02)])
+def test_surface_read_on_still_water_has_no_shelf_sized_bias(core, disorder, mean_bound):
+    """Issue 13, the shelf behind the crest: is it an artefact of reading the surface? The
+    gauge code on the still tank's particle set (the lattice, and the lattice with every fluid
+    particle moved by up to +-0.2 dp in x and z, the disorder a wave leaves) reads a mean eta
+    over 13 gauges within 0.001 dp and 0.02 dp (measured: 2e-6 dp and 0.006 dp; largest
+    gauge 0.0006 dp and 0.14 dp), every gauge within dp/4.
+    The shelf measured behind the crest is 0.05 H = 0.15 dp at d/dp = 10, H/d = 0.3 and 0.15 H
+    = 0.45 dp at d/dp = 30, H/d = 0.1 (issue 13): 8-20 times more; the particle count behind
+    the crest (no surface read) shows it too, as the volume the decaying crest sheds
+    (benches/validation/shelf_probe.py)."""
+    from sphwave.cases.tank.probe import tank_scenario
+    from sphwave.measure.gauges import free_surface_elevation
+
+    gauges = [float(x) for x in np.arange(0.25, 1.76, 0.125)]
+    case = sphwave.Case(flat_length=2.0, dp=0.02, gauges=gauges)
+    sc = tank_scenario(case)
+    arrs = sc.particles.engine_arrays()
+    fluid = arrs["kind"] == 0
+    rng = np.random.default_rng(0)
+    for key in ("x", "z"):
+        arrs[key] = arrs[key].copy()
+        arrs[key][fluid] += rng.uniform(-disorder, disorder, fluid.sum()) * case.dp
+    engine = core.Engine(**arrs, **sc.engine_kwargs)
+    p = sc.probe
+    eta = free_surface_elevation(engine, p.xs, p.z_bed, p.z_top, case.depth)
+    assert abs(eta.mean()) < mean_bound * case.dp
+    assert np.abs(eta).max() < case.dp / 4

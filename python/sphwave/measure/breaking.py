@@ -113,7 +113,7 @@ def overhang_columns(
     width = COLUMN_WIDTH * dp
     band = tongue_band(dp, coef_h)
     both = [
-        _columns(points, u, dp, bed, x_min + shift * width, depth, band) for shift in (0.0, 0.5)
+        _columns(points, u, dp, band, bed, x_min + shift * width, depth) for shift in (0.0, 0.5)
     ]
     return np.unique(np.concatenate(both))
 
@@ -122,10 +122,10 @@ def _columns(
     points: Points,
     u: Points,
     dp: float,
+    band: float,
     bed: Bed,
     x_min: float,
     depth: float,
-    band: float,
 ) -> Points:
     ahead = points[:, 0] > x_min
     pts, vel = points[ahead], u[ahead]
@@ -195,6 +195,7 @@ def overhang_x(
     bed: Bed,
     x_min: float,
     depth: float,
+    *,
     coef_h: float = TONGUE_COEF_H,
 ) -> float:
     """x (m) where the free surface is multivalued at this instant, NaN if nowhere.

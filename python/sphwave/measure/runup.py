@@ -11,10 +11,13 @@ from numpy.typing import NDArray
 
 from .body import TONGUE_COEF_H, main_body, tongue_band
 
+Mask = NDArray[np.bool_]
+"""Which particles are fluid particles still in the domain (N,)."""
+
 
 def runup(
     positions: NDArray[np.float64],
-    fluid: NDArray[np.bool_],
+    fluid: Mask,
     *,
     toe_x: float,
     slope_deg: float,
