@@ -9,7 +9,7 @@ import pytest
 
 import sphwave
 from sphwave.cases.tank.geometry import bed_z
-from sphwave.measure.body import main_body
+from sphwave.measure.body import main_body, tongue_band
 from sphwave.measure.gauges import free_surface_elevation
 from sphwave.measure.runup import runup
 
@@ -169,3 +169,64 @@ def test_main_body_is_the_largest_linked_set():
     blob = block[:4] + [1.0, 1.0]
     mask = main_body(np.vstack([block, blob]), dp)
     assert mask[:100].all() and not mask[100:].any()
+
+
+def _standing_tongue(normal, dp=0.02, depth=0.3, toe=1.0, tongue_top=0.42):
+    """Still water to the shoreline and a tongue one particle thick running up a 45 degree
+    beach ``normal`` (m) off it, normal to the beach: where the water runs up at h = 2 dp."""
+    xs = np.arange(dp / 2, toe + depth, dp)
+    zs = np.arange(dp / 2, depth, dp)
+    gx, gz = (a.ravel() for a in np.meshgrid(xs, zs, indexing="ij"))
+    keep = (gx < toe) | (gz - (gx - toe) > dp / 2)
+    s = np.arange((depth - 3 * dp) * math.sqrt(2), (tongue_top - normal) * math.sqrt(2), dp / 2)
+    c = math.sqrt(0.5)  # cos 45 = sin 45
+    tongue = np.column_stack([toe + s * c - normal * c, s * c + normal * c])
+    return np.vstack([np.column_stack([gx[keep], gz[keep]]), tongue]), tongue
+
+
+def test_runup_band_scales_with_h():
+    """A tongue 2.05 dp off the beach (its stand-off at h = 2 dp) is read with the band scaled
+    to h = 2 dp (2 h / 1.3 = 3.08 dp) and missed by the 2 dp band of h = 1.3 dp, which then
+    sees only the still water (run-up near 0, against the tongue's 0.12 m)."""
+    dp, depth = 0.02, 0.3
+    pts, tongue = _standing_tongue(2.05 * dp)
+    fluid = np.ones(len(pts), dtype=bool)
+    kw = dict(toe_x=1.0, slope_deg=45.0, depth=depth, dp=dp)
+    tip = tongue[:, 1].max() + dp / 2 - depth
+    assert tip > 0.1
+    assert runup(pts, fluid, coef_h=2.0, **kw) == pytest.approx(tip, abs=1e-12)
+    assert runup(pts, fluid, **kw) < dp
+    assert runup(pts, fluid, coef_h=1.3, **kw) == runup(pts, fluid, **kw)
+    # at the default h the band is exactly the former fixed 2 dp, bit for bit
+    assert tongue_band(dp) == 2.0 * dp and tongue_band(dp, 1.3) == 2.0 * dp
+    assert tongue_band(dp, 2.0) == pytest.approx(2.0 * dp * 2.0 / 1.3, rel=1e-15)
+
+
+@pytest.mark.parametrize(("disorder", "mean_bound"), [(0.0, 0.001), (0.2, 0.02)])
+def test_surface_read_on_still_water_has_no_shelf_sized_bias(core, disorder, mean_bound):
+    """Issue 13, the shelf behind the crest: is it an artefact of reading the surface? The
+    gauge code on the still tank's particle set (the lattice, and the lattice with every fluid
+    particle moved by up to +-0.2 dp in x and z, the disorder a wave leaves) reads a mean eta
+    over 13 gauges within 0.001 dp and 0.02 dp (measured: 2e-6 dp and 0.006 dp; largest
+    gauge 0.0006 dp and 0.14 dp), every gauge within dp/4.
+    The shelf measured behind the crest is 0.05 H = 0.15 dp at d/dp = 10, H/d = 0.3 and 0.15 H
+    = 0.45 dp at d/dp = 30, H/d = 0.1 (issue 13): 8-20 times more; the particle count behind
+    the crest (no surface read) shows it too, as the volume the decaying crest sheds
+    (benches/validation/shelf_probe.py)."""
+    from sphwave.cases.tank.probe import tank_scenario
+    from sphwave.measure.gauges import free_surface_elevation
+
+    gauges = [float(x) for x in np.arange(0.25, 1.76, 0.125)]
+    case = sphwave.Case(flat_length=2.0, dp=0.02, gauges=gauges)
+    sc = tank_scenario(case)
+    arrs = sc.particles.engine_arrays()
+    fluid = arrs["kind"] == 0
+    rng = np.random.default_rng(0)
+    for key in ("x", "z"):
+        arrs[key] = arrs[key].copy()
+        arrs[key][fluid] += rng.uniform(-disorder, disorder, fluid.sum()) * case.dp
+    engine = core.Engine(**arrs, **sc.engine_kwargs)
+    p = sc.probe
+    eta = free_surface_elevation(engine, p.xs, p.z_bed, p.z_top, case.depth)
+    assert abs(eta.mean()) < mean_bound * case.dp
+    assert np.abs(eta).max() < case.dp / 4
