@@ -141,6 +141,7 @@ class TankProbe:
             slope_deg=float(case.slope),
             depth=case.depth,
             dp=case.dp,
+            coef_h=case.coef_h,
         )
         dx, _, u, _ = engine.motion_at(PADDLE_GROUP, t)
         x_jet = overhang_x(
@@ -151,6 +152,7 @@ class TankProbe:
             lambda x: bed_z(case, x),
             dx + PADDLE_CLEARANCE * case.h,
             case.depth,
+            coef_h=case.coef_h,
         )
         self.breaking.update(t, x_jet)
         return {
