@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.spatial import cKDTree
 
@@ -181,6 +181,9 @@ def test_dambreak_particles():
     per_depth=st.integers(10, 20),
     flat=st.floats(0.5, 3.0),
 )
+# hypothesis found it: the bed and the 86 degree beach met with two boundary particles 0.74 dp
+# apart at the toe (fixed by dropping crowded boundary particles: cases/particles.drop_crowded)
+@example(slope=86.0, depth=0.1171875, per_depth=19, flat=0.96635)
 def test_any_tank_is_well_formed(slope, depth, per_depth, flat):
     case = Case(
         depth=depth,

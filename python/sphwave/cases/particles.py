@@ -87,6 +87,28 @@ def combine(
     return Particles(x=x, z=z, kind=kind, group=group, domain=domain, dp=dp)
 
 
+CROWDED = 0.75
+"""Boundary particles closer than CROWDED * dp to an earlier one are dropped (fraction of dp)."""
+
+
+def drop_crowded(x: Array, z: Array, dp: float) -> tuple[Array, Array]:
+    """Remove each point closer than ``CROWDED`` dp to a point kept before it (in array order).
+
+    Where the layers of the bed and of a steep beach (above about 83 degrees) meet, a layer's
+    last bed particle and a beach particle of the same or the next layer can fall 0.71-0.75 dp
+    apart (dp sin((180 - beta)/2) at the corner): one of each such pair goes, so that the wall's
+    particles stay at the lattice's density. No pair is that close on gentler beaches, whose
+    particles are therefore unchanged."""
+    if x.size < 2:
+        return x, z
+    pairs = cKDTree(np.column_stack([x, z])).query_pairs(CROWDED * dp, output_type="ndarray")
+    keep = np.ones(x.size, dtype=bool)
+    for i, j in sorted((min(a, b), max(a, b)) for a, b in pairs.tolist()):
+        if keep[i]:
+            keep[j] = False
+    return x[keep], z[keep]
+
+
 def drop_fluid_near_boundary(
     fx: Array, fz: Array, bx: Array, bz: Array, dp: float
 ) -> tuple[Array, Array]:

@@ -18,7 +18,16 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..particles import FIXED, FLUID, MOVING, Array, Particles, combine, drop_fluid_near_boundary
+from ..particles import (
+    FIXED,
+    FLUID,
+    MOVING,
+    Array,
+    Particles,
+    combine,
+    drop_crowded,
+    drop_fluid_near_boundary,
+)
 from ..particles import half_lattice as lattice
 
 if TYPE_CHECKING:
@@ -84,7 +93,7 @@ def tank_particles(case: Case) -> Particles:
         bz.append(zs)
     px = np.concatenate([np.full(zs.size, -(k - 0.5) * dp) for k in range(1, layers + 1)])
     pz = np.tile(zs, layers)
-    fixed_x, fixed_z = np.concatenate(bx), np.concatenate(bz)
+    fixed_x, fixed_z = drop_crowded(np.concatenate(bx), np.concatenate(bz), dp)
     fx, fz = _fluid_lattice(case)
     fx, fz = drop_fluid_near_boundary(
         fx, fz, np.concatenate([fixed_x, px]), np.concatenate([fixed_z, pz]), dp
