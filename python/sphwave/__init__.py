@@ -16,6 +16,7 @@ from .analysis.summary import summarize
 from .analysis.table1 import table1
 from .cases.casefile import load_case
 from .cases.dambreak import DamBreak
+from .cases.solitary.case import SolitaryWave
 from .cases.tank.case import Case
 from .errors import BreakingWaveWarning, CheckpointError, InternalError, SimulationError
 from .io.netcdf import open_dataset
@@ -31,6 +32,7 @@ __all__ = [
     "DamBreak",
     "InternalError",
     "SimulationError",
+    "SolitaryWave",
     "SolverOptions",
     "__version__",
     "animate",

@@ -3,6 +3,8 @@
 - :mod:`~sphwave.cases.tank`: the wave tank (:class:`~sphwave.Case`): its parameters, its
   particles and its probe of gauges, run-up, paddle and breaking;
 - :mod:`~sphwave.cases.dambreak`: the dam break (:class:`~sphwave.DamBreak`);
+- :mod:`~sphwave.cases.solitary`: the propagation-only case, a solitary wave placed in a flat
+  tank (:class:`~sphwave.SolitaryWave`);
 - :mod:`~sphwave.cases.particles`: lattices, wall layers and the hydrostatic initial state;
 - :mod:`~sphwave.cases.scenario`: what a run needs from a case (particles, engine settings,
   probe);

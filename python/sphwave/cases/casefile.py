@@ -19,7 +19,7 @@ else:  # pragma: no cover - exercised on Python 3.10 only
 
 from ..options import SolverOptions, check_keys, parameter_names
 
-CASE_TYPES = ("tank", "dambreak")
+CASE_TYPES = ("tank", "dambreak", "solitary")
 """Values of the optional top-level ``type`` key of a case file (default "tank")."""
 
 _CLASSES: dict[str, type[SolverOptions]] = {}
@@ -48,7 +48,7 @@ def case_class(kind: str) -> type[SolverOptions]:
 
 def load_case(path: str | os.PathLike[str]) -> SolverOptions:
     """Read a case from TOML: top-level keys are the case's parameters, plus an optional
-    ``type = "tank" | "dambreak"``. Unknown keys raise ValueError naming the key."""
+    ``type = "tank" | "dambreak" | "solitary"``. Unknown keys raise ValueError naming the key."""
     with open(path, "rb") as f:
         try:
             data = tomllib.load(f)

@@ -30,6 +30,9 @@ class Particles:
     domain: tuple[float, float, float, float]
     dp: float
     rho: Array = field(default_factory=lambda: np.empty(0))
+    vx: Array = field(default_factory=lambda: np.empty(0))
+    vz: Array = field(default_factory=lambda: np.empty(0))
+    """Initial velocities (m/s); empty (the default) for a set at rest."""
 
     @property
     def n_fluid(self) -> int:
@@ -50,9 +53,8 @@ class Particles:
         """Tait-consistent hydrostatic density under a free surface at ``surface_z`` (m):
         rho = rho0 (1 + rho0 g (z_s - z) / B)^(1/gamma), B = c0^2 rho0 / gamma, for fluid and
         boundary particles alike; rho0 above the surface (boundaries never start below rho0)."""
-        b = c0**2 * RHO0 / GAMMA
         head = np.maximum(surface_z - self.z, 0.0)
-        self.rho = RHO0 * (1.0 + RHO0 * GRAVITY * head / b) ** (1.0 / GAMMA)
+        self.rho = tait_density(RHO0 * GRAVITY * head, c0)
 
     def engine_arrays(self) -> dict[str, NDArray[np.generic]]:
         """The positional arrays and ``group`` of ``sphwave._core.Engine``."""
@@ -60,13 +62,21 @@ class Particles:
         return dict(
             x=self.x,
             z=self.z,
-            vx=zeros,
-            vz=zeros.copy(),
+            vx=self.vx if self.vx.size else zeros,
+            vz=self.vz if self.vz.size else zeros.copy(),
             mass=self.mass,
             rho=self.rho,
             kind=self.kind,
             group=self.group,
         )
+
+
+def tait_density(pressure: Array, c0: float) -> Array:
+    """Density (kg m-3) of the Tait law p = B ((rho/rho0)^gamma - 1), B = c0^2 rho0 / gamma
+    (docs/formulation.md, "Equation of state"), for a pressure (Pa) >= 0:
+    rho = rho0 (1 + p / B)^(1/gamma)."""
+    b = c0**2 * RHO0 / GAMMA
+    return RHO0 * (1.0 + pressure / b) ** (1.0 / GAMMA)
 
 
 def half_lattice(lo: float, hi: float, dp: float) -> Array:

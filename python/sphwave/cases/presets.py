@@ -11,6 +11,7 @@ from typing import Any
 from ..options import SolverOptions, check_keys, parameter_names, replace_checked
 from .casefile import load_case
 from .dambreak import DamBreak
+from .solitary.case import SolitaryWave
 from .tank.case import Case
 
 PRESETS: dict[str, tuple[str, Callable[[], SolverOptions]]] = {
@@ -28,6 +29,13 @@ PRESETS: dict[str, tuple[str, Callable[[], SolverOptions]]] = {
         partial(Case.paper_breaking, 2.0),
     ),
     "dambreak": ("dam break, 1 m x 2 m column in a 4 m tank (Martin & Moyce 1952)", DamBreak),
+    **{
+        f"solitary:{r}": (
+            f"solitary wave of H/d = {r} placed in a flat tank, 30 d of travel, no paddle",
+            partial(SolitaryWave, H_over_d=r),
+        )
+        for r in (0.1, 0.2, 0.3, 0.4, 0.5, 0.6)
+    },
 }
 """Named cases for ``sphwave run NAME``: name -> (description, factory)."""
 
@@ -49,7 +57,9 @@ def resolve_case(
     if isinstance(case, (str, os.PathLike)):
         case = load_case(case)
     if not isinstance(case, SolverOptions):
-        raise TypeError(f"case must be a Case, a DamBreak, a TOML path or None, got {case!r}")
+        raise TypeError(
+            f"case must be a Case, a DamBreak, a SolitaryWave, a TOML path or None, got {case!r}"
+        )
     if not overrides:
         return case
     replace = getattr(case, "replace", None)

@@ -11,6 +11,8 @@ from typing import Any
 from ..cases.casefile import parse_assignment
 from ..cases.dambreak import dambreak_summary
 from ..cases.presets import named_case, resolve_case
+from ..cases.solitary.case import SolitaryWave
+from ..cases.solitary.probe import solitary_summary
 from ..cases.tank.case import Case
 from ..cases.tank.probe import tank_summary
 from ..options import SolverOptions
@@ -94,7 +96,13 @@ def _print_summary(ds: Any, case: SolverOptions, wall: float, output: str | None
         f"{ds.attrs['n_lost']} lost; {ds.attrs['steps']} steps, "
         f"dt {ds.attrs['dt_min']:.3g}..{ds.attrs['dt_max']:.3g} s"
     )
-    for line in tank_summary(ds) if isinstance(case, Case) else dambreak_summary(ds):
+    if isinstance(case, Case):
+        lines = tank_summary(ds)
+    elif isinstance(case, SolitaryWave):
+        lines = solitary_summary(ds)
+    else:
+        lines = dambreak_summary(ds)
+    for line in lines:
         print(line)
     print(f"wall time: {wall:.1f} s")
     if output:

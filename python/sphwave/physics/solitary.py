@@ -113,3 +113,113 @@ def profile(
     time series at a gauge."""
     arg = k * (np.asarray(x, dtype=float) - x_crest)
     return wave_height / np.cosh(np.clip(arg, -350.0, 350.0)) ** 2
+
+
+# Grimshaw's (1971) third-order solitary wave, as written by Fenton (1972), J. Fluid Mech. 53,
+# 257-271: with eps = H/d, Z = z/d (z up from the bed), S = sech^2(alpha (x - x0)),
+# T = tanh(alpha (x - x0)) and alpha = :func:`k_grimshaw`. Each entry is (power of eps, power of
+# Z, coefficient of S, S^2, S^3).
+_ETA = ((1, 0, (1.0,)), (2, 0, (-0.75, 0.75)), (3, 0, (0.625, -151.0 / 80.0, 101.0 / 80.0)))
+_U = (
+    (1, 0, (1.0,)),
+    (2, 0, (0.25, -1.0)),
+    (2, 2, (-1.5, 2.25)),
+    (3, 0, (-19.0 / 40.0, -0.2, 1.2)),
+    (3, 2, (1.5, 3.75, -7.5)),
+    (3, 4, (0.375, -45.0 / 16.0, 45.0 / 16.0)),
+)
+_W = (  # w / (sqrt(g d) alpha d T)
+    (1, 1, (2.0,)),
+    (2, 1, (0.5, -4.0)),
+    (2, 3, (-1.0, 3.0)),
+    (3, 1, (-0.95, -0.8, 7.2)),
+    (3, 3, (1.0, 5.0, -15.0)),
+    (3, 5, (0.15, -2.25, 27.0 / 8.0)),
+)
+
+
+def _series(terms: Any, eps: float, zeta: Any, s: Any) -> Any:
+    """sum of eps^i Z^j (a1 S + a2 S^2 + a3 S^3) over the (i, j, (a1, a2, a3)) ``terms``."""
+    out = np.zeros(np.broadcast(zeta, s).shape)
+    for i, j, coefs in terms:
+        poly = sum(a * s ** (n + 1) for n, a in enumerate(coefs))
+        out = out + eps**i * zeta**j * poly
+    return out
+
+
+def _sech2_tanh(x: Any, wave_height: float, depth: float, x_crest: float) -> tuple[Any, Any]:
+    arg = np.clip(k_grimshaw(wave_height, depth) * (np.asarray(x, float) - x_crest), -350, 350)
+    return 1.0 / np.cosh(arg) ** 2, np.tanh(arg)
+
+
+def surface_grimshaw(x: Any, wave_height: float, depth: float, x_crest: float = 0.0) -> Any:
+    """Surface elevation (m) of Grimshaw's (1971) third-order solitary wave (Fenton 1972, J.
+    Fluid Mech. 53, 257-271, eq. for eta to eps^3), S = sech^2(alpha (x - x_crest)):
+
+        eta / d = eps S - (3/4) eps^2 S (1 - S) + eps^3 (5/8 S - 151/80 S^2 + 101/80 S^3),
+
+    alpha = :func:`k_grimshaw`; eta = H at the crest, exactly."""
+    s, _ = _sech2_tanh(x, wave_height, depth, x_crest)
+    return depth * _series(_ETA, wave_height / depth, 0.0, s)
+
+
+def velocity_grimshaw(
+    x: Any, z: Any, wave_height: float, depth: float, x_crest: float = 0.0, gravity: float = GRAVITY
+) -> tuple[Any, Any]:
+    """Velocity (u, w) (m/s) at (x, z) (m; z up from the bed) of Grimshaw's third-order solitary
+    wave at its crest position ``x_crest`` (fixed frame; eps = H/d, Z = z/d, S, T as in
+    :func:`surface_grimshaw`):
+
+        u / sqrt(g d) = eps S + eps^2 (S/4 - S^2 + Z^2 (-3/2 S + 9/4 S^2))
+                        + eps^3 (-19/40 S - 1/5 S^2 + 6/5 S^3 + Z^2 (3/2 S + 15/4 S^2 - 15/2 S^3)
+                                 + Z^4 (3/8 S - 45/16 S^2 + 45/16 S^3)),
+        w / (sqrt(g d) alpha d T) = 2 eps Z S + eps^2 (Z (S/2 - 4 S^2) + Z^3 (-S + 3 S^2))
+                        + eps^3 (Z (-19/20 S - 4/5 S^2 + 36/5 S^3) + Z^3 (S + 5 S^2 - 15 S^3)
+                                 + Z^5 (3/20 S - 9/4 S^2 + 27/8 S^3)).
+
+    These are Fenton's (1972) third-order velocity series (Grimshaw 1971), rederived here (by
+    sympy, in the notes of docs/formulation.md, "Initial state") as the potential flow
+    u = f - z^2 f''/2 + z^4 f''''/24, w = -z f' + z^3 f'''/6 - z^5 f^(5)/120 whose bed velocity
+    f carries the wave's mass flux, int_0^(d+eta) u dz = c eta, with eta and c
+    (:func:`celerity_grimshaw`) to eps^3: Bernoulli's law on the surface then holds to eps^3
+    and du/dx + dw/dz = 0 to eps^3 (eps^(7/2) in w), which checks the coefficients."""
+    s, t = _sech2_tanh(x, wave_height, depth, x_crest)
+    eps, zeta = wave_height / depth, np.asarray(z, float) / depth
+    scale = long_wave_speed(depth, gravity)
+    u = scale * _series(_U, eps, zeta, s)
+    w = scale * k_grimshaw(wave_height, depth) * depth * t * _series(_W, eps, zeta, s)
+    return u, w
+
+
+def pressure_grimshaw(
+    x: Any,
+    z: Any,
+    wave_height: float,
+    depth: float,
+    rho0: float,
+    x_crest: float = 0.0,
+    gravity: float = GRAVITY,
+) -> Any:
+    """Pressure (Pa above the atmosphere) of Grimshaw's third-order solitary wave, from
+    Bernoulli's law in the frame moving with the wave (steady there, and still water far ahead,
+    where p = rho0 g (d - z)):
+
+        p = rho0 (g (d - z) + c u - (u^2 + w^2) / 2),
+
+    with u, w of :func:`velocity_grimshaw` and c of :func:`celerity_grimshaw`: zero on the
+    surface z = d + eta to eps^3, and the hydrostatic rho0 g (d - z) of still water far from
+    the crest."""
+    u, w = velocity_grimshaw(x, z, wave_height, depth, x_crest, gravity)
+    c = celerity_grimshaw(wave_height, depth, gravity)
+    return rho0 * (gravity * (depth - np.asarray(z, float)) + c * u - 0.5 * (u * u + w * w))
+
+
+def excess_volume_grimshaw(wave_height: float, depth: float) -> float:
+    """Volume of the wave above still water per metre of width (m^2), the integral of
+    :func:`surface_grimshaw` over x: with int S^n dx = (2, 4/3, 16/15) / alpha for n = 1, 2, 3,
+
+        V = (d / alpha) (2 eps - eps^2 / 2 + 2 eps^3 / 25);
+
+    2 H / k for the first-order wave."""
+    eps = wave_height / depth
+    return float(depth / k_grimshaw(wave_height, depth) * (2 * eps - eps**2 / 2 + 0.08 * eps**3))

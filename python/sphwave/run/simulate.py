@@ -18,6 +18,8 @@ from .._version import __version__
 from ..cases.dambreak import DamBreak, dambreak_scenario
 from ..cases.presets import resolve_case
 from ..cases.scenario import Scenario
+from ..cases.solitary.case import SolitaryWave
+from ..cases.solitary.probe import solitary_scenario
 from ..cases.tank.case import Case
 from ..cases.tank.probe import tank_scenario
 from ..io.netcdf import Recorder
@@ -68,6 +70,8 @@ def scenario_of(case: SolverOptions) -> Scenario:
         return tank_scenario(case)
     if isinstance(case, DamBreak):
         return dambreak_scenario(case)
+    if isinstance(case, SolitaryWave):
+        return solitary_scenario(case)
     raise TypeError(f"no scenario for {type(case).__name__}")
 
 
@@ -86,7 +90,8 @@ def simulate(
     Parameters
     ----------
     case:
-        A :class:`~sphwave.Case`, a :class:`~sphwave.DamBreak`, a path to a TOML case file, or
+        A :class:`~sphwave.Case`, a :class:`~sphwave.DamBreak`, a
+        :class:`~sphwave.SolitaryWave`, a path to a TOML case file, or
         None for the default case: the paper's tank at H/d = 0.3 (``Case()``), d/dp = 15:
         7,380 fluid and 1,785 boundary particles, 35,459 steps for 10 s, about 265 s of CPU
         time, i.e. about 2 1/4 minutes on 2 idle cores (measured 2026-12-13).

@@ -1,0 +1,221 @@
+"""The propagation-only case: a solitary wave placed in a flat tank at t = 0, no paddle, no
+beach (docs/formulation.md, "Initial state"): it separates the scheme's own damping from the
+paddle's generation and the beach's reflection."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from ...io.checkpoint import check_checkpoint_interval
+from ...io.snapshots import check_snapshot_interval
+from ...options import SolverOptions, check_positive, check_range, replace_checked
+from ...physics.constants import RHO0
+from ...physics.solitary import (
+    celerity_grimshaw,
+    k_grimshaw,
+    long_wave_speed,
+    pressure_grimshaw,
+    surface_grimshaw,
+    velocity_grimshaw,
+)
+from ..casefile import case_type
+from ..limits import check_samples, check_size
+from ..particles import FIXED, FLUID, Particles, combine, drop_fluid_near_boundary, tait_density
+from ..particles import half_lattice as lattice
+
+MIN_PARTICLES_PER_DEPTH = 10
+"""Fewest particles across the still-water depth (d/dp)."""
+
+MAX_H_OVER_D = 0.6
+"""Largest H/d accepted: the third-order series' surface pressure, O(eps^4), is 0.18 rho0 g H
+at H/d = 0.5 and grows fast beyond (Fenton 1972 carries the series to ninth order for that)."""
+
+WING = 3.0
+"""Half-width of the wave in units of 1/alpha: sech^2(3) = 1 % of H (dimensionless)."""
+
+
+@case_type("solitary")
+@dataclass(frozen=True, kw_only=True)
+class SolitaryWave(SolverOptions):
+    """A solitary wave of Grimshaw's (1971) third order (Fenton 1972, J. Fluid Mech. 53, 257-271;
+    :mod:`sphwave.physics.solitary`), crest at ``x0`` at t = 0, running towards +x in a flat
+    tank closed by fixed walls at x = 0 and x = :attr:`tank_length`, no paddle.
+
+    Coordinates: x (m) from the left wall, z (m) up from the bed, still water at z = ``depth``.
+    The tank is long enough that the crest travels ``travel`` depths from ``x0`` and its record
+    at the last gauge (to WING / alpha behind the crest) is over before the reflection from the
+    right wall arrives; what the start radiates backwards (at most sqrt(g d), slower than the
+    wave) comes back from the left wall behind the crest, since x0 >= WING / alpha.
+
+    Parameters (all keyword-only; the solver's are documented in :class:`SolverOptions`)
+    -----------------------------------------------------------------------------------
+    H_over_d:
+        Wave height over depth H/d (dimensionless, default 0.3, in (0, 0.6]).
+    depth:
+        Still-water depth d (m, default 0.3, > 0).
+    dp:
+        Initial particle spacing (m, default d/10 = 0.03, at least 10 particles per depth).
+    x0:
+        Crest position at t = 0 (m from the left wall, default None: 4 / alpha, where eta at
+        the wall is 0.13 % of H; at least WING / alpha = 3 / alpha).
+    travel:
+        Travel of the crest the tank is built for, in depths (dimensionless, default 30, in
+        [2, 1000]).
+    duration:
+        Simulated time (s, default None: the time the crest takes to travel ``travel``
+        depths at the Grimshaw celerity, to 0.01 s above); at most 1.5 times that.
+    gauges:
+        x of the gauges (m, default every 2 d from x0 + 2 d to x0 + travel d), each inside
+        (0, tank_length).
+    output_interval:
+        Interval between samples (s, default 0.02, > 0, at most ``duration``).
+    snapshot_interval, checkpoint_interval:
+        As in :class:`~sphwave.Case` (s, default None: none).
+    """
+
+    H_over_d: float = 0.3
+    depth: float = 0.3
+    dp: float | None = None
+    x0: float | None = None
+    travel: float = 30.0
+    duration: float | None = None
+    gauges: Sequence[float] | None = None
+    output_interval: float = 0.02
+    snapshot_interval: float | None = field(default=None)
+    checkpoint_interval: float | None = field(default=None)
+
+    def __post_init__(self) -> None:
+        set_ = self._set
+        set_("H_over_d", check_range("H_over_d", self.H_over_d, 0.0, MAX_H_OVER_D, lo_open=True))
+        set_("depth", check_positive("depth", self.depth))
+        set_("travel", check_range("travel", self.travel, 2.0, 1000.0))
+        set_("dp", self.depth / MIN_PARTICLES_PER_DEPTH if self.dp is None else self.dp)
+        set_("dp", check_positive("dp", self.dp))
+        if self.depth / self.dp < MIN_PARTICLES_PER_DEPTH - 1e-9:
+            raise ValueError(
+                f"dp={self.dp!r} m is too coarse: allowed dp <= depth/{MIN_PARTICLES_PER_DEPTH} "
+                f"= {self.depth / MIN_PARTICLES_PER_DEPTH:g} m"
+            )
+        alpha = float(k_grimshaw(self.wave_height, self.depth))
+        if self.x0 is None:
+            set_("x0", 4.0 / alpha)
+        set_("x0", check_range("x0", self.x0, WING / alpha, math.inf))
+        natural = self.travel * self.depth / self.celerity
+        if self.duration is None:
+            set_("duration", math.ceil(natural / 0.01) * 0.01)
+        set_("duration", check_range("duration", self.duration, 0.0, 1.5 * natural, lo_open=True))
+        set_("output_interval", check_positive("output_interval", self.output_interval))
+        if self.output_interval > self.duration:
+            raise ValueError(
+                f"output_interval must be in (0, duration={self.duration:g}] s, got "
+                f"{self.output_interval!r}"
+            )
+        set_("gauges", self._checked_gauges())
+        set_(
+            "snapshot_interval",
+            check_snapshot_interval(self.snapshot_interval, self.output_interval, self.duration),
+        )
+        set_(
+            "checkpoint_interval",
+            check_checkpoint_interval(self.checkpoint_interval, self.output_interval),
+        )
+        self._check_solver()
+        check_samples(self.duration, self.output_interval)
+        sizes = f"depth={self.depth!r}, tank_length={self.tank_length:g}, dp={self.dp!r} (m)"
+        check_size(self._estimate_counts, sizes)
+
+    def _checked_gauges(self) -> tuple[float, ...]:
+        d = self.depth
+        if self.gauges is None:
+            n = int(math.floor(self.travel / 2.0 + 1e-9))
+            return tuple(self.x0 + 2.0 * d * (i + 1) for i in range(n))
+        out = []
+        for i, g in enumerate(self.gauges):
+            out.append(check_range(f"gauges[{i}]", g, 0.0, self.tank_length, True, True))
+        if not out:
+            raise ValueError("gauges must hold at least one x position (m), got none")
+        return tuple(out)
+
+    def _estimate_counts(self) -> tuple[int, int]:
+        n = self.tank_length * (self.depth * 1.2 + 3 * self.boundary_layers() * self.dp)
+        xmin, xmax, zmin, zmax = self.domain
+        return int(n / self.dp**2), int((xmax - xmin) * (zmax - zmin) / (2 * self.h) ** 2)
+
+    def replace(self, **changes: Any) -> SolitaryWave:
+        """A copy with some parameters changed (unknown names raise ValueError); a derived
+        default (dp, x0, duration, gauges) is recomputed unless given."""
+        base = {k: None for k in ("x0", "duration", "gauges") if k not in changes}
+        return replace_checked(self, {**base, **changes})
+
+    @property
+    def wave_height(self) -> float:
+        """H = H_over_d * depth (m)."""
+        return self.H_over_d * self.depth
+
+    @property
+    def celerity(self) -> float:
+        """Grimshaw's third-order celerity (m/s), from :mod:`sphwave.physics.solitary`."""
+        return float(celerity_grimshaw(self.wave_height, self.depth))
+
+    @property
+    def tank_length(self) -> float:
+        """Inner length L (m): x0 + travel d + 2 WING / alpha, rounded up to a multiple of dp:
+        the right wall's mirror image of the crest stays WING / alpha beyond the last gauge
+        until the crest is WING / alpha past it."""
+        alpha = float(k_grimshaw(self.wave_height, self.depth))
+        assert self.x0 is not None and self.dp is not None
+        length = self.x0 + self.travel * self.depth + 2.0 * WING / alpha
+        return math.ceil(length / self.dp - 1e-9) * self.dp
+
+    @property
+    def c0(self) -> float:
+        """Numerical sound speed c0 = coef_sound sqrt(g d) (m/s)."""
+        return self.coef_sound * long_wave_speed(self.depth)
+
+    @property
+    def h(self) -> float:
+        """Smoothing length h = coef_h dp (m)."""
+        assert self.dp is not None
+        return self.coef_h * self.dp
+
+    @property
+    def domain(self) -> tuple[float, float, float, float]:
+        """Box (xmin, xmax, zmin, zmax) in m: the tank with margins M = max(10 h, d/2)."""
+        assert self.dp is not None
+        wall = self.boundary_layers() * self.dp
+        margin = max(10 * self.h, 0.5 * self.depth)
+        top = 2.0 * self.depth + self.wave_height
+        return (-wall - margin, self.tank_length + wall + margin, -wall - margin, top + margin)
+
+
+def solitary_particles(case: SolitaryWave) -> Particles:
+    """Bed and end walls (fixed), and the fluid on the dp lattice below eta(x): cell centres
+    with z < d + eta(x), velocities, pressure and Tait density of the third-order wave;
+    the boundary particles take the same pressure formula at their positions (clipped at 0)."""
+    assert case.dp is not None and case.x0 is not None
+    dp, layers, length = case.dp, case.boundary_layers(), case.tank_length
+    d, height, top = case.depth, case.wave_height, 2.0 * case.depth
+    xs = lattice(-layers * dp, length + layers * dp, dp)
+    zs = lattice(0.0, top, dp)
+    bx, bz = [], []
+    for k in range(1, layers + 1):
+        off = (k - 0.5) * dp
+        bx += [xs, np.full(zs.size, -off), np.full(zs.size, length + off)]
+        bz += [np.full(xs.size, -off), zs, zs]
+    fx, fz = np.meshgrid(lattice(0.0, length, dp), lattice(0.0, d + height, dp), indexing="ij")
+    wet = fz < d + surface_grimshaw(fx, height, d, case.x0)
+    wall_x, wall_z = np.concatenate(bx), np.concatenate(bz)
+    fx, fz = drop_fluid_near_boundary(fx[wet], fz[wet], wall_x, wall_z, dp)
+    p = combine([(fx, fz, FLUID, -1), (wall_x, wall_z, FIXED, -1)], dp, case.domain)
+    pressure = pressure_grimshaw(p.x, p.z, height, d, RHO0, case.x0)
+    pressure[p.z > d + surface_grimshaw(p.x, height, d, case.x0)] = 0.0
+    p.rho = tait_density(np.maximum(pressure, 0.0), case.c0)
+    u, w = velocity_grimshaw(p.x, p.z, height, d, case.x0)
+    fluid = p.kind == FLUID
+    p.vx, p.vz = np.where(fluid, u, 0.0), np.where(fluid, w, 0.0)
+    return p
