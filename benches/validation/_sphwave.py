@@ -10,6 +10,7 @@ Internal modules (move with the package's layout): ``sphwave.physics.solitary`` 
 wave's shape and speed), ``sphwave.physics.beach`` (run-up and breaking laws, McCowan's limit),
 ``sphwave.physics.paddle`` (the piston's start offset), ``sphwave.measure.crest`` (crest fits,
 celerity), ``sphwave.measure.runup``, ``sphwave.measure.conservation``,
+``sphwave.measure.propagation`` (H(x), c(x) of the propagation-only case),
 ``sphwave.measure.breaking`` (the break detector), ``sphwave.cases.tank.geometry`` (particle
 counts), ``sphwave.analysis.table1`` (the paper's H/d values).
 """
@@ -18,12 +19,13 @@ from __future__ import annotations
 
 import math
 
-from sphwave import Case, open_dataset, read_snapshots, simulate, table1
+from sphwave import Case, SolitaryWave, open_dataset, read_snapshots, simulate, table1
 from sphwave.analysis.table1 import PAPER_RATIOS
 from sphwave.cases.tank.geometry import estimate_counts
 from sphwave.measure import crest
 from sphwave.measure.breaking import BreakDetector
 from sphwave.measure.conservation import conservation
+from sphwave.measure.propagation import propagation
 from sphwave.measure.runup import max_runup
 from sphwave.physics import beach, solitary
 from sphwave.physics.beach import BREAKING_LIMIT
@@ -43,12 +45,14 @@ __all__ = [
     "PAPER_RATIOS",
     "BreakDetector",
     "Case",
+    "SolitaryWave",
     "beach",
     "conservation",
     "crest",
     "estimate_counts",
     "max_runup",
     "open_dataset",
+    "propagation",
     "read_snapshots",
     "simulate",
     "solitary",

@@ -68,7 +68,8 @@ class SolitaryWave(SolverOptions):
         [2, 1000]).
     duration:
         Simulated time (s, default None: the time the crest takes to travel ``travel``
-        depths at the Grimshaw celerity, to 0.01 s above); at most 1.5 times that.
+        depths and WING / alpha more, its record's tail, at the Grimshaw celerity, rounded up
+        to 0.01 s); in (0, 1.5 times that].
     gauges:
         x of the gauges (m, default every 2 d from x0 + 2 d to x0 + travel d), each inside
         (0, tank_length).
@@ -93,7 +94,7 @@ class SolitaryWave(SolverOptions):
         set_ = self._set
         set_("H_over_d", check_range("H_over_d", self.H_over_d, 0.0, MAX_H_OVER_D, lo_open=True))
         set_("depth", check_positive("depth", self.depth))
-        set_("travel", check_range("travel", self.travel, 2.0, 1000.0))
+        set_("travel", check_range("travel", self.travel, 2.0, 1000.0, lo_open=False))
         set_("dp", self.depth / MIN_PARTICLES_PER_DEPTH if self.dp is None else self.dp)
         set_("dp", check_positive("dp", self.dp))
         if self.depth / self.dp < MIN_PARTICLES_PER_DEPTH - 1e-9:
@@ -104,8 +105,8 @@ class SolitaryWave(SolverOptions):
         alpha = float(k_grimshaw(self.wave_height, self.depth))
         if self.x0 is None:
             set_("x0", 4.0 / alpha)
-        set_("x0", check_range("x0", self.x0, WING / alpha, math.inf))
-        natural = self.travel * self.depth / self.celerity
+        set_("x0", check_range("x0", self.x0, WING / alpha, math.inf, lo_open=False))
+        natural = (self.travel * self.depth + WING / alpha) / self.celerity
         if self.duration is None:
             set_("duration", math.ceil(natural / 0.01) * 0.01)
         set_("duration", check_range("duration", self.duration, 0.0, 1.5 * natural, lo_open=True))
@@ -136,7 +137,9 @@ class SolitaryWave(SolverOptions):
             return tuple(self.x0 + 2.0 * d * (i + 1) for i in range(n))
         out = []
         for i, g in enumerate(self.gauges):
-            out.append(check_range(f"gauges[{i}]", g, 0.0, self.tank_length, True, True))
+            out.append(
+                check_range(f"gauges[{i}]", g, 0.0, self.tank_length, lo_open=True, hi_open=True)
+            )
         if not out:
             raise ValueError("gauges must hold at least one x position (m), got none")
         return tuple(out)

@@ -1,0 +1,73 @@
+"""The scheme's own damping: a solitary wave placed in a flat tank (:class:`sphwave.SolitaryWave`,
+no paddle, no beach), crest height lost over 20 depths of travel and celerity against
+Grimshaw's third order.
+
+Usage (from a checkout, with sphwave installed; each run a few minutes on 2 cores)::
+
+    nice -n 10 python benches/validation/propagation.py               # H/d 0.1 0.3 0.5, d/dp 10 15
+    nice -n 10 python benches/validation/propagation.py --ratios 0.3 --resolutions 10
+
+For each run: H(x0 + 2 d) / H (the crest after the start's adjustment), the crest lost from
+x0 + 2 d to x0 + 22 d (20 depths), the mean celerity over those gauges over Grimshaw's c3 of
+the mean measured amplitude times the weakly compressible column's factor
+c_lin(c0) / sqrt(g d) (:func:`~sphwave.physics.solitary.long_wave_speed_compressible`), the
+energy kept at the end, and the wall time.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import time
+
+import numpy as np
+
+from _sphwave import GRAVITY, SolitaryWave, propagation, simulate, solitary
+
+TRAVEL = 22.0
+"""Depths of travel: the first gauge at x0 + 2 d, the last at x0 + 22 d, 20 depths apart."""
+
+
+def run(ratio: float, resolution: int, depth: float = 0.3) -> dict[str, float]:
+    """One propagation run at H/d = ``ratio`` and d/dp = ``resolution``, measured."""
+    case = SolitaryWave(H_over_d=ratio, depth=depth, dp=depth / resolution, travel=TRAVEL)
+    start = time.perf_counter()
+    ds = simulate(case, progress=False)
+    wall = time.perf_counter() - start
+    p = propagation(ds)
+    h = case.wave_height
+    a_mean = float(np.nanmean(p.height))
+    factor = solitary.long_wave_speed_compressible(depth, case.c0) / math.sqrt(GRAVITY * depth)
+    c_ref = float(solitary.celerity_grimshaw(a_mean, depth)) * factor
+    return {
+        "H_over_d": ratio,
+        "d_over_dp": resolution,
+        "H_first": p.height[0] / h,
+        "H_lost": 1.0 - p.height[-1] / p.height[0],
+        "c_over_c3": p.celerity_mean / c_ref,
+        "c_over_c3_target": p.celerity_mean / (case.celerity * factor),
+        "energy_kept": float(p.energy[-1] / p.energy[0]),
+        "n_particles": float(ds.attrs["n_particles"]),
+        "wall": wall,
+    }
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--ratios", type=float, nargs="+", default=[0.1, 0.3, 0.5])
+    parser.add_argument("--resolutions", type=int, nargs="+", default=[10, 15])
+    args = parser.parse_args()
+    print("H/d  d/dp  H(x0+2d)/H  H lost over 20 d  c/c3(A)  c/c3(H)  E(end)/E(0)  particles  wall")
+    for res in args.resolutions:
+        for ratio in args.ratios:
+            r = run(ratio, res)
+            print(
+                f"{r['H_over_d']:.1f}  {res:4d}  {r['H_first']:10.4f}  {100 * r['H_lost']:14.2f} %"
+                f"  {r['c_over_c3']:7.4f}  {r['c_over_c3_target']:7.4f}  {r['energy_kept']:11.4f}"
+                f"  {r['n_particles']:9.0f}  {r['wall']:5.0f} s",
+                flush=True,
+            )
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,209 @@
+"""The propagation-only case (sphwave.SolitaryWave): its initial field against Grimshaw's
+third-order closed forms (Fenton 1972), its input checks, and short runs: the crest's height
+and speed, the energy, determinism."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import sphwave
+from sphwave.cases.casefile import case_from_mapping
+from sphwave.cases.particles import FLUID, tait_density
+from sphwave.cases.presets import named_case
+from sphwave.cases.solitary.case import solitary_particles
+from sphwave.cases.solitary.probe import energies
+from sphwave.measure.propagation import propagation
+from sphwave.physics.constants import GRAVITY, RHO0
+from sphwave.physics.solitary import (
+    celerity_grimshaw,
+    excess_volume_grimshaw,
+    k_grimshaw,
+    long_wave_speed_compressible,
+    pressure_grimshaw,
+    surface_grimshaw,
+    velocity_grimshaw,
+)
+
+D = 0.3
+
+
+def _columns(case: sphwave.SolitaryWave) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Column x, top fluid particle z + dp/2 and eta(x) of the case's initial particles."""
+    p = solitary_particles(case)
+    fluid = p.kind == FLUID
+    cols, inv = np.unique(np.floor(p.x[fluid] / case.dp).astype(int), return_inverse=True)
+    top = np.full(cols.size, -np.inf)
+    np.maximum.at(top, inv, p.z[fluid])
+    x = (cols + 0.5) * case.dp
+    return x, top + 0.5 * case.dp, surface_grimshaw(x, case.wave_height, D, case.x0)
+
+
+@pytest.mark.parametrize("ratio", [0.1, 0.3, 0.5])
+def test_initial_surface_and_excess_volume(ratio: float) -> None:
+    """Each column's water (cell centres below d + eta) reaches d + eta to within dp/2; the
+    fluid's volume N dp^2 less d L is the wave's excess volume V = (d/alpha)(2 eps - eps^2/2 +
+    2 eps^3/25) less the lattice's deficit, in [-0.4 dp / alpha, 0], and the deficit halves
+    when dp does. The deficit: a column's height is d + eta rounded to the lattice, and along
+    the exponential tails (eta = 4 H exp(-2 alpha |x|), dx = d eta / (2 alpha eta)) the columns
+    with eta < dp/2 lose all of it, dp / (2 alpha) over both tails, those between dp/2 and
+    3 dp/2 gain dp (ln 3 - 1) / alpha, the next bands 0.03 dp / alpha: net 0.365 dp / alpha
+    (measured 0.27, 0.29, 0.35 dp / alpha for H/d = 0.1, 0.3, 0.5 at d/dp = 10). A first-order
+    k makes the wave 14 % narrower at H/d = 0.3, twice the bound."""
+    errors = []
+    for n in (10, 20):
+        case = sphwave.SolitaryWave(H_over_d=ratio, dp=D / n, travel=2.0)
+        _, top, eta = _columns(case)
+        assert np.abs(top - (D + eta)).max() <= 0.5 * case.dp + 1e-12
+        excess = solitary_particles(case).n_fluid * case.dp**2 - D * case.tank_length
+        alpha = k_grimshaw(case.wave_height, D)
+        errors.append((excess - excess_volume_grimshaw(case.wave_height, D)) * alpha / case.dp)
+    assert all(-0.4 <= e <= 0.0 for e in errors), errors
+    assert errors[1] / errors[0] == pytest.approx(1.0, abs=0.25)  # the deficit is O(dp)
+
+
+def test_initial_velocity_pressure_and_density() -> None:
+    """Fluid particles carry the series' u, w (boundaries are at rest); every particle the Tait
+    density of the series' pressure; far from the crest (> 12 / alpha) that is the still
+    water's hydrostatic density of Particles.set_hydrostatic, to 1e-12."""
+    case = sphwave.SolitaryWave(H_over_d=0.4)
+    p = solitary_particles(case)
+    h, fluid = case.wave_height, p.kind == FLUID
+    u, w = velocity_grimshaw(p.x, p.z, h, D, case.x0)
+    assert np.array_equal(p.vx[fluid], u[fluid]) and np.array_equal(p.vz[fluid], w[fluid])
+    assert not p.vx[~fluid].any() and not p.vz[~fluid].any()
+    crest = np.argmin(np.abs(p.x - case.x0) + np.abs(p.z - 0.5 * case.dp) + 9 * ~fluid)
+    # bed velocity at the crest, eps - 3/4 eps^2 + 21/40 eps^3, within dp/2 of it: 0.5 % lower
+    bed = 0.4 - 0.75 * 0.4**2 + 21 / 40 * 0.4**3
+    assert p.vx[crest] / math.sqrt(GRAVITY * D) == pytest.approx(bed, rel=0.005)
+    below = p.z <= D + surface_grimshaw(p.x, h, D, case.x0)
+    pressure = np.maximum(pressure_grimshaw(p.x, p.z, h, D, RHO0, case.x0), 0.0)
+    assert np.array_equal(p.rho[below], tait_density(pressure, case.c0)[below])
+    far = np.abs(p.x - case.x0) > 12.0 / k_grimshaw(h, D)
+    still = np.copy(p.rho)
+    p.set_hydrostatic(D, case.c0)
+    assert np.allclose(still[far], p.rho[far], rtol=1e-12, atol=0)
+
+
+def _energies_and_exact(n: int) -> tuple[float, float, float, float, float]:
+    """Particle E_k, E_p, the continuum's, and E_p of the lattice's own columns, H/d = 0.3."""
+    case = sphwave.SolitaryWave(H_over_d=0.3, dp=D / n, travel=2.0)
+    p = solitary_particles(case)
+    fluid = p.kind == FLUID
+    xz, v = np.column_stack([p.x, p.z]), np.column_stack([p.vx, p.vz])
+    ek, ep = energies(xz, v, fluid, case.dp, case.tank_length)
+    h, length = case.wave_height, case.tank_length
+    x = np.linspace(0.0, length, 8001)
+    eta = surface_grimshaw(x, h, D, case.x0)
+    s = np.linspace(0.0, 1.0, 201)
+    z = (D + eta)[:, None] * s[None, :]
+    u, w = velocity_grimshaw(x[:, None], z, h, D, case.x0)
+    ek_exact = 0.5 * RHO0 * np.trapezoid(np.trapezoid(u * u + w * w, s, axis=1) * (D + eta), x)
+    vol = np.trapezoid(eta, x)
+    ep_exact = 0.5 * RHO0 * GRAVITY * (np.trapezoid(eta**2, x) - vol**2 / length)
+    _, top, _ = _columns(case)
+    cols = case.dp * (top.sum() - top.size * D) / length  # mean rise of the lattice's water
+    ep_lattice = 0.5 * RHO0 * GRAVITY * case.dp * np.sum((top - D - cols) ** 2)
+    return ek, ep, ek_exact, ep_exact, float(ep_lattice)
+
+
+def test_initial_energies_against_the_closed_forms() -> None:
+    """E_k = sum m |v|^2 / 2 against (rho0/2) int int |u|^2 dz dx of the series (quadrature),
+    E_p = sum m g z - g M^2 / (2 rho0 L) against (rho0 g / 2)(int eta^2 dx - V^2 / L), the
+    potential energy above the same water at rest. E_p is that of the lattice's columns of
+    heights d + eta_i (rounded), (rho0 g / 2) dp sum (eta_i - mean)^2, to 1e-9; both differ from
+    the continuum by the lattice's rounding, O(dp): E_k by -0.9, +0.09, +0.02 % at d/dp = 15,
+    30, 60 (the tails' loss; bound: 3 % at 15, and at 30 at most half the error at 15), E_p by
+    -3.2, +2.8, +1.1 % (the rounding of the crest's columns aliases; bound 5 %). Without the
+    velocity field E_k = 0; without the - g M^2 / (2 rho0 L) E_p is 100 times too large."""
+    coarse, fine = _energies_and_exact(15), _energies_and_exact(30)
+    for ek, ep, ek_exact, ep_exact, ep_lattice in (coarse, fine):
+        assert ep == pytest.approx(ep_lattice, rel=1e-9)
+        assert ek == pytest.approx(ek_exact, rel=0.03)
+        assert ep == pytest.approx(ep_exact, rel=0.05)
+    err = [abs(r[0] / r[2] - 1.0) for r in (coarse, fine)]
+    assert err[1] <= 0.5 * err[0], err
+    assert 1.1 < fine[2] / fine[3] < 1.5  # a solitary wave carries more kinetic energy
+
+
+@pytest.mark.parametrize(
+    ("change", "name"),
+    [
+        ({"H_over_d": 0.0}, "H_over_d"),
+        ({"H_over_d": 0.7}, "H_over_d"),
+        ({"depth": -0.3}, "depth"),
+        ({"dp": 0.05}, "dp"),
+        ({"x0": 1.0}, "x0"),
+        ({"travel": 1.0}, "travel"),
+        ({"duration": 100.0}, "duration"),
+        ({"gauges": [50.0]}, "gauges"),
+        ({"gauges": []}, "gauges"),
+        ({"output_interval": 0.0}, "output_interval"),
+        ({"alpha": 2.0}, "alpha"),
+        ({"coef_h": 0.1}, "coef_h"),
+    ],
+)
+def test_bad_input_is_refused_naming_the_parameter(change: dict, name: str) -> None:
+    with pytest.raises(ValueError, match=name):
+        sphwave.SolitaryWave(**change)
+
+
+def test_preset_cli_name_and_toml() -> None:
+    case = named_case("solitary:0.3")
+    assert isinstance(case, sphwave.SolitaryWave) and case.H_over_d == 0.3
+    assert case_from_mapping({"type": "solitary", "H_over_d": 0.2}).wave_height == pytest.approx(
+        0.06
+    )
+    assert case.gauges[0] == pytest.approx(case.x0 + 2 * D) and len(case.gauges) == 15
+
+
+def _compressible(case: sphwave.SolitaryWave) -> float:
+    return long_wave_speed_compressible(D, case.c0) / math.sqrt(GRAVITY * D)
+
+
+def test_crest_keeps_its_height_and_the_grimshaw_speed() -> None:
+    """d/dp = 10, H/d = 0.3, today's default scheme, 5 gauges d apart, the first 1.5 / alpha
+    ahead of the crest (its record starts below 0.2 H): the fitted crest is within 10 % of H
+    at every gauge (the fit's noise is about dp/4 = 8 % of H) and the least-squares celerity
+    within 5 % of Grimshaw's c3 at the mean fitted amplitude times the compressible column's
+    factor c_lin(c0) / sqrt(g d) = 0.9976: the crest times scatter by about one output
+    interval (0.01 s, measured residuals 0.001-0.010 s), the slope's standard error over 5
+    gauges 1.2 m apart is then 1.6 %, and 5 % is 3 of them. Without the initial velocity the
+    wave splits in two of half height at about sqrt(g d), 13 % slower."""
+    h = 0.3 * D
+    alpha = k_grimshaw(h, D)
+    base = sphwave.SolitaryWave(H_over_d=0.3, travel=2.0)
+    gauges = [base.x0 + 1.5 / alpha + i * D for i in range(5)]
+    case = base.replace(
+        gauges=gauges, output_interval=0.01, duration=round((3 / alpha + 4 * D) / base.celerity, 2)
+    )
+    ds = sphwave.simulate(case, progress=False)
+    p = propagation(ds)
+    assert np.all(np.abs(p.height / h - 1.0) < 0.10), p.height / h
+    c_ref = celerity_grimshaw(np.mean(p.height), D) * _compressible(case)
+    assert p.celerity_mean / c_ref == pytest.approx(1.0, abs=0.05)
+    e = p.energy
+    assert e.max() <= 1.03 * e[0] and e[-1] < e[0]  # dissipated, never created beyond 3 %
+
+
+def test_energy_is_conserved_without_dissipation() -> None:
+    """alpha = 0, no Shepard filter: E_k + E_p stays within 3 % of its start over 0.6 s (3 d
+    of travel); what it misses is the elastic energy of the compressed fluid, which the start's
+    acoustic adjustment sets oscillating (measured +-1.6 %). With the default alpha = 0.01 the
+    same run loses 4 % (the scheme's damping)."""
+    case = sphwave.SolitaryWave(
+        H_over_d=0.3, travel=2.0, duration=0.6, output_interval=0.05, alpha=0.0, shepard_every=0
+    )
+    ds = sphwave.simulate(case, progress=False)
+    e = ds["energy_kinetic"].values + ds["energy_potential"].values
+    assert np.abs(e / e[0] - 1.0).max() < 0.03
+
+
+def test_same_inputs_give_bit_identical_output() -> None:
+    case = sphwave.SolitaryWave(H_over_d=0.5, travel=2.0, duration=0.1, output_interval=0.02)
+    one = sphwave.simulate(case, progress=False, threads=1)
+    two = sphwave.simulate(case, progress=False, threads=2)
+    for name in ("eta", "energy_kinetic", "energy_potential", "fluid_volume"):
+        assert np.array_equal(one[name].values, two[name].values, equal_nan=True), name
