@@ -7,9 +7,9 @@ Usage (from a checkout, with sphwave installed; each run a few minutes on 2 core
     nice -n 10 python benches/validation/propagation.py               # H/d 0.1 0.3 0.5, d/dp 10 15
     nice -n 10 python benches/validation/propagation.py --ratios 0.3 --resolutions 10
 
-For each run: H(x0 + 2 d) / H (the crest after the start's adjustment), the crest lost from
-x0 + 2 d to x0 + 22 d (20 depths), the mean celerity over those gauges over Grimshaw's c3 of
-the mean measured amplitude times the weakly compressible column's factor
+For each run: H(x1) / H at the first gauge x1 = x0 + 3 / alpha (the crest after the start's
+adjustment), the crest lost from x1 to x1 + 20 d, the mean celerity over those gauges over
+Grimshaw's c3 of the mean measured amplitude times the weakly compressible column's factor
 c_lin(c0) / sqrt(g d) (:func:`~sphwave.physics.solitary.long_wave_speed_compressible`), the
 energy kept at the end, and the wall time.
 """
@@ -24,13 +24,19 @@ import numpy as np
 
 from _sphwave import GRAVITY, SolitaryWave, propagation, simulate, solitary
 
-TRAVEL = 22.0
-"""Depths of travel: the first gauge at x0 + 2 d, the last at x0 + 22 d, 20 depths apart."""
+PATH = 20.0
+"""Depths of travel measured: from the first gauge, 3 / alpha ahead of the crest at t = 0
+(sech^2(3) = 1 % of H: its record starts ahead of the wave), to the last, 20 depths further;
+gauges every 2 d between."""
 
 
 def run(ratio: float, resolution: int, depth: float = 0.3) -> dict[str, float]:
     """One propagation run at H/d = ``ratio`` and d/dp = ``resolution``, measured."""
-    case = SolitaryWave(H_over_d=ratio, depth=depth, dp=depth / resolution, travel=TRAVEL)
+    lead = 3.0 / float(solitary.k_grimshaw(ratio * depth, depth))
+    travel = lead / depth + PATH
+    base = SolitaryWave(H_over_d=ratio, depth=depth, dp=depth / resolution, travel=travel)
+    gauges = [base.x0 + lead + 2.0 * depth * i for i in range(int(PATH / 2) + 1)]
+    case = base.replace(gauges=gauges)
     start = time.perf_counter()
     ds = simulate(case, progress=False)
     wall = time.perf_counter() - start
@@ -57,12 +63,12 @@ def main() -> None:
     parser.add_argument("--ratios", type=float, nargs="+", default=[0.1, 0.3, 0.5])
     parser.add_argument("--resolutions", type=int, nargs="+", default=[10, 15])
     args = parser.parse_args()
-    print("H/d  d/dp  H(x0+2d)/H  H lost over 20 d  c/c3(A)  c/c3(H)  E(end)/E(0)  particles  wall")
+    print("H/d  d/dp  H(x1)/H  H lost over 20 d  c/c3(A)  c/c3(H)  E(end)/E(0)  particles  wall")
     for res in args.resolutions:
         for ratio in args.ratios:
             r = run(ratio, res)
             print(
-                f"{r['H_over_d']:.1f}  {res:4d}  {r['H_first']:10.4f}  {100 * r['H_lost']:14.2f} %"
+                f"{r['H_over_d']:.1f}  {res:4d}  {r['H_first']:7.4f}  {100 * r['H_lost']:14.2f} %"
                 f"  {r['c_over_c3']:7.4f}  {r['c_over_c3_target']:7.4f}  {r['energy_kept']:11.4f}"
                 f"  {r['n_particles']:9.0f}  {r['wall']:5.0f} s",
                 flush=True,

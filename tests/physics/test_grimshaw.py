@@ -34,9 +34,9 @@ def test_crest_is_H_and_volume_is_the_closed_form(ratio: float) -> None:
 @pytest.mark.parametrize("ratio", [0.1, 0.3, 0.5])
 def test_surface_pressure_vanishes_to_third_order(ratio: float) -> None:
     """Bernoulli's law on z = d + eta holds to eps^3: the residual is O(eps^4), measured
-    1.4-2.1 eps^4 rho g d for H/d = 0.5-0.1; bound 2.5 eps^4. A first-order k, or a wrong
-    coefficient of eta, u or c, leaves an O(eps^2) or O(eps^3) residual (0.04 rho g d at
-    H/d = 0.3 with Boussinesq's k)."""
+    1.4-2.1 eps^4 rho g d for H/d = 0.5-0.1; bound 2.5 eps^4. A wrong coefficient of eta, u or
+    c leaves an O(eps^2) or O(eps^3) residual (the width alpha enters only through w^2, at
+    eps^4: the volume and continuity tests check it)."""
     h, x = ratio * D, _x(ratio)
     p = pressure_grimshaw(x, D + surface_grimshaw(x, h, D), h, D, RHO)
     assert np.abs(p).max() / (RHO * G * D) < 2.5 * ratio**4
