@@ -9,15 +9,13 @@ from typing import Any
 
 import numpy as np
 
-from ..io.checkpoint import check_checkpoint_interval
 from ..io.netcdf import Static, Variable
-from ..io.snapshots import check_snapshot_interval
 from ..measure.body import main_body
 from ..options import SolverOptions, check_positive, replace_checked
 from ..physics.constants import RHO0
 from ..physics.solitary import long_wave_speed
 from .casefile import case_type
-from .limits import check_samples, check_size
+from .limits import check_intervals, check_samples, check_size
 from .particles import FIXED, FLUID, Particles, combine, drop_fluid_near_boundary
 from .particles import half_lattice as lattice
 from .scenario import FluidInDomain, Scenario, make_scenario, n_lost_variable
@@ -107,14 +105,7 @@ class DamBreak(SolverOptions):
                 f"output_interval must be in (0, duration={self.duration:g}] s, got "
                 f"{self.output_interval!r}"
             )
-        set_(
-            "snapshot_interval",
-            check_snapshot_interval(self.snapshot_interval, self.output_interval, self.duration),
-        )
-        set_(
-            "checkpoint_interval",
-            check_checkpoint_interval(self.checkpoint_interval, self.output_interval),
-        )
+        check_intervals(self)
         if self.c0 is not None:
             set_("c0", check_positive("c0", self.c0))
             slowest = 2.0 * long_wave_speed(self.height)

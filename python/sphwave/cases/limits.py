@@ -4,6 +4,10 @@ from __future__ import annotations
 
 import os
 from collections.abc import Callable
+from typing import Any
+
+from ..io.checkpoint import check_checkpoint_interval
+from ..io.snapshots import check_snapshot_interval
 
 BYTES_PER_PARTICLE = 1024
 """Memory budget per particle (bytes): the core's state, its sort buffers and the Python side's
@@ -24,6 +28,16 @@ def check_samples(duration: float, output_interval: float) -> None:
             f"output_interval={output_interval!r} s gives {n:.3g} samples over duration="
             f"{duration!r} s; at most {MAX_SAMPLES:.0e} are allowed: increase output_interval"
         )
+
+
+def check_intervals(case: Any) -> None:
+    """Check (and store, as floats) a case's ``snapshot_interval`` and ``checkpoint_interval``
+    against its ``output_interval`` and ``duration`` (:mod:`sphwave.io.snapshots`,
+    :mod:`sphwave.io.checkpoint`)."""
+    snapshot = check_snapshot_interval(case.snapshot_interval, case.output_interval, case.duration)
+    checkpoint = check_checkpoint_interval(case.checkpoint_interval, case.output_interval)
+    object.__setattr__(case, "snapshot_interval", snapshot)
+    object.__setattr__(case, "checkpoint_interval", checkpoint)
 
 
 def check_size(count: Callable[[], tuple[int, int]], sizes: str) -> None:

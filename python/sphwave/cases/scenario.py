@@ -90,6 +90,31 @@ def make_scenario(
     )
 
 
+def gauge_statics(xs: np.ndarray, x_long_name: str) -> list[Static]:
+    """The gauges' names and x positions (m), ``x_long_name`` describing the origin of x."""
+    names = np.array([f"gauge_{i}" for i in range(xs.size)], object)
+    return [
+        Static(
+            "gauge_name",
+            ("gauge",),
+            names,
+            {"long_name": "gauge name", "cf_role": "timeseries_id"},
+        ),
+        Static("gauge_x", ("gauge",), xs, {"long_name": x_long_name, "units": "m"}),
+    ]
+
+
+def eta_variable(comment: str) -> Variable:
+    """The free-surface elevation at the gauges (m), ``comment`` saying how it is measured."""
+    attrs = {
+        "standard_name": "sea_surface_height_above_mean_sea_level",
+        "long_name": "free-surface elevation above still water",
+        "units": "m",
+        "comment": comment,
+    }
+    return Variable("eta", ("time", "gauge"), attrs)
+
+
 def n_lost_variable() -> Variable:
     """The count of lost particles, a variable of every probe."""
     attrs = {"long_name": "number of particles that left the domain", "units": "1"}

@@ -11,8 +11,6 @@ from typing import Any
 
 import numpy as np
 
-from ...io.checkpoint import check_checkpoint_interval
-from ...io.snapshots import check_snapshot_interval
 from ...options import SolverOptions, check_positive, check_range, replace_checked
 from ...physics.constants import RHO0
 from ...physics.solitary import (
@@ -24,7 +22,7 @@ from ...physics.solitary import (
     velocity_grimshaw,
 )
 from ..casefile import case_type
-from ..limits import check_samples, check_size
+from ..limits import check_intervals, check_samples, check_size
 from ..particles import FIXED, FLUID, Particles, combine, drop_fluid_near_boundary, tait_density
 from ..particles import half_lattice as lattice
 
@@ -117,14 +115,7 @@ class SolitaryWave(SolverOptions):
                 f"{self.output_interval!r}"
             )
         set_("gauges", self._checked_gauges())
-        set_(
-            "snapshot_interval",
-            check_snapshot_interval(self.snapshot_interval, self.output_interval, self.duration),
-        )
-        set_(
-            "checkpoint_interval",
-            check_checkpoint_interval(self.checkpoint_interval, self.output_interval),
-        )
+        check_intervals(self)
         self._check_solver()
         check_samples(self.duration, self.output_interval)
         sizes = f"depth={self.depth!r}, tank_length={self.tank_length:g}, dp={self.dp!r} (m)"

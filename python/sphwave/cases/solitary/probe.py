@@ -6,10 +6,10 @@ from typing import Any
 
 import numpy as np
 
-from ...io.netcdf import Static, Variable
+from ...io.netcdf import Variable
 from ...measure.gauges import free_surface_elevation
 from ...physics.constants import GRAVITY, RHO0
-from ..scenario import FluidInDomain, Scenario, make_scenario, n_lost_variable
+from .. import scenario as sc
 from .case import SolitaryWave, solitary_particles
 
 ENERGY_COMMENT = (
@@ -42,34 +42,13 @@ class SolitaryProbe:
         self.xs = np.asarray(case.gauges, dtype=float)
         self.z_bed = np.zeros(self.xs.size)
         self.z_top = 2.0 * case.depth + case.wave_height
-        self.fluid = FluidInDomain()
-        n = self.xs.size
-        self.statics = [
-            Static(
-                "gauge_name",
-                ("gauge",),
-                np.array([f"gauge_{i}" for i in range(n)], object),
-                {"long_name": "gauge name", "cf_role": "timeseries_id"},
-            ),
-            Static(
-                "gauge_x",
-                ("gauge",),
-                self.xs,
-                {"long_name": "x position of the gauge from the left wall", "units": "m"},
-            ),
-        ]
+        self.fluid = sc.FluidInDomain()
+        self.statics = sc.gauge_statics(self.xs, "x position of the gauge from the left wall")
         energy = "the potential energy above the still state, sum m g z - g M^2 / (2 rho0 L)"
         self.variables = [
-            Variable(
-                "eta",
-                ("time", "gauge"),
-                {
-                    "standard_name": "sea_surface_height_above_mean_sea_level",
-                    "long_name": "free-surface elevation above still water",
-                    "units": "m",
-                    "comment": f"datum z = depth = {case.depth:g} m; highest z on the gauge's "
-                    "vertical line where the kernel fluid fraction is >= 0.5, minus depth",
-                },
+            sc.eta_variable(
+                f"datum z = depth = {case.depth:g} m; highest z on the gauge's vertical line "
+                "where the kernel fluid fraction is >= 0.5, minus depth"
             ),
             Variable(
                 "energy_kinetic",
@@ -94,7 +73,7 @@ class SolitaryProbe:
                 ("time",),
                 {"long_name": "sum of m / rho over fluid particles", "units": "m2"},
             ),
-            n_lost_variable(),
+            sc.n_lost_variable(),
         ]
 
     def sample(self, engine: Any, t: float) -> dict[str, Any]:
@@ -126,14 +105,14 @@ def solitary_summary(ds: Any) -> list[str]:
     return lines
 
 
-def solitary_scenario(case: SolitaryWave) -> Scenario:
+def solitary_scenario(case: SolitaryWave) -> sc.Scenario:
     """Particles, engine settings (fixed walls only: no motion) and probe of a
     :class:`SolitaryWave`."""
     title = (
         f"sphwave propagating solitary wave: H/d = {case.H_over_d:.3g}, d = {case.depth:g} m, "
         f"{case.travel:g} d of travel"
     )
-    return make_scenario(
+    return sc.make_scenario(
         case,
         solitary_particles(case),
         case.c0,

@@ -7,13 +7,20 @@ from typing import Any
 
 import numpy as np
 
-from ...io.netcdf import Static, Variable
+from ...io.netcdf import Variable
 from ...measure.breaking import PADDLE_CLEARANCE, BreakDetector, overhang_x
 from ...measure.gauges import free_surface_elevation
 from ...measure.runup import runup
 from ...physics.constants import GRAVITY, RHO0
 from ...physics.paddle import motion_spec
-from ..scenario import FluidInDomain, Scenario, make_scenario, n_lost_variable
+from ..scenario import (
+    FluidInDomain,
+    Scenario,
+    eta_variable,
+    gauge_statics,
+    make_scenario,
+    n_lost_variable,
+)
 from .case import Case
 from .geometry import PADDLE_GROUP, bed_z, tank_particles
 
@@ -57,35 +64,11 @@ class TankProbe:
         self.z_top = case.crest_z + case.depth
         self.fluid = FluidInDomain()
         self.breaking = BreakDetector()
-        n = self.xs.size
-        self.statics = [
-            Static(
-                "gauge_name",
-                ("gauge",),
-                np.array([f"gauge_{i}" for i in range(n)], object),
-                {"long_name": "gauge name", "cf_role": "timeseries_id"},
-            ),
-            Static(
-                "gauge_x",
-                ("gauge",),
-                self.xs,
-                {
-                    "long_name": "x position of the gauge from the paddle's rest position",
-                    "units": "m",
-                },
-            ),
-        ]
+        self.statics = gauge_statics(
+            self.xs, "x position of the gauge from the paddle's rest position"
+        )
         self.variables = [
-            Variable(
-                "eta",
-                ("time", "gauge"),
-                {
-                    "standard_name": "sea_surface_height_above_mean_sea_level",
-                    "long_name": "free-surface elevation above still water",
-                    "units": "m",
-                    "comment": ETA_COMMENT.format(depth=case.depth),
-                },
-            ),
+            eta_variable(ETA_COMMENT.format(depth=case.depth)),
             Variable(
                 "runup",
                 ("time",),
