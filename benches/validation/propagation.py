@@ -12,6 +12,21 @@ adjustment), the crest lost from x1 to x1 + 20 d, the mean celerity over those g
 Grimshaw's c3 of the mean measured amplitude times the weakly compressible column's factor
 c_lin(c0) / sqrt(g d) (:func:`~sphwave.physics.solitary.long_wave_speed_compressible`), the
 energy kept at the end, and the wall time.
+
+Measured 2026-12-16 (commit 6f3c9b5, today's default scheme: cubic spline, h = 1.3 dp, DBC,
+alpha 0.01, Shepard every 30, coef_sound 10; 2 shared cores, nice 10)::
+
+    H/d  d/dp  H(x1)/H  H lost over 20 d  c/c3(A)  c/c3(H)  E(end)/E(0)  particles  wall
+    0.1    10   1.0648           60.00 %   0.8330   0.8203       1.3700       9356    169 s
+    0.3    10   0.9974           24.37 %   0.9786   0.9623       0.5059       7001     81 s
+    0.5    10   0.8983           20.63 %   0.9972   0.9631       0.5610       6247     90 s
+    0.5    15   0.9103            9.15 %   0.9932   0.9733       0.6024      12926    284 s
+    0.3    15   0.9669           13.79 %   0.9791   0.9681       0.4414      14470    363 s
+
+H/d = 0.1 at d/dp = 15 was not run (about 10 minutes). At H/d = 0.1, d/dp = 10 the wave is one
+dp high: its crest is not resolved and E(end)/E(0) > 1 shows that the energy series there is
+dominated by the whole layer's own settling (E_p is taken over every fluid particle), not by
+the wave.
 """
 
 from __future__ import annotations
