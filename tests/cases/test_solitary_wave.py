@@ -192,7 +192,7 @@ def test_energy_is_conserved_without_dissipation() -> None:
     """alpha = 0, no Shepard filter: E_k + E_p stays within 3 % of its start over 0.6 s (3 d
     of travel); what it misses is the elastic energy of the compressed fluid, which the start's
     acoustic adjustment sets oscillating (measured +-1.6 %). With the default alpha = 0.01 the
-    same run loses 4 % (the scheme's damping)."""
+    same run loses about 3 % (measured at 0.6 s: the scheme's damping)."""
     case = sphwave.SolitaryWave(
         H_over_d=0.3, travel=2.0, duration=0.6, output_interval=0.05, alpha=0.0, shepard_every=0
     )
