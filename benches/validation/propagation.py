@@ -1,0 +1,94 @@
+"""The scheme's own damping: a solitary wave placed in a flat tank (:class:`sphwave.SolitaryWave`,
+no paddle, no beach), crest height lost over 20 depths of travel and celerity against
+Grimshaw's third order.
+
+Usage (from a checkout, with sphwave installed; each run a few minutes on 2 cores)::
+
+    nice -n 10 python benches/validation/propagation.py               # H/d 0.1 0.3 0.5, d/dp 10 15
+    nice -n 10 python benches/validation/propagation.py --ratios 0.3 --resolutions 10
+
+For each run: H(x1) / H at the first gauge x1 = x0 + 3 / alpha (the crest after the start's
+adjustment), the crest lost from x1 to x1 + 20 d, the mean celerity over those gauges over
+Grimshaw's c3 of the mean measured amplitude times the weakly compressible column's factor
+c_lin(c0) / sqrt(g d) (:func:`~sphwave.physics.solitary.long_wave_speed_compressible`), the
+energy kept at the end, and the wall time.
+
+Measured 2026-12-16 (commit 6f3c9b5, today's default scheme: cubic spline, h = 1.3 dp, DBC,
+alpha 0.01, Shepard every 30, coef_sound 10; 2 shared cores, nice 10)::
+
+    H/d  d/dp  H(x1)/H  H lost over 20 d  c/c3(A)  c/c3(H)  E(end)/E(0)  particles  wall
+    0.1    10   1.0648           60.00 %   0.8330   0.8203       1.3700       9356    169 s
+    0.3    10   0.9974           24.37 %   0.9786   0.9623       0.5059       7001     81 s
+    0.5    10   0.8983           20.63 %   0.9972   0.9631       0.5610       6247     90 s
+    0.5    15   0.9103            9.15 %   0.9932   0.9733       0.6024      12926    284 s
+    0.3    15   0.9669           13.79 %   0.9791   0.9681       0.4414      14470    363 s
+
+H/d = 0.1 at d/dp = 15 was not run (about 10 minutes). At H/d = 0.1, d/dp = 10 the wave is one
+dp high: its crest is not resolved and E(end)/E(0) > 1 shows that the energy series there is
+dominated by the whole layer's own settling (E_p is taken over every fluid particle), not by
+the wave.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import time
+
+import numpy as np
+
+from _sphwave import GRAVITY, SolitaryWave, propagation, simulate, solitary
+
+PATH = 20.0
+"""Depths of travel measured: from the first gauge, 3 / alpha ahead of the crest at t = 0
+(sech^2(3) = 1 % of H: its record starts ahead of the wave), to the last, 20 depths further;
+gauges every 2 d between."""
+
+
+def run(ratio: float, resolution: int, depth: float = 0.3) -> dict[str, float]:
+    """One propagation run at H/d = ``ratio`` and d/dp = ``resolution``, measured."""
+    lead = 3.0 / float(solitary.k_grimshaw(ratio * depth, depth))
+    travel = lead / depth + PATH
+    base = SolitaryWave(H_over_d=ratio, depth=depth, dp=depth / resolution, travel=travel)
+    gauges = [base.x0 + lead + 2.0 * depth * i for i in range(int(PATH / 2) + 1)]
+    case = base.replace(gauges=gauges)
+    start = time.perf_counter()
+    ds = simulate(case, progress=False)
+    wall = time.perf_counter() - start
+    p = propagation(ds)
+    h = case.wave_height
+    a_mean = float(np.nanmean(p.height))
+    factor = solitary.long_wave_speed_compressible(depth, case.c0) / math.sqrt(GRAVITY * depth)
+    c_ref = float(solitary.celerity_grimshaw(a_mean, depth)) * factor
+    return {
+        "H_over_d": ratio,
+        "d_over_dp": resolution,
+        "H_first": p.height[0] / h,
+        "H_lost": 1.0 - p.height[-1] / p.height[0],
+        "c_over_c3": p.celerity_mean / c_ref,
+        "c_over_c3_target": p.celerity_mean / (case.celerity * factor),
+        "energy_kept": float(p.energy[-1] / p.energy[0]),
+        "n_particles": float(ds.attrs["n_particles"]),
+        "wall": wall,
+    }
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--ratios", type=float, nargs="+", default=[0.1, 0.3, 0.5])
+    parser.add_argument("--resolutions", type=int, nargs="+", default=[10, 15])
+    args = parser.parse_args()
+    print("H/d  d/dp  H(x1)/H  H lost over 20 d  c/c3(A)  c/c3(H)  E(end)/E(0)  particles  wall")
+    for res in args.resolutions:
+        for ratio in args.ratios:
+            r = run(ratio, res)
+            print(
+                f"{r['H_over_d']:.1f}  {res:4d}  {r['H_first']:7.4f}  {100 * r['H_lost']:14.2f} %"
+                f"  {r['c_over_c3']:7.4f}  {r['c_over_c3_target']:7.4f}  {r['energy_kept']:11.4f}"
+                f"  {r['n_particles']:9.0f}  {r['wall']:5.0f} s",
+                flush=True,
+            )
+
+
+if __name__ == "__main__":
+    main()
