@@ -115,6 +115,24 @@ def eta_variable(comment: str) -> Variable:
     return Variable("eta", ("time", "gauge"), attrs)
 
 
+def fluid_volume_variable() -> Variable:
+    """The fluid's volume, sum of m / rho over the fluid particles in the domain (m2 per metre of
+    tank width): mass is exact, so this drifts only with the mean density error."""
+    attrs = {
+        "long_name": "volume of the fluid in the domain per metre of tank width, "
+        "sum of m / rho over fluid particles",
+        "units": "m2",
+        "comment": "mass is conserved exactly by particles of fixed mass rho0 dp^2 "
+        "(less lost ones); this volume drifts with the mean density error",
+    }
+    return Variable("fluid_volume", ("time",), attrs)
+
+
+def fluid_volume(engine: Any, fluid: np.ndarray, dp: float) -> float:
+    """sum m / rho (m2) over the particles ``fluid`` marks, m = rho0 dp^2 (``dp`` in m)."""
+    return float(np.sum(RHO0 / np.asarray(engine.densities())[fluid])) * dp**2
+
+
 def n_lost_variable() -> Variable:
     """The count of lost particles, a variable of every probe."""
     attrs = {"long_name": "number of particles that left the domain", "units": "1"}

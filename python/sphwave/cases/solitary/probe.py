@@ -68,11 +68,7 @@ class SolitaryProbe:
                     "comment": ENERGY_COMMENT.format(what=energy),
                 },
             ),
-            Variable(
-                "fluid_volume",
-                ("time",),
-                {"long_name": "sum of m / rho over fluid particles", "units": "m2"},
-            ),
+            sc.fluid_volume_variable(),
             sc.n_lost_variable(),
         ]
 
@@ -84,12 +80,11 @@ class SolitaryProbe:
         kinetic, potential = energies(
             engine.positions(), engine.velocities(), fluid, case.dp, case.tank_length
         )
-        volume = float(np.sum(RHO0 / np.asarray(engine.densities())[fluid])) * case.dp**2
         return {
             "eta": eta,
             "energy_kinetic": kinetic,
             "energy_potential": potential,
-            "fluid_volume": volume,
+            "fluid_volume": sc.fluid_volume(engine, fluid, case.dp),
             "n_lost": float(engine.n_lost),
         }
 

@@ -11,12 +11,14 @@ from ...io.netcdf import Variable
 from ...measure.breaking import PADDLE_CLEARANCE, BreakDetector, overhang_x
 from ...measure.gauges import free_surface_elevation
 from ...measure.runup import runup
-from ...physics.constants import GRAVITY, RHO0
+from ...physics.constants import GRAVITY
 from ...physics.paddle import motion_spec
 from ..scenario import (
     FluidInDomain,
     Scenario,
     eta_variable,
+    fluid_volume,
+    fluid_volume_variable,
     gauge_statics,
     make_scenario,
     n_lost_variable,
@@ -98,17 +100,7 @@ class TankProbe:
                     "comment": "sphwave.breaking; NaN where the surface is single-valued",
                 },
             ),
-            Variable(
-                "fluid_volume",
-                ("time",),
-                {
-                    "long_name": "volume of the fluid in the domain per metre of tank width, "
-                    "sum of m / rho over fluid particles",
-                    "units": "m2",
-                    "comment": "mass is conserved exactly by particles of fixed mass rho0 dp^2 "
-                    "(less lost ones); this volume drifts with the mean density error",
-                },
-            ),
+            fluid_volume_variable(),
             n_lost_variable(),
         ]
 
@@ -144,8 +136,7 @@ class TankProbe:
             "paddle_x": dx,
             "paddle_u": u,
             "overhang_x": x_jet,
-            "fluid_volume": float(np.sum(RHO0 / np.asarray(engine.densities())[fluid]))
-            * case.dp**2,
+            "fluid_volume": fluid_volume(engine, fluid, case.dp),
             "n_lost": float(engine.n_lost),
         }
 
