@@ -63,9 +63,11 @@ def long_wave_speed_compressible(
         c^2 = g M / rho_s(0) = g d (mean density of the column) / (density at the bed),
 
     less than g d because the compressed water at the bed is denser than the column's mean.
-    For Tait's law the still state is rho_s = rho0 s(z)^(1/(gamma - 1)), s(z) = 1 +
-    (gamma - 1) g (d - z) / c0^2 (docs/formulation.md, "Initial state"), whose integral gives
-    the formula above; for a constant a = c0, rho_s = rho_b exp(-g z / c0^2) and M g / rho_b =
+    For Tait's law the exact still state (dp/dz = -rho g) is rho_s = rho0 s(z)^(1/(gamma - 1)),
+    s(z) = 1 + (gamma - 1) g (d - z) / c0^2, whose integral gives the formula above (the
+    engine's start, docs/formulation.md, "Initial state", takes p = rho0 g (d - z) instead,
+    equal to first order in g d / c0^2, so the first-order slowing is the same);
+    for a constant a = c0, rho_s = rho_b exp(-g z / c0^2) and M g / rho_b =
     c0^2 (1 - exp(-g d / c0^2)). Checked against the non-hydrostatic dispersion relation of
     the stratified column solved numerically at small k (tests/physics/test_solitary.py).
     """
