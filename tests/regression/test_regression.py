@@ -55,10 +55,8 @@ def test_output_is_bit_for_bit_the_reference(name, tmp_path):
     out = tmp_path / f"{name}.nc"
     sphwave.simulate(CASES[name](), output=out, progress=False)
     want, got = _contents(ref), _contents(out)
-    assert got["dims"] == want["dims"]
-    assert sorted(got["attrs"]) == sorted(want["attrs"])
-    changed = [k for k in want["attrs"] if not _same(want["attrs"][k], got["attrs"][k])]
-    assert not changed, {k: (want["attrs"][k], got["attrs"][k]) for k in changed}
+    # the numbers first: a change that only adds a setting (a new global attribute, a new case
+    # hash) then fails on the attributes alone, after showing every variable is unchanged
     assert sorted(got["variables"]) == sorted(want["variables"])
     for var, (dims, dtype, attrs, values) in want["variables"].items():
         g_dims, g_dtype, g_attrs, g_values = got["variables"][var]
@@ -71,3 +69,7 @@ def test_output_is_bit_for_bit_the_reference(name, tmp_path):
             )
         else:
             assert np.array_equal(values, g_values), var
+    assert got["dims"] == want["dims"]
+    assert sorted(got["attrs"]) == sorted(want["attrs"])
+    changed = [k for k in want["attrs"] if not _same(want["attrs"][k], got["attrs"][k])]
+    assert not changed, {k: (want["attrs"][k], got["attrs"][k]) for k in changed}
