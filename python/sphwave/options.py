@@ -261,7 +261,7 @@ def case_hash(case: SolverOptions, exclude: Iterable[str] = ()) -> str:
     fields = {
         f.name: _canonical(getattr(case, f.name))
         for f in dataclasses.fields(case)
-        if f.name not in skip
+        if f.name not in skip and not _unset_optional(case, f)
     }
     text = json.dumps({"type": type(case).__name__, **fields}, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()
@@ -275,12 +275,31 @@ def _canonical(value: Any) -> Any:
     return value
 
 
+OPTIONAL = "optional"
+"""Metadata key of a case field that is left out of the attributes and the case hash while it is
+None (``probes``): adding such a field leaves every earlier file and hash unchanged."""
+
+
+def optional_field(**kwargs: Any) -> Any:
+    """A dataclass field, default None, recorded only when set (see :data:`OPTIONAL`)."""
+    return field(default=None, metadata={OPTIONAL: True}, **kwargs)
+
+
+def _unset_optional(obj: Any, f: dataclasses.Field[Any]) -> bool:
+    return bool(f.metadata.get(OPTIONAL)) and getattr(obj, f.name) is None
+
+
 def case_attributes(obj: SolverOptions) -> dict[str, Any]:
-    """Every parameter of a case as NetCDF-safe attribute values (None -> "none")."""
+    """Every parameter of a case as NetCDF-safe attribute values (None -> "none"; an optional
+    field such as ``probes`` only when set, its points flattened as x0, z0, x1, z1, ...)."""
     out: dict[str, Any] = {}
     for f in dataclasses.fields(obj):
         value = getattr(obj, f.name)
-        if value is None:
+        if _unset_optional(obj, f):
+            continue
+        if f.metadata.get(OPTIONAL) and isinstance(value, tuple):  # probes: x0, z0, x1, ...
+            out[f.name] = [float(c) for v in value for c in v]
+        elif value is None:
             out[f.name] = "none"
         elif isinstance(value, bool):
             out[f.name] = int(value)

@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -11,13 +12,14 @@ import numpy as np
 
 from ..io.netcdf import Static, Variable
 from ..measure.body import main_body
-from ..options import SolverOptions, check_positive, replace_checked
+from ..options import SolverOptions, check_positive, optional_field, replace_checked
 from ..physics.constants import RHO0
 from ..physics.solitary import long_wave_speed
 from .casefile import case_type
 from .limits import check_intervals, check_samples, check_size
 from .particles import FIXED, FLUID, Particles, combine, drop_fluid_near_boundary
 from .particles import half_lattice as lattice
+from .probes import check_probes
 from .scenario import FluidInDomain, Scenario, make_scenario, n_lost_variable
 
 MIN_PARTICLES_ACROSS = 10
@@ -57,8 +59,13 @@ class DamBreak(SolverOptions):
     c0:
         Numerical sound speed (m/s, default None: coef_sound * sqrt(g height)).
     coef_sound:
-        As in :class:`SolverOptions`, default 20 here (DualSPHysics' default): the surge front
-        runs at about 2 sqrt(g height), so c0 = 20 sqrt(g height) keeps it near 10x below c0.
+        As in :class:`SolverOptions` (dimensionless), default 20 here (DualSPHysics'): the
+        surge front runs at about 2 sqrt(g height), so c0 = 20 sqrt(g height) keeps it near 10x
+        below c0.
+    probes:
+        Points (x, z) (m, keyword-only, default None: none) where velocity u, w (m/s) and
+        pressure p (Pa) are recorded (see :class:`~sphwave.Case`), each inside the tank:
+        0 < x < tank_length, 0 < z <= tank_height.
     """
 
     width: float = 1.0
@@ -73,6 +80,7 @@ class DamBreak(SolverOptions):
     coef_sound: float = field(default=20.0, kw_only=True)
     snapshot_interval: float | None = field(default=None, kw_only=True)
     checkpoint_interval: float | None = field(default=None, kw_only=True)
+    probes: Sequence[tuple[float, float]] | None = optional_field(kw_only=True)
 
     def __post_init__(self) -> None:
         set_ = self._set
@@ -114,6 +122,16 @@ class DamBreak(SolverOptions):
                     f"c0 must be at least 2 sqrt(g height) = {slowest:.3g} m/s (the hydrostatic "
                     f"density would leave the health check's band), got {self.c0!r}"
                 )
+        length, top = self.tank_length, self.tank_height
+        set_(
+            "probes",
+            check_probes(
+                self.probes,
+                lambda x, z: 0.0 < x < length and 0.0 < z <= top,
+                f"the tank: 0 < x < tank_length = {length:g} m and 0 < z <= tank_height = "
+                f"{top:g} m",
+            ),
+        )
         self._check_solver()
         check_samples(self.duration, self.output_interval)
         sizes = (

@@ -12,6 +12,7 @@ from ..io.netcdf import Static, Variable
 from ..options import case_attributes
 from ..physics.constants import GAMMA, GRAVITY, RHO0
 from .particles import FLUID, Particles
+from .probes import ProbePoints, WithProbes
 
 
 class Probe(Protocol):
@@ -74,8 +75,12 @@ def make_scenario(
 ) -> Scenario:
     """The scenario of a case from its particles, sound speed c0 (m/s), paddle motions (specs
     of the core) and probe. Its attributes record every parameter of the case, then c0, h (m),
-    the physical constants and the case's ``derived`` quantities, in that order."""
+    the physical constants and the case's ``derived`` quantities, in that order. The case's
+    ``probes`` (points, :mod:`sphwave.cases.probes`), if any, add their variables to the probe's."""
     kwargs = engine_kwargs(case, c0, particles.domain)
+    points = getattr(case, "probes", None)
+    if points is not None:
+        probe = WithProbes(probe, ProbePoints(points))
     kwargs["motions"] = motions
     attrs = case_attributes(case)
     attrs.update(c0=c0, h=case.h, rho0=RHO0, gamma=GAMMA, gravity=GRAVITY, **derived)

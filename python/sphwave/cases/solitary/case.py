@@ -11,7 +11,13 @@ from typing import Any
 
 import numpy as np
 
-from ...options import SolverOptions, check_positive, check_range, replace_checked
+from ...options import (
+    SolverOptions,
+    check_positive,
+    check_range,
+    optional_field,
+    replace_checked,
+)
 from ...physics.constants import RHO0
 from ...physics.solitary import (
     celerity_grimshaw,
@@ -25,6 +31,7 @@ from ..casefile import case_type
 from ..limits import check_intervals, check_samples, check_size
 from ..particles import FIXED, FLUID, Particles, combine, drop_fluid_near_boundary, tait_density
 from ..particles import half_lattice as lattice
+from ..probes import check_probes
 
 MIN_PARTICLES_PER_DEPTH = 10
 """Fewest particles across the still-water depth (d/dp)."""
@@ -75,6 +82,10 @@ class SolitaryWave(SolverOptions):
         Interval between samples (s, default 0.02, > 0, at most ``duration``).
     snapshot_interval, checkpoint_interval:
         As in :class:`~sphwave.Case` (s, default None: none).
+    probes:
+        Points (x, z) (m, default None: none) where velocity u, w (m/s) and pressure p (Pa)
+        are recorded (see :class:`~sphwave.Case`), each inside the tank:
+        0 < x < tank_length, 0 < z <= 2 depth + H.
     """
 
     H_over_d: float = 0.3
@@ -87,6 +98,7 @@ class SolitaryWave(SolverOptions):
     output_interval: float = 0.02
     snapshot_interval: float | None = field(default=None)
     checkpoint_interval: float | None = field(default=None)
+    probes: Sequence[tuple[float, float]] | None = optional_field()
 
     def __post_init__(self) -> None:
         set_ = self._set
@@ -115,6 +127,16 @@ class SolitaryWave(SolverOptions):
                 f"{self.output_interval!r}"
             )
         set_("gauges", self._checked_gauges())
+        length, top = self.tank_length, 2.0 * self.depth + self.wave_height
+        set_(
+            "probes",
+            check_probes(
+                self.probes,
+                lambda x, z: 0.0 < x < length and 0.0 < z <= top,
+                f"the tank: 0 < x < tank_length = {length:g} m and 0 < z <= 2 depth + H = "
+                f"{top:g} m",
+            ),
+        )
         check_intervals(self)
         self._check_solver()
         check_samples(self.duration, self.output_interval)

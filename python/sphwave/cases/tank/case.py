@@ -17,6 +17,7 @@ from ...options import (
     check_keys,
     check_positive,
     check_range,
+    optional_field,
     parameter_names,
     replace_checked,
 )
@@ -25,7 +26,8 @@ from ...physics.beach import BREAKING_LIMIT
 from ...physics.solitary import long_wave_speed
 from ..casefile import case_type, load_case
 from ..limits import check_samples, check_size
-from .geometry import estimate_counts
+from ..probes import check_probes
+from .geometry import bed_z, estimate_counts
 
 MIN_PARTICLES_PER_DEPTH = 10
 """Fewest particles across the still-water depth the tank accepts (d/dp)."""
@@ -105,6 +107,12 @@ class Case(SolverOptions):
         Piston law (one of :data:`PADDLE_LAWS`): ``"goring"`` (default; Goring 1978, first
         order) or ``"rayleigh"`` (Guizien & Barthelemy 2002: Rayleigh's shape parameter
         k = sqrt(3H / (4 d^2 (d + H))), which keeps more amplitude at large H/d).
+    probes:
+        Points (x, z) (m) where velocity u, w (m/s) and pressure p (Pa) are recorded at every
+        output time (variables ``probe_u``, ``probe_w``, ``probe_p`` along a ``probe``
+        dimension; :mod:`sphwave.cases.probes`), e.g. ``[(4.0, 0.15)]``; default None: none.
+        Each must lie in the tank, 0 < x < the beach's crest, above the bed and at most
+        :attr:`crest_z`; NaN where the point is dry (fluid fraction below 0.5).
     """
 
     depth: float = 0.3
@@ -119,6 +127,7 @@ class Case(SolverOptions):
     snapshot_interval: float | None = None
     checkpoint_interval: float | None = None
     paddle: str = "goring"
+    probes: Sequence[tuple[float, float]] | None = optional_field()
 
     def __post_init__(self) -> None:
         set_ = self._set
@@ -168,12 +177,13 @@ class Case(SolverOptions):
         check_samples(self.duration, interval)
         self._check_size()
         set_("gauges", self._checked_gauges())
+        set_("probes", self._checked_probes())
         if self.height / d > BREAKING_LIMIT:
             warnings.warn(
                 f"H/d = {self.height / d:.3g} is above McCowan's limit {BREAKING_LIMIT}: a "
                 "solitary wave of that height cannot exist and will break; running it anyway",
                 BreakingWaveWarning,
-                stacklevel=3,
+                stacklevel=4,  # the caller of Case(...), through case_type's check
             )
 
     def _check_size(self) -> None:
@@ -205,6 +215,19 @@ class Case(SolverOptions):
         if not out:
             raise ValueError("gauges must hold at least one x position (m)")
         return tuple(out)
+
+    def _checked_probes(self) -> tuple[tuple[float, float], ...] | None:
+        top, x_end = self.crest_z, self.flat_length + self.crest_z / self.tan_beta
+
+        def inside(x: float, z: float) -> bool:
+            return 0.0 < x < x_end and float(bed_z(self, x)) < z <= top
+
+        region = (
+            f"the tank: 0 < x < {x_end:g} m (the beach's crest) and bed < z <= crest_z = "
+            f"{top:g} m (the bed is z = 0 up to flat_length = {self.flat_length:g} m, then the "
+            f"beach at {float(self.slope):.4g} degrees)"
+        )
+        return check_probes(self.probes, inside, region)
 
     def _default_gauges(self) -> tuple[float, ...]:
         """Every 1 m along the flat (x = 1, 2, ... <= flat_length), or mid-flat if shorter."""
