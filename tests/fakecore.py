@@ -41,7 +41,7 @@ class Engine:
         self._pos = np.column_stack([x, z]).astype(float)
         self._kind = np.asarray(kind, dtype=np.uint8)
         self._rho = np.asarray(rho, dtype=float)
-        self.dp, self.h, self.motions = dp, h, list(motions)
+        self.dp, self.h, self.c0, self.motions = dp, h, c0, list(motions)
         self.time, self.steps, self.dt = 0.0, 0, 0.0
         self.dt_range = (0.0, 0.0)
         self.n_particles, self.n_lost = self._kind.size, 0
@@ -56,6 +56,12 @@ class Engine:
         self.time = t_end
         self.steps += 10
         return 10
+
+    def step(self, n: int = 1) -> None:
+        """``n`` fake steps of the nominal CFL length 0.2 h / c0 (for the CLI's estimate)."""
+        self.dt = 0.2 * self.h / self.c0
+        self.time += n * self.dt
+        self.steps += n
 
     def check_health(self, **_: Any) -> None:
         """Still water is always healthy."""

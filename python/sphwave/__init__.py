@@ -23,7 +23,7 @@ from .io.netcdf import open_dataset
 from .io.snapshots import read_snapshots
 from .options import SolverOptions
 from .parametric.sweep import sweep
-from .run.simulate import simulate
+from .run.simulate import estimate, simulate
 
 __all__ = [
     "BreakingWaveWarning",
@@ -36,6 +36,7 @@ __all__ = [
     "SolverOptions",
     "__version__",
     "animate",
+    "estimate",
     "load_case",
     "open_dataset",
     "plot",

@@ -14,6 +14,7 @@ import hashlib
 import json
 import math
 import sys
+import textwrap
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, TypeVar
@@ -135,15 +136,16 @@ def _as_float(name: str, value: Any) -> float:
 
 
 def check_keys(names: Iterable[str], valid: Iterable[str], where: str) -> None:
-    """ValueError for the first name not in ``valid``, suggesting the nearest valid one."""
+    """ValueError naming every name not in ``valid``, each with the nearest valid one."""
     valid = sorted(valid)
+    unknown = []
     for name in names:
         if name not in valid:
             near = difflib.get_close_matches(name, valid, n=1, cutoff=0.5)
             hint = f"; did you mean {near[0]!r}?" if near else ""
-            raise ValueError(
-                f"unknown key {name!r} in {where}{hint} (valid keys: {', '.join(valid)})"
-            )
+            unknown.append(f"unknown key {name!r} in {where}{hint}")
+    if unknown:
+        raise ValueError(f"{'; '.join(unknown)} (valid keys: {', '.join(valid)})")
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -245,6 +247,50 @@ def replace_checked(obj: T, changes: Mapping[str, Any], where: str = "overrides"
     """``dataclasses.replace`` that names unknown keys (with a suggestion) instead of TypeError."""
     check_keys(changes, parameter_names(type(obj)), where)
     return dataclasses.replace(obj, **changes)
+
+
+def parameter_docs(cls: type, inherited: bool = True) -> dict[str, str]:
+    """The first sentence of each parameter's entry in the "Parameters" sections of the
+    docstrings of ``cls`` and its bases (the case's own first), which states its unit, default
+    and range, e.g. ``"Still-water depth d (m, default 0.3, > 0)."``: the text of
+    ``sphwave run --help``, from the same source as the API's documentation. An entry
+    ``"a, b:"`` documents both names. ``inherited`` False reads ``cls``'s own docstring only."""
+    docs: dict[str, str] = {}
+    for klass in cls.__mro__ if inherited else (cls,):
+        for names, text in _docstring_entries(klass.__doc__ or ""):
+            for name in names:
+                docs.setdefault(name, text)
+    return docs
+
+
+def _docstring_entries(doc: str) -> list[tuple[list[str], str]]:
+    """(names, first sentence) of every ``name:`` entry of a numpydoc-style docstring."""
+    lines = textwrap.dedent("\n".join(doc.splitlines()[1:])).splitlines()
+    entries: list[tuple[list[str], list[str]]] = []
+    for line in lines:
+        head = line.rstrip()
+        if head.endswith(":") and head[:1].isalpha() and " " not in head.replace(", ", ","):
+            entries.append(([n.strip() for n in head[:-1].split(",")], []))
+        elif entries and line.startswith((" ", "\t")) and line.strip():
+            entries[-1][1].append(line.strip())
+        elif entries and not line.strip() and entries[-1][1]:
+            entries.append(([], []))  # the end of an entry's first paragraph
+    out = []
+    for names, body in entries:
+        if names and body:
+            out.append((names, _first_sentence(" ".join(body))))
+    return out
+
+
+def _first_sentence(text: str) -> str:
+    """``text`` up to the first full stop outside parentheses that ends a sentence."""
+    depth = 0
+    for i, ch in enumerate(text):
+        depth += {"(": 1, ")": -1}.get(ch, 0)
+        end = i + 1 == len(text) or text[i + 1] == " "
+        if ch == "." and depth == 0 and end and text[max(0, i - 3) : i] not in ("e.g", "i.e"):
+            return text[: i + 1]
+    return text
 
 
 def parameter_names(cls: type) -> list[str]:

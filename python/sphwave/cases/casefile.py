@@ -7,6 +7,7 @@ kind (:data:`CASE_TYPES`). Each case class declares its type where it is defined
 
 from __future__ import annotations
 
+import functools
 import os
 import sys
 from collections.abc import Callable, Mapping
@@ -28,11 +29,22 @@ C = TypeVar("C", bound=type[SolverOptions])
 
 
 def case_type(kind: str) -> Callable[[C], C]:
-    """Class decorator: the case class read from files of ``type = kind``."""
+    """Class decorator: the case class read from files of ``type = kind``. Its constructor
+    refuses an unknown keyword with the ValueError (naming the nearest valid parameter) that
+    ``simulate(**overrides)`` and case files give, not Python's TypeError."""
     if kind not in CASE_TYPES:
         raise ValueError(f"case type {kind!r} is not one of {CASE_TYPES}")
 
     def register(cls: C) -> C:
+        init = cls.__init__
+        names = parameter_names(cls)
+
+        @functools.wraps(init)
+        def __init__(self: Any, *args: Any, **kwargs: Any) -> None:
+            check_keys(kwargs, names, f"{cls.__name__}(...)")
+            init(self, *args, **kwargs)
+
+        cls.__init__ = __init__  # type: ignore[assignment]
         _CLASSES[kind] = cls
         return cls
 
@@ -56,7 +68,12 @@ def load_case(path: str | os.PathLike[str]) -> SolverOptions:
             raise ValueError(f"{path}: not valid TOML: {err}") from None
         except UnicodeDecodeError as err:
             raise ValueError(f"{path}: not valid TOML (not UTF-8 text): {err}") from None
-    return case_from_mapping(data, where=str(path))
+    try:
+        return case_from_mapping(data, where=str(path))
+    except (ValueError, TypeError) as err:  # a parameter of the wrong type or out of range
+        if str(path) in str(err):
+            raise
+        raise ValueError(f"{path}: {err}") from None
 
 
 def case_from_mapping(data: Mapping[str, Any], where: str = "case") -> SolverOptions:

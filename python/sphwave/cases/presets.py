@@ -3,10 +3,12 @@ from what a caller gives: a case, a preset name, a TOML path or nothing, with ov
 
 from __future__ import annotations
 
+import difflib
 import os
+import warnings
 from collections.abc import Callable
 from functools import partial
-from typing import Any
+from typing import Any, TypeVar
 
 from ..options import SolverOptions, check_keys, parameter_names, replace_checked
 from .casefile import load_case
@@ -39,11 +41,47 @@ PRESETS: dict[str, tuple[str, Callable[[], SolverOptions]]] = {
 }
 """Named cases for ``sphwave run NAME``: name -> (description, factory)."""
 
+T = TypeVar("T")
+
+FAMILIES: dict[str, tuple[str, Callable[[float], SolverOptions]]] = {
+    "paper": ("the paper's tank at any H/d X, as Case.paper(X)", Case.paper),
+    "paper_breaking": (
+        "the paper's breaking cases, X = 0.794 or 2.0, as Case.paper_breaking(X)",
+        Case.paper_breaking,
+    ),
+    "solitary": (
+        "a solitary wave of any H/d X in (0, 0.6] in a flat tank, as SolitaryWave(H_over_d=X)",
+        lambda ratio: SolitaryWave(H_over_d=ratio),
+    ),
+}
+"""Presets with a number, ``NAME:X`` (``sphwave run paper:0.35``): name -> (description,
+factory of X)."""
+
 
 def named_case(arg: str | None) -> SolverOptions | str | None:
-    """The preset ``arg`` names, built; else ``arg`` itself (a TOML path, or None)."""
-    if arg is not None and arg in PRESETS:
+    """The preset ``arg`` names (``"paper:0.3"``, or ``"paper:0.35"`` of a family of
+    :data:`FAMILIES`), built; else ``arg`` itself (a TOML path, or None). A name that is
+    neither a preset nor an existing file raises ValueError listing the presets."""
+    if arg is None:
+        return None
+    if arg in PRESETS:
         return PRESETS[arg][1]()
+    family, sep, number = arg.partition(":")
+    if sep and family in FAMILIES:
+        try:
+            value = float(number)
+        except ValueError:
+            raise ValueError(
+                f"preset {arg!r}: {family}:X needs a number X (H/d), such as {family}:0.3"
+            ) from None
+        return FAMILIES[family][1](value)
+    if not os.path.exists(arg):
+        near = difflib.get_close_matches(arg, [*PRESETS, *(f"{f}:X" for f in FAMILIES)], n=1)
+        hint = f"; did you mean {near[0]!r}?" if near else ""
+        raise ValueError(
+            f"case {arg!r} is neither a preset nor a TOML file{hint} (presets: 'sphwave cases'; "
+            f"{', '.join(f'{f}:X' for f in FAMILIES)} take any H/d X)"
+        )
     return arg
 
 
@@ -51,16 +89,45 @@ def resolve_case(
     case: SolverOptions | str | os.PathLike[str] | None, overrides: dict[str, Any]
 ) -> SolverOptions:
     """A case object from a case, a TOML path or None (the default tank), with overrides."""
+    if isinstance(case, (str, os.PathLike)):
+        case = load_case(case)
+    if case is not None and not isinstance(case, SolverOptions):
+        hint = ""
+        if isinstance(case, type) and issubclass(case, SolverOptions):
+            hint = f" (the class itself: call it, {case.__name__}(...))"
+        raise TypeError(
+            f"case must be a Case, a DamBreak, a SolitaryWave, a TOML path or None, got "
+            f"{case!r}{hint}"
+        )
+    if not overrides:
+        return case if case is not None else Case()
+    return all_errors(lambda changes: _changed(case, changes), overrides)
+
+
+def _changed(case: SolverOptions | None, overrides: dict[str, Any]) -> SolverOptions:
+    """``case`` (None: the default tank) with ``overrides``."""
     if case is None:
         check_keys(overrides, parameter_names(Case), "overrides")
         return Case(**overrides)
-    if isinstance(case, (str, os.PathLike)):
-        case = load_case(case)
-    if not isinstance(case, SolverOptions):
-        raise TypeError(
-            f"case must be a Case, a DamBreak, a SolitaryWave, a TOML path or None, got {case!r}"
-        )
-    if not overrides:
-        return case
     replace = getattr(case, "replace", None)
     return replace(**overrides) if replace is not None else replace_checked(case, overrides)
+
+
+def all_errors(build: Callable[[dict[str, Any]], T], overrides: dict[str, Any]) -> T:
+    """``build(overrides)``; if that raises ValueError, one ValueError listing the error of
+    each override that fails on its own (so that several bad parameters are reported together),
+    or the original error if fewer than two fail alone (the fault is in their combination)."""
+    try:
+        return build(overrides)
+    except ValueError as err:
+        errors = []
+        for key, value in overrides.items():
+            try:
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore")
+                    build({key: value})
+            except ValueError as one:
+                errors.append(f"  {key}: {one}")
+        if len(errors) < 2:
+            raise
+        raise ValueError(f"{len(errors)} bad parameters:\n" + "\n".join(errors)) from err

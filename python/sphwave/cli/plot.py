@@ -16,10 +16,11 @@ COLORS = ("speed", "pressure", "kind")
 """The ``--color`` choices (those of :func:`sphwave.plot.snapshot`)."""
 
 
-def add_parser(sub: Any) -> argparse.ArgumentParser:
+def add_parser(sub: Any, common: argparse.ArgumentParser) -> argparse.ArgumentParser:
     """Add the ``plot`` command to the ``sphwave`` sub-parsers."""
     p = sub.add_parser(
         "plot",
+        parents=[common],
         help="write the figures of a run: gauges; snapshot and animation if it has snapshots",
         description="Write RUN_gauges.png (eta at each gauge against the solitary-wave theory) "
         "and, if the run wrote snapshots (snapshot_interval), RUN_snapshot.png and an animation "

@@ -9,7 +9,6 @@ from __future__ import annotations
 import argparse
 import math
 import sys
-import warnings
 from typing import Any
 
 from ..analysis.summary import summarize
@@ -17,7 +16,7 @@ from ..analysis.table import format_summary
 from ..cases.casefile import parse_assignment
 from ..cases.presets import named_case, resolve_case
 from ..parametric.sweep import SWEEP_FILE, sweep
-from .args import add_progress_flags
+from .args import add_progress_flags, logged_warnings
 
 EPILOG = """\
 axis values of --set KEY=VALUES:
@@ -31,10 +30,11 @@ at the same path to every Dask worker.
 """
 
 
-def add_parser(sub: Any) -> None:
+def add_parser(sub: Any, common: argparse.ArgumentParser) -> None:
     """Add the ``sweep`` subcommand to the ``sphwave`` subparsers ``sub``."""
     p = sub.add_parser(
         "sweep",
+        parents=[common],
         help="run a parametric study (the product of the --set axes) and summarize it",
         description="Run every combination of the --set axes over a base case, each case into "
         "its own NetCDF file in the output directory, combined into OUTPUT_DIR/sweep.nc; "
@@ -108,8 +108,7 @@ def run(args: argparse.Namespace) -> int:
                 fixed[key] = value
             else:
                 axes[key] = values
-        with warnings.catch_warnings():
-            warnings.simplefilter("always")
+        with logged_warnings():
             base = resolve_case(named_case(args.base), fixed)
         ds = sweep(
             base,

@@ -222,6 +222,5 @@ def check_compatible(ckpt: Checkpoint, case: SolverOptions, core_version: str, w
         detail = ", ".join(f"{k}: {theirs.get(k)!r} != {ours.get(k)!r}" for k in diff[:5])
         raise CheckpointError(
             f"restart: {where} is a checkpoint of another case ({detail or 'hash differs'}); "
-            "restart with the case that wrote it (only duration, checkpoint_interval and "
-            "threads may change)"
+            f"restart with the case that wrote it (only {', '.join(UNHASHED)} may change)"
         )

@@ -19,7 +19,9 @@ def check_output_file(
     """
     p = Path(path)
     if p.is_dir():
-        raise IsADirectoryError(f"{what}: {p} is a directory; give a file name such as run.nc")
+        raise IsADirectoryError(
+            f"{what}: {p} is a directory; give the name of a file to write, such as {p / 'run.nc'}"
+        )
     if p.exists() and not (overwrite or own):
         raise FileExistsError(
             f"{what}: {p} exists; pass overwrite=True (sphwave run --overwrite) to replace it"

@@ -25,6 +25,7 @@ from ..cases.tank.probe import tank_scenario
 from ..io.netcdf import Recorder
 from ..io.snapshots import SnapshotWriter
 from ..options import SolverOptions
+from .estimate import Estimate, estimate_run
 from .health import check_health, dt_floor, no_panics
 from .progress import ProgressBar
 from .restart import Checkpointer, load_restart, run_files
@@ -75,9 +76,21 @@ def scenario_of(case: SolverOptions) -> Scenario:
     raise TypeError(f"no scenario for {type(case).__name__}")
 
 
+def estimate(
+    case: SolverOptions | str | os.PathLike[str] | None = None, **overrides: Any
+) -> Estimate:
+    """Particles, steps and wall time of a run of ``case`` (as :func:`simulate` takes it), from
+    a rate measured on this machine by a short calibration (:mod:`sphwave.run.estimate`); the
+    run itself is not started."""
+    case = resolve_case(case, overrides)
+    scenario = scenario_of(case)
+    kwargs = {"dt_floor": dt_floor(scenario.engine_kwargs), **scenario.engine_kwargs}
+    with no_panics():
+        return estimate_run(scenario, _core_module(), kwargs)
+
+
 def simulate(
     case: SolverOptions | str | os.PathLike[str] | None = None,
-    /,
     *,
     output: str | os.PathLike[str] | None = None,
     progress: bool | None = None,
@@ -92,7 +105,8 @@ def simulate(
     case:
         A :class:`~sphwave.Case`, a :class:`~sphwave.DamBreak`, a
         :class:`~sphwave.SolitaryWave`, a path to a TOML case file, or
-        None for the default case: the paper's tank at H/d = 0.3 (``Case()``), d/dp = 15:
+        None for the default case (positional or ``case=...``): the paper's tank at H/d = 0.3
+        (``Case()``), d/dp = 15:
         7,380 fluid and 1,785 boundary particles, 35,459 steps for 10 s, about 265 s of CPU
         time, i.e. about 2 1/4 minutes on 2 idle cores (measured 2026-12-13).
     output:

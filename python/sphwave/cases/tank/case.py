@@ -70,10 +70,12 @@ class Case(SolverOptions):
     depth:
         Still-water depth d (m, default 0.3, > 0).
     wave_height:
-        Target solitary-wave height H (m, > 0). Give this or ``H_over_d``; with neither, H/d is
-        0.3. Above H/d = 0.78 a :class:`BreakingWaveWarning` is issued and the case still runs.
+        Target solitary-wave height H (m, default None: H_over_d * depth, > 0). Give this or
+        ``H_over_d``; with neither, H/d is 0.3. Above H/d = 0.78 a
+        :class:`BreakingWaveWarning` is issued and the case still runs.
     H_over_d:
-        Relative wave height H/d (dimensionless, > 0), an alternative to ``wave_height``.
+        Relative wave height H/d (dimensionless, default None: 0.3 unless ``wave_height`` is
+        given, > 0), an alternative to ``wave_height``.
     flat_length:
         Length of the flat bed from the paddle's rest position to the toe of the beach (m,
         default 9.7, > 0).
