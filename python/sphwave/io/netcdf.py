@@ -116,20 +116,49 @@ class Recorder:
         for v in self.variables:
             self._rows[v.name].append(np.asarray(values[v.name], dtype=float))
         if self._nc is not None:
-            self._nc["time"][i] = float(t)
-            for v in self.variables:
-                self._nc[v.name][i, ...] = self._rows[v.name][-1]
-            self._nc.sync()
-            self._last_sync = _time.monotonic()
+            try:
+                self._write(i)
+            except OSError as err:
+                self._stop_writing(err, f"the sample at t = {t:g} s", self._times[:-1])
+
+    def _write(self, i: int) -> None:
+        """Write sample ``i`` (in memory already) to the file and sync it."""
+        assert self._nc is not None
+        self._nc["time"][i] = self._times[i]
+        for v in self.variables:
+            self._nc[v.name][i, ...] = self._rows[v.name][i]
+        self._nc.sync()
+        self._last_sync = _time.monotonic()
+
+    def _stop_writing(self, err: OSError, what: str, written: list[float]) -> None:
+        """After a failed write (a full disk, a lost mount): close the file, which keeps the
+        samples at the times ``written`` (s), synced before, mark it failed if the disk still
+        lets us, and raise an OSError (same errno) saying what was lost and what it holds."""
+        nc, self._nc = self._nc, None
+        assert nc is not None
+        holds = f"samples up to t = {written[-1]:g} s" if written else "no sample"
+        message = (
+            f"writing {self.path} failed at {what} ({err.strerror or err}); the run is stopped "
+            f"and the file holds its {holds}"
+        )
+        for action in (lambda: nc.setncatts({"status": f"failed: {message}"}), nc.close):
+            try:
+                action()
+            except (OSError, RuntimeError):  # the disk is still full: the last sync stands
+                pass
+        raise OSError(err.errno, message) from err
 
     def set_attrs(self, attrs: Mapping[str, Any], *, sync: bool = False) -> None:
         """Update global attributes (run statistics) in memory and in the file."""
         self.attrs.update(attrs)
         if self._nc is not None:
-            self._nc.setncatts(_nc_attrs(dict(attrs)))
-            if sync or _time.monotonic() - self._last_sync > SYNC_SECONDS:
-                self._nc.sync()
-                self._last_sync = _time.monotonic()
+            try:
+                self._nc.setncatts(_nc_attrs(dict(attrs)))
+                if sync or _time.monotonic() - self._last_sync > SYNC_SECONDS:
+                    self._nc.sync()
+                    self._last_sync = _time.monotonic()
+            except OSError as err:
+                self._stop_writing(err, "the run's statistics", self._times)
 
     def close(self) -> None:
         """Flush and close the file (idempotent)."""

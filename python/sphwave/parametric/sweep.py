@@ -13,6 +13,7 @@ import xarray as xr
 
 from ..analysis.summary import summarize
 from ..cases.presets import resolve_case
+from ..io.lock import locked_directory
 from ..options import SolverOptions
 from ..run.progress import tqdm_bar
 from .combine import combine, write_sweep
@@ -90,6 +91,13 @@ def sweep(
     again; the hash is written last, once the run is complete. So an interrupted sweep resumes
     by calling it again with the same arguments.
 
+    Locking
+    -------
+    The sweep holds a lock on ``output_dir`` (:mod:`sphwave.io.lock`) from its first case to
+    its combined files: a second sweep into the same directory meanwhile is refused at once
+    with BlockingIOError (an OSError). The operating system releases the lock when the sweep's
+    process ends, however it ends, so a killed sweep is resumed by running it again.
+
     Failures
     --------
     A case whose parameters are invalid or whose run fails (e.g. ``SimulationError`` on a
@@ -104,23 +112,24 @@ def sweep(
     grid = make_grid(base_case, checked)
     out = Path(output_dir)
     out.mkdir(parents=True, exist_ok=True)
-    bar = CaseBar(len(grid), progress)
-    try:
-        if client is None and scheduler is None:
-            outcomes = run_local(grid, out, bar)
-        elif client is not None:
-            outcomes = run_dask(grid, out, client, bar)
-        else:
-            from distributed import Client
+    with locked_directory(out, "sweep"):
+        bar = CaseBar(len(grid), progress)
+        try:
+            if client is None and scheduler is None:
+                outcomes = run_local(grid, out, bar)
+            elif client is not None:
+                outcomes = run_dask(grid, out, client, bar)
+            else:
+                from distributed import Client
 
-            with Client(scheduler) as own:
-                outcomes = run_dask(grid, out, own, bar)
-    finally:
-        bar.close()
-    ds = combine(grid, outcomes, out, checked)
-    write_sweep(ds, out / SWEEP_FILE)
-    if "eta" in ds and "runup" in ds:
-        write_sweep(summarize(ds), out / SUMMARY_FILE)
+                with Client(scheduler) as own:
+                    outcomes = run_dask(grid, out, own, bar)
+        finally:
+            bar.close()
+        ds = combine(grid, outcomes, out, checked)
+        write_sweep(ds, out / SWEEP_FILE)
+        if "eta" in ds and "runup" in ds:
+            write_sweep(summarize(ds), out / SUMMARY_FILE)
     return ds
 
 

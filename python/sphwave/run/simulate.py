@@ -134,7 +134,8 @@ def simulate(
         (a ValueError) for a checkpoint of another version or case, or a corrupt one.
     OSError
         An output file that exists (FileExistsError, unless ``overwrite``) or a directory that
-        cannot be written, before any computation.
+        cannot be written, before any computation; or a write that fails during the run (a
+        full disk, ENOSPC): the run stops at once, the file holds every sample before it.
     KeyboardInterrupt
         On Ctrl-C, after the file is closed; the file holds every sample taken.
     sphwave._core.SimulationError
@@ -268,6 +269,9 @@ def _run(
         status = "complete"
     except KeyboardInterrupt:
         status = "interrupted"
+        raise
+    except OSError as err:  # the output file could not be written (a full disk): stop
+        status = f"failed: {err}"
         raise
     except core.SimulationError as err:
         status = f"failed: {err}"
