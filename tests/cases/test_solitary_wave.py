@@ -207,3 +207,9 @@ def test_same_inputs_give_bit_identical_output() -> None:
     two = sphwave.simulate(case, progress=False, threads=2)
     for name in ("eta", "energy_kinetic", "energy_potential", "fluid_volume"):
         assert np.array_equal(one[name].values, two[name].values, equal_nan=True), name
+
+
+def test_gauges_that_are_not_a_sequence_are_refused_naming_them():
+    """Found by benches/fuzz.py: a number for gauges raised a TypeError naming nothing."""
+    with pytest.raises(ValueError, match=r"gauges must be a sequence of x positions in m, got 0.0"):
+        sphwave.SolitaryWave(gauges=0.0)

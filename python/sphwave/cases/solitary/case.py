@@ -148,6 +148,8 @@ class SolitaryWave(SolverOptions):
         if self.gauges is None:
             n = int(math.floor(self.travel / 2.0 + 1e-9))
             return tuple(self.x0 + 2.0 * d * (i + 1) for i in range(n))
+        if isinstance(self.gauges, (str, bytes)) or not isinstance(self.gauges, Sequence):
+            raise ValueError(f"gauges must be a sequence of x positions in m, got {self.gauges!r}")
         out = []
         for i, g in enumerate(self.gauges):
             out.append(
