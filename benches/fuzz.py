@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import signal
 import sys
 import tempfile
@@ -31,11 +30,9 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT / "tests"), str(ROOT / "tests" / "core"), str(ROOT / "tests" / "cases")]
 
 import hypothesis  # noqa: E402
-import numpy as np  # noqa: E402
 from hypothesis import HealthCheck, given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
-from test_binding import make, small_tank  # noqa: E402
-from test_engine_fuzz import ARRAYS, FLOATS, KWARGS, _hostile_arrays  # noqa: E402
+from test_engine_fuzz import ARRAYS, FLOATS, KWARGS, exercise_engine  # noqa: E402
 from test_hostile_input import (  # noqa: E402
     CASE_BASE,
     DAM_BASE,
@@ -43,18 +40,16 @@ from test_hostile_input import (  # noqa: E402
     TOML_VALUES,
     VALUES,
     assert_names_a_parameter,
+    run_tiny,
     toml_value,
 )
 
 import sphwave  # noqa: E402
-from sphwave import _core  # noqa: E402
 from sphwave.cases.casefile import load_case, parse_assignment  # noqa: E402
 from sphwave.cases.presets import FAMILIES, PRESETS, named_case, resolve_case  # noqa: E402
 from sphwave.options import parameter_names  # noqa: E402
 
 REFUSED = (ValueError, TypeError)
-ENGINE_REFUSED = (ValueError, TypeError, OverflowError, _core.SimulationError)
-MAX_RUN_PARTICLES = 3000
 SOLITARY_BASE = dict(H_over_d=0.3, depth=0.1, travel=2.0, duration=0.02, output_interval=0.01)
 POINTS = st.one_of(
     st.none(),
@@ -79,28 +74,6 @@ def _quiet(fn: Any, *args: Any, **kwargs: Any) -> Any:
         return fn(*args, **kwargs)
 
 
-def _particles(case: Any) -> float:
-    from sphwave.cases.tank.geometry import estimate_counts
-
-    if isinstance(case, sphwave.Case):
-        return estimate_counts(case)[0]
-    return case._estimate_counts()[0] if hasattr(case, "_estimate_counts") else math.inf
-
-
-def run_small(case: Any) -> None:
-    """Run an accepted case for at most 0.01 s of simulated time, if it is small."""
-    duration = min(case.duration, 0.01)
-    tiny = case.replace(
-        duration=duration,
-        output_interval=min(case.output_interval, duration),
-        checkpoint_interval=None,
-        snapshot_interval=None,
-        threads=case.threads if case.threads is None or case.threads <= 8 else 2,
-    )
-    ds = _quiet(sphwave.simulate, tiny, progress=False)
-    assert ds.attrs["status"] == "complete"
-
-
 OUTCOMES: dict[str, int] = {}
 """Counts of the examples' outcomes (refused, accepted, ran), printed per target."""
 
@@ -121,9 +94,7 @@ def build_and_run(
         _count("refused")
         return
     _count("accepted")
-    if _particles(case) <= MAX_RUN_PARTICLES:
-        run_small(case)
-        _count("ran")
+    run_tiny(case)  # runs it for 0.01 s if it is small
 
 
 def _keys(cls: Any) -> Any:
@@ -191,30 +162,7 @@ def target_toml(data: dict[str, Any], with_base: bool) -> None:
 
 @given(KWARGS, ARRAYS, st.lists(FLOATS, min_size=2, max_size=4))
 def target_engine(kwargs: dict[str, Any], arrays: dict[str, Any], points: list[float]) -> None:
-    args, base = small_tank()
-    args = _hostile_arrays(args, arrays)
-    if "group" in args:
-        base["group"] = args.pop("group")
-    try:
-        e = make(args, {**base, **kwargs})
-    except ENGINE_REFUSED:
-        _count("refused")
-        return
-    _count("accepted")
-    pts = np.array(points[: 2 * (len(points) // 2)], dtype=float).reshape(-1, 2)
-    for call in (
-        lambda: e.step(2),
-        lambda: e.advance(e.time + 1e-4),
-        e.check_health,
-        lambda: e.set_state(e.state()),
-        lambda: e.interpolate(pts),
-        lambda: e.free_surface(pts[:, 0], pts[:, 1], 0.2),
-        lambda: e.motion_at(0, points[0]),
-    ):
-        try:
-            call()
-        except ENGINE_REFUSED:
-            pass
+    _count("accepted" if exercise_engine(kwargs, arrays, points) else "refused")
 
 
 TARGETS = {

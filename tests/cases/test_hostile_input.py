@@ -76,6 +76,9 @@ def run_tiny(case) -> None:
     if isinstance(case, sphwave.DamBreak) and case.width * case.height / case.dp**2 > 2000:
         event("accepted, too large to run here")
         return
+    if isinstance(case, sphwave.SolitaryWave) and case._estimate_counts()[0] > MAX_RUN_PARTICLES:
+        event("accepted, too large to run here")
+        return
     duration = min(case.duration, 0.01)
     tiny = case.replace(
         duration=duration,

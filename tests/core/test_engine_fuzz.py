@@ -86,6 +86,12 @@ def _hostile_arrays(args, changes):
 @settings(max_examples=150, deadline=None)
 @given(KWARGS, ARRAYS, st.lists(FLOATS, min_size=2, max_size=4))
 def test_fuzzed_engine_input_never_panics(kwargs, arrays, points):
+    exercise_engine(kwargs, arrays, points)
+
+
+def exercise_engine(kwargs, arrays, points) -> bool:
+    """Build an engine from hostile arguments and call each of its methods; every failure must
+    be one of ALLOWED. Whether the engine was accepted (also for benches/fuzz.py)."""
     args, base = small_tank()
     args = _hostile_arrays(args, arrays)
     if "group" in args:
@@ -93,7 +99,7 @@ def test_fuzzed_engine_input_never_panics(kwargs, arrays, points):
     try:
         e = make(args, {**base, **kwargs})
     except ALLOWED:
-        return
+        return False
     pts = np.array(points[: 2 * (len(points) // 2)], dtype=float).reshape(-1, 2)
     for call in (
         lambda: e.step(2),
@@ -108,6 +114,7 @@ def test_fuzzed_engine_input_never_panics(kwargs, arrays, points):
             call()
         except ALLOWED:
             pass
+    return True
 
 
 def test_a_panic_in_the_core_becomes_internal_error(fake_core, tmp_path, monkeypatch):

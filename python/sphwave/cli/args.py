@@ -7,6 +7,7 @@ import contextlib
 import logging
 import warnings
 from collections.abc import Iterator
+from typing import Any
 
 
 def add_progress_flags(parser: argparse.ArgumentParser, always: str) -> None:
@@ -69,3 +70,18 @@ def logged_warnings() -> Iterator[None]:
             texts = dict.fromkeys(f"{w.category.__name__}: {w.message}" for w in caught)
     for text in texts:
         logging.getLogger("sphwave.cli").warning("%s", text)
+
+
+def add_command(
+    sub: Any, common: argparse.ArgumentParser, name: str, help: str, description: str, epilog: str
+) -> argparse.ArgumentParser:
+    """The sub-parser of command ``name``, with the shared ``-v``/``-q`` (``common``), its
+    one-line ``help``, its ``description`` and an ``epilog`` printed as written."""
+    return sub.add_parser(  # type: ignore[no-any-return]
+        name,
+        parents=[common],
+        help=help,
+        description=description,
+        epilog=epilog,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )

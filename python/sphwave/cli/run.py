@@ -18,7 +18,7 @@ from ..cases.tank.probe import tank_summary
 from ..options import SolverOptions, parameter_docs, parameter_names
 from ..run.restart import run_files
 from ..run.simulate import estimate, simulate
-from .args import add_progress_flags, logged_warnings
+from .args import add_command, add_progress_flags, logged_warnings
 
 
 def parameters_help() -> str:
@@ -70,16 +70,12 @@ CASE_HELP = (
 
 def add_parser(sub: Any, common: argparse.ArgumentParser) -> None:
     """Add the ``run`` command to the ``sphwave`` sub-parsers ``sub``."""
-    run = sub.add_parser(
-        "run",
-        parents=[common],
-        help="run a case and print a summary",
-        description="Run one case, writing its NetCDF file as it goes, and print a summary. "
-        "Before the run it prints the particles, the steps and the estimated wall time, "
-        "measured by a short calibration of the engine on this machine.",
-        epilog=parameters_help(),
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+    what = (
+        "Run one case, writing its NetCDF file as it goes, and print a summary. Before the run "
+        "it prints the particles, the steps and the estimated wall time, measured by a short "
+        "calibration of the engine on this machine."
     )
+    run = add_command(sub, common, "run", "run a case and print a summary", what, parameters_help())
     run.add_argument(
         "case",
         nargs="?",

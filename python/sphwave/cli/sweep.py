@@ -16,7 +16,7 @@ from ..analysis.table import format_summary
 from ..cases.casefile import parse_assignment
 from ..cases.presets import named_case, resolve_case
 from ..parametric.sweep import SWEEP_FILE, sweep
-from .args import add_progress_flags, logged_warnings
+from .args import add_command, add_progress_flags, logged_warnings
 
 EPILOG = """\
 axis values of --set KEY=VALUES:
@@ -32,16 +32,13 @@ at the same path to every Dask worker.
 
 def add_parser(sub: Any, common: argparse.ArgumentParser) -> None:
     """Add the ``sweep`` subcommand to the ``sphwave`` subparsers ``sub``."""
-    p = sub.add_parser(
-        "sweep",
-        parents=[common],
-        help="run a parametric study (the product of the --set axes) and summarize it",
-        description="Run every combination of the --set axes over a base case, each case into "
-        "its own NetCDF file in the output directory, combined into OUTPUT_DIR/sweep.nc; "
-        "print the summary table.",
-        epilog=EPILOG,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+    what = (
+        "Run every combination of the --set axes over a base case, each case into its own "
+        "NetCDF file in the output directory, combined into OUTPUT_DIR/sweep.nc; print the "
+        "summary table."
     )
+    summary = "run a parametric study (the product of the --set axes) and summarize it"
+    p = add_command(sub, common, "sweep", summary, what, EPILOG)
     p.add_argument(
         "--set",
         dest="axes",
