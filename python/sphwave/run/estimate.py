@@ -5,8 +5,9 @@ settings takes steps for :data:`CALIBRATION_SECONDS` of wall time (at least
 :data:`MIN_STEPS` steps, at most :data:`MAX_STEPS`) and is then dropped, so the run itself is
 untouched. The steps of the run are its duration over the mean time step of those steps (the
 CFL step at rest; a wave's velocities shorten it a little, so the estimate is a lower bound of
-the steps, within about 10 % for the tank's cases), and the wall time is those steps at the
-measured wall time per step (the output samples' measurements are not counted).
+the steps: 34,294 for the default tank, which takes 35,459, 3 % more), and the wall time is
+those steps at the measured wall time per step (the output samples' measurements are not
+counted, and the machine's load at the calibration is taken as it will stay).
 """
 
 from __future__ import annotations
