@@ -35,6 +35,12 @@ def default(name: str) -> Any:
     return _spec(name)["default"]
 
 
+def setting_range(name: str) -> tuple[float, float]:
+    """(min, max) of the numeric setting ``name`` (infinite where unbounded)."""
+    lo, hi, _, _ = _bounds(_spec(name))
+    return lo, hi
+
+
 def interval_text(name: str) -> str:
     """The allowed range of the setting ``name`` as messages and docstrings write it:
     "[0, 1]", "(0, inf)"; "one of cubic, wendland" for a name."""

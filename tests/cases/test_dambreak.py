@@ -134,3 +134,11 @@ def test_dambreak_dataset(run):
     assert run.attrs["case_type"] == "DamBreak" and run.attrs["n_lost"] == 0
     assert run["x_front"].attrs["units"] == "m" and run["h_wall"].attrs["units"] == "m"
     assert run.attrs["c0"] == pytest.approx(20 * np.sqrt(G * 2 * A))
+
+
+@pytest.mark.parametrize("c0", [1.0, 1e14, 1.3e154])
+def test_sound_speed_out_of_the_range_of_coef_sound_is_refused(c0):
+    """Found by benches/fuzz.py: c0 = 1e14 m/s took hours of tiny steps, 1e84 gave NaN steps
+    and 1e154 overflowed; c0 is now bounded as coef_sound is, [2, 100] sqrt(g height)."""
+    with pytest.raises(ValueError, match=r"c0 must be in \[2, 100\] sqrt\(g height\)"):
+        sphwave.DamBreak(c0=c0)

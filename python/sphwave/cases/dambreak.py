@@ -12,7 +12,7 @@ import numpy as np
 
 from ..io.netcdf import Static, Variable
 from ..measure.body import main_body
-from ..options import SolverOptions, check_positive, optional_field, replace_checked
+from ..options import SolverOptions, check_positive, optional_field, replace_checked, setting_range
 from ..physics.constants import RHO0
 from ..physics.solitary import long_wave_speed
 from .casefile import case_type
@@ -57,7 +57,8 @@ class DamBreak(SolverOptions):
         Interval between checkpoints (s, keyword-only, default None: none), a whole multiple
         of ``output_interval`` (see :class:`~sphwave.Case` and :mod:`sphwave.run.restart`).
     c0:
-        Numerical sound speed (m/s, default None: coef_sound * sqrt(g height)).
+        Numerical sound speed (m/s, default None: coef_sound * sqrt(g height); in [2, 100]
+        sqrt(g height), the range of coef_sound).
     coef_sound:
         As in :class:`SolverOptions` (dimensionless), default 20 here (DualSPHysics'): the
         surge front runs at about 2 sqrt(g height), so c0 = 20 sqrt(g height) keeps it near 10x
@@ -117,10 +118,14 @@ class DamBreak(SolverOptions):
         if self.c0 is not None:
             set_("c0", check_positive("c0", self.c0))
             slowest = 2.0 * long_wave_speed(self.height)
-            if self.c0 < slowest:
+            fastest = setting_range("coef_sound")[1] * long_wave_speed(self.height)
+            if not slowest <= self.c0 <= fastest:
+                most = fastest / long_wave_speed(self.height)
                 raise ValueError(
-                    f"c0 must be at least 2 sqrt(g height) = {slowest:.3g} m/s (the hydrostatic "
-                    f"density would leave the health check's band), got {self.c0!r}"
+                    f"c0 must be in [2, {most:g}] sqrt(g height) = [{slowest:.3g}, "
+                    f"{fastest:.3g}] m/s, the range of coef_sound (below, the hydrostatic density "
+                    "would leave the health check's band; above, the time step cfl h / c0 and the "
+                    f"run's cost have no bound), got {self.c0!r}"
                 )
         length, top = self.tank_length, self.tank_height
         set_(
