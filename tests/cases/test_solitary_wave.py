@@ -213,3 +213,9 @@ def test_gauges_that_are_not_a_sequence_are_refused_naming_them():
     """Found by benches/fuzz.py: a number for gauges raised a TypeError naming nothing."""
     with pytest.raises(ValueError, match=r"gauges must be a sequence of x positions in m, got 0.0"):
         sphwave.SolitaryWave(gauges=0.0)
+
+
+def test_a_vanishing_wave_is_refused():
+    """Found by benches/fuzz.py: H/d = 5e-324 divided by a zero alpha (ZeroDivisionError)."""
+    with pytest.raises(ValueError, match=r"H_over_d must be in \[0.001, 0.6\], got 5e-324"):
+        sphwave.SolitaryWave(H_over_d=5e-324)

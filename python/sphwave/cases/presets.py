@@ -50,7 +50,7 @@ FAMILIES: dict[str, tuple[str, Callable[[float], SolverOptions]]] = {
         Case.paper_breaking,
     ),
     "solitary": (
-        "a solitary wave of any H/d X in (0, 0.6] in a flat tank, as SolitaryWave(H_over_d=X)",
+        "a solitary wave of any H/d X in [0.001, 0.6] in a flat tank, as SolitaryWave(H_over_d=X)",
         lambda ratio: SolitaryWave(H_over_d=ratio),
     ),
 }

@@ -36,6 +36,10 @@ from ..probes import check_probes
 MIN_PARTICLES_PER_DEPTH = 10
 """Fewest particles across the still-water depth (d/dp)."""
 
+MIN_H_OVER_D = 0.001
+"""Smallest H/d accepted: the wave's length 1/alpha grows as (H/d)^(-1/2) (36 d at 0.001, so a
+tank of 360 d and more); far below, 1/alpha overflows (benches/fuzz.py found H/d = 5e-324)."""
+
 MAX_H_OVER_D = 0.6
 """Largest H/d accepted: the third-order series' surface pressure, O(eps^4), is 0.18 rho0 g H
 at H/d = 0.5 and grows fast beyond (Fenton 1972 carries the series to ninth order for that)."""
@@ -60,7 +64,7 @@ class SolitaryWave(SolverOptions):
     Parameters (all keyword-only; the solver's are documented in :class:`SolverOptions`)
     -----------------------------------------------------------------------------------
     H_over_d:
-        Wave height over depth H/d (dimensionless, default 0.3, in (0, 0.6]).
+        Wave height over depth H/d (dimensionless, default 0.3, in [0.001, 0.6]).
     depth:
         Still-water depth d (m, default 0.3, > 0).
     dp:
@@ -102,7 +106,8 @@ class SolitaryWave(SolverOptions):
 
     def __post_init__(self) -> None:
         set_ = self._set
-        set_("H_over_d", check_range("H_over_d", self.H_over_d, 0.0, MAX_H_OVER_D, lo_open=True))
+        ratio = check_range("H_over_d", self.H_over_d, MIN_H_OVER_D, MAX_H_OVER_D, lo_open=False)
+        set_("H_over_d", ratio)
         set_("depth", check_positive("depth", self.depth))
         set_("travel", check_range("travel", self.travel, 2.0, 1000.0, lo_open=False))
         set_("dp", self.depth / MIN_PARTICLES_PER_DEPTH if self.dp is None else self.dp)
