@@ -11,7 +11,13 @@ from typing import Any
 
 import numpy as np
 
-from ...options import SolverOptions, check_positive, check_range, replace_checked
+from ...options import (
+    SolverOptions,
+    check_positive,
+    check_range,
+    optional_field,
+    replace_checked,
+)
 from ...physics.constants import RHO0
 from ...physics.solitary import (
     celerity_grimshaw,
@@ -25,9 +31,14 @@ from ..casefile import case_type
 from ..limits import check_intervals, check_samples, check_size
 from ..particles import FIXED, FLUID, Particles, combine, drop_fluid_near_boundary, tait_density
 from ..particles import half_lattice as lattice
+from ..probes import check_probes
 
 MIN_PARTICLES_PER_DEPTH = 10
 """Fewest particles across the still-water depth (d/dp)."""
+
+MIN_H_OVER_D = 0.001
+"""Smallest H/d accepted: the wave's length 1/alpha grows as (H/d)^(-1/2) (36 d at 0.001, so a
+tank of 360 d and more); far below, 1/alpha overflows (benches/fuzz.py found H/d = 5e-324)."""
 
 MAX_H_OVER_D = 0.6
 """Largest H/d accepted: the third-order series' surface pressure, O(eps^4), is 0.18 rho0 g H
@@ -53,7 +64,7 @@ class SolitaryWave(SolverOptions):
     Parameters (all keyword-only; the solver's are documented in :class:`SolverOptions`)
     -----------------------------------------------------------------------------------
     H_over_d:
-        Wave height over depth H/d (dimensionless, default 0.3, in (0, 0.6]).
+        Wave height over depth H/d (dimensionless, default 0.3, in [0.001, 0.6]).
     depth:
         Still-water depth d (m, default 0.3, > 0).
     dp:
@@ -75,6 +86,10 @@ class SolitaryWave(SolverOptions):
         Interval between samples (s, default 0.02, > 0, at most ``duration``).
     snapshot_interval, checkpoint_interval:
         As in :class:`~sphwave.Case` (s, default None: none).
+    probes:
+        Points (x, z) (m, default None: none) where velocity u, w (m/s) and pressure p (Pa)
+        are recorded (see :class:`~sphwave.Case`), each inside the tank:
+        0 < x < tank_length, 0 < z <= 2 depth + H.
     """
 
     H_over_d: float = 0.3
@@ -87,10 +102,12 @@ class SolitaryWave(SolverOptions):
     output_interval: float = 0.02
     snapshot_interval: float | None = field(default=None)
     checkpoint_interval: float | None = field(default=None)
+    probes: Sequence[tuple[float, float]] | None = optional_field()
 
     def __post_init__(self) -> None:
         set_ = self._set
-        set_("H_over_d", check_range("H_over_d", self.H_over_d, 0.0, MAX_H_OVER_D, lo_open=True))
+        ratio = check_range("H_over_d", self.H_over_d, MIN_H_OVER_D, MAX_H_OVER_D, lo_open=False)
+        set_("H_over_d", ratio)
         set_("depth", check_positive("depth", self.depth))
         set_("travel", check_range("travel", self.travel, 2.0, 1000.0, lo_open=False))
         set_("dp", self.depth / MIN_PARTICLES_PER_DEPTH if self.dp is None else self.dp)
@@ -115,6 +132,16 @@ class SolitaryWave(SolverOptions):
                 f"{self.output_interval!r}"
             )
         set_("gauges", self._checked_gauges())
+        length, top = self.tank_length, 2.0 * self.depth + self.wave_height
+        set_(
+            "probes",
+            check_probes(
+                self.probes,
+                lambda x, z: 0.0 < x < length and 0.0 < z <= top,
+                f"the tank: 0 < x < tank_length = {length:g} m and 0 < z <= 2 depth + H = "
+                f"{top:g} m",
+            ),
+        )
         check_intervals(self)
         self._check_solver()
         check_samples(self.duration, self.output_interval)
@@ -126,6 +153,8 @@ class SolitaryWave(SolverOptions):
         if self.gauges is None:
             n = int(math.floor(self.travel / 2.0 + 1e-9))
             return tuple(self.x0 + 2.0 * d * (i + 1) for i in range(n))
+        if isinstance(self.gauges, (str, bytes)) or not isinstance(self.gauges, Sequence):
+            raise ValueError(f"gauges must be a sequence of x positions in m, got {self.gauges!r}")
         out = []
         for i, g in enumerate(self.gauges):
             out.append(
