@@ -18,7 +18,13 @@ from .cases.casefile import load_case
 from .cases.dambreak import DamBreak
 from .cases.solitary.case import SolitaryWave
 from .cases.tank.case import Case
-from .errors import BreakingWaveWarning, CheckpointError, InternalError, SimulationError
+from .errors import (
+    BreakingWaveWarning,
+    CheckpointError,
+    InternalError,
+    MissingExtraError,
+    SimulationError,
+)
 from .io.netcdf import open_dataset
 from .io.snapshots import read_snapshots
 from .options import SolverOptions
@@ -31,6 +37,7 @@ __all__ = [
     "CheckpointError",
     "DamBreak",
     "InternalError",
+    "MissingExtraError",
     "SimulationError",
     "SolitaryWave",
     "SolverOptions",

@@ -60,8 +60,12 @@ def default_time(ds: Any) -> float | None:
 
 def run(args: argparse.Namespace) -> int:
     """Write the figures; 0 on success, 1 with a message on bad input."""
-    from .. import plot  # matplotlib, imported only for this command
-    from ..plot.animation import animate
+    try:  # matplotlib (the plot extra), imported only for this command
+        from .. import plot
+        from ..plot.animation import animate
+    except ImportError as err:  # sphwave.MissingExtraError: names the extra to install
+        print(f"sphwave: error: {err}", file=sys.stderr)
+        return 1
 
     src = Path(args.run)
     out = Path(args.output)

@@ -13,6 +13,7 @@ import xarray as xr
 
 from ..analysis.summary import summarize
 from ..cases.presets import resolve_case
+from ..errors import require
 from ..options import SolverOptions
 from ..run.progress import tqdm_bar
 from .combine import combine, write_sweep
@@ -111,9 +112,9 @@ def sweep(
         elif client is not None:
             outcomes = run_dask(grid, out, client, bar)
         else:
-            from distributed import Client
+            distributed = require("distributed", "a sweep on a Dask cluster (scheduler=)", "dask")
 
-            with Client(scheduler) as own:
+            with distributed.Client(scheduler) as own:
                 outcomes = run_dask(grid, out, own, bar)
     finally:
         bar.close()

@@ -10,7 +10,11 @@ notebook shows it as the last expression of a cell.
 >>> fig = sphwave.plot.gauges(sphwave.open_dataset("run.nc"))  # doctest: +SKIP
 """
 
-from .figures import (
+from ..errors import require
+
+require("matplotlib", "sphwave.plot (figures and animations)", "plot")
+
+from .figures import (  # noqa: E402 - after the check that matplotlib is there
     COLORS,
     FIELDS,
     KIND_NAMES,

@@ -88,7 +88,11 @@ def animate(
         raise ValueError(f"animation file must end in one of {FORMATS}, got {out.name!r}")
     if out.suffix.lower() == ".mp4" and not ffmpeg_available():
         gif = out.with_suffix(".gif")
-        warnings.warn(f"ffmpeg not found: writing {gif.name} instead of {out.name}", stacklevel=2)
+        warnings.warn(
+            f"ffmpeg not found: writing {gif.name} instead of {out.name} (for MP4: pip install "
+            "'sphwave[video]', or put an ffmpeg on the PATH)",
+            stacklevel=2,
+        )
         out = gif
     snaps = snapshots.isel(time=slice(None, None, every))
     vmin, vmax = color_range(snaps, color)

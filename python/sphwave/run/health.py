@@ -10,7 +10,7 @@ import contextlib
 from collections.abc import Iterator, Mapping
 from typing import Any
 
-from ..errors import InternalError
+from ..errors import REPORT, InternalError
 from ..options import default
 
 
@@ -43,6 +43,6 @@ def no_panics() -> Iterator[None]:
     except BaseException as err:
         if is_panic(err):
             raise InternalError(
-                f"internal error in sphwave's core (a Rust panic; please report it): {err}"
+                f"internal error in sphwave's core (a Rust panic): {err}; {REPORT}"
             ) from err
         raise
