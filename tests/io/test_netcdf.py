@@ -28,7 +28,7 @@ def test_round_trip_keeps_values_and_cf_attributes(fake_core, tmp_path):
     for name in ("eta", "runup", "paddle_x", "paddle_u", "gauge_x"):
         np.testing.assert_array_equal(back[name].values, ds[name].values)
         assert back[name].attrs == ds[name].attrs
-    assert list(back["gauge_name"].values) == ["gauge_0", "gauge_1"]
+    assert list(back["gauge_name"].values) == ["gauge_1", "gauge_2"]  # counted from 1
     assert back["gauge_name"].attrs["cf_role"] == "timeseries_id"
     assert back["gauge_x"].attrs["units"] == "m"
     eta = back["eta"].attrs
@@ -39,7 +39,7 @@ def test_round_trip_keeps_values_and_cf_attributes(fake_core, tmp_path):
     for v in ("runup", "paddle_x", "paddle_u"):
         assert back[v].attrs["long_name"] and back[v].attrs["units"]
     a = back.attrs
-    assert a["Conventions"] == "CF-1.8" and a["featureType"] == "timeSeries"
+    assert a["Conventions"] == "CF-1.8" and "featureType" not in a  # see sphwave.io.netcdf
     for key in (
         "depth",
         "wave_height",
@@ -93,11 +93,6 @@ def _cf_report(path):
     return msgs
 
 
-# Tank-wide series (run-up, paddle, lost count) have no station: the checker calls them
-# "points". That is the only remark it may make.
-POINT = "is not a timeseries, it is detected as a point"
-
-
 @pytest.mark.parametrize("case", [Case(**TINY), DamBreak(dp=0.1, duration=0.05)])
 def test_cf_checker_passes(core, tmp_path, case):
     """The file of a real tiny run (the compiled core, not the fake: every variable and
@@ -106,8 +101,7 @@ def test_cf_checker_passes(core, tmp_path, case):
     ds = sphwave.simulate(case, output=path, progress=False)
     assert ds.attrs["status"] == "complete" and ds.attrs["steps"] > 0
     msgs = _cf_report(path)
-    assert msgs["high"] == []
-    assert [m for m in msgs["medium"] if POINT not in m] == []
+    assert msgs == {"high": [], "medium": []}  # no error, no warning
 
 
 def test_failed_run_leaves_valid_file_with_samples_so_far(fake_core, tmp_path):
@@ -159,7 +153,22 @@ def test_output_times_end_at_duration():
 
     assert output_times(1.0, 0.25) == [0.0, 0.25, 0.5, 0.75, 1.0]
     assert output_times(1.0, 0.3)[-1] == 1.0 and len(output_times(1.0, 0.3)) == 5
-    assert output_times(0.3, 0.1) == pytest.approx([0.0, 0.1, 0.2, 0.3])
+    assert output_times(0.3, 0.1) == [0.0, 0.1, 0.2, 0.3]  # exact: not 0.30000000000000004
+
+
+def test_sample_times_are_the_decimal_multiples_of_the_interval(fake_core, tmp_path):
+    """3 * 0.05 in float arithmetic is 0.15000000000000002: the times are k * interval
+    rounded once from decimal, so a user selects a sample by the time they type."""
+    from sphwave.run.simulate import output_times
+
+    times = output_times(10.0, 0.05)
+    assert times == [round(k * 0.05, 12) for k in range(201)]
+    path = tmp_path / "run.nc"
+    sphwave.simulate(output=path, progress=False, **TINY)
+    back = sphwave.open_dataset(path)
+    assert back.sel(time=0.15)["time"].item() == 0.15
+    assert list(back["time"].values) == [0.0, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3]
+    assert back["n_lost"].dtype.kind == "i"  # a count, stored as an integer
 
 
 def test_killed_run_leaves_a_readable_file(core, tmp_path):

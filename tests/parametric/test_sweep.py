@@ -77,7 +77,7 @@ def test_dask_cluster_gives_the_local_results_bit_for_bit(core, base, tmp_path):
         )
     assert list(again["reused"].values) == [1, 1, 1]
     assert list(remote["status"].values) == ["complete"] * 3
-    assert remote["eta"].dims == ("H_over_d", "time", "gauge")
+    assert remote["eta"].dims == ("H_over_d", "gauge", "time")
     for name in RESULTS:
         np.testing.assert_array_equal(remote[name].values, local[name].values)
         assert remote[name].values.tobytes() == local[name].values.tobytes()
@@ -215,7 +215,7 @@ def test_two_axes_give_two_dimensions_and_per_case_parameters(core, base, tmp_pa
     ds = sphwave.sweep(
         base, output_dir=tmp_path, H_over_d=[0.2, 0.4], slope=["1:1", "1:2"], progress=False
     )
-    assert ds["eta"].dims == ("H_over_d", "slope", "time", "gauge")
+    assert ds["eta"].dims == ("H_over_d", "slope", "gauge", "time")
     assert list(ds["slope"].values) == ["1:1", "1:2"]
     np.testing.assert_allclose(ds["wave_height"].values, [[0.02, 0.02], [0.04, 0.04]])
     assert ds.attrs["depth"] == 0.1 and ds.attrs["sweep_axes"] == "H_over_d slope"

@@ -18,6 +18,7 @@ without any of them (files from before the detection existed), ``broke`` is NaN:
 
 from __future__ import annotations
 
+import datetime as _dt
 import math
 import os
 from typing import Any
@@ -25,6 +26,7 @@ from typing import Any
 import numpy as np
 import xarray as xr
 
+from .._version import __version__
 from ..cases.tank.case import parse_slope
 from ..io.netcdf import open_dataset
 from ..measure.crest import CREST_THRESHOLD, celerity_fit, incident_crest
@@ -114,8 +116,13 @@ def summarize(ds: xr.Dataset | str | os.PathLike[str]) -> xr.Dataset:
         out = out.where(ok)
         out = out.assign_coords(gauge_x=ds["gauge_x"])
         out["status"] = ds["status"]
+    now = _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
     out.attrs = {
+        "Conventions": "CF-1.8",
         "title": "sphwave summary: wave height, celerity, run-up, breaking",
+        "history": f"{now} summarized by sphwave {__version__}",
+        "institution": "sphwave",
+        "source": f"sphwave {__version__} summary of 2D SPH simulations",
         "target_wave_height_source": "wave_height (or H_over_d x depth) of each case",
         "crest_threshold": CREST_THRESHOLD,
     }

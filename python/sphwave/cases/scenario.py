@@ -91,8 +91,9 @@ def make_scenario(
 
 
 def gauge_statics(xs: np.ndarray, x_long_name: str) -> list[Static]:
-    """The gauges' names and x positions (m), ``x_long_name`` describing the origin of x."""
-    names = np.array([f"gauge_{i}" for i in range(xs.size)], object)
+    """The gauges' names, counted from 1 as the case lists them ("gauge_1", ...), and their x
+    positions (m), ``x_long_name`` describing the origin of x."""
+    names = np.array([f"gauge_{i + 1}" for i in range(xs.size)], object)
     return [
         Static(
             "gauge_name",
@@ -136,7 +137,7 @@ def fluid_volume(engine: Any, fluid: np.ndarray, dp: float) -> float:
 def n_lost_variable() -> Variable:
     """The count of lost particles, a variable of every probe."""
     attrs = {"long_name": "number of particles that left the domain", "units": "1"}
-    return Variable("n_lost", ("time",), attrs)
+    return Variable("n_lost", ("time",), attrs, dtype="i4")
 
 
 class FluidInDomain:

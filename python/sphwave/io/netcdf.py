@@ -1,5 +1,9 @@
-"""CF-1.8 station time series (Appendix H.2), recorded in memory and, optionally, written to a
-NetCDF-4 file as the run goes, so that an interrupted or failed run leaves a valid file."""
+"""CF-1.8 time series, recorded in memory and, optionally, written to a NetCDF-4 file as the run
+goes, so that an interrupted or failed run leaves a valid file.
+
+The file has no ``featureType``: the gauges' records are station time series (Appendix H.2),
+but the tank-wide ones (run-up, paddle, lost count) belong to no station, and CF allows one
+feature type a file. compliance-checker's CF-1.8 suite reports no error and no warning."""
 
 from __future__ import annotations
 
@@ -31,11 +35,13 @@ SYNC_SECONDS = 2.0
 
 @dataclass
 class Variable:
-    """A recorded variable: ``dims`` start with "time"; ``attrs`` hold long_name, units..."""
+    """A recorded variable: ``dims`` start with "time"; ``attrs`` hold long_name, units...;
+    ``dtype`` is "f8" (NaN where unknown) or an integer type for counts (no fill value)."""
 
     name: str
     dims: tuple[str, ...]
     attrs: dict[str, Any]
+    dtype: str = "f8"
 
 
 @dataclass
@@ -95,7 +101,8 @@ class Recorder:
                 else:
                     var[...] = s.values
             for v in self.variables:
-                var = nc.createVariable(v.name, "f8", v.dims, fill_value=np.nan)
+                fill = np.nan if np.dtype(v.dtype).kind == "f" else None
+                var = nc.createVariable(v.name, v.dtype, v.dims, fill_value=fill)
                 var.setncatts(v.attrs)
                 aux = [s.name for s in self.statics if not s.dims or set(s.dims) & set(v.dims)]
                 if aux:
@@ -152,9 +159,9 @@ class Recorder:
         for v in self.variables:
             rows = self._rows[v.name]
             shape = (len(rows), *(shapes[d] for d in v.dims[1:]))
-            values = np.array(rows, dtype=float).reshape(shape)
+            values = np.array(rows, dtype=float).reshape(shape).astype(v.dtype)
             var = xr.Variable(v.dims, values, dict(v.attrs))
-            var.encoding["_FillValue"] = np.nan
+            var.encoding["_FillValue"] = np.nan if values.dtype.kind == "f" else None
             data_vars[v.name] = var
         coords: dict[str, xr.Variable] = {
             "time": xr.Variable(("time",), np.array(self._times, dtype=float), time_attrs()),

@@ -53,8 +53,19 @@ def combine(
     ds = _stack(runs, where, dims, shape)
     for name, values, attrs in _outcome_variables(grid, outcomes):
         ds[name] = xr.Variable(dims, np.asarray(values, dtype=values.dtype).reshape(shape), attrs)
-    ds = ds.assign_coords({k: (k, _axis_values(v)) for k, v in axes.items()})
     attrs = _split_attributes(ds, grid, runs, where, dims, shape, set(axes))
+    units = _parameter_units(attrs.get("parameter_units"))
+    ds = ds.assign_coords(
+        {
+            k: (k, _axis_values(v), {"long_name": f"sweep axis: the case parameter {k}"})
+            for k, v in axes.items()
+        }
+    )
+    for k in axes:
+        if units.get(k, "name") != "name":
+            ds[k].attrs["units"] = units[k]
+    if "time" in ds.dims:  # CF 2.4: other dimensions before time (the axes, then gauge)
+        ds = ds.transpose(..., "time")
     failures = [
         f"{label(sc.params)}: {outcomes[sc.name].error}"
         for sc in grid
@@ -71,6 +82,15 @@ def combine(
         "failures": failures,
     }
     return ds
+
+
+def _parameter_units(text: Any) -> dict[str, str]:
+    """The ``parameter_units`` attribute of a case file ("depth: m; H_over_d: 1; ...") as a
+    dict; empty if absent."""
+    if not isinstance(text, str):
+        return {}
+    pairs = (item.split(":", 1) for item in text.split(";") if ":" in item)
+    return {k.strip(): v.strip() for k, v in pairs}
 
 
 def _axis_values(values: list[Any]) -> np.ndarray:
@@ -99,7 +119,7 @@ def _stack(
         coords="different",
         compat="equals",
         join="outer",
-        combine_attrs="drop",
+        combine_attrs="override",  # each variable keeps its attributes (the first case's)
     )
     index = list(runs)
     data_vars: dict[str, xr.Variable] = {}
@@ -125,9 +145,12 @@ def _spread(
     rest_dims = var.dims[1:]
     values = var.values
     text = values.dtype.kind in "OUS"
-    full = np.full(
-        shape + values.shape[1:], "" if text else np.nan, dtype=object if text else float
-    )
+    if values.dtype.kind in "iu" and len(index) == len(where):  # counts of every case: kept
+        full = np.zeros(shape + values.shape[1:], dtype=values.dtype)
+    else:
+        full = np.full(
+            shape + values.shape[1:], "" if text else np.nan, dtype=object if text else float
+        )
     for j, i in enumerate(index):
         full[where[i]] = values[j]
     if text:
@@ -196,6 +219,9 @@ def _split_attributes(
         present = [v for v in values if v is not _MISSING]
         if all(_equal(present[0], v) for v in present[1:]):
             common[key] = present[0]
+        elif all(_is_int(v) for v in values):  # counts known for every case stay integers
+            arr = np.array([int(v) for v in values], dtype=np.int32)  # CF: no 64-bit int
+            ds[key] = xr.Variable(dims, arr.reshape(shape), {"long_name": key})
         elif all(_is_number(v) for v in present):
             arr = np.array([math.nan if v is _MISSING else float(v) for v in values])
             ds[key] = xr.Variable(dims, arr.reshape(shape), {"long_name": key})
@@ -207,6 +233,10 @@ def _split_attributes(
 
 def _is_number(v: Any) -> bool:
     return isinstance(v, (int, float, np.number)) and not isinstance(v, (bool, np.bool_))
+
+
+def _is_int(v: Any) -> bool:
+    return isinstance(v, (int, np.integer)) and not isinstance(v, (bool, np.bool_))
 
 
 def _equal(a: Any, b: Any) -> bool:
@@ -223,8 +253,10 @@ def write_sweep(ds: xr.Dataset, path: Path) -> None:
     ds = ds.copy()
     if "failures" in ds.attrs:
         ds.attrs["failures"] = list(ds.attrs["failures"]) or ""
-    for var in ds.variables.values():
-        if var.dtype.kind == "f":
+    for name, var in ds.variables.items():
+        if name in ds.coords:  # CF 2.5.1: no _FillValue on a coordinate
+            var.encoding["_FillValue"] = None
+        elif var.dtype.kind == "f":
             var.encoding["_FillValue"] = np.nan
     part = path.with_name(path.name + PART_SUFFIX)
     ds.to_netcdf(os.fspath(part), format="NETCDF4")

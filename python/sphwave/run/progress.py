@@ -45,7 +45,7 @@ class ProgressBar:
             bar_format="{l_bar}{bar}| {n:.3f}/{total:.3f} s [{elapsed}<{remaining}{postfix}]",
         )
         self._t0 = time.perf_counter()
-        self._shown = 0.0
+        self._total = duration
 
     def update(self, t: float, steps: int) -> None:
         """Advance the bar to simulated time ``t`` (s) after ``steps`` steps."""
@@ -53,8 +53,10 @@ class ProgressBar:
             return
         rate = steps / max(time.perf_counter() - self._t0, 1e-9)
         self._bar.set_postfix_str(f"{rate:.0f} steps/s", refresh=False)
-        self._bar.update(t - self._shown)
-        self._shown = t
+        # the position is set, not incremented: a sum of increments drifts past the total by
+        # rounding (tqdm's "clamping frac" warning); the engine may also land 1e-12 s past it
+        self._bar.n = min(t, self._total)
+        self._bar.refresh()
 
     def close(self) -> None:
         """Close the bar."""

@@ -5,6 +5,7 @@ from __future__ import annotations
 import logging
 import os
 import time
+from decimal import Decimal
 from pathlib import Path
 from types import SimpleNamespace
 from typing import Any
@@ -155,7 +156,6 @@ def simulate(
             engine.set_state(dict(ckpt.state))
     attrs = {
         "Conventions": "CF-1.8",
-        "featureType": "timeSeries",
         "title": scenario.title,
         "institution": "sphwave",
         "source": f"sphwave {__version__} 2D SPH simulation",
@@ -201,12 +201,33 @@ def _snapshot_writer(case: SolverOptions, output: Any) -> SnapshotWriter | None:
 
 
 def output_times(duration: float, interval: float) -> list[float]:
-    """0, interval, 2 interval, ... up to ``duration`` (s), ending exactly at ``duration``."""
-    n = int(duration / interval + 1e-9)
-    times = [i * interval for i in range(n + 1)]
+    """The sample times of a run (s): 0, interval, 2 interval, ... up to ``duration``, ending
+    exactly at ``duration``.
+
+    Each is k * interval computed in decimal from the interval as written (its shortest repr)
+    and rounded once to the nearest float: 3 * 0.05 is 0.15, the float a user types, not the
+    0.15000000000000002 of float arithmetic, so ``ds.sel(time=0.15)`` finds it. The engine
+    steps to :func:`step_targets`, within an ulp of these."""
+    step = Decimal(repr(float(interval)))
+    times = [float(k * step) for k in range(_n_intervals(duration, interval) + 1)]
     if duration - times[-1] > 1e-9 * duration:
         times.append(duration)
     return times
+
+
+def step_targets(duration: float, interval: float) -> list[float]:
+    """The times (s) the engine steps to, one per sample of :func:`output_times`: k * interval
+    in float arithmetic, then ``duration``. They differ from the sample times by at most an
+    ulp (1e-16 s); kept in float arithmetic so that results stay those of earlier versions,
+    bit for bit (stepping to the exact times changes the last digits of every result)."""
+    times = [k * interval for k in range(_n_intervals(duration, interval) + 1)]
+    if duration - times[-1] > 1e-9 * duration:
+        times.append(duration)
+    return times
+
+
+def _n_intervals(duration: float, interval: float) -> int:
+    return int(duration / interval + 1e-9)
 
 
 def _run(
@@ -238,13 +259,14 @@ def _run(
     status = "failed"
     try:
         times = output_times(scenario.duration, scenario.output_interval)
-        for i, t in enumerate(times):
+        targets = step_targets(scenario.duration, scenario.output_interval)
+        for i, (t, target) in enumerate(zip(times, targets, strict=True)):
             if i < restored:  # sampled before the checkpoint this run restarted from
                 continue
-            if t > engine.time:
-                engine.advance(t)
+            if target > engine.time:
+                engine.advance(target)
             check_health(engine)
-            recorder.append(engine.time, scenario.probe.sample(engine, engine.time))
+            recorder.append(t, scenario.probe.sample(engine, engine.time))
             if snapshots is not None:
                 snapshots.sample(engine)
             recorder.set_attrs(stats("running"))
