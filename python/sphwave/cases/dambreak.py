@@ -14,7 +14,7 @@ from ..measure.body import main_body
 from ..options import SolverOptions, check_positive, replace_checked
 from ..physics.constants import RHO0
 from ..physics.solitary import long_wave_speed
-from .casefile import case_type
+from .casefile import CaseFile, case_type
 from .limits import check_intervals, check_samples, check_size
 from .particles import FIXED, FLUID, Particles, combine, drop_fluid_near_boundary
 from .particles import half_lattice as lattice
@@ -26,7 +26,7 @@ MIN_PARTICLES_ACROSS = 10
 
 @case_type("dambreak")
 @dataclass(frozen=True)
-class DamBreak(SolverOptions):
+class DamBreak(SolverOptions, CaseFile):
     """A water column of ``width`` x ``height`` at the left wall of a closed tank, released at
     t = 0. x = 0 at the left wall, z = 0 on the bed (m).
 

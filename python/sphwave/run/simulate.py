@@ -16,6 +16,7 @@ from .._core import Engine, SimulationError
 from .._core import __build__ as _core_build
 from .._core import __version__ as _core_version
 from .._version import __version__
+from ..cases.casefile import CASE_ATTR, case_toml
 from ..cases.dambreak import DamBreak, dambreak_scenario
 from ..cases.presets import resolve_case
 from ..cases.scenario import Scenario
@@ -163,6 +164,7 @@ def simulate(
         "sphwave_version": __version__,
         "formulation": FORMULATION,
         "case_type": type(case).__name__,
+        CASE_ATTR: case_toml(case),  # the case travels with its results: Case.from_dataset(ds)
         **scenario.attrs,
         "n_fluid": particles.n_fluid,
         "n_boundary": particles.n_boundary,

@@ -21,7 +21,7 @@ from ...physics.solitary import (
     surface_grimshaw,
     velocity_grimshaw,
 )
-from ..casefile import case_type
+from ..casefile import CaseFile, case_type
 from ..limits import check_intervals, check_samples, check_size
 from ..particles import FIXED, FLUID, Particles, combine, drop_fluid_near_boundary, tait_density
 from ..particles import half_lattice as lattice
@@ -39,7 +39,7 @@ WING = 3.0
 
 @case_type("solitary")
 @dataclass(frozen=True, kw_only=True)
-class SolitaryWave(SolverOptions):
+class SolitaryWave(SolverOptions, CaseFile):
     """A solitary wave of Grimshaw's (1971) third order (Fenton 1972, J. Fluid Mech. 53, 257-271;
     :mod:`sphwave.physics.solitary`), crest at ``x0`` at t = 0, running towards +x in a flat
     tank closed by fixed walls at x = 0 and x = :attr:`tank_length`, no paddle.

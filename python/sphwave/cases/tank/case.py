@@ -23,7 +23,7 @@ from ...options import (
 from ...physics import beach, paddle
 from ...physics.beach import BREAKING_LIMIT
 from ...physics.solitary import long_wave_speed
-from ..casefile import case_type, load_case
+from ..casefile import CaseFile, case_type, load_case
 from ..limits import check_samples, check_size
 from .geometry import estimate_counts
 
@@ -54,7 +54,7 @@ def parse_slope(slope: float | str) -> float:
 
 @case_type("tank")
 @dataclass(frozen=True, kw_only=True)
-class Case(SolverOptions):
+class Case(SolverOptions, CaseFile):
     """A solitary wave made by a piston (Goring or Rayleigh law) in a 2D tank with a flat bed
     and a plane beach.
 
