@@ -93,7 +93,14 @@ def _cf_report(path):
     return msgs
 
 
-@pytest.mark.parametrize("case", [Case(**TINY), DamBreak(dp=0.1, duration=0.05)])
+@pytest.mark.parametrize(
+    "case",
+    [
+        Case(**TINY),
+        Case(**TINY, probes=[(1.0, 0.1), (1.5, 0.2)]),
+        DamBreak(dp=0.1, duration=0.05),
+    ],
+)
 def test_cf_checker_passes(core, tmp_path, case):
     """The file of a real tiny run (the compiled core, not the fake: every variable and
     attribute the real probes write) passes compliance-checker's CF-1.8 suite, offline."""
