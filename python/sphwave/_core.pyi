@@ -35,7 +35,8 @@ PARAMETERS: dict[str, _Parameter]
 ``sphwave_core::params``): one entry per setting, keyed by name, in this order: ``coef_h``,
 ``coef_sound`` (the caller computes h = coef_h dp and c0 = coef_sound sqrt(g d)), ``dp``, ``h``,
 ``c0``, ``rho0``, ``gamma``, ``gravity``, ``alpha``, ``alpha_boundary_factor``, ``delta``,
-``cfl``, ``shepard_every``, ``kernel``, ``threads``, ``dt_floor``, then the health limits
+``cfl``, ``shepard_every``, ``kernel``, ``boundary``, ``threads``, ``dt_floor``, then the
+health limits
 ``rho_min``, ``rho_max`` (fractions of rho0), ``max_lost_fraction`` and ``dt_floor_fraction``
 (of the nominal step cfl h / c0). Each entry holds ``default`` (float, int or str), ``min`` and
 ``max`` (float, None when unbounded), ``min_inclusive`` and ``max_inclusive``, ``integer``
@@ -66,8 +67,11 @@ class Engine:
     as a blow-up; ``alpha_boundary_factor`` factor on ``alpha`` for fluid-boundary pairs (-;
     0 = no viscous stress from walls, bed and paddle); ``delta`` density diffusion coefficient
     (-, 0 = off; 0.1 usual: delta-SPH of Molteni & Colagrossi 2009 with the hydrostatic
-    correction of Fourtakas et al. 2019, fluid pairs only). A setting left at None takes the
-    core's default; defaults, ranges and units are in :data:`PARAMETERS`.
+    correction of Fourtakas et al. 2019, fluid pairs only); ``boundary`` "dbc", "mdbc" (no-slip)
+    or "mdbc_slip" (modified DBC of English et al. 2022), which needs ``normal_x``, ``normal_z``
+    (unit normal of each boundary particle's wall, into the fluid, -) and ``wall_distance``
+    (its distance to the wall's interface, m), ignored under "dbc". A setting left at None
+    takes the core's default; defaults, ranges and units are in :data:`PARAMETERS`.
     """
 
     def __new__(
@@ -97,6 +101,10 @@ class Engine:
         dt_floor: float | None = None,
         alpha_boundary_factor: float | None = None,
         delta: float | None = None,
+        boundary: str | None = None,
+        normal_x: npt.ArrayLike | None = None,
+        normal_z: npt.ArrayLike | None = None,
+        wall_distance: npt.ArrayLike | None = None,
     ) -> Engine: ...
     def advance(self, t_end: float) -> int:
         """Step until simulated time reaches ``t_end`` (s); returns the steps taken."""

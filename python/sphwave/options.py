@@ -204,6 +204,16 @@ class SolverOptions:
         within 3 % at every H/d from 0.1 to 0.7 and the loss to 1-5 % for H/d <= 0.3 at
         d/dp = 15, but not for H/d >= 0.4 (11-17 %). Wendland C2 at h = 1.3 dp is much
         worse (too few neighbours).
+    boundary:
+        Boundary particles (default dbc, one of dbc, mdbc, mdbc_slip; docs/formulation.md,
+        "Boundary particles"). ``"dbc"`` is the dynamic boundary of Crespo et al. (2007):
+        boundary densities follow the continuity equation, and the fluid stands off the wall
+        by about a particle spacing. ``"mdbc"`` is the modified DBC of English et al. (2022):
+        each boundary particle takes the density of the fluid at its ghost node, mirrored
+        through the wall, extrapolated linearly back to it (never below rho0), and the
+        no-slip velocity 2 v_wall - v_ghost in the fluid's pair terms; ``"mdbc_slip"`` the
+        same density with the wall's own velocity (English et al.'s choice; with
+        ``alpha_boundary_factor = 0`` the walls are free-slip).
     threads:
         Worker threads of the core (default None: all cores; else an integer in [1, 1024]).
     """
@@ -216,6 +226,7 @@ class SolverOptions:
     cfl: float = default("cfl")
     shepard_every: int = field(default=default("shepard_every"), metadata={"note": "0 = off"})
     kernel: str = default("kernel")
+    boundary: str = default("boundary")
     threads: int | None = None  # None: the core's 0, all cores
 
     def _check_solver(self) -> None:

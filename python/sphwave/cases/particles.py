@@ -33,6 +33,11 @@ class Particles:
     vx: Array = field(default_factory=lambda: np.empty(0))
     vz: Array = field(default_factory=lambda: np.empty(0))
     """Initial velocities (m/s); empty (the default) for a set at rest."""
+    normal_x: Array = field(default_factory=lambda: np.empty(0))
+    normal_z: Array = field(default_factory=lambda: np.empty(0))
+    wall_distance: Array = field(default_factory=lambda: np.empty(0))
+    """Unit wall normal into the fluid (-) and distance to the wall's interface (m) of each
+    boundary particle, for mDBC (:meth:`set_walls`); zero for fluid, empty when not set."""
 
     @property
     def n_fluid(self) -> int:
@@ -56,10 +61,26 @@ class Particles:
         head = np.maximum(surface_z - self.z, 0.0)
         self.rho = tait_density(RHO0 * GRAVITY * head, c0)
 
+    def set_walls(self, mask: NDArray[np.bool_], segments: list[Segment]) -> None:
+        """Wall normals and distances of the particles in ``mask`` from the interface
+        ``segments`` of their walls (see :func:`wall_geometry`)."""
+        if self.normal_x.size == 0:
+            self.normal_x, self.normal_z = np.zeros(self.x.size), np.zeros(self.x.size)
+            self.wall_distance = np.zeros(self.x.size)
+        nx, nz, d = wall_geometry(self.x[mask], self.z[mask], segments)
+        self.normal_x[mask], self.normal_z[mask], self.wall_distance[mask] = nx, nz, d
+
     def engine_arrays(self) -> dict[str, NDArray[np.generic]]:
-        """The positional arrays and ``group`` of ``sphwave._core.Engine``."""
+        """The positional arrays, ``group`` and (when set) the walls' normals and distances of
+        ``sphwave._core.Engine``."""
         zeros = np.zeros(self.x.size)
+        walls = (
+            dict(normal_x=self.normal_x, normal_z=self.normal_z, wall_distance=self.wall_distance)
+            if self.normal_x.size
+            else {}
+        )
         return dict(
+            **walls,
             x=self.x,
             z=self.z,
             vx=self.vx if self.vx.size else zeros,
@@ -69,6 +90,44 @@ class Particles:
             kind=self.kind,
             group=self.group,
         )
+
+
+Segment = tuple[tuple[float, float], tuple[float, float]]
+"""A straight piece ((x0, z0), (x1, z1)) of a wall's interface with the fluid (m)."""
+
+
+def wall_geometry(x: Array, z: Array, segments: list[Segment]) -> tuple[Array, Array, Array]:
+    """Unit normal (n_x, n_z) and distance d (m) of boundary particles at (x, z) to the
+    boundary interface, the union of ``segments`` (docs/formulation.md, "Boundary particles"):
+    the interface lies dp/2 beyond the first layer, so d = (k - 1/2) dp for layer k of a
+    flat wall. The normal points from the particle to its nearest point r_s of the interface,
+    into the fluid, and mDBC's ghost node r_b + 2 d n is the mirror image 2 r_s - r_b: behind
+    a straight stretch this is the wall's own normal; in a corner's wedge (where bed meets
+    wall or beach), where the nearest point is the corner, the normal is the diagonal towards
+    it and the ghost node the image through the corner point."""
+    best = np.full(x.size, np.inf)
+    sx, sz = np.zeros(x.size), np.zeros(x.size)
+    for (x0, z0), (x1, z1) in segments:
+        ex, ez = x1 - x0, z1 - z0
+        t = np.clip(((x - x0) * ex + (z - z0) * ez) / (ex * ex + ez * ez), 0.0, 1.0)
+        px, pz = x0 + t * ex, z0 + t * ez
+        dist = np.hypot(px - x, pz - z)
+        nearer = dist < best
+        best = np.where(nearer, dist, best)
+        sx, sz = np.where(nearer, px, sx), np.where(nearer, pz, sz)
+    if x.size and not np.all(best > 0.0):
+        raise ValueError("a boundary particle lies on its wall's interface: no normal is defined")
+    return (sx - x) / best, (sz - z) / best, best
+
+
+def box_interface(length: float, height: float) -> list[Segment]:
+    """The interface of a rectangular tank, bed z = 0 and walls x = 0 and x = ``length`` up to
+    z = ``height`` (m), as :func:`wall_geometry`'s segments."""
+    return [
+        ((0.0, 0.0), (length, 0.0)),
+        ((0.0, 0.0), (0.0, height)),
+        ((length, 0.0), (length, height)),
+    ]
 
 
 def tait_density(pressure: Array, c0: float) -> Array:

@@ -15,6 +15,7 @@ pub use spec::{short, ParamSpec, Range, Value};
 
 use crate::error::{Result, SphError};
 use crate::kernel::KernelKind;
+use crate::solver::mdbc::BoundaryKind;
 
 /// Smoothing length over particle spacing, h = coef_h dp: the core checks h / dp.
 pub const COEF_H: ParamSpec = ParamSpec {
@@ -153,6 +154,17 @@ pub const KERNEL: ParamSpec = ParamSpec {
     unit: "-",
     doc: "Smoothing kernel: cubic spline (Monaghan & Lattanzio 1985) or Wendland (1995) C2.",
 };
+/// Boundary scheme.
+pub const BOUNDARY: ParamSpec = ParamSpec {
+    name: "boundary",
+    default: Value::Text(BoundaryKind::Dbc.name()),
+    range: Range::ANY,
+    choices: Some(&BoundaryKind::NAMES),
+    unit: "-",
+    doc: "Boundary particles: dbc (density by continuity, Crespo et al. 2007), mdbc (density \
+          from a mirrored ghost node, English et al. 2022, no-slip velocity) or mdbc_slip \
+          (the same density, the wall's own velocity).",
+};
 /// Worker threads.
 pub const THREADS: ParamSpec = ParamSpec {
     name: "threads",
@@ -212,7 +224,7 @@ pub const DT_FLOOR_FRACTION: ParamSpec = ParamSpec {
 /// The whole table, in a fixed order: the solver's settings (with `coef_h` and `coef_sound`,
 /// from which the caller computes h and c0), then the health limits.
 pub fn specs() -> &'static [ParamSpec] {
-    static TABLE: LazyLock<[ParamSpec; 20]> = LazyLock::new(|| {
+    static TABLE: LazyLock<[ParamSpec; 21]> = LazyLock::new(|| {
         [
             COEF_H,
             COEF_SOUND,
@@ -228,6 +240,7 @@ pub fn specs() -> &'static [ParamSpec] {
             CFL,
             SHEPARD_EVERY,
             KERNEL,
+            BOUNDARY,
             THREADS,
             DT_FLOOR,
             RHO_MIN,
@@ -296,6 +309,9 @@ pub struct SolverParams {
     /// Smoothing kernel, "cubic" (cubic spline) or "wendland" (Wendland C2)
     /// (default: "cubic", -).
     pub kernel: KernelKind,
+    /// Boundary scheme, "dbc", "mdbc" (no-slip) or "mdbc_slip"; mDBC needs each boundary
+    /// particle's wall normal and distance ([`crate::solver::mdbc`]) (default: "dbc", -).
+    pub boundary: BoundaryKind,
     /// Box outside which particles are flagged lost; finite, with at most 2e8 cells of size
     /// 2h. Every case sets its own (default: [-1, 11] x [-1, 2], m).
     pub domain: Domain,
@@ -322,6 +338,7 @@ impl Default for SolverParams {
             cfl: CFL.default_f64(),
             shepard_every: SHEPARD_EVERY.default_f64() as u32,
             kernel: DEFAULT_KERNEL,
+            boundary: BoundaryKind::Dbc,
             domain: Domain {
                 x_min: -1.0,
                 x_max: 11.0,

@@ -66,6 +66,11 @@ pub struct Particles {
     pub id: Vec<u32>,
     /// True once the particle has left the domain; it is then excluded from everything.
     pub lost: Vec<bool>,
+    /// Unit normal of a boundary particle's wall, into the fluid (mDBC; zero for fluid, and
+    /// empty when the boundary scheme is DBC).
+    pub normal: Vec<Vec2>,
+    /// Distance of a boundary particle to its wall's interface (m; mDBC, as `normal`).
+    pub wall_dist: Vec<f64>,
 }
 
 impl Particles {

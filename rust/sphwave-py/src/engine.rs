@@ -48,7 +48,8 @@ impl PyEngine {
         x, z, vx, vz, mass, rho, kind, *, group = None, dp, h, c0, rho0 = None,
         gamma = None, gravity = None, alpha = None, cfl = None, shepard_every = None,
         kernel = None, domain, motions = None, threads = None, dt_floor = None,
-        alpha_boundary_factor = None, delta = None
+        alpha_boundary_factor = None, delta = None, boundary = None, normal_x = None,
+        normal_z = None, wall_distance = None
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -77,8 +78,14 @@ impl PyEngine {
         dt_floor: Option<f64>,
         alpha_boundary_factor: Option<f64>,
         delta: Option<f64>,
+        boundary: Option<&str>,
+        normal_x: Option<Floats<'_>>,
+        normal_z: Option<Floats<'_>>,
+        wall_distance: Option<Floats<'_>>,
     ) -> PyResult<Self> {
         let init = particles::particle_init(&x, &z, &vx, &vz, &mass, &rho, &kind, group.as_ref())?;
+        let walls =
+            particles::wall_geometry(normal_x.as_ref(), normal_z.as_ref(), wall_distance.as_ref())?;
         let settings = params::Settings {
             rho0,
             gamma,
@@ -89,6 +96,7 @@ impl PyEngine {
             cfl,
             shepard_every,
             kernel,
+            boundary,
             threads,
             dt_floor,
         };
@@ -97,7 +105,7 @@ impl PyEngine {
             None => Vec::new(),
             Some(list) => motion::laws(&list, params.gravity)?,
         };
-        let inner = Engine::new(init, params, laws).map_err(engine_input)?;
+        let inner = Engine::with_walls(init, walls, params, laws).map_err(engine_input)?;
         pending(py)?;
         Ok(PyEngine { inner })
     }

@@ -8,6 +8,7 @@ use pyo3::types::{PyDict, PyTuple};
 use sphwave_core::params::{
     specs, Domain, HealthLimits, ParamSpec, SolverParams, Value, SHEPARD_EVERY, THREADS,
 };
+use sphwave_core::solver::mdbc::BoundaryKind;
 use sphwave_core::KernelKind;
 
 use crate::errors::{invalid, to_py};
@@ -54,6 +55,7 @@ pub struct Settings<'a> {
     pub cfl: Option<f64>,
     pub shepard_every: Option<i64>,
     pub kernel: Option<&'a str>,
+    pub boundary: Option<&'a str>,
     pub threads: Option<i64>,
     pub dt_floor: Option<f64>,
 }
@@ -88,6 +90,18 @@ impl Settings<'_> {
                 )
             })?,
         };
+        let boundary = match self.boundary {
+            None => d.boundary,
+            Some(name) => BoundaryKind::parse(name).ok_or_else(|| {
+                invalid(
+                    "boundary",
+                    format!(
+                        "unknown boundary scheme {name:?}: allowed are {:?}",
+                        BoundaryKind::NAMES
+                    ),
+                )
+            })?,
+        };
         Ok(SolverParams {
             dp,
             h,
@@ -105,6 +119,7 @@ impl Settings<'_> {
                 .shepard_every
                 .map_or(Ok(d.shepard_every), |v| whole(&SHEPARD_EVERY, v))?,
             kernel,
+            boundary,
             domain: Domain {
                 x_min: domain.0,
                 x_max: domain.1,

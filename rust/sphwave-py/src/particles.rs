@@ -4,6 +4,7 @@
 use numpy::ndarray::Array2;
 use numpy::{AllowTypeChange, IntoPyArray, PyArray2, PyArrayLike1};
 use pyo3::prelude::*;
+use sphwave_core::solver::mdbc::WallGeometry;
 use sphwave_core::{Kind, ParticleInit, Vec2};
 
 use crate::errors::invalid;
@@ -109,4 +110,28 @@ pub fn particle_init(
         kind: kinds,
         group: groups,
     })
+}
+
+/// The walls' geometry for mDBC: normals (normal_x, normal_z) and distances, all three or
+/// none (the core checks lengths and values against the scheme).
+pub fn wall_geometry(
+    normal_x: Option<&Floats<'_>>,
+    normal_z: Option<&Floats<'_>>,
+    wall_distance: Option<&Floats<'_>>,
+) -> PyResult<WallGeometry> {
+    match (normal_x, normal_z, wall_distance) {
+        (None, None, None) => Ok(WallGeometry::default()),
+        (Some(nx), Some(nz), Some(d)) => {
+            let (nx, nz) = (vec_of(nx), vec_of(nz));
+            same_len("normal_z", nz.len(), nx.len())?;
+            Ok(WallGeometry {
+                normal: pair_vec(&nx, &nz),
+                dist: vec_of(d),
+            })
+        }
+        _ => Err(invalid(
+            "normal_x",
+            "normal_x, normal_z and wall_distance go together: give all three or none",
+        )),
+    }
 }

@@ -105,6 +105,11 @@ def tank_particles(case: Case) -> Particles:
     ]
     particles = combine(parts, dp, domain(case))
     particles.set_hydrostatic(case.depth, case.c0)
+    # walls' interfaces for mDBC: the bed (under the paddle too, whose stroke uncovers it),
+    # the beach, the back wall's inner face; the paddle's face x = 0 at rest (n = +x)
+    fixed = [((xw, 0.0), (xf, 0.0)), ((xf, 0.0), (beach_top_x(case), top)), ((xw, 0.0), (xw, top))]
+    particles.set_walls(particles.kind == FIXED, fixed)
+    particles.set_walls(particles.kind == MOVING, [((0.0, 0.0), (0.0, top))])
     return particles
 
 

@@ -3,6 +3,7 @@
 
 use std::sync::Arc;
 
+use super::boundary::checked_walls;
 use super::Engine;
 use crate::eos::Tait;
 use crate::error::{Result, SphError};
@@ -10,6 +11,7 @@ use crate::motion::Motion;
 use crate::neighbours::CellGrid;
 use crate::params::SolverParams;
 use crate::particles::{Kind, ParticleInit, Particles};
+use crate::solver::mdbc::WallGeometry;
 use crate::solver::Rates;
 use crate::Vec2;
 
@@ -47,8 +49,21 @@ pub(super) fn check_finite(name: &str, v: &[f64], positive: bool) -> Result<()> 
 impl Engine {
     /// Builds an engine from the caller's particles, solver parameters and the motion laws of
     /// moving boundary groups (`init.group[i]` indexes `motions`). Checks every input first.
+    /// For DBC only; mDBC needs the walls' geometry ([`Engine::with_walls`]).
     pub fn new(
         init: ParticleInit,
+        params: SolverParams,
+        motions: Vec<Box<dyn Motion>>,
+    ) -> Result<Engine> {
+        Engine::with_walls(init, WallGeometry::default(), params, motions)
+    }
+
+    /// [`Engine::new`] with each boundary particle's wall normal and distance to the wall's
+    /// interface (caller's order), which mDBC needs (`params.boundary`; checked then, ignored
+    /// under DBC).
+    pub fn with_walls(
+        init: ParticleInit,
+        walls: WallGeometry,
         params: SolverParams,
         motions: Vec<Box<dyn Motion>>,
     ) -> Result<Engine> {
@@ -94,6 +109,7 @@ impl Engine {
                 "has no fluid particle (kind 0): nothing to simulate",
             ));
         }
+        let (normal, wall_dist) = checked_walls(walls, &init.kind, &params)?;
         let threads = if params.threads == 0 {
             std::thread::available_parallelism().map_or(1, |t| t.get())
         } else {
@@ -127,7 +143,10 @@ impl Engine {
             group: init.group,
             id: (0..n as u32).collect(),
             lost: vec![false; n],
+            normal,
+            wall_dist,
         };
+        let mdbc_n = if params.boundary.is_mdbc() { n } else { 0 };
         let grid = CellGrid::new(&params.domain, 2.0 * params.h);
         let mut rates = Rates::default();
         rates.resize(n);
@@ -147,6 +166,8 @@ impl Engine {
             scratch_u32: vec![0; n],
             scratch_kind: vec![Kind::Fluid; n],
             scratch_bool: vec![false; n],
+            mdbc_rho: vec![0.0; mdbc_n],
+            mdbc_vel: vec![Vec2::zeros(); mdbc_n],
             time: 0.0,
             steps: 0,
             dt_last: 0.0,

@@ -4,8 +4,10 @@
 //! Layout: this file holds the [`Engine`] and its accessors; `build` its construction and
 //! the checks of the caller's input; `step` the step loop (sort, rates, predictor and
 //! corrector, Shepard filter); `state` the state in and out (the caller-order getters and
-//! the checkpoint state); `health` the health checks; `measure` the measurements at points.
+//! the checkpoint state); `health` the health checks; `measure` the measurements at points;
+//! `boundary` the mDBC boundary densities before each force evaluation.
 
+mod boundary;
 mod build;
 mod health;
 mod measure;
@@ -49,6 +51,9 @@ pub struct Engine {
     scratch_u32: Vec<u32>,
     scratch_kind: Vec<Kind>,
     scratch_bool: Vec<bool>,
+    /// mDBC output (boundary densities, pair-term velocities); empty under DBC.
+    mdbc_rho: Vec<f64>,
+    mdbc_vel: Vec<Vec2>,
     time: f64,
     steps: u64,
     dt_last: f64,
@@ -165,6 +170,10 @@ impl Engine {
             + cap(&p.origin)
             + cap(&p.id)
             + cap(&p.lost)
+            + cap(&p.normal)
+            + cap(&p.wall_dist)
+            + cap(&self.mdbc_rho)
+            + cap(&self.mdbc_vel)
             + self.grid.memory_bytes()
             + cap(&self.motion_now)
             + cap(&self.rates.acc)

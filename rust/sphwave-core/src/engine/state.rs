@@ -18,6 +18,16 @@ impl Engine {
         out
     }
 
+    /// A per-particle field (in the engine's order; empty stays empty) in the order of the
+    /// caller's indices `ids`.
+    fn reordered<T: Copy + Default>(&self, field: &[T], ids: &[u32]) -> Vec<T> {
+        if field.is_empty() {
+            return Vec::new();
+        }
+        let own = self.in_caller_order(field);
+        ids.iter().map(|&id| own[id as usize]).collect()
+    }
+
     /// Positions (m) in the caller's order.
     pub fn positions(&self) -> Vec<Vec2> {
         self.in_caller_order(&self.p.pos)
@@ -138,6 +148,9 @@ impl Engine {
                 format!("time {} / dt {} not valid", s.time, s.dt_last),
             ));
         }
+        // the walls' geometry is the case's, not state: carried into the restored order
+        let normal = self.reordered(&self.p.normal, &s.id);
+        let wall_dist = self.reordered(&self.p.wall_dist, &s.id);
         self.p = Particles {
             pos: s.pos,
             vel: s.vel,
@@ -148,6 +161,8 @@ impl Engine {
             origin: s.origin,
             id: s.id,
             lost: s.lost,
+            normal,
+            wall_dist,
         };
         self.time = s.time;
         self.steps = s.steps;

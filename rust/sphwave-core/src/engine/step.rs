@@ -14,7 +14,7 @@ use crate::neighbours::cell_list::permute;
 use crate::particles::{Kind, ParticleView, StateMut};
 use crate::solver::density_diffusion::DensityDiffusion;
 use crate::solver::symplectic::{self, Stage};
-use crate::solver::{compute_rates, shepard, timestep, ForceInputs, PairConstants};
+use crate::solver::{compute_rates, mdbc, shepard, timestep, ForceInputs, PairConstants};
 
 impl Engine {
     pub(super) fn set_motion(&mut self, t: f64) {
@@ -50,6 +50,10 @@ impl Engine {
         permute(&mut self.p.group, &mut self.scratch_u32, perm);
         permute(&mut self.p.id, &mut self.scratch_u32, perm);
         permute(&mut self.p.lost, &mut self.scratch_bool, perm);
+        if !self.p.normal.is_empty() {
+            permute(&mut self.p.normal, &mut self.pos_n, perm);
+            permute(&mut self.p.wall_dist, &mut self.rho_n, perm);
+        }
         let inside = self.grid.n_inside();
         let newly = self.p.lost[inside..].iter().filter(|l| !**l).count();
         if newly > 0 {
@@ -86,10 +90,22 @@ impl Engine {
     }
 
     fn rates_now(&mut self) {
+        let mdbc = self.params.boundary;
+        if mdbc.is_mdbc() {
+            self.mdbc_densities();
+        }
         self.update_eos();
         let n = self.n_active();
+        let view = self.p.view();
         let inputs = ForceInputs {
-            particles: self.p.view(),
+            particles: if mdbc.no_slip() {
+                ParticleView {
+                    vel: &self.mdbc_vel,
+                    ..view
+                }
+            } else {
+                view
+            },
             p_over_rho2: &self.p_over_rho2,
             sound: &self.sound,
             grid: &self.grid,
@@ -97,7 +113,10 @@ impl Engine {
         let c = self.pair_constants();
         with_kernel!(self.params.kernel, self.params.h, |k| {
             compute_rates(k, c, inputs, n, &mut self.rates)
-        })
+        });
+        if mdbc.is_mdbc() {
+            mdbc::freeze_boundary_rates(&self.p.kind, &mut self.rates.drho, n);
+        }
     }
 
     /// One symplectic step; `t_limit` clips the step so that time does not pass it.

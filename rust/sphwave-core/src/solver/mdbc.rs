@@ -1,0 +1,254 @@
+//! Modified dynamic boundary conditions, mDBC (docs/formulation.md, "Boundary particles";
+//! English, Dominguez, Vacondio, Crespo, Stansby, Lind, Chiapponi & Gomez-Gesteira 2022,
+//! Comp. Part. Mech. 9, 1-15, their section 2.3, eqs. 13-17 as recalled here).
+//!
+//! Each boundary particle b carries the unit normal n_b of its wall (into the fluid) and its
+//! distance d_b to the boundary interface, which lies dp/2 beyond the first boundary layer
+//! (halfway between it and the first fluid layer). Its ghost node is the mirror image
+//!
+//! ```text
+//! r_g = r_b + 2 d_b n_b
+//! ```
+//!
+//! At r_g the density and its gradient come from the fluid neighbours j alone, by the
+//! first-order (linear) kernel-corrected interpolation of Liu & Liu (2006), English et al.'s
+//! eq. 14, with x_jg = x_j - x_g, z_jg = z_j - z_g, V_j = m_j / rho_j, W = W(|r_j - r_g|) and
+//! G = grad_g W = (r_g - r_j) (1/r) dW/dr:
+//!
+//! ```text
+//! | sum V W    sum V x_jg W    sum V z_jg W  | | rho_g      |   | sum m W  |
+//! | sum V Gx   sum V x_jg Gx   sum V z_jg Gx | | drho/dx_g  | = | sum m Gx |
+//! | sum V Gz   sum V x_jg Gz   sum V z_jg Gz | | drho/dz_g  |   | sum m Gz |
+//! ```
+//!
+//! exact for any density field linear in x and z; the boundary particle then takes the
+//! linear extrapolation back to its own position (English et al.'s eq. 15)
+//!
+//! ```text
+//! rho_b = max(rho0, rho_g + (r_b - r_g) . grad rho_g)
+//! ```
+//!
+//! When |det A| < [`DET_MIN`] (few neighbours, the ghost node next to the free surface) the
+//! Shepard (zeroth-order) value rho_g = sum m W / sum V W is taken, not extrapolated; with no
+//! fluid neighbour at all, rho_b = rho0 (no fluid on the wall's side: zero pressure, as for
+//! DBC particles above the water). The floor at rho0 is the one DBC particles already have
+//! (docs/formulation.md, "Boundary particles"): a wall below rho0 would pull fluid onto it.
+//!
+//! Velocity, for the fluid's pair terms only (continuity and viscosity; the boundary
+//! particles themselves do not move by it):
+//! - `mdbc` (no-slip): v_b = 2 v_w - v_g, v_w the wall's velocity (0, or the paddle's), v_g
+//!   the fluid velocity interpolated at r_g with the same correction (first row of A^-1;
+//!   Shepard where A is singular; v_b = v_w with no fluid neighbour): the velocity mirrored
+//!   through the interface, so that it averages to v_w on it;
+//! - `mdbc_slip`: v_b = v_w, as DBC, English et al. 2022's choice (DualSPHysics' SlipMode 1):
+//!   the wall's tangential stress is then only the fluid-boundary artificial viscosity,
+//!   alpha * alpha_boundary_factor (0 makes the wall free-slip).
+//!
+//! Each boundary particle sums its own sorted neighbours: bit-identical for any thread count.
+//! The density of a boundary particle is set here before each force evaluation; its
+//! continuity rate is zeroed ([`freeze_boundary_rates`]) so the integrator keeps the value.
+
+use rayon::prelude::*;
+
+use crate::kernel::Kernel;
+use crate::neighbours::CellGrid;
+use crate::particles::{Kind, ParticleView};
+use crate::Vec2;
+
+/// Smallest |det A| for the first-order correction (dimensionless: A's entries scale as
+/// 1, dp and 1/dp so that det A is about 1 in a full support); below it the Shepard value is
+/// used. 1e-3 is DualSPHysics' DetermLimit for first-order mDBC.
+pub const DET_MIN: f64 = 1e-3;
+
+/// The boundary scheme (docs/formulation.md, "Boundary particles").
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BoundaryKind {
+    /// Dynamic boundary conditions (Crespo et al. 2007): boundary densities by continuity.
+    Dbc,
+    /// mDBC with the no-slip boundary velocity v_b = 2 v_w - v_g.
+    Mdbc,
+    /// mDBC with the wall's velocity v_b = v_w (English et al. 2022).
+    MdbcSlip,
+}
+
+impl BoundaryKind {
+    /// The names of the schemes, in the order of the variants ([`BoundaryKind::name`]).
+    pub const NAMES: [&'static str; 3] = ["dbc", "mdbc", "mdbc_slip"];
+
+    /// The scheme's name.
+    pub const fn name(self) -> &'static str {
+        match self {
+            BoundaryKind::Dbc => Self::NAMES[0],
+            BoundaryKind::Mdbc => Self::NAMES[1],
+            BoundaryKind::MdbcSlip => Self::NAMES[2],
+        }
+    }
+
+    /// Parses one of [`BoundaryKind::NAMES`] (case-insensitive).
+    pub fn parse(name: &str) -> Option<BoundaryKind> {
+        match name.to_ascii_lowercase().as_str() {
+            "dbc" => Some(BoundaryKind::Dbc),
+            "mdbc" => Some(BoundaryKind::Mdbc),
+            "mdbc_slip" => Some(BoundaryKind::MdbcSlip),
+            _ => None,
+        }
+    }
+
+    /// Whether boundary densities come from ghost nodes.
+    pub const fn is_mdbc(self) -> bool {
+        !matches!(self, BoundaryKind::Dbc)
+    }
+
+    /// Whether boundary velocities are mirrored (no-slip).
+    pub const fn no_slip(self) -> bool {
+        matches!(self, BoundaryKind::Mdbc)
+    }
+}
+
+/// The walls' geometry per particle in the caller's order: unit normal into the fluid and
+/// distance d_b (m) to the boundary interface; for fluid particles both are ignored. Empty
+/// when not given (DBC needs none).
+#[derive(Debug, Clone, Default)]
+pub struct WallGeometry {
+    /// Unit normals n_b (-).
+    pub normal: Vec<Vec2>,
+    /// Distances d_b to the interface (m).
+    pub dist: Vec<f64>,
+}
+
+/// The walls' geometry in the engine's order, and what the pass reads with it.
+#[derive(Debug, Clone, Copy)]
+pub struct Walls<'a> {
+    /// Unit normals n_b (-).
+    pub normal: &'a [Vec2],
+    /// Distances d_b (m).
+    pub dist: &'a [f64],
+    /// Reference density rho0, the floor of boundary densities (kg/m^3).
+    pub rho0: f64,
+    /// No-slip velocity (v_b = 2 v_w - v_g) or the wall's (v_b = v_w).
+    pub no_slip: bool,
+}
+
+/// The ghost-node values of boundary particle `b`: (rho_b, v_b).
+fn ghost<K: Kernel>(
+    kernel: &K,
+    v: &ParticleView<'_>,
+    walls: &Walls<'_>,
+    grid: &CellGrid,
+    b: usize,
+) -> (f64, Vec2) {
+    let rb = v.pos[b];
+    let vw = v.vel[b];
+    let rg = rb + walls.normal[b] * (2.0 * walls.dist[b]);
+    let s2 = kernel.support() * kernel.support();
+    // a: the matrix, row-major; m: sum m [W, Gx, Gz]; u, w: sum V v [W, Gx, Gz]
+    let mut a = [0.0f64; 9];
+    let (mut m, mut u, mut w) = ([0.0f64; 3], [0.0f64; 3], [0.0f64; 3]);
+    let mut count = 0usize;
+    for (lo, hi) in grid.ranges_around(&rg) {
+        for j in lo..hi {
+            if v.kind[j] != Kind::Fluid {
+                continue;
+            }
+            let dx = v.pos[j].x - rg.x;
+            let dz = v.pos[j].y - rg.y;
+            let r2 = dx * dx + dz * dz;
+            if r2 >= s2 {
+                continue;
+            }
+            count += 1;
+            let r = r2.sqrt();
+            let wk = kernel.w(r);
+            let f = kernel.grad_factor(r);
+            let row = [wk, -dx * f, -dz * f];
+            let vol = v.mass[j] / v.rho[j];
+            for (k, &e) in row.iter().enumerate() {
+                let ve = vol * e;
+                a[3 * k] += ve;
+                a[3 * k + 1] += ve * dx;
+                a[3 * k + 2] += ve * dz;
+                m[k] += v.mass[j] * e;
+                u[k] += ve * v.vel[j].x;
+                w[k] += ve * v.vel[j].y;
+            }
+        }
+    }
+    if count == 0 {
+        return (walls.rho0, vw);
+    }
+    // cofactors of A's first column, then det A = sum_k a[3k] c[k]; row 0 of A^-1 = c / det
+    let c0 = a[4] * a[8] - a[5] * a[7];
+    let c1 = a[2] * a[7] - a[1] * a[8];
+    let c2 = a[1] * a[5] - a[2] * a[4];
+    let det = a[0] * c0 + a[3] * c1 + a[6] * c2;
+    let (rho_b, vg) = if det.abs() >= DET_MIN {
+        let inv = 1.0 / det;
+        // rows 1 and 2 of A^-1 (the gradient) from the remaining cofactors
+        let r1 = [
+            a[5] * a[6] - a[3] * a[8],
+            a[0] * a[8] - a[2] * a[6],
+            a[2] * a[3] - a[0] * a[5],
+        ];
+        let r2 = [
+            a[3] * a[7] - a[4] * a[6],
+            a[1] * a[6] - a[0] * a[7],
+            a[0] * a[4] - a[1] * a[3],
+        ];
+        let dot = |r: [f64; 3], b: [f64; 3]| (r[0] * b[0] + r[1] * b[1]) + r[2] * b[2];
+        let row0 = [c0, c1, c2];
+        let rho_g = dot(row0, m) * inv;
+        let grad = Vec2::new(dot(r1, m) * inv, dot(r2, m) * inv);
+        let vg = Vec2::new(dot(row0, u) * inv, dot(row0, w) * inv);
+        (rho_g + (rb - rg).dot(&grad), vg)
+    } else {
+        // Shepard: sum m W / sum V W, and the velocity normalised alike
+        let inv = 1.0 / a[0];
+        (m[0] * inv, Vec2::new(u[0] * inv, w[0] * inv))
+    };
+    let vb = if walls.no_slip { vw * 2.0 - vg } else { vw };
+    (rho_b.max(walls.rho0), vb)
+}
+
+/// Writes the mDBC density and pair-term velocity of each of the first `n` particles of `v`
+/// (sorted by `grid`) into `rho` and `vel`: fluid particles copy theirs.
+pub fn mdbc_boundary<K: Kernel>(
+    kernel: K,
+    v: ParticleView<'_>,
+    walls: Walls<'_>,
+    grid: &CellGrid,
+    n: usize,
+    rho: &mut [f64],
+    vel: &mut [Vec2],
+) {
+    let v = v.cut();
+    rho[..n]
+        .par_iter_mut()
+        .zip(vel[..n].par_iter_mut())
+        .enumerate()
+        .with_min_len(256)
+        .for_each(|(i, (r, u))| {
+            if v.kind[i] == Kind::Fluid {
+                (*r, *u) = (v.rho[i], v.vel[i]);
+            } else {
+                (*r, *u) = ghost(&kernel, &v, &walls, grid, i);
+            }
+        });
+}
+
+/// Zeroes the continuity rate of the boundary particles among the first `n`: under mDBC
+/// their density is set, not integrated.
+pub fn freeze_boundary_rates(kind: &[Kind], drho: &mut [f64], n: usize) {
+    drho[..n]
+        .par_iter_mut()
+        .zip(kind[..n].par_iter())
+        .with_min_len(1024)
+        .for_each(|(d, &k)| {
+            if k != Kind::Fluid {
+                *d = 0.0;
+            }
+        });
+}
+
+#[cfg(test)]
+#[path = "mdbc_tests.rs"]
+mod tests;

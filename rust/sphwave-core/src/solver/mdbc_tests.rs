@@ -1,0 +1,271 @@
+//! mDBC: first-order consistency at the boundary particles, the hydrostatic extrapolation,
+//! the fallbacks and the no-slip velocity.
+
+use super::*;
+use crate::eos::Tait;
+use crate::kernel::{CubicSpline, WendlandC2};
+use crate::params::Domain;
+
+const DP: f64 = 0.02;
+const NX: usize = 30;
+const NZ: usize = 10;
+const LAYERS: usize = 3;
+
+/// A fluid block (NX x NZ cells of side DP above z = 0) over LAYERS bed rows, rotated by
+/// `theta` about the origin: (positions, kinds, normals, distances).
+fn bed(theta: f64) -> (Vec<Vec2>, Vec<Kind>, Vec<Vec2>, Vec<f64>) {
+    let (s, c) = theta.sin_cos();
+    let rot = |x: f64, z: f64| Vec2::new(c * x - s * z, s * x + c * z);
+    let normal = rot(0.0, 1.0);
+    let (mut pos, mut kind, mut nrm, mut dist) = (vec![], vec![], vec![], vec![]);
+    for i in 0..NX {
+        let x = (i as f64 + 0.5) * DP;
+        for j in 0..NZ {
+            pos.push(rot(x, (j as f64 + 0.5) * DP));
+            kind.push(Kind::Fluid);
+            nrm.push(Vec2::zeros());
+            dist.push(0.0);
+        }
+        for k in 1..=LAYERS {
+            let d = (k as f64 - 0.5) * DP;
+            pos.push(rot(x, -d));
+            kind.push(Kind::Fixed);
+            nrm.push(normal);
+            dist.push(d);
+        }
+    }
+    (pos, kind, nrm, dist)
+}
+
+/// Runs the pass with density rho(position) in the fluid and velocity vel(position) in the
+/// fluid (boundary particles at rest): (positions, kinds, rho out, velocity out), in the
+/// engine's order.
+#[allow(clippy::type_complexity)]
+fn run<K: Kernel>(
+    kernel: K,
+    theta: f64,
+    rho_of: impl Fn(Vec2) -> f64,
+    vel_of: impl Fn(Vec2) -> Vec2,
+    no_slip: bool,
+) -> (Vec<Vec2>, Vec<Kind>, Vec<f64>, Vec<Vec2>) {
+    let (pos, kind, nrm, dist) = bed(theta);
+    let domain = Domain {
+        x_min: -1.0,
+        x_max: 1.0,
+        z_min: -1.0,
+        z_max: 1.0,
+    };
+    let mut grid = CellGrid::new(&domain, kernel.support());
+    let n = pos.len();
+    grid.build(&pos, &vec![false; n]);
+    let p: Vec<Vec2> = grid.perm.iter().map(|&k| pos[k as usize]).collect();
+    let kd: Vec<Kind> = grid.perm.iter().map(|&k| kind[k as usize]).collect();
+    let nr: Vec<Vec2> = grid.perm.iter().map(|&k| nrm[k as usize]).collect();
+    let ds: Vec<f64> = grid.perm.iter().map(|&k| dist[k as usize]).collect();
+    let fluid = |k: Kind| k == Kind::Fluid;
+    let rho: Vec<f64> = p
+        .iter()
+        .zip(&kd)
+        .map(|(&x, &k)| if fluid(k) { rho_of(x) } else { 1000.0 })
+        .collect();
+    let vel: Vec<Vec2> = p
+        .iter()
+        .zip(&kd)
+        .map(|(&x, &k)| if fluid(k) { vel_of(x) } else { Vec2::zeros() })
+        .collect();
+    let mass: Vec<f64> = rho.iter().map(|r| r * DP * DP).collect();
+    let view = ParticleView {
+        pos: &p,
+        vel: &vel,
+        rho: &rho,
+        mass: &mass,
+        kind: &kd,
+    };
+    let walls = Walls {
+        normal: &nr,
+        dist: &ds,
+        rho0: 1000.0,
+        no_slip,
+    };
+    let (mut ro, mut vo) = (vec![0.0; n], vec![Vec2::zeros(); n]);
+    mdbc_boundary(kernel, view, walls, &grid, n, &mut ro, &mut vo);
+    (p, kd, ro, vo)
+}
+
+/// Boundary particles away from the block's ends (in the unrotated frame: 4h from them).
+fn inner(p: Vec2, theta: f64, h: f64) -> bool {
+    let (s, c) = theta.sin_cos();
+    let x = c * p.x + s * p.y;
+    x > 4.0 * h && x < NX as f64 * DP - 4.0 * h
+}
+
+/// A density linear in x and z in the fluid is reproduced exactly at every boundary
+/// particle, on a horizontal and on a tilted bed, for both kernels.
+#[test]
+fn linear_density_is_reproduced_at_the_boundary() {
+    let lin = |x: Vec2| 1010.0 + 40.0 * x.x - 150.0 * x.y;
+    for theta in [0.0, 0.3] {
+        for (name, out) in [
+            (
+                "cubic",
+                run(
+                    CubicSpline::new(1.3 * DP),
+                    theta,
+                    lin,
+                    |_| Vec2::zeros(),
+                    true,
+                ),
+            ),
+            (
+                "wendland",
+                run(
+                    WendlandC2::new(2.0 * DP),
+                    theta,
+                    lin,
+                    |_| Vec2::zeros(),
+                    true,
+                ),
+            ),
+        ] {
+            let (p, kd, ro, _) = out;
+            let mut checked = 0;
+            for i in 0..p.len() {
+                if kd[i] != Kind::Fluid {
+                    let want = lin(p[i]);
+                    assert!(
+                        (ro[i] - want).abs() < 1e-9 * want,
+                        "{name}, theta {theta}: rho_b {} at {:?}, linear field {want}",
+                        ro[i],
+                        p[i]
+                    );
+                    checked += 1;
+                }
+            }
+            assert_eq!(checked, NX * LAYERS);
+        }
+    }
+}
+
+/// Hydrostatic fluid over a flat bed: the boundary densities are the hydrostatic profile
+/// continued below the bed, up to the second-order remainder of a linear fit over the ghost
+/// distance 2 d_b and the kernel support 2h, |rho''| ((2 d_b)^2 + (2h)^2) / 2: the Tait profile
+/// is slightly curved (measured errors 0.0016, 0.0062 and 0.017 kg/m^3 at the three layers,
+/// against 0.5 kg/m^3 from one layer to the next, which a missing extrapolation would miss).
+#[test]
+fn hydrostatic_fluid_gives_the_hydrostatic_boundary_density() {
+    let tait = Tait::new(1000.0, 7.0, 20.0);
+    let top = NZ as f64 * DP;
+    let hydro = |x: Vec2| tait.hydrostatic_density(top - x.y, 9.81);
+    let h = 1.3 * DP;
+    let (p, kd, ro, _) = run(CubicSpline::new(h), 0.0, hydro, |_| Vec2::zeros(), true);
+    let layer_change = hydro(Vec2::new(0.0, -DP)) - hydro(Vec2::zeros());
+    assert!(layer_change > 0.4, "{layer_change}");
+    let mut checked = 0;
+    for i in 0..p.len() {
+        if kd[i] != Kind::Fluid && inner(p[i], 0.0, h) {
+            let z = p[i].y;
+            let e = 1e-3;
+            let curv = (hydro(Vec2::new(0.0, z + e)) - 2.0 * hydro(p[i])
+                + hydro(Vec2::new(0.0, z - e)))
+                / (e * e);
+            let remainder = 0.5 * curv.abs() * ((2.0 * z).powi(2) + (2.0 * h).powi(2));
+            let err = ro[i] - hydro(p[i]);
+            assert!(
+                err.abs() < remainder && err.abs() < 0.05 * layer_change,
+                "z = {z}: rho_b {} vs hydrostatic {} (Taylor remainder {remainder})",
+                ro[i],
+                hydro(p[i])
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 10 * LAYERS, "{checked}");
+}
+
+/// No-slip: a linear shear flow u = a z over the bed at rest gives each boundary particle
+/// exactly v_b = 2 v_w - u(r_g) = -a z_g = a z_b (the ghost node at z_g = -z_b); with the
+/// wall's velocity (mdbc_slip) it keeps its own (zero).
+#[test]
+fn no_slip_velocity_is_mirrored_through_the_interface() {
+    let rho = |_: Vec2| 1000.0;
+    let shear = |x: Vec2| Vec2::new(0.5 * x.y, 0.0);
+    let h = 1.3 * DP;
+    let (p, kd, _, vo) = run(CubicSpline::new(h), 0.0, rho, shear, true);
+    for i in 0..p.len() {
+        if kd[i] != Kind::Fluid {
+            // ghost at z_g = -z_b (interface at z = 0): v_b = -u(z_g) = 0.5 z_b
+            let want = 0.5 * p[i].y;
+            assert!((vo[i].x - want).abs() < 1e-12, "{} vs {want}", vo[i].x);
+            assert!(vo[i].y.abs() < 1e-12);
+        }
+    }
+    let (_, kd, _, vo) = run(CubicSpline::new(h), 0.0, rho, shear, false);
+    for i in 0..kd.len() {
+        if kd[i] != Kind::Fluid {
+            assert_eq!(vo[i], Vec2::zeros());
+        }
+    }
+}
+
+/// A boundary particle whose ghost node has no fluid neighbour gets rho0; densities below
+/// rho0 are floored there; fluid particles keep their values.
+#[test]
+fn fallbacks_and_floor() {
+    let low = |_: Vec2| 990.0;
+    let h = 1.3 * DP;
+    let (p, kd, ro, _) = run(CubicSpline::new(h), 0.0, low, |_| Vec2::zeros(), true);
+    for i in 0..p.len() {
+        if kd[i] == Kind::Fluid {
+            assert_eq!(ro[i], 990.0);
+        } else {
+            assert_eq!(ro[i], 1000.0);
+        }
+    }
+    // the deepest layer's ghost (2.5 dp + 2.5 dp above it) still sees fluid; move the ghost
+    // far away by an outward normal: no neighbour, rho0
+    let (pos, kind, mut nrm, dist) = bed(0.0);
+    for k in nrm.iter_mut() {
+        *k = -*k;
+    }
+    let domain = Domain {
+        x_min: -1.0,
+        x_max: 1.0,
+        z_min: -1.0,
+        z_max: 1.0,
+    };
+    let kernel = CubicSpline::new(h);
+    let mut grid = CellGrid::new(&domain, kernel.support());
+    let n = pos.len();
+    grid.build(&pos, &vec![false; n]);
+    let g = |v: &[Vec2]| -> Vec<Vec2> { grid.perm.iter().map(|&k| v[k as usize]).collect() };
+    let (p, nr) = (g(&pos), g(&nrm));
+    let kd: Vec<Kind> = grid.perm.iter().map(|&k| kind[k as usize]).collect();
+    let ds: Vec<f64> = grid.perm.iter().map(|&k| dist[k as usize]).collect();
+    let rho: Vec<f64> = kd
+        .iter()
+        .map(|&k| if k == Kind::Fluid { 1020.0 } else { 1005.0 })
+        .collect();
+    let mass = vec![1000.0 * DP * DP; n];
+    let vel = vec![Vec2::new(0.1, 0.0); n];
+    let view = ParticleView {
+        pos: &p,
+        vel: &vel,
+        rho: &rho,
+        mass: &mass,
+        kind: &kd,
+    };
+    let walls = Walls {
+        normal: &nr,
+        dist: &ds,
+        rho0: 1000.0,
+        no_slip: true,
+    };
+    let (mut ro, mut vo) = (vec![0.0; n], vec![Vec2::zeros(); n]);
+    mdbc_boundary(kernel, view, walls, &grid, n, &mut ro, &mut vo);
+    for i in 0..n {
+        if kd[i] != Kind::Fluid && p[i].y < -1.4 * DP {
+            assert_eq!(ro[i], 1000.0, "z = {}", p[i].y);
+            assert_eq!(vo[i], Vec2::new(0.1, 0.0));
+        }
+    }
+}
