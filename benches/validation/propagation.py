@@ -34,6 +34,7 @@ from __future__ import annotations
 import argparse
 import math
 import time
+from typing import Any
 
 import numpy as np
 
@@ -45,11 +46,14 @@ PATH = 20.0
 gauges every 2 d between."""
 
 
-def run(ratio: float, resolution: int, depth: float = 0.3) -> dict[str, float]:
-    """One propagation run at H/d = ``ratio`` and d/dp = ``resolution``, measured."""
+def run(ratio: float, resolution: int, depth: float = 0.3, **options: Any) -> dict[str, float]:
+    """One propagation run at H/d = ``ratio`` and d/dp = ``resolution``, measured; ``options``
+    are solver options of the case (e.g. ``boundary="mdbc"``)."""
     lead = 3.0 / float(solitary.k_grimshaw(ratio * depth, depth))
     travel = lead / depth + PATH
-    base = SolitaryWave(H_over_d=ratio, depth=depth, dp=depth / resolution, travel=travel)
+    base = SolitaryWave(
+        H_over_d=ratio, depth=depth, dp=depth / resolution, travel=travel, **options
+    )
     gauges = [base.x0 + lead + 2.0 * depth * i for i in range(int(PATH / 2) + 1)]
     case = base.replace(gauges=gauges)
     start = time.perf_counter()
@@ -77,17 +81,33 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--ratios", type=float, nargs="+", default=[0.1, 0.3, 0.5])
     parser.add_argument("--resolutions", type=int, nargs="+", default=[10, 15])
+    parser.add_argument(
+        "--set",
+        nargs="+",
+        default=[],
+        metavar="KEY=VALUE",
+        help="solver options of every run, e.g. boundary=mdbc kernel=wendland coef_h=2",
+    )
     args = parser.parse_args()
+    options = {k: _value(v) for k, v in (kv.split("=", 1) for kv in args.set)}
     print("H/d  d/dp  H(x1)/H  H lost over 20 d  c/c3(A)  c/c3(H)  E(end)/E(0)  particles  wall")
     for res in args.resolutions:
         for ratio in args.ratios:
-            r = run(ratio, res)
+            r = run(ratio, res, **options)
             print(
                 f"{r['H_over_d']:.1f}  {res:4d}  {r['H_first']:7.4f}  {100 * r['H_lost']:14.2f} %"
                 f"  {r['c_over_c3']:7.4f}  {r['c_over_c3_target']:7.4f}  {r['energy_kept']:11.4f}"
                 f"  {r['n_particles']:9.0f}  {r['wall']:5.0f} s",
                 flush=True,
             )
+
+
+def _value(text: str) -> Any:
+    """A number where the text is one, else the text."""
+    try:
+        return float(text) if "." in text or "e" in text.lower() else int(text)
+    except ValueError:
+        return text
 
 
 if __name__ == "__main__":
