@@ -16,14 +16,8 @@ from ..physics.constants import RHO0
 from ..physics.solitary import long_wave_speed
 from .casefile import case_type
 from .limits import check_intervals, check_samples, check_size
-from .particles import (
-    FIXED,
-    FLUID,
-    Particles,
-    box_interface,
-    combine,
-    drop_fluid_near_boundary,
-)
+from .particles import FIXED, FLUID, Particles, combine, drop_fluid_near_boundary
+from .particles import box_interface as box_walls
 from .particles import half_lattice as lattice
 from .scenario import FluidInDomain, Scenario, make_scenario, n_lost_variable
 
@@ -183,7 +177,7 @@ def dambreak_particles(case: DamBreak) -> Particles:
     p = combine([(fx, fz, FLUID, -1), (wall_x, wall_z, FIXED, -1)], dp, case.domain)
     p.set_hydrostatic(case.height, case.sound_speed)
     p.rho[(p.kind != FLUID) & (p.x > case.width)] = RHO0
-    p.set_walls(p.kind == FIXED, box_interface(case.tank_length, case.tank_height))
+    p.set_walls(p.kind == FIXED, box_walls(case.tank_length, case.tank_height))
     return p
 
 

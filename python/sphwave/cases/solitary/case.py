@@ -23,15 +23,8 @@ from ...physics.solitary import (
 )
 from ..casefile import case_type
 from ..limits import check_intervals, check_samples, check_size
-from ..particles import (
-    FIXED,
-    FLUID,
-    Particles,
-    box_interface,
-    combine,
-    drop_fluid_near_boundary,
-    tait_density,
-)
+from ..particles import FIXED, FLUID, Particles, combine, drop_fluid_near_boundary, tait_density
+from ..particles import box_interface as box_walls
 from ..particles import half_lattice as lattice
 
 MIN_PARTICLES_PER_DEPTH = 10
@@ -220,5 +213,5 @@ def solitary_particles(case: SolitaryWave) -> Particles:
     u, w = velocity_grimshaw(p.x, p.z, height, d, case.x0)
     fluid = p.kind == FLUID
     p.vx, p.vz = np.where(fluid, u, 0.0), np.where(fluid, w, 0.0)
-    p.set_walls(p.kind == FIXED, box_interface(length, top))
+    p.set_walls(p.kind == FIXED, box_walls(length, top))
     return p
