@@ -23,6 +23,14 @@ alpha 0.01, Shepard every 30, coef_sound 10; 2 shared cores, nice 10)::
     0.5    15   0.9103            9.15 %   0.9932   0.9733       0.6024      12926    284 s
     0.3    15   0.9669           13.79 %   0.9791   0.9681       0.4414      14470    363 s
 
+Boundary schemes (commit 5df0d0d, same defaults, ``--ratios 0.3 --resolutions 10 --set
+boundary=B threads=2``; machine heavily loaded, so the wall times are only relative)::
+
+    boundary   H(x1)/H  H lost over 20 d  c/c3(A)  c/c3(H)  E(end)/E(0)  wall
+    dbc         0.9974           24.37 %   0.9786   0.9623       0.5059   360 s
+    mdbc        0.9860           31.73 %   0.9624   0.9435       0.4525   558 s
+    mdbc_slip   1.0090           23.11 %   0.9867   0.9736       1.1262   423 s
+
 H/d = 0.1 at d/dp = 15 was not run (about 10 minutes). At H/d = 0.1, d/dp = 10 the wave is one
 dp high: its crest is not resolved and E(end)/E(0) > 1 shows that the energy series there is
 dominated by the whole layer's own settling (E_p is taken over every fluid particle), not by
