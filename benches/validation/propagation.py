@@ -23,6 +23,14 @@ alpha 0.01, Shepard every 30, coef_sound 10; 2 shared cores, nice 10)::
     0.5    15   0.9103            9.15 %   0.9932   0.9733       0.6024      12926    284 s
     0.3    15   0.9669           13.79 %   0.9791   0.9681       0.4414      14470    363 s
 
+Boundary schemes (commit 5df0d0d, same defaults, ``--ratios 0.3 --resolutions 10 --set
+boundary=B threads=2``; machine heavily loaded, so the wall times are only relative)::
+
+    boundary   H(x1)/H  H lost over 20 d  c/c3(A)  c/c3(H)  E(end)/E(0)  wall
+    dbc         0.9974           24.37 %   0.9786   0.9623       0.5059   360 s
+    mdbc        0.9860           31.73 %   0.9624   0.9435       0.4525   558 s
+    mdbc_slip   1.0090           23.11 %   0.9867   0.9736       1.1262   423 s
+
 H/d = 0.1 at d/dp = 15 was not run (about 10 minutes). At H/d = 0.1, d/dp = 10 the wave is one
 dp high: its crest is not resolved and E(end)/E(0) > 1 shows that the energy series there is
 dominated by the whole layer's own settling (E_p is taken over every fluid particle), not by
@@ -34,6 +42,7 @@ from __future__ import annotations
 import argparse
 import math
 import time
+from typing import Any
 
 import numpy as np
 
@@ -45,11 +54,14 @@ PATH = 20.0
 gauges every 2 d between."""
 
 
-def run(ratio: float, resolution: int, depth: float = 0.3) -> dict[str, float]:
-    """One propagation run at H/d = ``ratio`` and d/dp = ``resolution``, measured."""
+def run(ratio: float, resolution: int, depth: float = 0.3, **options: Any) -> dict[str, float]:
+    """One propagation run at H/d = ``ratio`` and d/dp = ``resolution``, measured; ``options``
+    are solver options of the case (e.g. ``boundary="mdbc"``)."""
     lead = 3.0 / float(solitary.k_grimshaw(ratio * depth, depth))
     travel = lead / depth + PATH
-    base = SolitaryWave(H_over_d=ratio, depth=depth, dp=depth / resolution, travel=travel)
+    base = SolitaryWave(
+        H_over_d=ratio, depth=depth, dp=depth / resolution, travel=travel, **options
+    )
     gauges = [base.x0 + lead + 2.0 * depth * i for i in range(int(PATH / 2) + 1)]
     case = base.replace(gauges=gauges)
     start = time.perf_counter()
@@ -77,17 +89,33 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--ratios", type=float, nargs="+", default=[0.1, 0.3, 0.5])
     parser.add_argument("--resolutions", type=int, nargs="+", default=[10, 15])
+    parser.add_argument(
+        "--set",
+        nargs="+",
+        default=[],
+        metavar="KEY=VALUE",
+        help="solver options of every run, e.g. boundary=mdbc kernel=wendland coef_h=2",
+    )
     args = parser.parse_args()
+    options = {k: _value(v) for k, v in (kv.split("=", 1) for kv in args.set)}
     print("H/d  d/dp  H(x1)/H  H lost over 20 d  c/c3(A)  c/c3(H)  E(end)/E(0)  particles  wall")
     for res in args.resolutions:
         for ratio in args.ratios:
-            r = run(ratio, res)
+            r = run(ratio, res, **options)
             print(
                 f"{r['H_over_d']:.1f}  {res:4d}  {r['H_first']:7.4f}  {100 * r['H_lost']:14.2f} %"
                 f"  {r['c_over_c3']:7.4f}  {r['c_over_c3_target']:7.4f}  {r['energy_kept']:11.4f}"
                 f"  {r['n_particles']:9.0f}  {r['wall']:5.0f} s",
                 flush=True,
             )
+
+
+def _value(text: str) -> Any:
+    """A number where the text is one, else the text."""
+    try:
+        return float(text) if "." in text or "e" in text.lower() else int(text)
+    except ValueError:
+        return text
 
 
 if __name__ == "__main__":

@@ -18,6 +18,7 @@ from ..physics.solitary import long_wave_speed
 from .casefile import CaseFile, case_type
 from .limits import check_intervals, check_samples, check_size
 from .particles import FIXED, FLUID, Particles, combine, drop_fluid_near_boundary
+from .particles import box_interface as box_walls
 from .particles import half_lattice as lattice
 from .probes import check_probes
 from .scenario import FluidInDomain, Scenario, make_scenario, n_lost_variable
@@ -199,6 +200,7 @@ def dambreak_particles(case: DamBreak) -> Particles:
     p = combine([(fx, fz, FLUID, -1), (wall_x, wall_z, FIXED, -1)], dp, case.domain)
     p.set_hydrostatic(case.height, case.sound_speed)
     p.rho[(p.kind != FLUID) & (p.x > case.width)] = RHO0
+    p.set_walls(p.kind == FIXED, box_walls(case.tank_length, case.tank_height))
     return p
 
 
