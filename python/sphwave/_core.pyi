@@ -34,13 +34,13 @@ PARAMETERS: dict[str, _Parameter]
 """The core's table of settings, the one source of every default and range (Rust
 ``sphwave_core::params``): one entry per setting, keyed by name, in this order: ``coef_h``,
 ``coef_sound`` (the caller computes h = coef_h dp and c0 = coef_sound sqrt(g d)), ``dp``, ``h``,
-``c0``, ``rho0``, ``gamma``, ``gravity``, ``alpha``, ``alpha_boundary_factor``, ``delta``,
-``cfl``, ``shepard_every``, ``kernel``, ``threads``, ``dt_floor``, then the health limits
-``rho_min``, ``rho_max`` (fractions of rho0), ``max_lost_fraction`` and ``dt_floor_fraction``
-(of the nominal step cfl h / c0). Each entry holds ``default`` (float, int or str), ``min`` and
-``max`` (float, None when unbounded), ``min_inclusive`` and ``max_inclusive``, ``integer``
-(whole numbers only), ``choices`` (the allowed names, or None for a number), ``unit`` (UDUNITS;
-"1" dimensionless, "-" for a name) and ``doc`` (one sentence)."""
+``c0``, ``rho0``, ``gamma``, ``gravity``, ``alpha``, ``alpha_boundary_factor``, ``delta``, ``cfl``,
+``shepard_every``, ``kernel``, ``integrator``, ``threads``, ``dt_floor``, then the health limits
+``rho_min``, ``rho_max`` (fractions of rho0), ``max_lost_fraction`` and ``dt_floor_fraction`` (of
+the nominal step cfl h / c0). Each entry holds ``default`` (float, int or str), ``min`` and ``max``
+(float, None when unbounded), ``min_inclusive`` and ``max_inclusive``, ``integer`` (whole numbers
+only), ``choices`` (the allowed names, or None for a number), ``unit`` (UDUNITS; "1" dimensionless,
+"-" for a name) and ``doc`` (one sentence)."""
 
 class SimulationError(RuntimeError):
     """The simulation became unphysical (non-finite state or collapsing time step)."""
@@ -66,8 +66,10 @@ class Engine:
     as a blow-up; ``alpha_boundary_factor`` factor on ``alpha`` for fluid-boundary pairs (-;
     0 = no viscous stress from walls, bed and paddle); ``delta`` density diffusion coefficient
     (-, 0 = off; 0.1 usual: delta-SPH of Molteni & Colagrossi 2009 with the hydrostatic
-    correction of Fourtakas et al. 2019, fluid pairs only). A setting left at None takes the
-    core's default; defaults, ranges and units are in :data:`PARAMETERS`.
+    correction of Fourtakas et al. 2019, fluid pairs only); ``integrator`` "symplectic"
+    (position Verlet, two force evaluations per step) or "leapfrog" (kick-drift-kick, one).
+    A setting left at None takes the core's default; defaults, ranges and units are in
+    :data:`PARAMETERS`.
     """
 
     def __new__(
@@ -97,6 +99,7 @@ class Engine:
         dt_floor: float | None = None,
         alpha_boundary_factor: float | None = None,
         delta: float | None = None,
+        integrator: str | None = None,
     ) -> Engine: ...
     def advance(self, t_end: float) -> int:
         """Step until simulated time reaches ``t_end`` (s); returns the steps taken."""
@@ -153,7 +156,9 @@ class Engine:
         [rho_min, rho_max] x rho0, or more than ``max_lost_fraction`` of the fluid lost; None
         takes the core's limit (``PARAMETERS``)."""
     def state(self) -> dict[str, Any]:
-        """The complete dynamic state (scalars and 1-D arrays, internal order) for checkpoints."""
+        """The complete dynamic state (scalars and 1-D arrays, internal order) for checkpoints;
+        with the leapfrog integrator it includes the kept rates ``ax``, ``az`` (m/s^2),
+        ``drho`` (kg/m^3/s) and ``dt_next`` (s), empty (and 0) otherwise."""
     def set_state(self, state: dict[str, Any]) -> None:
         """Restore a ``state`` dict into an engine built for the same case."""
     def motion_at(self, group: int, t: float) -> tuple[float, float, float, float]:

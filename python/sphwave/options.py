@@ -204,6 +204,14 @@ class SolverOptions:
         within 3 % at every H/d from 0.1 to 0.7 and the loss to 1-5 % for H/d <= 0.3 at
         d/dp = 15, but not for H/d >= 0.4 (11-17 %). Wendland C2 at h = 1.3 dp is much
         worse (too few neighbours).
+    integrator:
+        Time integrator (default symplectic, one of symplectic, leapfrog; docs/formulation.md,
+        "Time integration"): ``"symplectic"`` is the symplectic position-Verlet
+        predictor-corrector of DualSPHysics, two force evaluations per step; ``"leapfrog"``
+        the kick-drift-kick (velocity Verlet) step with one force evaluation per step, the
+        acceleration of a step's end kept for the next step's first kick (the viscosity and
+        the continuity equation read the velocity predicted with the previous acceleration).
+        Both are second order in the time step.
     threads:
         Worker threads of the core (default None: all cores; else an integer in [1, 1024]).
     """
@@ -216,6 +224,7 @@ class SolverOptions:
     cfl: float = default("cfl")
     shepard_every: int = field(default=default("shepard_every"), metadata={"note": "0 = off"})
     kernel: str = default("kernel")
+    integrator: str = default("integrator")
     threads: int | None = None  # None: the core's 0, all cores
 
     def _check_solver(self) -> None:

@@ -58,6 +58,7 @@ def engine_kwargs(
         cfl=case.cfl,
         shepard_every=case.shepard_every,
         kernel=case.kernel,
+        integrator=case.integrator,
         domain=domain,
         threads=case.threads,
     )

@@ -13,7 +13,7 @@
 //! - [`eos`]: the Tait equation of state;
 //! - [`neighbours`]: the cell-linked list with particles sorted by cell;
 //! - [`solver`]: continuity + momentum + artificial viscosity in one pass, the Shepard filter,
-//!   the CFL time step and the symplectic integrator;
+//!   the CFL time step and the integrators (symplectic; kick-drift-kick leapfrog);
 //! - [`motion`]: prescribed motions of boundary particles: the Goring (1978) piston and the
 //!   Rayleigh-type piston of Guizien & Barthelemy (2002);
 //! - [`measure`]: kernel interpolation at arbitrary points and the free-surface rule of gauges;
@@ -48,6 +48,7 @@ pub use kernel::KernelKind;
 pub use motion::{goring::GoringPiston, guizien_barthelemy::RayleighPiston, Motion};
 pub use params::{HealthLimits, SolverParams};
 pub use particles::{Kind, ParticleInit};
+pub use solver::Integrator;
 pub use state::EngineState;
 
 /// 2D vector type used for positions, velocities and accelerations (m, m/s, m/s^2).

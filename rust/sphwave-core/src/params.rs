@@ -15,6 +15,7 @@ pub use spec::{short, ParamSpec, Range, Value};
 
 use crate::error::{Result, SphError};
 use crate::kernel::KernelKind;
+use crate::solver::Integrator;
 
 /// Smoothing length over particle spacing, h = coef_h dp: the core checks h / dp.
 pub const COEF_H: ParamSpec = ParamSpec {
@@ -153,6 +154,18 @@ pub const KERNEL: ParamSpec = ParamSpec {
     unit: "-",
     doc: "Smoothing kernel: cubic spline (Monaghan & Lattanzio 1985) or Wendland (1995) C2.",
 };
+/// The default integrator (its name is the default of [`INTEGRATOR`]).
+const DEFAULT_INTEGRATOR: Integrator = Integrator::Symplectic;
+/// Time integrator.
+pub const INTEGRATOR: ParamSpec = ParamSpec {
+    name: "integrator",
+    default: Value::Text(DEFAULT_INTEGRATOR.name()),
+    range: Range::ANY,
+    choices: Some(&Integrator::NAMES),
+    unit: "-",
+    doc: "Time integrator: symplectic position Verlet (two force evaluations per step) or \
+          kick-drift-kick leapfrog (one).",
+};
 /// Worker threads.
 pub const THREADS: ParamSpec = ParamSpec {
     name: "threads",
@@ -212,7 +225,7 @@ pub const DT_FLOOR_FRACTION: ParamSpec = ParamSpec {
 /// The whole table, in a fixed order: the solver's settings (with `coef_h` and `coef_sound`,
 /// from which the caller computes h and c0), then the health limits.
 pub fn specs() -> &'static [ParamSpec] {
-    static TABLE: LazyLock<[ParamSpec; 20]> = LazyLock::new(|| {
+    static TABLE: LazyLock<[ParamSpec; 21]> = LazyLock::new(|| {
         [
             COEF_H,
             COEF_SOUND,
@@ -228,6 +241,7 @@ pub fn specs() -> &'static [ParamSpec] {
             CFL,
             SHEPARD_EVERY,
             KERNEL,
+            INTEGRATOR,
             THREADS,
             DT_FLOOR,
             RHO_MIN,
@@ -296,6 +310,9 @@ pub struct SolverParams {
     /// Smoothing kernel, "cubic" (cubic spline) or "wendland" (Wendland C2)
     /// (default: "cubic", -).
     pub kernel: KernelKind,
+    /// Time integrator, "symplectic" (position Verlet, two force evaluations per step) or
+    /// "leapfrog" (kick-drift-kick, one) (default: "symplectic", -).
+    pub integrator: Integrator,
     /// Box outside which particles are flagged lost; finite, with at most 2e8 cells of size
     /// 2h. Every case sets its own (default: [-1, 11] x [-1, 2], m).
     pub domain: Domain,
@@ -322,6 +339,7 @@ impl Default for SolverParams {
             cfl: CFL.default_f64(),
             shepard_every: SHEPARD_EVERY.default_f64() as u32,
             kernel: DEFAULT_KERNEL,
+            integrator: DEFAULT_INTEGRATOR,
             domain: Domain {
                 x_min: -1.0,
                 x_max: 11.0,

@@ -4,7 +4,9 @@
 //! the caller's index: restoring that order exactly is what makes a restarted run sum its
 //! neighbours in the same order, and so give bit-identical results to an uninterrupted one.
 //! Solver parameters and motion laws are not part of it: the caller rebuilds the engine from
-//! the same case, then restores the state.
+//! the same case, then restores the state. The leapfrog integrator carries the rates of its
+//! last force pass from one step to the next: they are part of its state (`acc`, `drho`,
+//! `dt_next`); the symplectic integrator carries none, and leaves them empty.
 
 use crate::Vec2;
 
@@ -41,4 +43,12 @@ pub struct EngineState {
     pub id: Vec<u32>,
     /// Lost flags.
     pub lost: Vec<bool>,
+    /// The leapfrog's kept accelerations (m s-2), zero for lost particles; empty when the
+    /// integrator keeps none (symplectic) or has not stepped yet.
+    pub acc: Vec<Vec2>,
+    /// The leapfrog's kept density rates (kg m-3 s-1), zero for lost particles; empty with
+    /// `acc`.
+    pub drho: Vec<f64>,
+    /// The leapfrog's next CFL step (s), from the kept rates; 0 when `acc` is empty.
+    pub dt_next: f64,
 }

@@ -3,6 +3,7 @@
 mod common;
 
 use common::{fluid_indices, Box2d};
+use sphwave_core::Integrator;
 
 /// Martin, J.C. & Moyce, W.J. (1952), "An experimental study of the collapse of liquid
 /// columns on a rigid horizontal plane", Phil. Trans. R. Soc. A 244, 312-324, Table 2
@@ -26,6 +27,14 @@ fn table(csv: &str) -> Vec<(f64, f64)> {
 }
 
 fn dam_break(a: f64, threads: usize) -> (sphwave_core::Engine, sphwave_core::ParticleInit) {
+    dam_break_with(a, threads, Integrator::Symplectic)
+}
+
+fn dam_break_with(
+    a: f64,
+    threads: usize,
+    integrator: Integrator,
+) -> (sphwave_core::Engine, sphwave_core::ParticleInit) {
     Box2d {
         length: 5.0 * a,
         height: 2.5 * a,
@@ -36,7 +45,7 @@ fn dam_break(a: f64, threads: usize) -> (sphwave_core::Engine, sphwave_core::Par
         // front speed ~ 2 sqrt(2 g a); c0 at ten times that
         c0: 20.0 * (2.0 * 9.81 * a).sqrt(),
     }
-    .build(threads)
+    .build_with(threads, |p| p.integrator = integrator)
 }
 
 /// Linear interpolation of the samples (xs increasing) at x, clamped at the ends.
@@ -60,11 +69,23 @@ fn interp(xs: &[f64], ys: &[f64], x: f64) -> f64 {
 /// Without the Shepard filter it passes (0.040, -1.8 %): the front does not depend on it.
 #[test]
 fn surge_front_follows_martin_and_moyce() {
+    front_against_martin_and_moyce(Integrator::Symplectic);
+}
+
+/// The same with the one-evaluation leapfrog (solver/leapfrog.rs), at the same CFL number.
+/// Measured at this commit: 6,410 steps (symplectic 6,413), shift 0.166, RMS 0.037 a, front
+/// speed -0.5 %.
+#[test]
+fn surge_front_follows_martin_and_moyce_with_the_leapfrog() {
+    front_against_martin_and_moyce(Integrator::Leapfrog);
+}
+
+fn front_against_martin_and_moyce(integrator: Integrator) {
     let a = 0.1;
     let g: f64 = 9.81;
     let data = table(MARTIN_MOYCE_TABLE2);
     assert_eq!(data.len(), 15, "Table 2 has 15 rows");
-    let (mut engine, init) = dam_break(a, 0);
+    let (mut engine, init) = dam_break_with(a, 0, integrator);
     let fluid = fluid_indices(&init);
     let dp = a / 25.0;
     let scale = (2.0 * g / a).sqrt();
@@ -120,7 +141,8 @@ fn surge_front_follows_martin_and_moyce() {
         .collect();
     let speed = fit(&run);
     let mut report = format!(
-        "best shift {best_shift:.3}, RMS {best_rms:.4} a; front speed {speed:.4} vs table {table_speed:.4} ({:+.1} %)\n",
+        "{integrator:?}: {} steps; best shift {best_shift:.3}, RMS {best_rms:.4} a; front speed {speed:.4} vs table {table_speed:.4} ({:+.1} %)\n",
+        engine.steps(),
         100.0 * (speed / table_speed - 1.0)
     );
     for &(t, z) in &data {

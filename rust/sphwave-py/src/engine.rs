@@ -48,7 +48,7 @@ impl PyEngine {
         x, z, vx, vz, mass, rho, kind, *, group = None, dp, h, c0, rho0 = None,
         gamma = None, gravity = None, alpha = None, cfl = None, shepard_every = None,
         kernel = None, domain, motions = None, threads = None, dt_floor = None,
-        alpha_boundary_factor = None, delta = None
+        alpha_boundary_factor = None, delta = None, integrator = None
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -77,6 +77,7 @@ impl PyEngine {
         dt_floor: Option<f64>,
         alpha_boundary_factor: Option<f64>,
         delta: Option<f64>,
+        integrator: Option<&str>,
     ) -> PyResult<Self> {
         let init = particles::particle_init(&x, &z, &vx, &vz, &mass, &rho, &kind, group.as_ref())?;
         let settings = params::Settings {
@@ -89,6 +90,7 @@ impl PyEngine {
             cfl,
             shepard_every,
             kernel,
+            integrator,
             threads,
             dt_floor,
         };

@@ -8,7 +8,7 @@ use pyo3::types::{PyDict, PyTuple};
 use sphwave_core::params::{
     specs, Domain, HealthLimits, ParamSpec, SolverParams, Value, SHEPARD_EVERY, THREADS,
 };
-use sphwave_core::KernelKind;
+use sphwave_core::{Integrator, KernelKind};
 
 use crate::errors::{invalid, to_py};
 
@@ -54,6 +54,7 @@ pub struct Settings<'a> {
     pub cfl: Option<f64>,
     pub shepard_every: Option<i64>,
     pub kernel: Option<&'a str>,
+    pub integrator: Option<&'a str>,
     pub threads: Option<i64>,
     pub dt_floor: Option<f64>,
 }
@@ -88,6 +89,18 @@ impl Settings<'_> {
                 )
             })?,
         };
+        let integrator = match self.integrator {
+            None => d.integrator,
+            Some(name) => Integrator::parse(name).ok_or_else(|| {
+                invalid(
+                    "integrator",
+                    format!(
+                        "unknown integrator {name:?}: allowed are {:?}",
+                        Integrator::NAMES
+                    ),
+                )
+            })?,
+        };
         Ok(SolverParams {
             dp,
             h,
@@ -105,6 +118,7 @@ impl Settings<'_> {
                 .shepard_every
                 .map_or(Ok(d.shepard_every), |v| whole(&SHEPARD_EVERY, v))?,
             kernel,
+            integrator,
             domain: Domain {
                 x_min: domain.0,
                 x_max: domain.1,

@@ -1,6 +1,7 @@
 //! The engine's checkpoint state ([`EngineState`]) as a dict of scalars and 1-D arrays
 //! (keys `time`, `steps`, `dt_last`, `dt_min`, `dt_max`, `n_lost`, `x`, `z`, `vx`, `vz`,
-//! `ox`, `oz`, `rho`, `mass`, `kind`, `group`, `id`, `lost`) and back.
+//! `ox`, `oz`, `rho`, `mass`, `kind`, `group`, `id`, `lost`, and the leapfrog's kept rates
+//! `ax`, `az`, `drho`, `dt_next`, empty arrays and 0 for the symplectic integrator) and back.
 
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
@@ -33,6 +34,10 @@ pub fn to_dict(py: Python<'_>, s: EngineState) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("group", s.group.into_pyarray(py))?;
     d.set_item("id", s.id.into_pyarray(py))?;
     d.set_item("lost", s.lost.into_pyarray(py))?;
+    d.set_item("ax", xs(&s.acc).into_pyarray(py))?;
+    d.set_item("az", zs(&s.acc).into_pyarray(py))?;
+    d.set_item("drho", s.drho.into_pyarray(py))?;
+    d.set_item("dt_next", s.dt_next)?;
     Ok(d)
 }
 
@@ -91,5 +96,8 @@ pub fn from_dict(state: &Bound<'_, PyDict>) -> PyResult<EngineState> {
         group: group.into_iter().map(|g| g as u32).collect(),
         id: id.into_iter().map(|g| g as u32).collect(),
         lost: lost.into_iter().map(|l| l != 0).collect(),
+        acc: pair_vec(&f64s("ax")?, &f64s("az")?),
+        drho: f64s("drho")?,
+        dt_next: scalar("dt_next")?,
     })
 }

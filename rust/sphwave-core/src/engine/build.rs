@@ -10,7 +10,8 @@ use crate::motion::Motion;
 use crate::neighbours::CellGrid;
 use crate::params::SolverParams;
 use crate::particles::{Kind, ParticleInit, Particles};
-use crate::solver::Rates;
+use crate::solver::leapfrog::KickRates;
+use crate::solver::{Integrator, Rates};
 use crate::Vec2;
 
 fn check_field<T>(name: &str, v: &[T], n: usize) -> Result<()> {
@@ -132,6 +133,10 @@ impl Engine {
         let mut rates = Rates::default();
         rates.resize(n);
         let n_motions = motions.len();
+        let kick = match params.integrator {
+            Integrator::Symplectic => KickRates::default(),
+            Integrator::Leapfrog => KickRates::with_len(n),
+        };
         let mut engine = Engine {
             tait,
             p,
@@ -139,6 +144,7 @@ impl Engine {
             motions,
             motion_now: vec![(Vec2::zeros(), Vec2::zeros()); n_motions],
             rates,
+            kick,
             p_over_rho2: vec![0.0; n],
             sound: vec![0.0; n],
             pos_n: vec![Vec2::zeros(); n],

@@ -3,7 +3,8 @@
 //!
 //! Layout: this file holds the [`Engine`] and its accessors; `build` its construction and
 //! the checks of the caller's input; `step` the step loop (sort, rates, predictor and
-//! corrector, Shepard filter); `state` the state in and out (the caller-order getters and
+//! corrector, Shepard filter) and its dispatch to `step_leapfrog`, the one-evaluation
+//! kick-drift-kick step; `state` the state in and out (the caller-order getters and
 //! the checkpoint state); `health` the health checks; `measure` the measurements at points.
 
 mod build;
@@ -11,6 +12,7 @@ mod health;
 mod measure;
 mod state;
 mod step;
+mod step_leapfrog;
 
 use std::sync::Arc;
 
@@ -19,6 +21,7 @@ use crate::motion::Motion;
 use crate::neighbours::CellGrid;
 use crate::params::SolverParams;
 use crate::particles::{Kind, Particles};
+use crate::solver::leapfrog::KickRates;
 use crate::solver::Rates;
 use crate::Vec2;
 
@@ -40,6 +43,8 @@ pub struct Engine {
     motions: Vec<Box<dyn Motion>>,
     motion_now: Vec<(Vec2, Vec2)>,
     rates: Rates,
+    /// The leapfrog's rates kept from the last step (empty for the symplectic integrator).
+    kick: KickRates,
     p_over_rho2: Vec<f64>,
     sound: Vec<f64>,
     // state at the start of the step; doubles as the permutation scratch of the sort
@@ -170,6 +175,8 @@ impl Engine {
             + cap(&self.rates.acc)
             + cap(&self.rates.drho)
             + cap(&self.rates.mu_max)
+            + cap(&self.kick.acc)
+            + cap(&self.kick.drho)
             + cap(&self.p_over_rho2)
             + cap(&self.sound)
             + cap(&self.pos_n)

@@ -57,6 +57,17 @@ impl Engine {
 
     /// The complete dynamic state, for a checkpoint (see [`EngineState`]).
     pub fn state(&self) -> EngineState {
+        let (acc, drho, dt_next) = if self.kick.valid {
+            // lost particles' entries are stale scratch: written as zeros
+            let n = self.n_active();
+            let mut acc = self.kick.acc.clone();
+            let mut drho = self.kick.drho.clone();
+            acc[n..].iter_mut().for_each(|a| *a = Vec2::zeros());
+            drho[n..].iter_mut().for_each(|d| *d = 0.0);
+            (acc, drho, self.kick.dt_next)
+        } else {
+            (Vec::new(), Vec::new(), 0.0)
+        };
         EngineState {
             time: self.time,
             steps: self.steps,
@@ -73,11 +84,17 @@ impl Engine {
             origin: self.p.origin.clone(),
             id: self.p.id.clone(),
             lost: self.p.lost.clone(),
+            acc,
+            drho,
+            dt_next,
         }
     }
 
     /// Restores a state taken by [`Engine::state`] from an engine built for the same case
     /// (same particle count and kinds). Everything is checked before anything is replaced.
+    /// The leapfrog's kept rates (`acc`, `drho`, `dt_next`) are restored when present (a
+    /// restart then continues bit-identically); without them the next step evaluates them at
+    /// the restored state, as a first step does. The symplectic integrator ignores them.
     pub fn set_state(&mut self, s: EngineState) -> Result<()> {
         let n = self.p.len();
         for (name, len) in [
@@ -97,6 +114,24 @@ impl Engine {
                     format!("has length {len}, the engine has {n} particles"),
                 ));
             }
+        }
+        let kept = !s.acc.is_empty() || !s.drho.is_empty();
+        if kept && (s.acc.len() != n || s.drho.len() != n) {
+            return Err(SphError::invalid(
+                "state.acc",
+                format!(
+                    "acc and drho have lengths {} and {}: both 0 (no kept rates) or {n}",
+                    s.acc.len(),
+                    s.drho.len()
+                ),
+            ));
+        }
+        // NaN passes: it is what non-finite rates give, and the next step reports it
+        if kept && s.dt_next <= 0.0 {
+            return Err(SphError::invalid(
+                "state.dt_next",
+                format!("must be > 0 with kept rates, got {}", s.dt_next),
+            ));
         }
         let mut seen = vec![false; n];
         for &id in &s.id {
@@ -155,6 +190,13 @@ impl Engine {
         self.dt_min = s.dt_min;
         self.dt_max = s.dt_max;
         self.n_lost = s.n_lost as usize;
+        let keeps = !self.kick.acc.is_empty(); // the leapfrog's buffers exist
+        self.kick.valid = keeps && kept;
+        if self.kick.valid {
+            self.kick.acc = s.acc;
+            self.kick.drho = s.drho;
+            self.kick.dt_next = s.dt_next;
+        }
         // rebuild the cell ranges for the restored order; a stable re-sort of a state that
         // was sorted at these positions leaves the order as it was
         self.with_pool(|e| e.sort());

@@ -1,6 +1,7 @@
 //! The step loop (docs/formulation.md, "Time integration", "Time step", "Neighbour
 //! search"): sort by cell, equation of state and force pass, CFL step, predictor, force pass
-//! again, corrector, and the Shepard filter every `shepard_every` steps.
+//! again, corrector, and the Shepard filter every `shepard_every` steps; the leapfrog's step
+//! (one force evaluation) is `step_leapfrog`, chosen by `integrator`.
 
 use std::time::Instant;
 
@@ -14,7 +15,8 @@ use crate::neighbours::cell_list::permute;
 use crate::particles::{Kind, ParticleView, StateMut};
 use crate::solver::density_diffusion::DensityDiffusion;
 use crate::solver::symplectic::{self, Stage};
-use crate::solver::{compute_rates, shepard, timestep, ForceInputs, PairConstants};
+use crate::solver::{compute_rates, shepard, timestep, ForceInputs, Integrator, PairConstants};
+use crate::Vec2;
 
 impl Engine {
     pub(super) fn set_motion(&mut self, t: f64) {
@@ -50,6 +52,11 @@ impl Engine {
         permute(&mut self.p.group, &mut self.scratch_u32, perm);
         permute(&mut self.p.id, &mut self.scratch_u32, perm);
         permute(&mut self.p.lost, &mut self.scratch_bool, perm);
+        if self.kick.valid {
+            // the leapfrog's kept rates follow their particles
+            permute(&mut self.kick.acc, &mut self.pos_n, perm);
+            permute(&mut self.kick.drho, &mut self.rho_n, perm);
+        }
         let inside = self.grid.n_inside();
         let newly = self.p.lost[inside..].iter().filter(|l| !**l).count();
         if newly > 0 {
@@ -85,7 +92,7 @@ impl Engine {
         }
     }
 
-    fn rates_now(&mut self) {
+    pub(super) fn rates_now(&mut self) {
         self.update_eos();
         let n = self.n_active();
         let inputs = ForceInputs {
@@ -100,38 +107,49 @@ impl Engine {
         })
     }
 
-    /// One symplectic step; `t_limit` clips the step so that time does not pass it.
+    /// One step of the configured integrator; `t_limit` clips the step so that time does not
+    /// pass it.
     fn step_inner(&mut self, t_limit: f64) -> Result<()> {
+        if !self.begin_step(t_limit)? {
+            return Ok(());
+        }
+        match self.params.integrator {
+            Integrator::Symplectic => self.step_symplectic(t_limit),
+            Integrator::Leapfrog => self.step_leapfrog(t_limit),
+        }
+    }
+
+    /// What every step does first: the finiteness check and the sort; false when no particle
+    /// is left (time then just passes to `t_limit`, the step counted).
+    fn begin_step(&mut self, t_limit: f64) -> Result<bool> {
         if let Some(i) = self.first_non_finite() {
             return Err(self.blow_up("non-finite or non-positive state".into(), i));
         }
         if !self.sorted {
             self.sort();
         }
-        let n = self.n_active();
-        if n == 0 {
+        if self.n_active() == 0 {
             // everything has left the domain: nothing to integrate, time just passes
             if !t_limit.is_finite() {
                 return Err(self.blow_up("every particle has left the domain".into(), 0));
             }
             self.time = t_limit;
             self.steps += 1;
-            return Ok(());
+            return Ok(false);
         }
-        self.rates_now();
-        let dt_cfl = timestep::cfl_step(
-            &self.rates,
-            &self.p.kind,
-            &self.sound,
-            self.params.h,
-            self.params.cfl,
-            n,
-        );
+        Ok(true)
+    }
+
+    /// The step to take from the CFL step `dt_cfl` (s) of the rates whose accelerations are
+    /// `acc`: a blow-up if it is NaN or below the floor (naming the particle of the largest
+    /// acceleration), else `dt_cfl` clipped to land on `t_limit`.
+    pub(super) fn checked_step(&self, dt_cfl: f64, acc: &[Vec2], t_limit: f64) -> Result<f64> {
+        let n = self.n_active();
         if dt_cfl.is_nan() || dt_cfl < self.params.dt_floor {
             let worst = (0..n)
                 .max_by(|&a, &b| {
-                    let fa = self.rates.acc[a].norm();
-                    let fb = self.rates.acc[b].norm();
+                    let fa = acc[a].norm();
+                    let fb = acc[b].norm();
                     fa.partial_cmp(&fb).unwrap_or(std::cmp::Ordering::Greater)
                 })
                 .unwrap_or(0);
@@ -143,11 +161,40 @@ impl Engine {
                 worst,
             ));
         }
-        let dt = if t_limit - self.time < dt_cfl {
+        Ok(if t_limit - self.time < dt_cfl {
             (t_limit - self.time).max(0.0)
         } else {
             dt_cfl
-        };
+        })
+    }
+
+    /// What every step does last: time, counters, step range and the Shepard filter every
+    /// `shepard_every` steps.
+    pub(super) fn finish_step(&mut self, dt: f64, dt_cfl: f64) {
+        self.time += dt;
+        self.steps += 1;
+        self.dt_last = dt;
+        self.dt_min = self.dt_min.min(dt_cfl);
+        self.dt_max = self.dt_max.max(dt_cfl);
+        let every = self.params.shepard_every as u64;
+        if every > 0 && self.steps % every == 0 {
+            self.shepard();
+        }
+    }
+
+    /// One symplectic step (solver/symplectic.rs): two force evaluations.
+    fn step_symplectic(&mut self, t_limit: f64) -> Result<()> {
+        let n = self.n_active();
+        self.rates_now();
+        let dt_cfl = timestep::cfl_step(
+            &self.rates,
+            &self.p.kind,
+            &self.sound,
+            self.params.h,
+            self.params.cfl,
+            n,
+        );
+        let dt = self.checked_step(dt_cfl, &self.rates.acc, t_limit)?;
         // predictor: the half-step state is written into the spare buffers, which then swap
         // with the live ones, so that pos_n / vel_n / rho_n hold state n without a copy
         self.set_motion(self.time + 0.5 * dt);
@@ -209,19 +256,11 @@ impl Engine {
             };
             symplectic::corrector(state, &stage, dt);
         }
-        self.time += dt;
-        self.steps += 1;
-        self.dt_last = dt;
-        self.dt_min = self.dt_min.min(dt_cfl);
-        self.dt_max = self.dt_max.max(dt_cfl);
-        let every = self.params.shepard_every as u64;
-        if every > 0 && self.steps % every == 0 {
-            self.shepard();
-        }
+        self.finish_step(dt, dt_cfl);
         Ok(())
     }
 
-    fn shepard(&mut self) {
+    pub(super) fn shepard(&mut self) {
         let n = self.n_active();
         let (view, grid, out) = (self.p.view(), &self.grid, &mut self.rho_n);
         with_kernel!(self.params.kernel, self.params.h, |k| {
