@@ -34,12 +34,13 @@ def assert_same_state(a, b) -> None:
         np.testing.assert_array_equal(sa.records[key], sb.records[key], err_msg=key)
 
 
-@pytest.fixture(scope="module")
-def legs(tmp_path_factory):
-    """The straight run (0 .. 2T) and the first leg (0 .. T), with their checkpoints."""
+@pytest.fixture(scope="module", params=["symplectic", "leapfrog"])
+def legs(tmp_path_factory, request):
+    """The straight run (0 .. 2T) and the first leg (0 .. T), with their checkpoints, for each
+    integrator (the leapfrog's checkpoint carries its kept rates)."""
     d = tmp_path_factory.mktemp("restart")
     case = d / "case.toml"
-    case.write_text(TOML)
+    case.write_text(TOML + f'integrator = "{request.param}"\n')
     sphwave.simulate(case, output=d / "straight.nc", duration=2 * T, progress=False)
     sphwave.simulate(case, output=d / "first.nc", duration=T, progress=False)
     return d, case
@@ -49,6 +50,8 @@ def test_restart_in_a_new_process_is_bit_identical(legs):
     d, case = legs
     first = read_checkpoint(d / "first.ckpt")
     assert first.time == pytest.approx(T) and first.times.size == 7
+    kept = first.state["ax"].size
+    assert kept == (first.state["x"].size if "leapfrog" in case.read_text() else 0)
     cmd = [
         sys.executable,
         "-m",
