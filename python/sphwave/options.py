@@ -211,7 +211,11 @@ class SolverOptions:
         the kick-drift-kick (velocity Verlet) step with one force evaluation per step, the
         acceleration of a step's end kept for the next step's first kick (the viscosity and
         the continuity equation read the velocity predicted with the previous acceleration).
-        Both are second order in the time step.
+        Both are second order in the time step. Measured on the dam break (a = 1 m,
+        dp = a/25, to T = 4.4; benches/integrators.py): front speed against Martin & Moyce
+        +0.3 % (both) at cfl 0.2, 9.2k steps; leapfrog -0.1 % at 0.3 (6.2k steps), -2.6 % at
+        0.4 (4.9k), blow-up at 0.5; symplectic -0.6, -0.5, -0.1 % at 0.3, 0.4, 0.5 (3.8k
+        steps, 7.6k force evaluations).
     threads:
         Worker threads of the core (default None: all cores; else an integer in [1, 1024]).
     """
