@@ -35,8 +35,8 @@ PARAMETERS: dict[str, _Parameter]
 ``sphwave_core::params``): one entry per setting, keyed by name, in this order: ``coef_h``,
 ``coef_sound`` (the caller computes h = coef_h dp and c0 = coef_sound sqrt(g d)), ``dp``, ``h``,
 ``c0``, ``rho0``, ``gamma``, ``gravity``, ``alpha``, ``alpha_boundary_factor``, ``delta``,
-``cfl``, ``shepard_every``, ``kernel``, ``boundary``, ``threads``, ``dt_floor``, then the
-health limits
+``cfl``, ``shepard_every``, ``kernel``, ``boundary``, ``integrator``, ``threads``, ``dt_floor``,
+then the health limits
 ``rho_min``, ``rho_max`` (fractions of rho0), ``max_lost_fraction`` and ``dt_floor_fraction``
 (of the nominal step cfl h / c0). Each entry holds ``default`` (float, int or str), ``min`` and
 ``max`` (float, None when unbounded), ``min_inclusive`` and ``max_inclusive``, ``integer``
@@ -70,8 +70,10 @@ class Engine:
     correction of Fourtakas et al. 2019, fluid pairs only); ``boundary`` "dbc", "mdbc" (no-slip)
     or "mdbc_slip" (modified DBC of English et al. 2022), which needs ``normal_x``, ``normal_z``
     (unit normal of each boundary particle's wall, into the fluid, -) and ``wall_distance``
-    (its distance to the wall's interface, m), ignored under "dbc". A setting left at None
-    takes the core's default; defaults, ranges and units are in :data:`PARAMETERS`.
+    (its distance to the wall's interface, m), ignored under "dbc"; ``integrator`` "symplectic"
+    (position Verlet, two force evaluations per step) or "leapfrog" (kick-drift-kick, one).
+    A setting left at None takes the core's default; defaults, ranges and units are in
+    :data:`PARAMETERS`.
     """
 
     def __new__(
@@ -105,6 +107,7 @@ class Engine:
         normal_x: npt.ArrayLike | None = None,
         normal_z: npt.ArrayLike | None = None,
         wall_distance: npt.ArrayLike | None = None,
+        integrator: str | None = None,
     ) -> Engine: ...
     def advance(self, t_end: float) -> int:
         """Step until simulated time reaches ``t_end`` (s); returns the steps taken."""
@@ -161,7 +164,9 @@ class Engine:
         [rho_min, rho_max] x rho0, or more than ``max_lost_fraction`` of the fluid lost; None
         takes the core's limit (``PARAMETERS``)."""
     def state(self) -> dict[str, Any]:
-        """The complete dynamic state (scalars and 1-D arrays, internal order) for checkpoints."""
+        """The complete dynamic state (scalars and 1-D arrays, internal order) for checkpoints;
+        with the leapfrog integrator it includes the kept rates ``ax``, ``az`` (m/s^2),
+        ``drho`` (kg/m^3/s) and ``dt_next`` (s), empty (and 0) otherwise."""
     def set_state(self, state: dict[str, Any]) -> None:
         """Restore a ``state`` dict into an engine built for the same case."""
     def motion_at(self, group: int, t: float) -> tuple[float, float, float, float]:

@@ -222,6 +222,18 @@ class SolverOptions:
         no-slip velocity 2 v_wall - v_ghost in the fluid's pair terms; ``"mdbc_slip"`` the
         same density with the wall's own velocity (English et al.'s choice; with
         ``alpha_boundary_factor = 0`` the walls are free-slip).
+    integrator:
+        Time integrator (default symplectic, one of symplectic, leapfrog; docs/formulation.md,
+        "Time integration"): ``"symplectic"`` is the symplectic position-Verlet
+        predictor-corrector of DualSPHysics, two force evaluations per step; ``"leapfrog"``
+        the kick-drift-kick (velocity Verlet) step with one force evaluation per step, the
+        acceleration of a step's end kept for the next step's first kick (the viscosity and
+        the continuity equation read the velocity predicted with the previous acceleration).
+        Both are second order in the time step. Measured on the dam break (a = 1 m,
+        dp = a/25, to T = 4.4; benches/integrators.py): front speed against Martin & Moyce
+        +0.3 % (both) at cfl 0.2, 9.2k steps; leapfrog -0.1 % at 0.3 (6.2k steps), -2.6 % at
+        0.4 (4.9k), blow-up at 0.5; symplectic -0.6, -0.5, -0.1 % at 0.3, 0.4, 0.5 (3.8k
+        steps, 7.6k force evaluations).
     threads:
         Worker threads of the core (default None: all cores; else an integer in [1, 1024]).
     """
@@ -235,6 +247,7 @@ class SolverOptions:
     shepard_every: int = field(default=default("shepard_every"), metadata={"note": "0 = off"})
     kernel: str = default("kernel")
     boundary: str = default("boundary")
+    integrator: str = default("integrator")
     threads: int | None = None  # None: the core's 0, all cores
 
     def _check_solver(self) -> None:

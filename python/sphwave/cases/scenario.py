@@ -60,6 +60,7 @@ def engine_kwargs(
         shepard_every=case.shepard_every,
         kernel=case.kernel,
         boundary=case.boundary,
+        integrator=case.integrator,
         domain=domain,
         threads=case.threads,
     )

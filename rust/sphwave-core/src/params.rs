@@ -16,6 +16,7 @@ pub use spec::{short, ParamSpec, Range, Value};
 use crate::error::{Result, SphError};
 use crate::kernel::KernelKind;
 use crate::solver::mdbc::BoundaryKind;
+use crate::solver::Integrator;
 
 /// Smoothing length over particle spacing, h = coef_h dp: the core checks h / dp.
 pub const COEF_H: ParamSpec = ParamSpec {
@@ -165,6 +166,18 @@ pub const BOUNDARY: ParamSpec = ParamSpec {
           from a mirrored ghost node, English et al. 2022, no-slip velocity) or mdbc_slip \
           (the same density, the wall's own velocity).",
 };
+/// The default integrator (its name is the default of [`INTEGRATOR`]).
+const DEFAULT_INTEGRATOR: Integrator = Integrator::Symplectic;
+/// Time integrator.
+pub const INTEGRATOR: ParamSpec = ParamSpec {
+    name: "integrator",
+    default: Value::Text(DEFAULT_INTEGRATOR.name()),
+    range: Range::ANY,
+    choices: Some(&Integrator::NAMES),
+    unit: "-",
+    doc: "Time integrator: symplectic position Verlet (two force evaluations per step) or \
+          kick-drift-kick leapfrog (one).",
+};
 /// Worker threads.
 pub const THREADS: ParamSpec = ParamSpec {
     name: "threads",
@@ -224,7 +237,7 @@ pub const DT_FLOOR_FRACTION: ParamSpec = ParamSpec {
 /// The whole table, in a fixed order: the solver's settings (with `coef_h` and `coef_sound`,
 /// from which the caller computes h and c0), then the health limits.
 pub fn specs() -> &'static [ParamSpec] {
-    static TABLE: LazyLock<[ParamSpec; 21]> = LazyLock::new(|| {
+    static TABLE: LazyLock<[ParamSpec; 22]> = LazyLock::new(|| {
         [
             COEF_H,
             COEF_SOUND,
@@ -241,6 +254,7 @@ pub fn specs() -> &'static [ParamSpec] {
             SHEPARD_EVERY,
             KERNEL,
             BOUNDARY,
+            INTEGRATOR,
             THREADS,
             DT_FLOOR,
             RHO_MIN,
@@ -312,6 +326,9 @@ pub struct SolverParams {
     /// Boundary scheme, "dbc", "mdbc" (no-slip) or "mdbc_slip"; mDBC needs each boundary
     /// particle's wall normal and distance ([`crate::solver::mdbc`]) (default: "dbc", -).
     pub boundary: BoundaryKind,
+    /// Time integrator, "symplectic" (position Verlet, two force evaluations per step) or
+    /// "leapfrog" (kick-drift-kick, one) (default: "symplectic", -).
+    pub integrator: Integrator,
     /// Box outside which particles are flagged lost; finite, with at most 2e8 cells of size
     /// 2h. Every case sets its own (default: [-1, 11] x [-1, 2], m).
     pub domain: Domain,
@@ -339,6 +356,7 @@ impl Default for SolverParams {
             shepard_every: SHEPARD_EVERY.default_f64() as u32,
             kernel: DEFAULT_KERNEL,
             boundary: BoundaryKind::Dbc,
+            integrator: DEFAULT_INTEGRATOR,
             domain: Domain {
                 x_min: -1.0,
                 x_max: 11.0,

@@ -49,7 +49,7 @@ impl PyEngine {
         gamma = None, gravity = None, alpha = None, cfl = None, shepard_every = None,
         kernel = None, domain, motions = None, threads = None, dt_floor = None,
         alpha_boundary_factor = None, delta = None, boundary = None, normal_x = None,
-        normal_z = None, wall_distance = None
+        normal_z = None, wall_distance = None, integrator = None
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -82,6 +82,7 @@ impl PyEngine {
         normal_x: Option<Floats<'_>>,
         normal_z: Option<Floats<'_>>,
         wall_distance: Option<Floats<'_>>,
+        integrator: Option<&str>,
     ) -> PyResult<Self> {
         let init = particles::particle_init(&x, &z, &vx, &vz, &mass, &rho, &kind, group.as_ref())?;
         let walls =
@@ -97,6 +98,7 @@ impl PyEngine {
             shepard_every,
             kernel,
             boundary,
+            integrator,
             threads,
             dt_floor,
         };

@@ -9,7 +9,7 @@ use sphwave_core::params::{
     specs, Domain, HealthLimits, ParamSpec, SolverParams, Value, SHEPARD_EVERY, THREADS,
 };
 use sphwave_core::solver::mdbc::BoundaryKind;
-use sphwave_core::KernelKind;
+use sphwave_core::{Integrator, KernelKind};
 
 use crate::errors::{invalid, to_py};
 
@@ -56,6 +56,7 @@ pub struct Settings<'a> {
     pub shepard_every: Option<i64>,
     pub kernel: Option<&'a str>,
     pub boundary: Option<&'a str>,
+    pub integrator: Option<&'a str>,
     pub threads: Option<i64>,
     pub dt_floor: Option<f64>,
 }
@@ -102,6 +103,18 @@ impl Settings<'_> {
                 )
             })?,
         };
+        let integrator = match self.integrator {
+            None => d.integrator,
+            Some(name) => Integrator::parse(name).ok_or_else(|| {
+                invalid(
+                    "integrator",
+                    format!(
+                        "unknown integrator {name:?}: allowed are {:?}",
+                        Integrator::NAMES
+                    ),
+                )
+            })?,
+        };
         Ok(SolverParams {
             dp,
             h,
@@ -120,6 +133,7 @@ impl Settings<'_> {
                 .map_or(Ok(d.shepard_every), |v| whole(&SHEPARD_EVERY, v))?,
             kernel,
             boundary,
+            integrator,
             domain: Domain {
                 x_min: domain.0,
                 x_max: domain.1,

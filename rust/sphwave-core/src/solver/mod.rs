@@ -1,12 +1,15 @@
 //! The WCSPH solver pieces: one fused force pass, the Shepard filter, the CFL time step,
-//! the symplectic integrator's updates, the optional density diffusion (delta-SPH) and the
-//! optional mDBC boundary densities.
+//! the integrators' updates (symplectic and leapfrog), the optional density diffusion
+//! (delta-SPH) and the optional mDBC boundary densities.
 
 pub mod density_diffusion;
 pub mod forces;
+pub mod integrator;
+pub mod leapfrog;
 pub mod mdbc;
 pub mod shepard;
 pub mod symplectic;
 pub mod timestep;
 
 pub use forces::{compute_rates, ForceInputs, PairConstants, Rates};
+pub use integrator::Integrator;
