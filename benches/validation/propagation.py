@@ -6,6 +6,8 @@ Usage (from a checkout, with sphwave installed; each run a few minutes on 2 core
 
     nice -n 10 python benches/validation/propagation.py               # H/d 0.1 0.3 0.5, d/dp 10 15
     nice -n 10 python benches/validation/propagation.py --ratios 0.3 --resolutions 10
+    nice -n 10 python benches/validation/propagation.py --ratios 0.3 --resolutions 10 \
+        --set viscosity=laminar delta=0.1 shepard_every=0 shifting=2    # another scheme
 
 For each run: H(x1) / H at the first gauge x1 = x0 + 3 / alpha (the crest after the start's
 adjustment), the crest lost from x1 to x1 + 20 d, the mean celerity over those gauges over
@@ -45,11 +47,16 @@ PATH = 20.0
 gauges every 2 d between."""
 
 
-def run(ratio: float, resolution: int, depth: float = 0.3) -> dict[str, float]:
-    """One propagation run at H/d = ``ratio`` and d/dp = ``resolution``, measured."""
+def run(
+    ratio: float, resolution: int, depth: float = 0.3, options: dict[str, object] | None = None
+) -> dict[str, float]:
+    """One propagation run at H/d = ``ratio`` and d/dp = ``resolution``, measured; ``options``
+    are solver options of the case (SolverOptions' fields)."""
     lead = 3.0 / float(solitary.k_grimshaw(ratio * depth, depth))
     travel = lead / depth + PATH
-    base = SolitaryWave(H_over_d=ratio, depth=depth, dp=depth / resolution, travel=travel)
+    base = SolitaryWave(
+        H_over_d=ratio, depth=depth, dp=depth / resolution, travel=travel, **(options or {})
+    )
     gauges = [base.x0 + lead + 2.0 * depth * i for i in range(int(PATH / 2) + 1)]
     case = base.replace(gauges=gauges)
     start = time.perf_counter()
@@ -73,15 +80,36 @@ def run(ratio: float, resolution: int, depth: float = 0.3) -> dict[str, float]:
     }
 
 
+def parse_option(text: str) -> tuple[str, object]:
+    """("name", value) of "name=value": an int, a float, else the text."""
+    name, _, value = text.partition("=")
+    for kind in (int, float):
+        try:
+            return name, kind(value)
+        except ValueError:
+            pass
+    return name, value
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--ratios", type=float, nargs="+", default=[0.1, 0.3, 0.5])
     parser.add_argument("--resolutions", type=int, nargs="+", default=[10, 15])
+    parser.add_argument(
+        "--set",
+        nargs="+",
+        default=[],
+        metavar="NAME=VALUE",
+        help="solver options of every run, e.g. viscosity=laminar delta=0.1 coef_h=2",
+    )
     args = parser.parse_args()
+    options = dict(parse_option(text) for text in args.set)
+    if options:
+        print("options:", options)
     print("H/d  d/dp  H(x1)/H  H lost over 20 d  c/c3(A)  c/c3(H)  E(end)/E(0)  particles  wall")
     for res in args.resolutions:
         for ratio in args.ratios:
-            r = run(ratio, res)
+            r = run(ratio, res, options=options)
             print(
                 f"{r['H_over_d']:.1f}  {res:4d}  {r['H_first']:7.4f}  {100 * r['H_lost']:14.2f} %"
                 f"  {r['c_over_c3']:7.4f}  {r['c_over_c3_target']:7.4f}  {r['energy_kept']:11.4f}"

@@ -34,8 +34,9 @@ PARAMETERS: dict[str, _Parameter]
 """The core's table of settings, the one source of every default and range (Rust
 ``sphwave_core::params``): one entry per setting, keyed by name, in this order: ``coef_h``,
 ``coef_sound`` (the caller computes h = coef_h dp and c0 = coef_sound sqrt(g d)), ``dp``, ``h``,
-``c0``, ``rho0``, ``gamma``, ``gravity``, ``alpha``, ``alpha_boundary_factor``, ``delta``,
-``cfl``, ``shepard_every``, ``kernel``, ``threads``, ``dt_floor``, then the health limits
+``c0``, ``rho0``, ``gamma``, ``gravity``, ``alpha``, ``alpha_boundary_factor``, ``viscosity``,
+``nu``, ``delta``, ``cfl``, ``shepard_every``, ``shifting``, ``shifting_surface_threshold``,
+``kernel``, ``threads``, ``dt_floor``, then the health limits
 ``rho_min``, ``rho_max`` (fractions of rho0), ``max_lost_fraction`` and ``dt_floor_fraction``
 (of the nominal step cfl h / c0). Each entry holds ``default`` (float, int or str), ``min`` and
 ``max`` (float, None when unbounded), ``min_inclusive`` and ``max_inclusive``, ``integer``
@@ -66,8 +67,12 @@ class Engine:
     as a blow-up; ``alpha_boundary_factor`` factor on ``alpha`` for fluid-boundary pairs (-;
     0 = no viscous stress from walls, bed and paddle); ``delta`` density diffusion coefficient
     (-, 0 = off; 0.1 usual: delta-SPH of Molteni & Colagrossi 2009 with the hydrostatic
-    correction of Fourtakas et al. 2019, fluid pairs only). A setting left at None takes the
-    core's default; defaults, ranges and units are in :data:`PARAMETERS`.
+    correction of Fourtakas et al. 2019, fluid pairs only); ``viscosity`` "artificial" or
+    "laminar" (Lo & Shao 2002, kinematic viscosity ``nu`` in m^2/s, fluid-boundary pairs
+    ``nu * alpha_boundary_factor``); ``shifting`` particle shifting coefficient A (-, 0 = off;
+    2 usual: Lind et al. 2012 in DualSPHysics' form) and ``shifting_surface_threshold`` the
+    divergence of position below which a particle is free surface (-). A setting left at None
+    takes the core's default; defaults, ranges and units are in :data:`PARAMETERS`.
     """
 
     def __new__(
@@ -97,6 +102,10 @@ class Engine:
         dt_floor: float | None = None,
         alpha_boundary_factor: float | None = None,
         delta: float | None = None,
+        viscosity: str | None = None,
+        nu: float | None = None,
+        shifting: float | None = None,
+        shifting_surface_threshold: float | None = None,
     ) -> Engine: ...
     def advance(self, t_end: float) -> int:
         """Step until simulated time reaches ``t_end`` (s); returns the steps taken."""

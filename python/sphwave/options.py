@@ -172,6 +172,25 @@ class SolverOptions:
         hydrostatic correction of Fourtakas et al. 2019; fluid pairs only) (dimensionless,
         default 0 (off), range [0, 1]; 0.1 is the usual value). The modern alternative to the
         Shepard filter: with it, ``shepard_every = 0`` is the usual choice.
+    viscosity:
+        Viscous term of the momentum equation (default artificial, one of artificial,
+        laminar): ``"artificial"`` is Monaghan's (1992) artificial viscosity of coefficient
+        ``alpha``; ``"laminar"`` the laminar viscosity of Lo & Shao (2002), as in DualSPHysics,
+        of kinematic viscosity ``nu`` (``alpha`` is then unused); both take
+        ``alpha_boundary_factor`` on fluid-boundary pairs (docs/formulation.md, "Artificial
+        viscosity").
+    nu:
+        Kinematic viscosity of the laminar viscosity (m2 s-1, default 1e-06, range [0, 1];
+        water at 20 C is 1e-6; used with ``viscosity="laminar"`` only).
+    shifting:
+        Particle shifting coefficient A of delta r = -A h abs(v) dt grad C (Lind et al. 2012 in
+        the form of Skillen et al. 2013, as in DualSPHysics; docs/formulation.md, "Particle
+        shifting") (dimensionless, default 0 (off), range [0, 10]; 2 is the usual value). At
+        and near the free surface the shift is tangential only.
+    shifting_surface_threshold:
+        Divergence of position below which a fluid particle counts as free surface for the
+        shifting (dimensionless, default 1.5, range [0, 2]; 2 inside the fluid in 2D, 1.5 is
+        DualSPHysics' value; 0 turns the surface treatment off).
     coef_h:
         Smoothing length over particle spacing, h = coef_h * dp (dimensionless, default 1.3,
         range [0.5, 3]).
@@ -211,6 +230,10 @@ class SolverOptions:
     alpha: float = default("alpha")
     alpha_boundary_factor: float = default("alpha_boundary_factor")
     delta: float = default("delta")
+    viscosity: str = default("viscosity")
+    nu: float = default("nu")
+    shifting: float = default("shifting")
+    shifting_surface_threshold: float = default("shifting_surface_threshold")
     coef_h: float = default("coef_h")
     coef_sound: float = default("coef_sound")
     cfl: float = default("cfl")

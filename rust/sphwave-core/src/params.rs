@@ -5,12 +5,14 @@
 //! checks"). `impl Default` and `validate` read the same table, and the Python binding
 //! exports it as `sphwave._core.PARAMETERS`: no default or range is written anywhere else.
 
+mod scheme;
 mod spec;
 #[cfg(test)]
 mod tests;
 
 use std::sync::LazyLock;
 
+pub use scheme::{Viscosity, NU, SHIFTING, SHIFTING_SURFACE_THRESHOLD, VISCOSITY};
 pub use spec::{short, ParamSpec, Range, Value};
 
 use crate::error::{Result, SphError};
@@ -212,7 +214,7 @@ pub const DT_FLOOR_FRACTION: ParamSpec = ParamSpec {
 /// The whole table, in a fixed order: the solver's settings (with `coef_h` and `coef_sound`,
 /// from which the caller computes h and c0), then the health limits.
 pub fn specs() -> &'static [ParamSpec] {
-    static TABLE: LazyLock<[ParamSpec; 20]> = LazyLock::new(|| {
+    static TABLE: LazyLock<[ParamSpec; 24]> = LazyLock::new(|| {
         [
             COEF_H,
             COEF_SOUND,
@@ -224,9 +226,13 @@ pub fn specs() -> &'static [ParamSpec] {
             GRAVITY,
             ALPHA,
             ALPHA_BOUNDARY_FACTOR,
+            VISCOSITY,
+            NU,
             DELTA,
             CFL,
             SHEPARD_EVERY,
+            SHIFTING,
+            SHIFTING_SURFACE_THRESHOLD,
             KERNEL,
             THREADS,
             DT_FLOOR,
@@ -283,6 +289,12 @@ pub struct SolverParams {
     /// bed and paddle exert (DualSPHysics' ViscoBoundFactor); 0 lets fluid slip along them
     /// without viscous drag; 1 is the paper's scheme, every pair alike (default: 1, 1).
     pub alpha_boundary_factor: f64,
+    /// Viscous term: Monaghan's artificial viscosity (coefficient `alpha`) or Lo & Shao's
+    /// (2002) laminar one (coefficient `nu`) (default: "artificial", -).
+    pub viscosity: Viscosity,
+    /// Kinematic viscosity nu of the laminar term, in [0, 1]; fluid-boundary pairs take
+    /// nu alpha_boundary_factor (default: 1e-6, m2 s-1).
+    pub nu: f64,
     /// Density diffusion coefficient delta, in [0, 1] (delta-SPH, Molteni & Colagrossi 2009,
     /// with Fourtakas et al. 2019's hydrostatic correction; see
     /// [`crate::solver::density_diffusion`]); 0.1 is the usual value, 0 is off
@@ -293,6 +305,12 @@ pub struct SolverParams {
     /// Apply the Shepard density filter every this many steps, an integer in [0, 1e9];
     /// 0 turns it off (default: 30, steps).
     pub shepard_every: u32,
+    /// Particle shifting coefficient A, in [0, 10]; 0 is off, 2 the usual value (see
+    /// [`crate::solver::shifting`]) (default: 0, 1).
+    pub shifting: f64,
+    /// Divergence of position below which a fluid particle is at the free surface, for the
+    /// shifting, in [0, 2] (default: 1.5, 1).
+    pub shifting_surface_threshold: f64,
     /// Smoothing kernel, "cubic" (cubic spline) or "wendland" (Wendland C2)
     /// (default: "cubic", -).
     pub kernel: KernelKind,
@@ -318,9 +336,13 @@ impl Default for SolverParams {
             gravity: GRAVITY.default_f64(),
             alpha: ALPHA.default_f64(),
             alpha_boundary_factor: ALPHA_BOUNDARY_FACTOR.default_f64(),
+            viscosity: scheme::DEFAULT_VISCOSITY,
+            nu: NU.default_f64(),
             delta: DELTA.default_f64(),
             cfl: CFL.default_f64(),
             shepard_every: SHEPARD_EVERY.default_f64() as u32,
+            shifting: SHIFTING.default_f64(),
+            shifting_surface_threshold: SHIFTING_SURFACE_THRESHOLD.default_f64(),
             kernel: DEFAULT_KERNEL,
             domain: Domain {
                 x_min: -1.0,
@@ -366,9 +388,12 @@ impl SolverParams {
         GRAVITY.check(self.gravity)?;
         ALPHA.check(self.alpha)?;
         ALPHA_BOUNDARY_FACTOR.check(self.alpha_boundary_factor)?;
+        NU.check(self.nu)?;
         DELTA.check(self.delta)?;
         CFL.check(self.cfl)?;
         SHEPARD_EVERY.check(f64::from(self.shepard_every))?;
+        SHIFTING.check(self.shifting)?;
+        SHIFTING_SURFACE_THRESHOLD.check(self.shifting_surface_threshold)?;
         DT_FLOOR.check(self.dt_floor)?;
         let d = &self.domain;
         let all_finite = [d.x_min, d.x_max, d.z_min, d.z_max]

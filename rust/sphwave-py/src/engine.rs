@@ -48,7 +48,8 @@ impl PyEngine {
         x, z, vx, vz, mass, rho, kind, *, group = None, dp, h, c0, rho0 = None,
         gamma = None, gravity = None, alpha = None, cfl = None, shepard_every = None,
         kernel = None, domain, motions = None, threads = None, dt_floor = None,
-        alpha_boundary_factor = None, delta = None
+        alpha_boundary_factor = None, delta = None, viscosity = None, nu = None,
+        shifting = None, shifting_surface_threshold = None
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -77,6 +78,10 @@ impl PyEngine {
         dt_floor: Option<f64>,
         alpha_boundary_factor: Option<f64>,
         delta: Option<f64>,
+        viscosity: Option<&str>,
+        nu: Option<f64>,
+        shifting: Option<f64>,
+        shifting_surface_threshold: Option<f64>,
     ) -> PyResult<Self> {
         let init = particles::particle_init(&x, &z, &vx, &vz, &mass, &rho, &kind, group.as_ref())?;
         let settings = params::Settings {
@@ -86,6 +91,10 @@ impl PyEngine {
             alpha,
             alpha_boundary_factor,
             delta,
+            viscosity,
+            nu,
+            shifting,
+            shifting_surface_threshold,
             cfl,
             shepard_every,
             kernel,

@@ -6,7 +6,7 @@
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use sphwave_core::params::{
-    specs, Domain, HealthLimits, ParamSpec, SolverParams, Value, SHEPARD_EVERY, THREADS,
+    specs, Domain, HealthLimits, ParamSpec, SolverParams, Value, Viscosity, SHEPARD_EVERY, THREADS,
 };
 use sphwave_core::KernelKind;
 
@@ -51,6 +51,10 @@ pub struct Settings<'a> {
     pub alpha: Option<f64>,
     pub alpha_boundary_factor: Option<f64>,
     pub delta: Option<f64>,
+    pub viscosity: Option<&'a str>,
+    pub nu: Option<f64>,
+    pub shifting: Option<f64>,
+    pub shifting_surface_threshold: Option<f64>,
     pub cfl: Option<f64>,
     pub shepard_every: Option<i64>,
     pub kernel: Option<&'a str>,
@@ -88,6 +92,18 @@ impl Settings<'_> {
                 )
             })?,
         };
+        let viscosity = match self.viscosity {
+            None => d.viscosity,
+            Some(name) => Viscosity::parse(name).ok_or_else(|| {
+                invalid(
+                    "viscosity",
+                    format!(
+                        "unknown viscosity {name:?}: allowed are {:?}",
+                        Viscosity::NAMES
+                    ),
+                )
+            })?,
+        };
         Ok(SolverParams {
             dp,
             h,
@@ -100,6 +116,12 @@ impl Settings<'_> {
                 .alpha_boundary_factor
                 .unwrap_or(d.alpha_boundary_factor),
             delta: self.delta.unwrap_or(d.delta),
+            viscosity,
+            nu: self.nu.unwrap_or(d.nu),
+            shifting: self.shifting.unwrap_or(d.shifting),
+            shifting_surface_threshold: self
+                .shifting_surface_threshold
+                .unwrap_or(d.shifting_surface_threshold),
             cfl: self.cfl.unwrap_or(d.cfl),
             shepard_every: self
                 .shepard_every

@@ -10,6 +10,7 @@ use crate::motion::Motion;
 use crate::neighbours::CellGrid;
 use crate::params::SolverParams;
 use crate::particles::{Kind, ParticleInit, Particles};
+use crate::solver::shifting::ShiftBuffers;
 use crate::solver::Rates;
 use crate::Vec2;
 
@@ -147,6 +148,7 @@ impl Engine {
             scratch_u32: vec![0; n],
             scratch_kind: vec![Kind::Fluid; n],
             scratch_bool: vec![false; n],
+            shift: ShiftBuffers::new(if params.shifting > 0.0 { n } else { 0 }),
             time: 0.0,
             steps: 0,
             dt_last: 0.0,

@@ -19,6 +19,7 @@ use crate::motion::Motion;
 use crate::neighbours::CellGrid;
 use crate::params::SolverParams;
 use crate::particles::{Kind, Particles};
+use crate::solver::shifting::ShiftBuffers;
 use crate::solver::Rates;
 use crate::Vec2;
 
@@ -49,6 +50,8 @@ pub struct Engine {
     scratch_u32: Vec<u32>,
     scratch_kind: Vec<Kind>,
     scratch_bool: Vec<bool>,
+    /// Work buffers of the particle shifting (empty when it is off).
+    shift: ShiftBuffers,
     time: f64,
     steps: u64,
     dt_last: f64,
@@ -178,5 +181,6 @@ impl Engine {
             + cap(&self.scratch_u32)
             + cap(&self.scratch_kind)
             + cap(&self.scratch_bool)
+            + self.shift.memory_bytes()
     }
 }

@@ -1,6 +1,7 @@
 //! The step loop (docs/formulation.md, "Time integration", "Time step", "Neighbour
 //! search"): sort by cell, equation of state and force pass, CFL step, predictor, force pass
-//! again, corrector, and the Shepard filter every `shepard_every` steps.
+//! again, corrector, the particle shifting if on, and the Shepard filter every
+//! `shepard_every` steps.
 
 use std::time::Instant;
 
@@ -11,8 +12,10 @@ use crate::error::{Result, SphError};
 use crate::kernel::with_kernel;
 use crate::motion::Prescribed;
 use crate::neighbours::cell_list::permute;
+use crate::params::Viscosity;
 use crate::particles::{Kind, ParticleView, StateMut};
 use crate::solver::density_diffusion::DensityDiffusion;
+use crate::solver::shifting::{self, ShiftConstants, ShiftState};
 use crate::solver::symplectic::{self, Stage};
 use crate::solver::{compute_rates, shepard, timestep, ForceInputs, PairConstants};
 
@@ -81,6 +84,9 @@ impl Engine {
         PairConstants {
             alpha_boundary: p.alpha * p.alpha_boundary_factor,
             diffusion: DensityDiffusion::new(p.delta, p.h, p.c0, p.rho0, p.gamma, p.gravity),
+            laminar: p.viscosity == Viscosity::Laminar,
+            nu: p.nu,
+            nu_boundary: p.nu * p.alpha_boundary_factor,
             ..PairConstants::plain(p.h, p.alpha, p.gravity)
         }
     }
@@ -127,6 +133,10 @@ impl Engine {
             self.params.cfl,
             n,
         );
+        let dt_cfl = match self.params.viscosity {
+            Viscosity::Laminar => timestep::laminar_limit(dt_cfl, self.params.h, self.params.nu),
+            Viscosity::Artificial => dt_cfl,
+        };
         if dt_cfl.is_nan() || dt_cfl < self.params.dt_floor {
             let worst = (0..n)
                 .max_by(|&a, &b| {
@@ -209,6 +219,9 @@ impl Engine {
             };
             symplectic::corrector(state, &stage, dt);
         }
+        if self.params.shifting > 0.0 {
+            self.shift(dt);
+        }
         self.time += dt;
         self.steps += 1;
         self.dt_last = dt;
@@ -219,6 +232,30 @@ impl Engine {
             self.shepard();
         }
         Ok(())
+    }
+
+    /// Particle shifting of the fluid at the end of the step ([`shifting`]).
+    fn shift(&mut self, dt: f64) {
+        let n = self.n_active();
+        let p = &self.params;
+        let c = ShiftConstants {
+            coef: p.shifting,
+            threshold: p.shifting_surface_threshold,
+            h: p.h,
+            dp: p.dp,
+            dt,
+        };
+        let s = ShiftState {
+            pos: &mut self.p.pos,
+            vel: &self.p.vel,
+            rho: &self.p.rho,
+            mass: &self.p.mass,
+            kind: &self.p.kind,
+        };
+        let (grid, buf) = (&self.grid, &mut self.shift);
+        with_kernel!(p.kernel, p.h, |k| {
+            shifting::shift_particles(k, &c, s, grid, n, buf)
+        });
     }
 
     fn shepard(&mut self) {

@@ -7,6 +7,11 @@
 //! dt_cv = min_i h / (c_i + max_j |h v_ij . r_ij / (r_ij^2 + eta^2)|)
 //! ```
 //!
+//! With the laminar viscosity, the step is also kept below the viscous diffusion limit of
+//! Morris, Fox & Zhu (1997), J. Comput. Phys. 136, 214-226: dt <= 0.125 h^2 / nu
+//! ([`laminar_limit`]). DualSPHysics has no such term: it binds only for nu above
+//! 0.125 c h / cfl (0.3 m2/s at h = 0.03 m, c = 17 m/s), never for water (1e-6 m2/s).
+//!
 //! Minimum is exact and associative, so the parallel reduction is thread-count independent.
 //! A non-finite rate anywhere makes the result NaN, which the engine reports as a blow-up.
 
@@ -51,6 +56,17 @@ pub fn cfl_step(rates: &Rates, kind: &[Kind], sound: &[f64], h: f64, cfl: f64, n
     cfl * dt
 }
 
+/// `dt` (the CFL step) kept below the viscous diffusion limit 0.125 h^2 / nu of Morris et
+/// al. (1997); NaN stays NaN, nu = 0 sets no limit.
+pub fn laminar_limit(dt: f64, h: f64, nu: f64) -> f64 {
+    let limit = 0.125 * h * h / nu;
+    if dt.is_nan() || dt <= limit {
+        dt
+    } else {
+        limit
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -68,6 +84,10 @@ mod tests {
         let dt = cfl_step(&r, &kind, &sound, h, 0.2, 2);
         let expected = 0.2 * (h / 9.81f64).sqrt().min(h / 30.0).min(h / 35.0);
         assert_eq!(dt, expected);
+        assert_eq!(laminar_limit(dt, h, 1e-6), dt);
+        assert_eq!(laminar_limit(dt, h, 1.0), 0.125 * h * h);
+        assert_eq!(laminar_limit(dt, h, 0.0), dt);
+        assert!(laminar_limit(f64::NAN, h, 1.0).is_nan());
         r.acc[0].x = f64::NAN;
         assert!(cfl_step(&r, &kind, &sound, h, 0.2, 2).is_nan());
     }

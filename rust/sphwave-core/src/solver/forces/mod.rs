@@ -10,9 +10,17 @@
 //! ```
 //!
 //! (docs/formulation.md, "Continuity", "Momentum" and "Artificial viscosity"; Monaghan 1992,
-//! Annu. Rev. Astron. Astrophys. 30, 543-574). alpha_ij is alpha for fluid pairs and alpha
+//! Annu. Rev. Astron. Astrophys. 30, 543-574). With the laminar viscosity of Lo & Shao
+//! (2002, Coastal Eng. 44, 119-138), as in DualSPHysics, Pi_ij grad_i W_ij is replaced by
+//!
+//! ```text
+//! - 4 nu_ij (r_ij . grad_i W_ij) / ((rho_i + rho_j)(r_ij^2 + eta^2)) v_ij
+//! ```
+//!
+//! (a force along v_ij, not r_ij; antisymmetric in i, j). alpha_ij is alpha for fluid pairs and alpha
 //! times `alpha_boundary_factor` for fluid-boundary ones (DualSPHysics' ViscoBoundFactor,
-//! Crespo et al. 2015); D_i is the optional density diffusion of
+//! Crespo et al. 2015), and nu_ij likewise nu or nu times `alpha_boundary_factor` (as
+//! DualSPHysics applies ViscoBoundFactor to its laminar term); D_i is the optional density diffusion of
 //! [`super::density_diffusion`] (docs/formulation.md, "Density diffusion"). With both
 //! options off the pass is the paper's.
 //!
@@ -33,6 +41,8 @@ mod simd;
 
 #[cfg(target_arch = "x86_64")]
 mod avx2;
+#[cfg(test)]
+mod laminar_tests;
 #[cfg(test)]
 pub(crate) mod reference;
 #[cfg(test)]
@@ -63,6 +73,12 @@ pub struct PairConstants {
     pub alpha_boundary: f64,
     /// Density diffusion (delta-SPH); [`DensityDiffusion::OFF`] for none.
     pub diffusion: DensityDiffusion,
+    /// True for the laminar viscosity of Lo & Shao (2002) instead of the artificial one.
+    pub laminar: bool,
+    /// Kinematic viscosity of fluid pairs nu (m^2/s; laminar only).
+    pub nu: f64,
+    /// Kinematic viscosity of fluid-boundary pairs nu_b (m^2/s; laminar only).
+    pub nu_boundary: f64,
 }
 
 impl PairConstants {
@@ -75,13 +91,16 @@ impl PairConstants {
             gravity,
             alpha_boundary: alpha,
             diffusion: DensityDiffusion::OFF,
+            laminar: false,
+            nu: 0.0,
+            nu_boundary: 0.0,
         }
     }
 
     /// Whether an option is on (then the pass also tells fluid from boundary neighbours).
     #[inline(always)]
     pub fn extended(&self) -> bool {
-        self.diffusion.is_on() || self.alpha_boundary != self.alpha
+        self.diffusion.is_on() || self.alpha_boundary != self.alpha || self.laminar
     }
 }
 

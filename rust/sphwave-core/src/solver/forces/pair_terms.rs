@@ -1,7 +1,8 @@
 //! The pair terms of the force pass, four neighbours at a time (one per lane): continuity,
 //! momentum with the artificial viscosity, the viscous time-step term and the density
 //! diffusion summand (docs/formulation.md, "Continuity", "Momentum", "Artificial
-//! viscosity", "Density diffusion"; Monaghan 1992; Molteni & Colagrossi 2009).
+//! viscosity", "Density diffusion"; Monaghan 1992; Lo & Shao 2002; Molteni & Colagrossi
+//! 2009).
 
 use super::simd::Lane4;
 use super::{ForceInputs, PairConstants, Pass};
@@ -32,11 +33,15 @@ pub(super) struct Sums<V> {
 }
 
 /// What a pair's terms share: the neighbour's mass, the separation r_ij = (dx, dz), r, the
-/// clipped distance r_c = max(r, h), e = r^2 + eta^2 and v_ij . r_ij, lane-wise.
+/// clipped distance r_c = max(r, h), e = r^2 + eta^2, v_ij = (dvx, dvz) and v_ij . r_ij,
+/// lane-wise.
 struct Pair<V> {
     mj: V,
     dx: V,
     dz: V,
+    r2: V,
+    dvx: V,
+    dvz: V,
     r: V,
     r_c: V,
     e: V,
@@ -58,11 +63,15 @@ fn pair<V: Lane4>(c: &PairConstants, v: &ForceInputs<'_>, own: &Own<V>, js: &[u3
     let r = r2.sqrt();
     let r_c = h.lt_select(r, r, h);
     let e = r2 + V::splat(c.eta2);
-    let vdotr = (own.vx - vxj) * dx + (own.vz - vzj) * dz;
+    let (dvx, dvz) = (own.vx - vxj, own.vz - vzj);
+    let vdotr = dvx * dx + dvz * dz;
     Pair {
         mj,
         dx,
         dz,
+        r2,
+        dvx,
+        dvz,
         r,
         r_c,
         e,
@@ -76,7 +85,9 @@ fn pair<V: Lane4>(c: &PairConstants, v: &ForceInputs<'_>, own: &Own<V>, js: &[u3
 /// inv = 1 / (r_c e s) gives 1/r = e s inv (needed for r >= h only), mu = h v.r / e =
 /// h v.r r_c s inv and Pi = -alpha cbar mu / rhobar = -alpha (c_i + c_j) h v.r r_c inv.
 /// With the options (`X`), alpha is alpha_b for boundary neighbours, and the density
-/// diffusion summand uses V_j = 2 m_j / s = 2 m_j r_c e inv.
+/// diffusion summand uses V_j = 2 m_j / s = 2 m_j r_c e inv; the laminar viscosity (options
+/// only) replaces Pi by the Lo & Shao (2002) term 4 nu_ij m_j f r^2 / (s e) v_ij, with
+/// 1 / (s e) = r_c inv and nu_ij nu_b for boundary neighbours.
 #[inline(always)]
 pub(super) fn fluid_lanes<K: Kernel, V: Lane4, const X: bool>(
     pass: &Pass<'_, K>,
@@ -90,6 +101,9 @@ pub(super) fn fluid_lanes<K: Kernel, V: Lane4, const X: bool>(
         mj,
         dx,
         dz,
+        r2,
+        dvx,
+        dvz,
         r,
         r_c,
         e,
@@ -114,12 +128,24 @@ pub(super) fn fluid_lanes<K: Kernel, V: Lane4, const X: bool>(
         let dynamic = (rhoj - own.rho) - grad * dz;
         let two_vol = V::splat(2.0) * mj * (r_c * e * inv);
         s.ddt = s.ddt + fl * dynamic * f * two_vol;
-        V::splat(-c.alpha_boundary) - fl * V::splat(c.alpha - c.alpha_boundary)
+        if c.laminar {
+            let nu = V::splat(c.nu_boundary) + fl * V::splat(c.nu - c.nu_boundary);
+            let lam = mj * V::splat(4.0) * nu * f * r2 * (r_c * inv);
+            s.ax = s.ax + lam * dvx;
+            s.az = s.az + lam * dvz;
+            zero
+        } else {
+            V::splat(-c.alpha_boundary) - fl * V::splat(c.alpha - c.alpha_boundary)
+        }
     } else {
         V::splat(-c.alpha)
     };
-    let visc_raw = coef * (own.c + cj) * hv * (r_c * inv);
-    let visc = vdotr.lt_select(zero, visc_raw, zero);
+    let visc = if X && c.laminar {
+        zero
+    } else {
+        let visc_raw = coef * (own.c + cj) * hv * (r_c * inv);
+        vdotr.lt_select(zero, visc_raw, zero)
+    };
     let sc = mj * (own.pr + prj + visc) * f;
     s.ax = s.ax - sc * dx;
     s.az = s.az - sc * dz;

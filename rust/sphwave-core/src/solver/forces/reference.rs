@@ -1,6 +1,6 @@
 //! The plain scalar form of the force pass, one pair at a time, the formulas of
 //! docs/formulation.md ("Continuity", "Momentum", "Artificial viscosity", "Density
-//! diffusion") as written: the reference the vectorised pass is tested against.
+//! diffusion"; Lo & Shao 2002 for the laminar viscosity) as written: the reference the vectorised pass is tested against.
 
 use super::{ForceInputs, PairConstants, Rates};
 use crate::kernel::Kernel;
@@ -57,7 +57,15 @@ fn particle_rates<K: Kernel>(
                 continue;
             }
             let alpha = if fluid_j { c.alpha } else { c.alpha_boundary };
-            let visc = if vdotr < 0.0 {
+            let (dvx, dvz) = (vi.x - p.vel[j].x, vi.y - p.vel[j].y);
+            let visc = if c.laminar {
+                let nu = if fluid_j { c.nu } else { c.nu_boundary };
+                // 4 nu m_j (r . grad W) / ((rho_i + rho_j)(r^2 + eta^2)) v_ij, grad W = f r
+                let lam = mj * 4.0 * nu * f * r2 / ((rhoi + p.rho[j]) * (r2 + c.eta2));
+                ax += lam * dvx;
+                az += lam * dvz;
+                0.0
+            } else if vdotr < 0.0 {
                 -alpha * 0.5 * (ci + v.sound[j]) * mu / (0.5 * (rhoi + p.rho[j]))
             } else {
                 0.0

@@ -1,4 +1,5 @@
 use super::gather::rates_chunk;
+use super::laminar_tests::with_laminar;
 use super::simd::best_simd;
 use super::*;
 use crate::eos::Tait;
@@ -138,7 +139,11 @@ fn vectorised_pass_matches_the_scalar_reference() {
             );
         }
     }
-    for consts in [PairConstants::plain(h, 0.1, 9.81), with_options(h)] {
+    for consts in [
+        PairConstants::plain(h, 0.1, 9.81),
+        with_options(h),
+        with_laminar(h),
+    ] {
         check::<CubicSpline>(&c, view_of(&c, &pr, &cs), consts, n);
         check::<WendlandC2>(&c, view_of(&c, &pr, &cs), consts, n);
     }
@@ -227,7 +232,11 @@ fn instruction_sets_agree_bit_for_bit() {
     let (pr, cs) = eos_of(&c);
     let view = view_of(&c, &pr, &cs);
     let n = c.p.pos.len();
-    for consts in [PairConstants::plain(h, 0.1, 9.81), with_options(h)] {
+    for consts in [
+        PairConstants::plain(h, 0.1, 9.81),
+        with_options(h),
+        with_laminar(h),
+    ] {
         if consts.extended() {
             same_bits::<true>(&view, consts, n);
         } else {
