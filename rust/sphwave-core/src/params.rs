@@ -289,8 +289,8 @@ pub struct SolverParams {
     /// bed and paddle exert (DualSPHysics' ViscoBoundFactor); 0 lets fluid slip along them
     /// without viscous drag; 1 is the paper's scheme, every pair alike (default: 1, 1).
     pub alpha_boundary_factor: f64,
-    /// Viscous term: Monaghan's artificial viscosity (coefficient `alpha`) or Lo & Shao's
-    /// (2002) laminar one (coefficient `nu`) (default: "artificial", -).
+    /// Viscous term, "artificial" (Monaghan 1992, coefficient `alpha`) or "laminar" (Lo &
+    /// Shao 2002, kinematic viscosity `nu`) (default: "artificial", -).
     pub viscosity: Viscosity,
     /// Kinematic viscosity nu of the laminar term, in [0, 1]; fluid-boundary pairs take
     /// nu alpha_boundary_factor (default: 1e-6, m2 s-1).
