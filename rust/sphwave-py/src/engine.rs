@@ -49,7 +49,8 @@ impl PyEngine {
         gamma = None, gravity = None, alpha = None, cfl = None, shepard_every = None,
         kernel = None, domain, motions = None, threads = None, dt_floor = None,
         alpha_boundary_factor = None, delta = None, boundary = None, normal_x = None,
-        normal_z = None, wall_distance = None, integrator = None
+        normal_z = None, wall_distance = None, integrator = None, viscosity = None, nu = None,
+        shifting = None, shifting_surface_threshold = None
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -83,6 +84,10 @@ impl PyEngine {
         normal_z: Option<Floats<'_>>,
         wall_distance: Option<Floats<'_>>,
         integrator: Option<&str>,
+        viscosity: Option<&str>,
+        nu: Option<f64>,
+        shifting: Option<f64>,
+        shifting_surface_threshold: Option<f64>,
     ) -> PyResult<Self> {
         let init = particles::particle_init(&x, &z, &vx, &vz, &mass, &rho, &kind, group.as_ref())?;
         let walls =
@@ -94,6 +99,10 @@ impl PyEngine {
             alpha,
             alpha_boundary_factor,
             delta,
+            viscosity,
+            nu,
+            shifting,
+            shifting_surface_threshold,
             cfl,
             shepard_every,
             kernel,

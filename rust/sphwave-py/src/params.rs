@@ -6,7 +6,7 @@
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use sphwave_core::params::{
-    specs, Domain, HealthLimits, ParamSpec, SolverParams, Value, SHEPARD_EVERY, THREADS,
+    specs, Domain, HealthLimits, ParamSpec, SolverParams, Value, Viscosity, SHEPARD_EVERY, THREADS,
 };
 use sphwave_core::solver::mdbc::BoundaryKind;
 use sphwave_core::{Integrator, KernelKind};
@@ -52,6 +52,10 @@ pub struct Settings<'a> {
     pub alpha: Option<f64>,
     pub alpha_boundary_factor: Option<f64>,
     pub delta: Option<f64>,
+    pub viscosity: Option<&'a str>,
+    pub nu: Option<f64>,
+    pub shifting: Option<f64>,
+    pub shifting_surface_threshold: Option<f64>,
     pub cfl: Option<f64>,
     pub shepard_every: Option<i64>,
     pub kernel: Option<&'a str>,
@@ -67,6 +71,26 @@ fn whole<T: TryFrom<i64>>(spec: &ParamSpec, v: i64) -> PyResult<T> {
     T::try_from(v).map_err(|_| invalid(spec.name, format!("{v} is out of range")))
 }
 
+/// A setting given by name: `default` when not given, else the named choice, or an error
+/// naming the setting and its allowed names.
+fn choice<T>(
+    setting: &str,
+    given: Option<&str>,
+    default: T,
+    parse: fn(&str) -> Option<T>,
+    names: &[&str],
+) -> PyResult<T> {
+    match given {
+        None => Ok(default),
+        Some(name) => parse(name).ok_or_else(|| {
+            invalid(
+                setting,
+                format!("unknown {setting} {name:?}: allowed are {names:?}"),
+            )
+        }),
+    }
+}
+
 impl Settings<'_> {
     /// The solver parameters: these settings over the core's defaults, with the case's
     /// spacing, smoothing length, sound speed and domain (x_min, x_max, z_min, z_max).
@@ -79,42 +103,34 @@ impl Settings<'_> {
         domain: (f64, f64, f64, f64),
     ) -> PyResult<SolverParams> {
         let d = SolverParams::default();
-        let kernel = match self.kernel {
-            None => d.kernel,
-            Some(name) => KernelKind::parse(name).ok_or_else(|| {
-                invalid(
-                    "kernel",
-                    format!(
-                        "unknown kernel {name:?}: allowed are {:?}",
-                        KernelKind::NAMES
-                    ),
-                )
-            })?,
-        };
-        let boundary = match self.boundary {
-            None => d.boundary,
-            Some(name) => BoundaryKind::parse(name).ok_or_else(|| {
-                invalid(
-                    "boundary",
-                    format!(
-                        "unknown boundary scheme {name:?}: allowed are {:?}",
-                        BoundaryKind::NAMES
-                    ),
-                )
-            })?,
-        };
-        let integrator = match self.integrator {
-            None => d.integrator,
-            Some(name) => Integrator::parse(name).ok_or_else(|| {
-                invalid(
-                    "integrator",
-                    format!(
-                        "unknown integrator {name:?}: allowed are {:?}",
-                        Integrator::NAMES
-                    ),
-                )
-            })?,
-        };
+        let kernel = choice(
+            "kernel",
+            self.kernel,
+            d.kernel,
+            KernelKind::parse,
+            &KernelKind::NAMES,
+        )?;
+        let boundary = choice(
+            "boundary",
+            self.boundary,
+            d.boundary,
+            BoundaryKind::parse,
+            &BoundaryKind::NAMES,
+        )?;
+        let integrator = choice(
+            "integrator",
+            self.integrator,
+            d.integrator,
+            Integrator::parse,
+            &Integrator::NAMES,
+        )?;
+        let viscosity = choice(
+            "viscosity",
+            self.viscosity,
+            d.viscosity,
+            Viscosity::parse,
+            &Viscosity::NAMES,
+        )?;
         Ok(SolverParams {
             dp,
             h,
@@ -127,6 +143,12 @@ impl Settings<'_> {
                 .alpha_boundary_factor
                 .unwrap_or(d.alpha_boundary_factor),
             delta: self.delta.unwrap_or(d.delta),
+            viscosity,
+            nu: self.nu.unwrap_or(d.nu),
+            shifting: self.shifting.unwrap_or(d.shifting),
+            shifting_surface_threshold: self
+                .shifting_surface_threshold
+                .unwrap_or(d.shifting_surface_threshold),
             cfl: self.cfl.unwrap_or(d.cfl),
             shepard_every: self
                 .shepard_every

@@ -13,6 +13,7 @@ use crate::params::SolverParams;
 use crate::particles::{Kind, ParticleInit, Particles};
 use crate::solver::leapfrog::KickRates;
 use crate::solver::mdbc::WallGeometry;
+use crate::solver::shifting::ShiftBuffers;
 use crate::solver::{Integrator, Rates};
 use crate::Vec2;
 
@@ -174,6 +175,7 @@ impl Engine {
             scratch_bool: vec![false; n],
             mdbc_rho: vec![0.0; mdbc_n],
             mdbc_vel: vec![Vec2::zeros(); mdbc_n],
+            shift: ShiftBuffers::new(if params.shifting > 0.0 { n } else { 0 }),
             time: 0.0,
             steps: 0,
             dt_last: 0.0,

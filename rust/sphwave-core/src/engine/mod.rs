@@ -24,6 +24,7 @@ use crate::neighbours::CellGrid;
 use crate::params::SolverParams;
 use crate::particles::{Kind, Particles};
 use crate::solver::leapfrog::KickRates;
+use crate::solver::shifting::ShiftBuffers;
 use crate::solver::Rates;
 use crate::Vec2;
 
@@ -59,6 +60,8 @@ pub struct Engine {
     /// mDBC output (boundary densities, pair-term velocities); empty under DBC.
     mdbc_rho: Vec<f64>,
     mdbc_vel: Vec<Vec2>,
+    /// Work buffers of the particle shifting (empty when it is off).
+    shift: ShiftBuffers,
     time: f64,
     steps: u64,
     dt_last: f64,
@@ -194,5 +197,6 @@ impl Engine {
             + cap(&self.scratch_u32)
             + cap(&self.scratch_kind)
             + cap(&self.scratch_bool)
+            + self.shift.memory_bytes()
     }
 }

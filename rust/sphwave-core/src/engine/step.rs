@@ -1,7 +1,8 @@
 //! The step loop (docs/formulation.md, "Time integration", "Time step", "Neighbour
 //! search"): sort by cell, equation of state and force pass, CFL step, predictor, force pass
-//! again, corrector, and the Shepard filter every `shepard_every` steps; the leapfrog's step
-//! (one force evaluation) is `step_leapfrog`, chosen by `integrator`.
+//! again, corrector, the particle shifting if on, and the Shepard filter every
+//! `shepard_every` steps; the leapfrog's step (one force evaluation) is `step_leapfrog`,
+//! chosen by `integrator`.
 
 use std::time::Instant;
 
@@ -12,8 +13,10 @@ use crate::error::{Result, SphError};
 use crate::kernel::with_kernel;
 use crate::motion::Prescribed;
 use crate::neighbours::cell_list::permute;
+use crate::params::Viscosity;
 use crate::particles::{Kind, ParticleView, StateMut};
 use crate::solver::density_diffusion::DensityDiffusion;
+use crate::solver::shifting::{self, ShiftConstants, ShiftState};
 use crate::solver::symplectic::{self, Stage};
 use crate::solver::{
     compute_rates, mdbc, shepard, timestep, ForceInputs, Integrator, PairConstants,
@@ -94,6 +97,9 @@ impl Engine {
         PairConstants {
             alpha_boundary: p.alpha * p.alpha_boundary_factor,
             diffusion: DensityDiffusion::new(p.delta, p.h, p.c0, p.rho0, p.gamma, p.gravity),
+            laminar: p.viscosity == Viscosity::Laminar,
+            nu: p.nu,
+            nu_boundary: p.nu * p.alpha_boundary_factor,
             ..PairConstants::plain(p.h, p.alpha, p.gravity)
         }
     }
@@ -189,9 +195,23 @@ impl Engine {
         })
     }
 
-    /// What every step does last: time, counters, step range and the Shepard filter every
-    /// `shepard_every` steps.
+    /// The CFL step (s) of the current rates over the first `n` particles, with the laminar
+    /// viscosity's own limit when it is on (solver/timestep.rs).
+    pub(super) fn cfl_now(&self, n: usize) -> f64 {
+        let p = &self.params;
+        let dt = timestep::cfl_step(&self.rates, &self.p.kind, &self.sound, p.h, p.cfl, n);
+        match p.viscosity {
+            Viscosity::Laminar => timestep::laminar_limit(dt, p.h, p.nu),
+            Viscosity::Artificial => dt,
+        }
+    }
+
+    /// What every step does last: the particle shifting if on, time, counters, step range and
+    /// the Shepard filter every `shepard_every` steps.
     pub(super) fn finish_step(&mut self, dt: f64, dt_cfl: f64) {
+        if self.params.shifting > 0.0 {
+            self.shift(dt);
+        }
         self.time += dt;
         self.steps += 1;
         self.dt_last = dt;
@@ -207,14 +227,7 @@ impl Engine {
     fn step_symplectic(&mut self, t_limit: f64) -> Result<()> {
         let n = self.n_active();
         self.rates_now();
-        let dt_cfl = timestep::cfl_step(
-            &self.rates,
-            &self.p.kind,
-            &self.sound,
-            self.params.h,
-            self.params.cfl,
-            n,
-        );
+        let dt_cfl = self.cfl_now(n);
         let dt = self.checked_step(dt_cfl, &self.rates.acc, t_limit)?;
         // predictor: the half-step state is written into the spare buffers, which then swap
         // with the live ones, so that pos_n / vel_n / rho_n hold state n without a copy
@@ -279,6 +292,32 @@ impl Engine {
         }
         self.finish_step(dt, dt_cfl);
         Ok(())
+    }
+
+    /// Particle shifting of the fluid at the end of the step ([`shifting`]).
+    fn shift(&mut self, dt: f64) {
+        let n = self.n_active();
+        let p = &self.params;
+        let c = ShiftConstants {
+            coef: p.shifting,
+            threshold: p.shifting_surface_threshold,
+            h: p.h,
+            dp: p.dp,
+            dt,
+        };
+        let s = ShiftState {
+            pos: &mut self.p.pos,
+            vel: &self.p.vel,
+            rho: &self.p.rho,
+            mass: &self.p.mass,
+            kind: &self.p.kind,
+        };
+        let (grid, buf) = (&self.grid, &mut self.shift);
+        with_kernel!(p.kernel, p.h, |k| {
+            shifting::shift_particles(k, &c, s, grid, n, buf)
+        });
+        // the particles moved: the leapfrog, whose step ends sorted, sorts again
+        self.sorted = false;
     }
 
     pub(super) fn shepard(&mut self) {

@@ -8,7 +8,6 @@ use crate::error::Result;
 use crate::motion::Prescribed;
 use crate::particles::StateMut;
 use crate::solver::leapfrog::{self, Kick};
-use crate::solver::timestep;
 
 impl Engine {
     /// One kick-drift-kick step; `t_limit` clips it so that time does not pass it. The
@@ -102,14 +101,7 @@ impl Engine {
     fn evaluate_kick(&mut self) {
         self.rates_now();
         let n = self.n_active();
-        self.kick.dt_next = timestep::cfl_step(
-            &self.rates,
-            &self.p.kind,
-            &self.sound,
-            self.params.h,
-            self.params.cfl,
-            n,
-        );
+        self.kick.dt_next = self.cfl_now(n);
         std::mem::swap(&mut self.rates.acc, &mut self.kick.acc);
         std::mem::swap(&mut self.rates.drho, &mut self.kick.drho);
         self.kick.valid = true;

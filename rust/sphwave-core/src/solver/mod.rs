@@ -1,6 +1,6 @@
 //! The WCSPH solver pieces: one fused force pass, the Shepard filter, the CFL time step,
 //! the integrators' updates (symplectic and leapfrog), the optional density diffusion
-//! (delta-SPH) and the optional mDBC boundary densities.
+//! (delta-SPH), the optional mDBC boundary densities and the optional particle shifting.
 
 pub mod density_diffusion;
 pub mod forces;
@@ -8,6 +8,7 @@ pub mod integrator;
 pub mod leapfrog;
 pub mod mdbc;
 pub mod shepard;
+pub mod shifting;
 pub mod symplectic;
 pub mod timestep;
 
