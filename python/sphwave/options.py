@@ -182,7 +182,7 @@ class SolverOptions:
         Shepard filter: with it, ``shepard_every = 0`` is the usual choice.
     viscosity:
         Viscous term of the momentum equation (default artificial, one of artificial,
-        laminar): ``"artificial"`` is Monaghan's (1992) artificial viscosity of coefficient
+        laminar). ``"artificial"`` is Monaghan's (1992) artificial viscosity of coefficient
         ``alpha``; ``"laminar"`` the laminar viscosity of Lo & Shao (2002), as in DualSPHysics,
         of kinematic viscosity ``nu`` (``alpha`` is then unused); both take
         ``alpha_boundary_factor`` on fluid-boundary pairs (docs/formulation.md, "Artificial
@@ -243,7 +243,7 @@ class SolverOptions:
         ``alpha_boundary_factor = 0`` the walls are free-slip).
     integrator:
         Time integrator (default symplectic, one of symplectic, leapfrog; docs/formulation.md,
-        "Time integration"): ``"symplectic"`` is the symplectic position-Verlet
+        "Time integration"). ``"symplectic"`` is the symplectic position-Verlet
         predictor-corrector of DualSPHysics, two force evaluations per step; ``"leapfrog"``
         the kick-drift-kick (velocity Verlet) step with one force evaluation per step, the
         acceleration of a step's end kept for the next step's first kick (the viscosity and

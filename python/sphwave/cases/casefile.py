@@ -20,6 +20,8 @@ import sys
 from collections.abc import Callable, Mapping
 from typing import Any, TypeVar
 
+import netCDF4
+
 if sys.version_info >= (3, 11):
     import tomllib
 else:  # pragma: no cover - exercised on Python 3.10 only
@@ -146,8 +148,6 @@ def case_from_dataset(ds: Any) -> SolverOptions:
     """The case that wrote a run's Dataset (or the path of its NetCDF file), from its ``case``
     attribute; one case of a sweep's Dataset once selected (``ds.isel(H_over_d=0)``)."""
     if isinstance(ds, (str, os.PathLike)):
-        import netCDF4
-
         where = os.fspath(ds)
         try:
             with netCDF4.Dataset(where) as nc:
