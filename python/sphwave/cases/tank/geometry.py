@@ -14,7 +14,7 @@ Layout (x = 0 at the paddle's rest face, z = 0 on the flat bed; all in m):
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 import numpy as np
 
@@ -30,8 +30,31 @@ from ..particles import (
 )
 from ..particles import half_lattice as lattice
 
-if TYPE_CHECKING:
-    from .case import Case
+
+class Case(Protocol):
+    """What the geometry reads of a tank case (:class:`sphwave.Case`; a protocol, so that the
+    geometry, a layer below the case, imports nothing of it)."""
+
+    @property
+    def depth(self) -> float: ...
+    @property
+    def dp(self) -> float: ...
+    @property
+    def flat_length(self) -> float: ...
+    @property
+    def slope(self) -> float | str: ...
+    @property
+    def c0(self) -> float: ...
+    @property
+    def h(self) -> float: ...
+    @property
+    def crest_z(self) -> float: ...
+    @property
+    def shoreline_x(self) -> float: ...
+    @property
+    def tan_beta(self) -> float: ...
+    def boundary_layers(self) -> int: ...
+
 
 PADDLE_GROUP = 0
 """Motion group of the paddle particles (index into the core's ``motions``)."""
