@@ -13,7 +13,7 @@ import pytest
 
 import sphwave
 from sphwave import SolverOptions, _core
-from sphwave.options import PARAMETERS, check_parameter, interval_text
+from sphwave.options import PARAMETERS, SCHEMES, check_parameter, interval_text
 
 ROOT = Path(__file__).resolve().parents[1]
 CASE_SUPPLIED = ("dp", "h", "c0")
@@ -49,6 +49,13 @@ def test_the_options_table_is_the_cores_table():
     for name, row in table.items():
         spec = PARAMETERS[name]
         assert row["unit"] == spec["unit"], name
+        default, _, paper = row["default"].partition(" (paper: ")  # "2 (paper: 1.3)"
+        row["default"] = default
+        if name in SCHEMES["paper"]:
+            value = SCHEMES["paper"][name]
+            assert paper == (value if isinstance(value, str) else f"{value:g}") + ")", name
+        else:
+            assert not paper, name
         if spec["choices"] is not None:
             assert row["default"] == spec["default"], name
             assert tuple(c.strip() for c in row["range"].split(",")) == spec["choices"], name
@@ -87,21 +94,35 @@ def test_the_stub_lists_the_table_and_states_no_default():
     assert not stated, f"the stub states defaults of its own: {stated}"
 
 
+def _entry(name: str) -> str:
+    """SolverOptions' docstring entry of ``name``, whitespace folded."""
+    doc = SolverOptions.__doc__
+    return " ".join(doc.split(f"\n    {name}:\n", 1)[1].split(":\n")[0].split())
+
+
+def _text(value: object) -> str:
+    return value if isinstance(value, str) else f"{value:g}"
+
+
 def test_solver_options_take_the_cores_defaults_and_ranges():
     opts = SolverOptions()
-    doc = SolverOptions.__doc__
-    for name in ("alpha", "alpha_boundary_factor", "delta", "coef_h", "coef_sound", "cfl"):
+    for name in ("alpha", "alpha_boundary_factor", "coef_sound", "cfl"):
         spec = PARAMETERS[name]
         assert getattr(opts, name) == spec["default"], name
-        entry = " ".join(doc.split(f"\n    {name}:\n", 1)[1].split(":\n")[0].split())
-        assert f"default {spec['default']:g}" in entry, name
-        assert f"range {interval_text(name)}" in entry, name
-    shepard = " ".join(doc.split("\n    shepard_every:\n", 1)[1].split(":\n")[0].split())
-    assert f"default {PARAMETERS['shepard_every']['default']}" in shepard
-    assert f"range {interval_text('shepard_every')}" in shepard
-    kernel = " ".join(doc.split("\n    kernel:\n", 1)[1].split(":\n")[0].split())
-    assert f"default {opts.kernel}, {interval_text('kernel')}" in kernel
-    threads = " ".join(doc.split("\n    threads:\n", 1)[1].split())
+        assert f"default {spec['default']:g}" in _entry(name), name
+        assert f"range {interval_text(name)}" in _entry(name), name
+    assert f"default {opts.scheme}, {interval_text('scheme')}" in _entry("scheme")
+    assert opts.scheme == PARAMETERS["scheme"]["default"]
+    for name, value in SCHEMES[opts.scheme].items():  # the default scheme's are the table's
+        assert getattr(opts, name) == value == PARAMETERS[name]["default"], name
+    for name in SCHEMES["paper"]:  # each scheme's value is stated, and the range
+        entry = _entry(name)
+        assert "default the scheme's: " in entry, name
+        for scheme, values in SCHEMES.items():
+            said = rf"{re.escape(_text(values[name]))} \({scheme}[,)]"
+            assert re.search(said, entry), (name, scheme, entry)
+        assert interval_text(name) in entry, name
+    threads = " ".join(SolverOptions.__doc__.split("\n    threads:\n", 1)[1].split())
     assert f"an integer in [1, {PARAMETERS['threads']['max']:g}]" in threads
     assert opts.threads is None  # the core's 0: all cores
 

@@ -7,6 +7,7 @@ import numpy.typing as npt
 
 __all__ = [
     "PARAMETERS",
+    "SCHEMES",
     "Engine",
     "SimulationError",
     "goring_motion",
@@ -32,7 +33,8 @@ class _Parameter(TypedDict):
 
 PARAMETERS: dict[str, _Parameter]
 """The core's table of settings, the one source of every default and range (Rust
-``sphwave_core::params``): one entry per setting, keyed by name, in this order: ``coef_h``,
+``sphwave_core::params``): one entry per setting, keyed by name, in this order: ``scheme``
+(the named scheme whose settings are the defaults of five others, :data:`SCHEMES`), ``coef_h``,
 ``coef_sound`` (the caller computes h = coef_h dp and c0 = coef_sound sqrt(g d)), ``dp``, ``h``,
 ``c0``, ``rho0``, ``gamma``, ``gravity``, ``alpha``, ``alpha_boundary_factor``, ``viscosity``,
 ``nu``, ``delta``, ``cfl``, ``shepard_every``, ``shifting``, ``shifting_surface_threshold``,
@@ -42,6 +44,12 @@ PARAMETERS: dict[str, _Parameter]
 ``max`` (float, None when unbounded), ``min_inclusive`` and ``max_inclusive``, ``integer``
 (whole numbers only), ``choices`` (the allowed names, or None for a number), ``unit`` (UDUNITS;
 "1" dimensionless, "-" for a name) and ``doc`` (one sentence)."""
+
+SCHEMES: dict[str, dict[str, float | int | str]]
+"""The named schemes (Rust ``sphwave_core::params::Scheme``): name ("low_damping", the
+default, and "paper") -> the settings it fixes (``coef_h``, ``viscosity``, ``delta``,
+``shepard_every``, ``kernel``) and their values; the default scheme's are the defaults of
+:data:`PARAMETERS`."""
 
 class SimulationError(RuntimeError):
     """The simulation became unphysical (non-finite state or collapsing time step)."""
@@ -76,8 +84,10 @@ class Engine:
     ``normal_x``, ``normal_z`` (unit normal of each boundary particle's wall, into the fluid, -)
     and ``wall_distance`` (its distance to the wall's interface, m), ignored under "dbc";
     ``integrator`` "symplectic" (position Verlet, two force evaluations per step) or "leapfrog"
-    (kick-drift-kick, one). A setting left at None takes the core's default; defaults, ranges
-    and units are in :data:`PARAMETERS`.
+    (kick-drift-kick, one); ``scheme`` "low_damping" or "paper", whose settings
+    (:data:`SCHEMES`) are the defaults of ``kernel``, ``viscosity``, ``delta`` and
+    ``shepard_every`` (``h`` is always given). A setting left at None takes the core's
+    default (the scheme's); defaults, ranges and units are in :data:`PARAMETERS`.
     """
 
     def __new__(
@@ -116,6 +126,7 @@ class Engine:
         nu: float | None = None,
         shifting: float | None = None,
         shifting_surface_threshold: float | None = None,
+        scheme: str | None = None,
     ) -> Engine: ...
     def advance(self, t_end: float) -> int:
         """Step until simulated time reaches ``t_end`` (s); returns the steps taken."""

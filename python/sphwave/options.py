@@ -20,10 +20,16 @@ from dataclasses import dataclass, field
 from typing import Any, TypeVar
 
 from ._core import PARAMETERS as _PARAMETERS
+from ._core import SCHEMES as _SCHEMES
 
 PARAMETERS: Mapping[str, Mapping[str, Any]] = _PARAMETERS
 """The core's table of settings: name -> {default, min, max, min_inclusive, max_inclusive,
 integer, choices, unit, doc} (see ``sphwave._core.PARAMETERS``)."""
+
+SCHEMES: Mapping[str, Mapping[str, Any]] = _SCHEMES
+"""The core's named schemes: name -> {setting: value} of the settings each one fixes (kernel,
+coef_h, viscosity, delta, shepard_every; see ``sphwave._core.SCHEMES``). A case's setting left
+None takes the value of its ``scheme``."""
 
 
 def _spec(name: str) -> Mapping[str, Any]:
@@ -163,6 +169,18 @@ class SolverOptions:
 
     Parameters
     ----------
+    scheme:
+        Named scheme that gives the defaults of ``kernel``, ``coef_h``, ``viscosity``,
+        ``delta`` and ``shepard_every`` (default low_damping, one of low_damping, paper;
+        docs/formulation.md, "Options"); a value given for any of them wins over the
+        scheme's. ``"low_damping"``: Wendland C2 at h = 2 dp, laminar viscosity, delta-SPH
+        0.1, no Shepard filter. ``"paper"``: the seed paper's cubic spline at h = 1.3 dp,
+        artificial viscosity ``alpha``, no density diffusion, the Shepard filter every 30
+        steps, as published. Measured on a solitary wave placed in a flat tank
+        (:class:`sphwave.SolitaryWave`, H/d = 0.3, 20 depths of travel;
+        ``benches/validation/propagation.py``): the crest loses 1.8 % (d/dp = 10) and 0.7 %
+        (d/dp = 15) with low_damping, 24 % and 14 % with paper, and travels within 0.3 % of
+        the third-order speed (2 % slow with paper), at 1.3-1.4 times the paper's wall time.
     alpha:
         Artificial-viscosity coefficient of Monaghan (1992) (dimensionless, default 0.01, range
         [0, 1]). 0.01 is the low end of the literature's 0.01-0.1 and the value DualSPHysics
@@ -178,15 +196,16 @@ class SolverOptions:
     delta:
         Density diffusion coefficient of delta-SPH (Molteni & Colagrossi 2009, with the
         hydrostatic correction of Fourtakas et al. 2019; fluid pairs only) (dimensionless,
-        default 0 (off), range [0, 1]; 0.1 is the usual value). The modern alternative to the
-        Shepard filter: with it, ``shepard_every = 0`` is the usual choice.
+        default the scheme's: 0.1 (low_damping), 0 (paper, off); range [0, 1]). 0.1 is the
+        usual value; the modern alternative to the Shepard filter: with it,
+        ``shepard_every = 0`` is the usual choice.
     viscosity:
-        Viscous term of the momentum equation (default artificial, one of artificial,
-        laminar). ``"artificial"`` is Monaghan's (1992) artificial viscosity of coefficient
-        ``alpha``; ``"laminar"`` the laminar viscosity of Lo & Shao (2002), as in DualSPHysics,
-        of kinematic viscosity ``nu`` (``alpha`` is then unused); both take
-        ``alpha_boundary_factor`` on fluid-boundary pairs (docs/formulation.md, "Artificial
-        viscosity").
+        Viscous term of the momentum equation (default the scheme's: laminar (low_damping),
+        artificial (paper); one of artificial, laminar). ``"artificial"`` is Monaghan's
+        (1992) artificial viscosity of coefficient ``alpha``; ``"laminar"`` the laminar
+        viscosity of Lo & Shao (2002), as in DualSPHysics, of kinematic viscosity ``nu``
+        (``alpha`` is then unused); both take ``alpha_boundary_factor`` on fluid-boundary
+        pairs (docs/formulation.md, "Artificial viscosity").
     nu:
         Kinematic viscosity of the laminar viscosity (m2 s-1, default 1e-06, range [0, 1];
         water at 20 C is 1e-6; used with ``viscosity="laminar"`` only).
@@ -200,8 +219,8 @@ class SolverOptions:
         shifting (dimensionless, default 1.5, range [0, 2]; 2 inside the fluid in 2D, 1.5 is
         DualSPHysics' value; 0 turns the surface treatment off).
     coef_h:
-        Smoothing length over particle spacing, h = coef_h * dp (dimensionless, default 1.3,
-        range [0.5, 3]).
+        Smoothing length over particle spacing, h = coef_h * dp (dimensionless, default the
+        scheme's: 2 (low_damping), 1.3 (paper); range [0.5, 3]).
     coef_sound:
         Numerical sound speed over the shallow-water speed, c0 = coef_sound * sqrt(g d)
         (dimensionless, default 10, range [2, 100]; d is the still-water depth, or the column
@@ -218,11 +237,11 @@ class SolverOptions:
         Courant number of the variable time step (dimensionless, default 0.2, range
         [0.01, 1]; below 0.01 a run would take 20 times the default's steps and more).
     shepard_every:
-        Steps between Shepard density filters (steps, default 30, range [0, 1e+09]; 0 turns
-        the filter off).
+        Steps between Shepard density filters (steps, default the scheme's: 0 (low_damping,
+        off), 30 (paper); range [0, 1e+09]; 0 turns the filter off).
     kernel:
-        Smoothing kernel (default cubic, one of cubic, wendland): ``"cubic"`` is the cubic
-        spline, ``"wendland"`` Wendland C2.
+        Smoothing kernel (default the scheme's: wendland (low_damping), cubic (paper); one of
+        cubic, wendland): ``"cubic"`` is the cubic spline, ``"wendland"`` Wendland C2.
         Measured on the paper's tank (docs/validation.md): with the default cubic spline at
         h = 1.3 dp a solitary wave of H/d = 0.3 loses about 10 % of its crest from x = 2 to
         8 m at every d/dp from 15 to 40 (the loss does not fall with dp at fixed h/dp) and
@@ -257,25 +276,40 @@ class SolverOptions:
         Worker threads of the core (default None: all cores; else an integer in [1, 1024]).
     """
 
+    scheme: str = default("scheme")
     alpha: float = default("alpha")
     alpha_boundary_factor: float = default("alpha_boundary_factor")
-    delta: float = default("delta")
-    viscosity: str = default("viscosity")
+    # None: the scheme's (SCHEMES), set by _check_solver; never None after it
+    delta: float = None  # type: ignore[assignment]
+    viscosity: str = None  # type: ignore[assignment]
     nu: float = default("nu")
     shifting: float = default("shifting")
     shifting_surface_threshold: float = default("shifting_surface_threshold")
-    coef_h: float = default("coef_h")
+    coef_h: float = None  # type: ignore[assignment]
     coef_sound: float = default("coef_sound")
     cfl: float = default("cfl")
-    shepard_every: int = field(default=default("shepard_every"), metadata={"note": "0 = off"})
-    kernel: str = default("kernel")
+    shepard_every: int = field(default=None, metadata={"note": "0 = off"})  # type: ignore[assignment]
+    kernel: str = None  # type: ignore[assignment]
     boundary: str = default("boundary")
     integrator: str = default("integrator")
     threads: int | None = None  # None: the core's 0, all cores
+    _from_scheme: tuple[str, ...] = field(default=(), init=False, repr=False, compare=False)
+    """The settings that were left None and took the scheme's value (a replace() that changes
+    the scheme gives them the new scheme's)."""
+
+    def __post_init__(self) -> None:
+        self._check_solver()  # the cases check their own parameters first, then call it
 
     def _check_solver(self) -> None:
+        """Settings left None take their scheme's value; then every setting is checked."""
+        scheme = check_parameter("scheme", self.scheme)
+        taken = tuple(n for n in SCHEMES[scheme] if getattr(self, n) is None)
+        for name in taken:
+            self._set(name, SCHEMES[scheme][name])
+        if taken:
+            self._set("_from_scheme", taken)
         for f in dataclasses.fields(SolverOptions):
-            if f.name != "threads":  # None here stands for the core's 0
+            if f.init and f.name != "threads":  # None here stands for the core's 0
                 value = check_parameter(f.name, getattr(self, f.name), f.metadata.get("note"))
                 self._set(f.name, value)
         most = _spec("threads")["max"]
@@ -299,7 +333,8 @@ T = TypeVar("T", bound="SolverOptions")
 def replace_checked(obj: T, changes: Mapping[str, Any], where: str = "overrides") -> T:
     """``dataclasses.replace`` that names unknown keys (with a suggestion) instead of TypeError."""
     check_keys(changes, parameter_names(type(obj)), where)
-    return dataclasses.replace(obj, **changes)
+    unset = {n: None for n in getattr(obj, "_from_scheme", ()) if n not in changes}
+    return dataclasses.replace(obj, **unset, **changes)
 
 
 def parameter_docs(cls: type, inherited: bool = True) -> dict[str, str]:
@@ -360,7 +395,7 @@ def case_hash(case: SolverOptions, exclude: Iterable[str] = ()) -> str:
     fields = {
         f.name: _canonical(getattr(case, f.name))
         for f in dataclasses.fields(case)
-        if f.name not in skip and not _unset_optional(case, f)
+        if f.init and f.name not in skip and not _unset_optional(case, f)
     }
     text = json.dumps({"type": type(case).__name__, **fields}, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()
@@ -394,7 +429,7 @@ def case_attributes(obj: SolverOptions) -> dict[str, Any]:
     out: dict[str, Any] = {}
     for f in dataclasses.fields(obj):
         value = getattr(obj, f.name)
-        if _unset_optional(obj, f):
+        if not f.init or _unset_optional(obj, f):
             continue
         if f.metadata.get(OPTIONAL) and isinstance(value, tuple):  # probes: x0, z0, x1, ...
             out[f.name] = [float(c) for v in value for c in v]

@@ -95,7 +95,8 @@ def test_walls_have_enough_layers_and_reach_the_crest(case):
         -(k - 0.5) for k in range(layers, 0, -1)
     ]
     assert p.z[paddle].max() >= case.crest_z - case.dp
-    beach = (p.kind == FIXED) & (p.x > case.flat_length + layers * case.dp)
+    # the beach above the bed's top (z > 0): below it, the toe's corner fill is off the layers
+    beach = (p.kind == FIXED) & (p.x > case.flat_length) & (p.z > 0)
     assert p.z[beach].max() >= case.crest_z - 1.5 * case.dp
     back = (p.kind == FIXED) & (p.x < back_wall_x(case))
     assert p.z[back].max() >= case.crest_z - case.dp
@@ -135,8 +136,9 @@ def test_bed_profile():
     np.testing.assert_allclose(bed_z(c, [0.0, 2.0, 2.5, 3.0]), [0.0, 0.0, 0.5, 1.0])
 
 
-def test_default_case_counts():
-    c = Case()
+@pytest.mark.parametrize(("scheme", "n_boundary"), [("low_damping", 2389), ("paper", 1785)])
+def test_default_case_counts(scheme, n_boundary):
+    c = Case(scheme=scheme)
     p = tank_particles(c)
     # Regression counts, beside an estimate from the geometry alone (not from the code that
     # builds it). Fluid: the wet area over dp^2, 9.7 m x 0.3 m flat + 0.045 m^2 triangle at
@@ -147,17 +149,18 @@ def test_default_case_counts():
     assert abs(p.n_fluid - fluid_estimate) <= d / math.sin(beta) / dp
     assert p.n_fluid == 7380
     # Boundary: layers x wall length / dp. Layers fill the kernel support: ceil(2h/dp) =
-    # ceil(2.6) = 3. Walls (m): bed from the back wall's outer face to the toe, 9.7 + 0.14
-    # (back wall one dp behind the paddle's 3 layers, itself 3 layers thick); the beach up to
-    # the crest, crest_z / sin 45; the back wall and the paddle, crest_z each; crest_z =
-    # d + 1.5 R rounded up to dp (Synolakis: R = 2.831 (0.3)^1.25 d = 0.189 m) = 0.6 m. That
-    # is 1783.3; each of the 4 walls x 3 layers may round by one particle: tolerance 12.
-    layers = math.ceil(2 * 1.3)
+    # ceil(2.6) = 3 for the paper's h = 1.3 dp, 4 at h = 2 dp. Walls (m): bed from the back
+    # wall's outer face to the toe, 9.7 + (2 layers + 1) dp (back wall one dp behind the
+    # paddle's layers, itself as thick); the beach up to the crest, crest_z / sin 45; the back
+    # wall and the paddle, crest_z each; crest_z = d + 1.5 R rounded up to dp (Synolakis:
+    # R = 2.831 (0.3)^1.25 d = 0.189 m) = 0.6 m. That is 1783.3 (3 layers), 2385.7 (4); each
+    # of the 4 walls x layers may round by one particle: tolerance 4 layers.
+    layers = math.ceil(2 * c.coef_h)
     crest = d + math.ceil(1.5 * 2.831 * 0.3**1.25 * d / dp) * dp
     assert crest == pytest.approx(c.crest_z)
     walls = (9.7 + (2 * layers + 1) * dp) + crest / math.sin(beta) + 2 * crest
     assert abs(p.n_boundary - layers * walls / dp) <= 4 * layers
-    assert p.n_boundary == 1785
+    assert p.n_boundary == n_boundary
 
 
 def test_dambreak_particles():

@@ -163,18 +163,23 @@ def _compressible(case: sphwave.SolitaryWave) -> float:
     return long_wave_speed_compressible(D, case.c0) / math.sqrt(GRAVITY * D)
 
 
-def test_crest_keeps_its_height_and_the_grimshaw_speed() -> None:
-    """d/dp = 10, H/d = 0.3, today's default scheme, 5 gauges d apart, the first 1.5 / alpha
+@pytest.mark.parametrize("scheme", ["low_damping", "paper"])
+def test_crest_keeps_its_height_and_the_grimshaw_speed(scheme: str) -> None:
+    """d/dp = 10, H/d = 0.3, either scheme, 5 gauges d apart, the first 1.5 / alpha
     ahead of the crest (its record starts below 0.2 H): the fitted crest is within 10 % of H
     at every gauge (the fit's noise is about dp/4 = 8 % of H) and the least-squares celerity
     within 5 % of Grimshaw's c3 at the mean fitted amplitude times the compressible column's
     factor c_lin(c0) / sqrt(g d) = 0.9976: the crest times scatter by about one output
     interval (0.01 s, measured residuals 0.001-0.010 s), the slope's standard error over 5
     gauges 1.2 m apart is then 1.6 %, and 5 % is 3 of them. Without the initial velocity the
-    wave splits in two of half height at about sqrt(g d), 13 % slower."""
+    wave splits in two of half height at about sqrt(g d), 13 % slower. The wave energy: the
+    paper's scheme dissipates it (measured -1.5 %: e[-1] < e[0]); low_damping keeps it within
+    the +-1.6 % that the start's acoustic oscillation of the compressed fluid's elastic energy
+    puts on E_k + E_p (measured +0.5 % at the end, +0.5 % at most; see
+    test_energy_is_conserved_without_dissipation)."""
     h = 0.3 * D
     alpha = k_grimshaw(h, D)
-    base = sphwave.SolitaryWave(H_over_d=0.3, travel=2.0)
+    base = sphwave.SolitaryWave(H_over_d=0.3, travel=2.0, scheme=scheme)
     gauges = [base.x0 + 1.5 / alpha + i * D for i in range(5)]
     case = base.replace(
         gauges=gauges, output_interval=0.01, duration=round((3 / alpha + 4 * D) / base.celerity, 2)
@@ -185,16 +190,26 @@ def test_crest_keeps_its_height_and_the_grimshaw_speed() -> None:
     c_ref = celerity_grimshaw(np.mean(p.height), D) * _compressible(case)
     assert p.celerity_mean / c_ref == pytest.approx(1.0, abs=0.05)
     e = p.energy
-    assert e.max() <= 1.03 * e[0] and e[-1] < e[0]  # dissipated, never created beyond 3 %
+    assert e.max() <= 1.03 * e[0]  # never created beyond 3 %
+    if scheme == "paper":
+        assert e[-1] < e[0]  # dissipated
+    else:
+        assert abs(e[-1] / e[0] - 1.0) < 0.016  # kept
 
 
 def test_energy_is_conserved_without_dissipation() -> None:
     """alpha = 0, no Shepard filter: E_k + E_p stays within 3 % of its start over 0.6 s (3 d
     of travel); what it misses is the elastic energy of the compressed fluid, which the start's
     acoustic adjustment sets oscillating (measured +-1.6 %). With the default alpha = 0.01 the
-    same run loses about 3 % (measured at 0.6 s: the scheme's damping)."""
+    same run loses about 3 % (measured at 0.6 s: the paper's scheme's damping)."""
     case = sphwave.SolitaryWave(
-        H_over_d=0.3, travel=2.0, duration=0.6, output_interval=0.05, alpha=0.0, shepard_every=0
+        H_over_d=0.3,
+        travel=2.0,
+        duration=0.6,
+        output_interval=0.05,
+        scheme="paper",
+        alpha=0.0,
+        shepard_every=0,
     )
     ds = sphwave.simulate(case, progress=False)
     e = ds["energy_kinetic"].values + ds["energy_potential"].values

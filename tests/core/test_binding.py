@@ -346,7 +346,7 @@ def test_shepard_every_and_kernel_reach_the_core():
     off29, off30 = densities([29, 30], shepard_every=0, threads=1)
     np.testing.assert_array_equal(on29, off29)
     assert np.abs(on30 - off30).max() > 0.1  # kg/m^3: the filter ran at step 30
-    (cubic1,) = densities([1], threads=1)
+    (cubic1,) = densities([1], kernel="cubic", threads=1)
     (wendland1,) = densities([1], kernel="wendland", threads=1)
     assert np.abs(cubic1 - wendland1).max() > 1e-4  # measured 9e-3 kg/m^3; round-off 1e-13
 
@@ -355,6 +355,7 @@ def test_density_diffusion_and_wall_viscosity_reach_the_core():
     """delta changes only densities' evolution at first; the wall viscosity factor changes
     the fluid's velocities next to the walls; both off is the plain scheme, bit for bit."""
     args, kwargs = small_tank()
+    kwargs = {**kwargs, "scheme": "paper"}  # the engine's defaults: no diffusion
     rng = np.random.default_rng(3)
     args["vx"] = np.where(np.asarray(args["kind"]) == 0, rng.normal(0, 0.05, len(args["x"])), 0.0)
     runs = {}
@@ -405,7 +406,7 @@ ENGINE_SETTINGS = [
 
 def test_parameters_table_has_the_contracts_shape():
     table = _core.PARAMETERS
-    assert list(table)[:2] == ["coef_h", "coef_sound"]
+    assert list(table)[:3] == ["scheme", "coef_h", "coef_sound"]
     for name in [*ENGINE_SETTINGS, "dp", "h", "c0", "rho_min", "rho_max", "max_lost_fraction"]:
         assert name in table, name
     assert "dt_floor_fraction" in table
@@ -423,7 +424,8 @@ def test_parameters_table_has_the_contracts_shape():
     assert table["c0"]["default"] == 10.0 * math.sqrt(9.81 * 0.3)
     assert table["cfl"]["min"] == 0.01
     assert table["kernel"]["choices"] == ("cubic", "wendland")
-    assert table["shepard_every"]["default"] == 30 and table["shepard_every"]["max"] == 1e9
+    assert table["shepard_every"]["default"] == 0 and table["shepard_every"]["max"] == 1e9
+    assert _core.SCHEMES["paper"]["shepard_every"] == 30
     assert (table["rho_min"]["default"], table["rho_max"]["default"]) == (0.8, 1.3)
 
 

@@ -28,6 +28,7 @@ def box(core, boundary: str, threads: int = 1):
         coef_sound=10.0,
         boundary=boundary,
         threads=threads,
+        scheme="paper",  # the artificial viscosity damps the start (low_damping: 0.035-0.04)
     )
     sc = dambreak_scenario(case)
     return core.Engine(**sc.particles.engine_arrays(), **sc.engine_kwargs)

@@ -11,12 +11,11 @@ by the module; each runs until the crest has passed x = 8 m and the sech^2 fit's
 
 from __future__ import annotations
 
-import math
-
 import pytest
 
 import sphwave
 from sphwave.measure import crest as analysis
+from sphwave.physics.solitary import celerity_grimshaw
 
 DURATION = {0.1: 8.2, 0.3: 6.5}
 """Simulated time (s): the crest passes x = 8 m at 7.2 s (H/d = 0.1) and 5.5 s (0.3)."""
@@ -44,13 +43,6 @@ def crests(core):
         return done[ratio]
 
     return get
-
-
-def exact_celerity(amplitude, depth, g=9.81):
-    """The solitary wave's speed to third order (Fenton 1972; Grimshaw 1971):
-    c^2 / (g d) = 1 + e - e^2 / 20 - 3 e^3 / 70, e = A / d (m/s)."""
-    e = amplitude / depth
-    return math.sqrt(g * depth * (1 + e - e**2 / 20 - 3 * e**3 / 70))
 
 
 def xfail(reason):
@@ -92,7 +84,7 @@ def test_crest_decay_from_2_to_8_m_below_5_percent(crests, ratio):
 def test_celerity_at_h_over_d_0_1_within_1_percent_of_the_exact_speed(crests):
     case, xs, heights, times = crests(0.1)
     c = analysis.celerity_fit(xs, times)
-    assert c == pytest.approx(exact_celerity(heights.mean(), case.depth), rel=0.01)
+    assert c == pytest.approx(celerity_grimshaw(heights.mean(), case.depth), rel=0.01)
 
 
 @xfail("target (issue 13): crest at x = 4 m within 3 % of H, H/d = 0.1; today +4.8 %")

@@ -114,7 +114,7 @@ def case_toml(case: SolverOptions) -> str:
     lines = [f"type = {_toml_value(kinds[0] if kinds else 'tank')}"]
     for f in dataclasses.fields(case):
         value = getattr(case, f.name)
-        if value is not None:
+        if f.init and value is not None:
             lines.append(f"{f.name} = {_toml_value(value)}")
     return "\n".join(lines) + "\n"
 

@@ -9,17 +9,16 @@ from scipy.sparse import coo_matrix  # type: ignore[import-untyped]
 from scipy.sparse.csgraph import connected_components  # type: ignore[import-untyped]
 from scipy.spatial import cKDTree  # type: ignore[import-untyped]
 
-from ..options import default
-
 LINK_DISTANCE = 1.5
 """Two fluid particles closer than LINK_DISTANCE * dp belong to the same body of water."""
 
 TONGUE_DISTANCE = 2.0
-"""Width of the band of water lying on the bed, in dp at the default smoothing length
-(:data:`TONGUE_COEF_H`); it scales with h (:func:`tongue_band`)."""
+"""Width of the band of water lying on the bed, in dp at the smoothing length of the paper's
+scheme (:data:`TONGUE_COEF_H`); it scales with h (:func:`tongue_band`)."""
 
-TONGUE_COEF_H = float(default("coef_h"))
-"""The coef_h (h/dp, 1.3 by default) at which the band is TONGUE_DISTANCE dp."""
+TONGUE_COEF_H = 1.3
+"""The coef_h (h/dp) at which the band is TONGUE_DISTANCE dp: that of the paper's scheme, at
+which the band was calibrated (the default scheme's h = 2 dp gives (2 / 1.3) 2 dp)."""
 
 
 def tongue_band(dp: float, coef_h: float = TONGUE_COEF_H) -> float:
@@ -32,7 +31,7 @@ def tongue_band(dp: float, coef_h: float = TONGUE_COEF_H) -> float:
     because the gap the boundary particles keep between the bed and the water grows with the
     smoothing length h = coef_h dp: water running up a 45 degree beach stands 1.3-1.4 dp off it
     at h = 1.3 dp and 2.0-2.1 dp at h = 2 dp. Written as TONGUE_DISTANCE * (coef_h /
-    TONGUE_COEF_H) * dp so that at the default coef_h it is exactly 2 dp (1.0 * 2.0 * dp),
+    TONGUE_COEF_H) * dp so that at coef_h = 1.3 it is exactly 2 dp (1.0 * 2.0 * dp),
     bit for bit the former fixed band ((2 / 1.3) * h, h = 1.3 dp rounded first, is an ulp off
     2 dp for about a third of the values of dp)."""
     return TONGUE_DISTANCE * (coef_h / TONGUE_COEF_H) * dp

@@ -12,7 +12,9 @@ mod tests;
 
 use std::sync::LazyLock;
 
-pub use scheme::{Viscosity, NU, SHIFTING, SHIFTING_SURFACE_THRESHOLD, VISCOSITY};
+pub use scheme::{
+    Scheme, SchemeSettings, Viscosity, NU, SCHEME, SHIFTING, SHIFTING_SURFACE_THRESHOLD, VISCOSITY,
+};
 pub use spec::{short, ParamSpec, Range, Value};
 
 use crate::error::{Result, SphError};
@@ -23,7 +25,7 @@ use crate::solver::Integrator;
 /// Smoothing length over particle spacing, h = coef_h dp: the core checks h / dp.
 pub const COEF_H: ParamSpec = ParamSpec {
     name: "coef_h",
-    default: Value::Float(1.3),
+    default: Value::Float(2.0),
     range: Range::closed(0.5, 3.0),
     choices: None,
     unit: "1",
@@ -121,7 +123,7 @@ pub const ALPHA_BOUNDARY_FACTOR: ParamSpec = ParamSpec {
 /// Density diffusion coefficient delta.
 pub const DELTA: ParamSpec = ParamSpec {
     name: "delta",
-    default: Value::Float(0.0),
+    default: Value::Float(0.1),
     range: Range::closed(0.0, 1.0),
     choices: None,
     unit: "1",
@@ -140,14 +142,14 @@ pub const CFL: ParamSpec = ParamSpec {
 /// Steps between Shepard density filters.
 pub const SHEPARD_EVERY: ParamSpec = ParamSpec {
     name: "shepard_every",
-    default: Value::Int(30),
+    default: Value::Int(0),
     range: Range::integers(0, 1_000_000_000),
     choices: None,
     unit: "steps",
     doc: "Steps between Shepard density filters of the fluid; 0 turns the filter off.",
 };
 /// The default kernel (its name is the default of [`KERNEL`]).
-const DEFAULT_KERNEL: KernelKind = KernelKind::CubicSpline;
+const DEFAULT_KERNEL: KernelKind = KernelKind::WendlandC2;
 /// Smoothing kernel.
 pub const KERNEL: ParamSpec = ParamSpec {
     name: "kernel",
@@ -239,8 +241,9 @@ pub const DT_FLOOR_FRACTION: ParamSpec = ParamSpec {
 /// The whole table, in a fixed order: the solver's settings (with `coef_h` and `coef_sound`,
 /// from which the caller computes h and c0), then the health limits.
 pub fn specs() -> &'static [ParamSpec] {
-    static TABLE: LazyLock<[ParamSpec; 26]> = LazyLock::new(|| {
+    static TABLE: LazyLock<[ParamSpec; 27]> = LazyLock::new(|| {
         [
+            SCHEME,
             COEF_H,
             COEF_SOUND,
             DP,
@@ -299,7 +302,7 @@ pub struct SolverParams {
     /// Initial particle spacing dp, > 0; no default fits every case (default: 0.01, m).
     pub dp: f64,
     /// Smoothing length h, > 0, with h / dp = coef_h in [0.5, 3]; kernels have support 2h
-    /// (default: 1.3 dp = 0.013, m).
+    /// (the low_damping scheme's; the paper's is 1.3 dp) (default: 2 dp = 0.02, m).
     pub h: f64,
     /// Reference density rho0, > 0 (default: 1000, kg m-3).
     pub rho0: f64,
@@ -317,7 +320,8 @@ pub struct SolverParams {
     /// without viscous drag; 1 is the paper's scheme, every pair alike (default: 1, 1).
     pub alpha_boundary_factor: f64,
     /// Viscous term, "artificial" (Monaghan 1992, coefficient `alpha`) or "laminar" (Lo &
-    /// Shao 2002, kinematic viscosity `nu`) (default: "artificial", -).
+    /// Shao 2002, kinematic viscosity `nu`) (the paper's scheme: "artificial")
+    /// (default: "laminar", -).
     pub viscosity: Viscosity,
     /// Kinematic viscosity nu of the laminar term, in [0, 1]; fluid-boundary pairs take
     /// nu alpha_boundary_factor (default: 1e-6, m2 s-1).
@@ -325,12 +329,12 @@ pub struct SolverParams {
     /// Density diffusion coefficient delta, in [0, 1] (delta-SPH, Molteni & Colagrossi 2009,
     /// with Fourtakas et al. 2019's hydrostatic correction; see
     /// [`crate::solver::density_diffusion`]); 0.1 is the usual value, 0 is off
-    /// (default: 0, 1).
+    /// (the paper's scheme: 0) (default: 0.1, 1).
     pub delta: f64,
     /// Courant number of the variable time step, in [0.01, 1] (default: 0.2, 1).
     pub cfl: f64,
     /// Apply the Shepard density filter every this many steps, an integer in [0, 1e9];
-    /// 0 turns it off (default: 30, steps).
+    /// 0 turns it off (the paper's scheme: 30) (default: 0, steps).
     pub shepard_every: u32,
     /// Particle shifting coefficient A, in [0, 10]; 0 is off, 2 the usual value (see
     /// [`crate::solver::shifting`]) (default: 0, 1).
@@ -339,7 +343,7 @@ pub struct SolverParams {
     /// shifting, in [0, 2] (default: 1.5, 1).
     pub shifting_surface_threshold: f64,
     /// Smoothing kernel, "cubic" (cubic spline) or "wendland" (Wendland C2)
-    /// (default: "cubic", -).
+    /// (the paper's scheme: "cubic") (default: "wendland", -).
     pub kernel: KernelKind,
     /// Boundary scheme, "dbc", "mdbc" (no-slip) or "mdbc_slip"; mDBC needs each boundary
     /// particle's wall normal and distance ([`crate::solver::mdbc`]) (default: "dbc", -).

@@ -2,7 +2,7 @@
 
 mod common;
 
-use sphwave_core::params::{Domain, HealthLimits};
+use sphwave_core::params::{Domain, HealthLimits, Scheme};
 use sphwave_core::{Engine, GoringPiston, Kind, ParticleInit, SolverParams, Vec2};
 
 fn params(domain: Domain) -> SolverParams {
@@ -12,7 +12,7 @@ fn params(domain: Domain) -> SolverParams {
         c0: 20.0,
         domain,
         threads: 1,
-        ..SolverParams::default()
+        ..SolverParams::for_scheme(Scheme::Paper)
     }
 }
 
@@ -102,7 +102,7 @@ fn paddle_particles_follow_the_goring_law() {
             c0: 20.0,
             domain,
             threads: 2,
-            ..SolverParams::default()
+            ..SolverParams::for_scheme(Scheme::Paper)
         },
         vec![Box::new(law)],
     )

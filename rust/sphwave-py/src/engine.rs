@@ -50,7 +50,7 @@ impl PyEngine {
         kernel = None, domain, motions = None, threads = None, dt_floor = None,
         alpha_boundary_factor = None, delta = None, boundary = None, normal_x = None,
         normal_z = None, wall_distance = None, integrator = None, viscosity = None, nu = None,
-        shifting = None, shifting_surface_threshold = None
+        shifting = None, shifting_surface_threshold = None, scheme = None
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -88,11 +88,13 @@ impl PyEngine {
         nu: Option<f64>,
         shifting: Option<f64>,
         shifting_surface_threshold: Option<f64>,
+        scheme: Option<&str>,
     ) -> PyResult<Self> {
         let init = particles::particle_init(&x, &z, &vx, &vz, &mass, &rho, &kind, group.as_ref())?;
         let walls =
             particles::wall_geometry(normal_x.as_ref(), normal_z.as_ref(), wall_distance.as_ref())?;
         let settings = params::Settings {
+            scheme,
             rho0,
             gamma,
             gravity,

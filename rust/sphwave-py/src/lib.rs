@@ -25,6 +25,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         m.py().get_type::<errors::SimulationError>(),
     )?;
     m.add("PARAMETERS", params::parameters(m.py())?)?;
+    m.add("SCHEMES", params::schemes(m.py())?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("__build__", sphwave_core::BUILD_ID)?;
     Ok(())

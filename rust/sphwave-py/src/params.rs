@@ -6,7 +6,8 @@
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use sphwave_core::params::{
-    specs, Domain, HealthLimits, ParamSpec, SolverParams, Value, Viscosity, SHEPARD_EVERY, THREADS,
+    specs, Domain, HealthLimits, ParamSpec, Scheme, SolverParams, Value, Viscosity, SHEPARD_EVERY,
+    THREADS,
 };
 use sphwave_core::solver::mdbc::BoundaryKind;
 use sphwave_core::{Integrator, KernelKind};
@@ -16,11 +17,7 @@ use crate::errors::{invalid, to_py};
 /// One entry: default, bounds (None when unbounded), integer flag, choices, unit and doc.
 fn entry<'py>(py: Python<'py>, s: &ParamSpec) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
-    match s.default {
-        Value::Float(x) => d.set_item("default", x)?,
-        Value::Int(k) => d.set_item("default", k)?,
-        Value::Text(t) => d.set_item("default", t)?,
-    }
+    set_value(&d, "default", s.default)?;
     d.set_item("min", s.range.min)?;
     d.set_item("max", s.range.max)?;
     d.set_item("min_inclusive", s.range.min_inclusive)?;
@@ -35,6 +32,28 @@ fn entry<'py>(py: Python<'py>, s: &ParamSpec) -> PyResult<Bound<'py, PyDict>> {
     Ok(d)
 }
 
+/// `d[key] = value` as a Python float, int or str.
+fn set_value(d: &Bound<'_, PyDict>, key: &str, value: Value) -> PyResult<()> {
+    match value {
+        Value::Float(x) => d.set_item(key, x),
+        Value::Int(k) => d.set_item(key, k),
+        Value::Text(t) => d.set_item(key, t),
+    }
+}
+
+/// The named schemes ([`Scheme`]): name -> {setting: value} of the settings each one fixes.
+pub fn schemes(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
+    let out = PyDict::new(py);
+    for scheme in Scheme::ALL {
+        let bundle = PyDict::new(py);
+        for (key, value) in scheme.values() {
+            set_value(&bundle, key, value)?;
+        }
+        out.set_item(scheme.name(), bundle)?;
+    }
+    Ok(out)
+}
+
 /// The whole table, keyed by setting name, in the core's order.
 pub fn parameters(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     let out = PyDict::new(py);
@@ -46,6 +65,7 @@ pub fn parameters(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
 
 /// The Engine's optional settings as given (`None`: the core's default).
 pub struct Settings<'a> {
+    pub scheme: Option<&'a str>,
     pub rho0: Option<f64>,
     pub gamma: Option<f64>,
     pub gravity: Option<f64>,
@@ -102,7 +122,14 @@ impl Settings<'_> {
         c0: f64,
         domain: (f64, f64, f64, f64),
     ) -> PyResult<SolverParams> {
-        let d = SolverParams::default();
+        let scheme = choice(
+            "scheme",
+            self.scheme,
+            Scheme::default(),
+            Scheme::parse,
+            &Scheme::NAMES,
+        )?;
+        let d = SolverParams::for_scheme(scheme);
         let kernel = choice(
             "kernel",
             self.kernel,

@@ -3,7 +3,7 @@
 #![allow(dead_code)]
 
 use sphwave_core::eos::Tait;
-use sphwave_core::params::Domain;
+use sphwave_core::params::{Domain, Scheme};
 use sphwave_core::{Engine, Kind, ParticleInit, SolverParams, Vec2};
 
 /// Depth of the still tank (m); the tank is twice as long as deep.
@@ -71,7 +71,7 @@ impl StillTank {
                 z_min: -pad,
                 z_max: 1.5 * DEPTH,
             },
-            ..SolverParams::default()
+            ..SolverParams::for_scheme(Scheme::Paper)
         }
     }
 

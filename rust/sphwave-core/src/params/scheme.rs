@@ -1,9 +1,14 @@
 //! The table entries of the scheme options of issue 13: the laminar viscosity of Lo & Shao
 //! (2002) as an alternative to Monaghan's artificial one (docs/formulation.md, "Artificial
-//! viscosity"), and the particle shifting of Lind et al. (2012) with its free-surface
-//! treatment (docs/formulation.md, "Particle shifting"). Re-exported by [`super`].
+//! viscosity"), the particle shifting of Lind et al. (2012) with its free-surface treatment
+//! (docs/formulation.md, "Particle shifting"), and the named schemes: the default
+//! "low_damping" one (whose settings are the table's defaults) and the paper's (cubic spline
+//! at h = 1.3 dp, artificial viscosity, Shepard every 30 steps), selectable by one name
+//! (docs/formulation.md, "Options"). Re-exported by [`super`].
 
 use super::spec::{ParamSpec, Range, Value};
+use super::{SolverParams, COEF_H, DEFAULT_KERNEL, DELTA, SHEPARD_EVERY};
+use crate::kernel::KernelKind;
 
 /// The viscous term of the momentum equation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -37,7 +42,7 @@ impl Viscosity {
 }
 
 /// The default viscous term (its name is the default of [`VISCOSITY`]).
-pub(super) const DEFAULT_VISCOSITY: Viscosity = Viscosity::Artificial;
+pub(super) const DEFAULT_VISCOSITY: Viscosity = Viscosity::Laminar;
 
 /// Viscous term of the momentum equation.
 pub const VISCOSITY: ParamSpec = ParamSpec {
@@ -82,3 +87,128 @@ pub const SHIFTING_SURFACE_THRESHOLD: ParamSpec = ParamSpec {
           value (2 inside the fluid in 2D) is at the free surface (Lind et al. 2012; \
           DualSPHysics uses 1.5 in 2D).",
 };
+
+/// A named bundle of the settings that make a scheme: kernel, h / dp, viscous term, density
+/// diffusion and Shepard filter. A caller's own value of any of them wins over its scheme's.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Scheme {
+    /// The default: Wendland C2 at h = 2 dp, the laminar viscosity of Lo & Shao (2002),
+    /// delta-SPH 0.1 and no Shepard filter; its settings are the table's defaults. A solitary
+    /// wave of H/d = 0.3 loses 0.7 % of its height over 20 depths at d/dp = 15 (24 % and
+    /// 14 % with the paper's at d/dp = 10 and 15; docs/validation.md).
+    LowDamping,
+    /// The seed paper's scheme: cubic spline at h = 1.3 dp, Monaghan's artificial viscosity
+    /// (alpha), no density diffusion, the Shepard filter every 30 steps.
+    Paper,
+}
+
+/// The settings a [`Scheme`] fixes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SchemeSettings {
+    /// Smoothing kernel.
+    pub kernel: KernelKind,
+    /// Smoothing length over particle spacing, h = coef_h dp (1).
+    pub coef_h: f64,
+    /// Viscous term.
+    pub viscosity: Viscosity,
+    /// Density diffusion coefficient delta (1).
+    pub delta: f64,
+    /// Steps between Shepard density filters, 0 off (steps).
+    pub shepard_every: u32,
+}
+
+impl Default for Scheme {
+    fn default() -> Scheme {
+        DEFAULT_SCHEME
+    }
+}
+
+impl Scheme {
+    /// Every scheme, in the order of [`Scheme::NAMES`].
+    pub const ALL: [Scheme; 2] = [Scheme::LowDamping, Scheme::Paper];
+    /// The names of the choices, in the order of the variants ([`Scheme::name`]).
+    pub const NAMES: [&'static str; 2] = ["low_damping", "paper"];
+
+    /// The choice's name: "low_damping" or "paper".
+    pub const fn name(self) -> &'static str {
+        match self {
+            Scheme::LowDamping => Self::NAMES[0],
+            Scheme::Paper => Self::NAMES[1],
+        }
+    }
+
+    /// Parses a name of [`Scheme::NAMES`] (any case).
+    pub fn parse(name: &str) -> Option<Scheme> {
+        match name.to_ascii_lowercase().as_str() {
+            "low_damping" => Some(Scheme::LowDamping),
+            "paper" => Some(Scheme::Paper),
+            _ => None,
+        }
+    }
+
+    /// The settings of the scheme (the default one's are the table's defaults).
+    pub fn settings(self) -> SchemeSettings {
+        match self {
+            Scheme::LowDamping => SchemeSettings {
+                kernel: DEFAULT_KERNEL,
+                coef_h: COEF_H.default_f64(),
+                viscosity: DEFAULT_VISCOSITY,
+                delta: DELTA.default_f64(),
+                shepard_every: SHEPARD_EVERY.default_f64() as u32,
+            },
+            Scheme::Paper => SchemeSettings {
+                kernel: KernelKind::CubicSpline,
+                coef_h: 1.3,
+                viscosity: Viscosity::Artificial,
+                delta: 0.0,
+                shepard_every: 30,
+            },
+        }
+    }
+
+    /// The scheme's settings as (table name, value) pairs, in the table's order (what the
+    /// Python binding exports as `sphwave._core.SCHEMES`).
+    pub fn values(self) -> [(&'static str, Value); 5] {
+        let s = self.settings();
+        [
+            ("coef_h", Value::Float(s.coef_h)),
+            ("viscosity", Value::Text(s.viscosity.name())),
+            ("delta", Value::Float(s.delta)),
+            ("shepard_every", Value::Int(u64::from(s.shepard_every))),
+            ("kernel", Value::Text(s.kernel.name())),
+        ]
+    }
+}
+
+/// The default scheme (its name is the default of [`SCHEME`]).
+pub(super) const DEFAULT_SCHEME: Scheme = Scheme::LowDamping;
+
+/// Named scheme.
+pub const SCHEME: ParamSpec = ParamSpec {
+    name: "scheme",
+    default: Value::Text(DEFAULT_SCHEME.name()),
+    range: Range::ANY,
+    choices: Some(&Scheme::NAMES),
+    unit: "-",
+    doc: "Named scheme, the defaults of kernel, coef_h, viscosity, delta and shepard_every: \
+          low_damping (Wendland C2 at h = 2 dp, laminar viscosity, delta-SPH 0.1, no Shepard \
+          filter) or paper (the seed paper's cubic spline at h = 1.3 dp, artificial \
+          viscosity, no diffusion, Shepard every 30 steps).",
+};
+
+impl SolverParams {
+    /// The default parameters with the settings of `scheme` (h = its coef_h times the
+    /// default dp).
+    pub fn for_scheme(scheme: Scheme) -> SolverParams {
+        let d = SolverParams::default();
+        let s = scheme.settings();
+        SolverParams {
+            h: s.coef_h * d.dp,
+            kernel: s.kernel,
+            viscosity: s.viscosity,
+            delta: s.delta,
+            shepard_every: s.shepard_every,
+            ..d
+        }
+    }
+}

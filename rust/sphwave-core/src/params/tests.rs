@@ -34,7 +34,7 @@ fn every_default_lies_in_its_range_and_names_are_unique() {
 fn the_default_sound_speed_and_smoothing_length_follow_the_coefficients() {
     let p = SolverParams::default();
     assert_eq!(p.c0, 10.0 * (9.81_f64 * 0.3).sqrt());
-    assert_eq!(p.h, 1.3 * p.dp);
+    assert_eq!(p.h, 2.0 * p.dp);
     assert_eq!(
         HealthLimits::default().dt_floor(&p),
         1e-3 * 0.2 * p.h / p.c0
@@ -186,4 +186,40 @@ fn numbers_and_ranges_read_as_written() {
         err,
         "invalid `alpha`: must be a finite number in [0, 1], got 2"
     );
+}
+
+/// The default scheme's settings are the table's defaults (one home), the paper's are the
+/// seed paper's, and `for_scheme` applies them over the defaults (h = coef_h dp).
+#[test]
+fn the_named_schemes_fix_their_settings() {
+    let d = SolverParams::default();
+    assert_eq!(SolverParams::for_scheme(Scheme::default()), d);
+    assert_eq!(SCHEME.default, Value::Text(Scheme::LowDamping.name()));
+    for (name, value) in Scheme::LowDamping.values() {
+        let spec = specs().iter().find(|s| s.name == name).expect(name);
+        assert_eq!(spec.default, value, "{name}");
+    }
+    let p = SolverParams::for_scheme(Scheme::Paper);
+    assert_eq!(p.kernel, KernelKind::CubicSpline);
+    assert_eq!(p.h, 1.3 * p.dp);
+    assert_eq!(p.viscosity, Viscosity::Artificial);
+    assert_eq!((p.delta, p.shepard_every), (0.0, 30));
+    assert_eq!(p.validate(), Ok(()));
+    assert_eq!(
+        SolverParams {
+            kernel: d.kernel,
+            h: d.h,
+            viscosity: d.viscosity,
+            delta: d.delta,
+            shepard_every: d.shepard_every,
+            ..p
+        },
+        d
+    );
+    for (k, name) in Scheme::NAMES.iter().enumerate() {
+        assert_eq!(Scheme::parse(name), Some(Scheme::ALL[k]));
+        assert_eq!(Scheme::ALL[k].name(), *name);
+    }
+    assert_eq!(Scheme::parse("PAPER"), Some(Scheme::Paper));
+    assert_eq!(Scheme::parse("dualsphysics"), None);
 }

@@ -3,7 +3,7 @@
 #![allow(dead_code)]
 
 use sphwave_core::eos::Tait;
-use sphwave_core::params::Domain;
+use sphwave_core::params::{Domain, Scheme};
 use sphwave_core::{Engine, Kind, ParticleInit, SolverParams, Vec2};
 
 /// A rectangular tank [0, length] x [0, height] with `layers` rows of boundary particles
@@ -42,7 +42,7 @@ impl Box2d {
                 z_min: -(self.layers as f64 + 1.0) * dp,
                 z_max: self.height * 1.5,
             },
-            ..SolverParams::default()
+            ..SolverParams::for_scheme(Scheme::Paper)
         };
         tweak(&mut params);
         let tait = Tait::new(params.rho0, params.gamma, params.c0);
