@@ -10,11 +10,12 @@ import numpy as np
 import pytest
 
 import sphwave
+from sphwave import _core
 from sphwave.cases.casefile import case_from_mapping
 from sphwave.cases.particles import FLUID, tait_density
 from sphwave.cases.presets import named_case
 from sphwave.cases.solitary.case import solitary_particles
-from sphwave.cases.solitary.probe import energies
+from sphwave.cases.solitary.probe import solitary_scenario
 from sphwave.measure.propagation import propagation
 from sphwave.physics.constants import GRAVITY, RHO0
 from sphwave.physics.solitary import (
@@ -87,13 +88,12 @@ def test_initial_velocity_pressure_and_density() -> None:
     assert np.allclose(still[far], p.rho[far], rtol=1e-12, atol=0)
 
 
-def _energies_and_exact(n: int) -> tuple[float, float, float, float, float]:
-    """Particle E_k, E_p, the continuum's, and E_p of the lattice's own columns, H/d = 0.3."""
+def _initial_energies(n: int) -> tuple[float, float, float, float]:
+    """The probe's E_k and E_p at t = 0 (the engine built, not stepped) and the series' on
+    unbounded water, H/d = 0.3, d/dp = ``n``."""
     case = sphwave.SolitaryWave(H_over_d=0.3, dp=D / n, travel=2.0)
-    p = solitary_particles(case)
-    fluid = p.kind == FLUID
-    xz, v = np.column_stack([p.x, p.z]), np.column_stack([p.vx, p.vz])
-    ek, ep = energies(xz, v, fluid, case.dp, case.tank_length)
+    sc = solitary_scenario(case)
+    record = sc.probe.sample(_core.Engine(**sc.particles.engine_arrays(), **sc.engine_kwargs), 0.0)
     h, length = case.wave_height, case.tank_length
     x = np.linspace(0.0, length, 8001)
     eta = surface_grimshaw(x, h, D, case.x0)
@@ -101,31 +101,55 @@ def _energies_and_exact(n: int) -> tuple[float, float, float, float, float]:
     z = (D + eta)[:, None] * s[None, :]
     u, w = velocity_grimshaw(x[:, None], z, h, D, case.x0)
     ek_exact = 0.5 * RHO0 * np.trapezoid(np.trapezoid(u * u + w * w, s, axis=1) * (D + eta), x)
-    vol = np.trapezoid(eta, x)
-    ep_exact = 0.5 * RHO0 * GRAVITY * (np.trapezoid(eta**2, x) - vol**2 / length)
-    _, top, _ = _columns(case)
-    cols = case.dp * (top.sum() - top.size * D) / length  # mean rise of the lattice's water
-    ep_lattice = 0.5 * RHO0 * GRAVITY * case.dp * np.sum((top - D - cols) ** 2)
-    return ek, ep, ek_exact, ep_exact, float(ep_lattice)
+    ep_exact = 0.5 * RHO0 * GRAVITY * np.trapezoid(eta**2, x)
+    return record["energy_kinetic"], record["energy_potential"], ek_exact, ep_exact
 
 
 def test_initial_energies_against_the_closed_forms() -> None:
     """E_k = sum m |v|^2 / 2 against (rho0/2) int int |u|^2 dz dx of the series (quadrature),
-    E_p = sum m g z - g M^2 / (2 rho0 L) against (rho0 g / 2)(int eta^2 dx - V^2 / L), the
-    potential energy above the same water at rest. E_p is that of the lattice's columns of
-    heights d + eta_i (rounded), (rho0 g / 2) dp sum (eta_i - mean)^2, to 1e-9; both differ from
-    the continuum by the lattice's rounding, O(dp): E_k by -0.9, +0.09, +0.02 % at d/dp = 15,
-    30, 60 (the tails' loss; bound: 3 % at 15, and at 30 at most half the error at 15), E_p by
-    -3.2, +2.8, +1.1 % (the rounding of the crest's columns aliases; bound 5 %). Without the
-    velocity field E_k = 0; without the - g M^2 / (2 rho0 L) E_p is 100 times too large."""
-    coarse, fine = _energies_and_exact(15), _energies_and_exact(30)
-    for ek, ep, ek_exact, ep_exact, ep_lattice in (coarse, fine):
-        assert ep == pytest.approx(ep_lattice, rel=1e-9)
-        assert ek == pytest.approx(ek_exact, rel=0.03)
-        assert ep == pytest.approx(ep_exact, rel=0.05)
-    err = [abs(r[0] / r[2] - 1.0) for r in (coarse, fine)]
-    assert err[1] <= 0.5 * err[0], err
-    assert 1.1 < fine[2] / fine[3] < 1.5  # a solitary wave carries more kinetic energy
+    E_p = (rho0 g / 2) sum (eta_i - a)^2 dp from the surface read every dp (a = the undisturbed
+    level, mean(eta) - V / L) against (rho0 g / 2) int eta^2 dx of the series, the solitary
+    wave's potential energy on unbounded water (together 73.6 J/m here, 1.099 times the
+    first-order 8 / (3 sqrt 3) rho0 g d^3 eps^(3/2)). Both differ from the continuum by the
+    lattice's rounding of each column to whole dp, O(dp): measured E_k -0.9, +0.09 %, E_p
+    -5.9, +1.0 %, E -3.3, +0.5 % at d/dp = 15, 30 (+0.4, +5.4, +2.8 % at 10). Without the
+    - V / L in a, E_p is 23 % low (the wave's volume spread over this 8 m tank)."""
+    coarse, fine = _initial_energies(15), _initial_energies(30)
+    for (ek, ep, ek_exact, ep_exact), tol in ((coarse, 1.0), (fine, 0.25)):
+        assert ek == pytest.approx(ek_exact, rel=0.02 * tol)
+        assert ep == pytest.approx(ep_exact, rel=0.08 * tol)
+        assert ek + ep == pytest.approx(ek_exact + ep_exact, rel=0.04 * tol)
+    assert 1.05 < fine[2] / fine[3] < 1.1  # a solitary wave carries more kinetic energy
+
+
+SCHEMES = {
+    "paper": dict(kernel="cubic", coef_h=1.3, viscosity="artificial", shepard_every=30),
+    "wendland": dict(
+        kernel="wendland", coef_h=2.0, viscosity="laminar", delta=0.1, shepard_every=0
+    ),
+}
+
+
+@pytest.mark.parametrize("scheme", sorted(SCHEMES))
+def test_a_still_tank_has_no_wave_energy(scheme: str) -> None:
+    """The case's tank with still water at rest (no wave), 1 s under either scheme: the wave
+    energy E_k + E_p stays below 0.5 % of the H/d = 0.3 wave's (73.6 J/m). The particle layer
+    settles meanwhile (its top row rises about 0.14 dp in 5 s under the paper's scheme), so
+    the particles' sum m g z - g M^2 / (2 rho0 L), the former E_p, grew by 1.37 J/m = 1.9 % in
+    this 8 m tank in 1 s (paper) and by 10.5 J/m in the 15.5 m tank of the 20 d propagation study in
+    5 s: that settling, not the wave, made E(end)/E(0) above 1 there. Measured here at 1 s:
+    E 0.063 J/m (paper; the former E_p 1.37 J/m), 0.133 J/m (Wendland; 0.11 J/m of it at
+    t = 0, the surface read near the end walls)."""
+    case = sphwave.SolitaryWave(H_over_d=0.3, travel=2.0, threads=1, **SCHEMES[scheme])
+    sc = solitary_scenario(case)
+    still = solitary_particles(case, wave=False)
+    engine = _core.Engine(**still.engine_arrays(), **sc.engine_kwargs)
+    energy = []
+    for t in (0.0, 0.5, 1.0):
+        engine.advance(t)
+        record = sc.probe.sample(engine, t)
+        energy.append(record["energy_kinetic"] + record["energy_potential"])
+    assert max(energy) < 0.005 * 73.6, energy
 
 
 @pytest.mark.parametrize(

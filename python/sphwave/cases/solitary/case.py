@@ -217,13 +217,15 @@ class SolitaryWave(SolverOptions, CaseFile):
         return (-wall - margin, self.tank_length + wall + margin, -wall - margin, top + margin)
 
 
-def solitary_particles(case: SolitaryWave) -> Particles:
+def solitary_particles(case: SolitaryWave, wave: bool = True) -> Particles:
     """Bed and end walls (fixed), and the fluid on the dp lattice below eta(x): cell centres
     with z < d + eta(x), velocities, pressure and Tait density of the third-order wave;
-    the boundary particles take the same pressure formula at their positions (clipped at 0)."""
+    the boundary particles take the same pressure formula at their positions (clipped at 0).
+    ``wave=False``: the same tank with still water at rest (eta = 0, hydrostatic), the
+    reference for the energy diagnostic's test."""
     assert case.dp is not None and case.x0 is not None
     dp, layers, length = case.dp, case.boundary_layers(), case.tank_length
-    d, height, top = case.depth, case.wave_height, 2.0 * case.depth
+    d, height, top = case.depth, case.wave_height if wave else 0.0, 2.0 * case.depth
     xs = lattice(-layers * dp, length + layers * dp, dp)
     zs = lattice(0.0, top, dp)
     bx, bz = [], []

@@ -12,25 +12,32 @@ from ...physics.constants import GRAVITY, RHO0
 from .. import scenario as sc
 from .case import SolitaryWave, solitary_particles
 
-ENERGY_COMMENT = (
-    "per metre of tank width, from the fluid particles in the domain (mass m = rho0 dp^2): "
-    '{what} (docs/formulation.md, "Measurements")'
-)
+ENERGY_COMMENT = 'per metre of tank width: {what} (docs/formulation.md, "Measurements")'
 
 
-def energies(
-    positions: Any, velocities: Any, fluid: Any, dp: float, length: float
-) -> tuple[float, float]:
-    """(kinetic, potential) energy (J m-1) of the fluid particles: E_k = sum m |v|^2 / 2 and
-    E_p = sum m g z - g M^2 / (2 rho0 L), the second term the potential energy of the same mass
-    M = sum m at rest as a uniform layer of depth M / (rho0 L) over the tank's length L (m)."""
-    m = RHO0 * dp**2
+def kinetic_energy(velocities: Any, fluid: Any, dp: float) -> float:
+    """E_k = sum m |v|^2 / 2 (J m-1) over the ``fluid`` particles, mass m = rho0 dp^2."""
     v = np.asarray(velocities)[fluid]
-    z = np.asarray(positions)[fluid, 1]
-    mass = m * z.size
-    kinetic = 0.5 * m * float(np.sum(v * v))
-    potential = m * GRAVITY * float(np.sum(z)) - GRAVITY * mass**2 / (2.0 * RHO0 * length)
-    return kinetic, potential
+    return 0.5 * RHO0 * dp**2 * float(np.sum(v * v))
+
+
+def potential_energy(eta: Any, dx: float, excess_volume: float) -> float:
+    """The wave's potential energy (J m-1) from the surface elevation ``eta`` (m) read on
+    columns ``dx`` (m) apart along the whole tank, as for the same wave on undisturbed water of
+    unbounded extent (Lamb 1932, Hydrodynamics, s. 174; Longuet-Higgins 1974, Proc. R. Soc. A
+    337, 1-13):
+
+        E_p = rho0 g / 2 sum_i (eta_i - a)^2 dx,   a = mean(eta) - V / L,
+
+    L = n dx the tank's length, V (m2) the fluid's volume in excess of the still water,
+    M / rho0 - d L. ``a`` is the undisturbed level: the tank's mean level less the wave's own
+    volume spread over the tank. A uniform offset of the surface reading (the particle layer's
+    own settling under the scheme, docs/formulation.md, "Measurements") cancels in eta_i - a;
+    a non-uniform one enters to second order only."""
+    eta = np.asarray(eta, dtype=float)
+    length = dx * eta.size
+    level = float(np.nanmean(eta)) - excess_volume / length
+    return 0.5 * RHO0 * GRAVITY * dx * float(np.nansum((eta - level) ** 2))
 
 
 class SolitaryProbe:
@@ -44,7 +51,14 @@ class SolitaryProbe:
         self.z_top = 2.0 * case.depth + case.wave_height
         self.fluid = sc.FluidInDomain()
         self.statics = sc.gauge_statics(self.xs, "x position of the gauge from the left wall")
-        energy = "the potential energy above the still state, sum m g z - g M^2 / (2 rho0 L)"
+        n = int(round(case.tank_length / case.dp))
+        self.columns = (np.arange(n) + 0.5) * case.dp
+        """x (m) of the columns, dp apart, where the surface is read for the potential energy."""
+        energy = (
+            "the wave's potential energy from the surface elevation eta read every dp along "
+            "the tank, rho0 g / 2 sum (eta - a)^2 dp, a = mean(eta) - V / L the undisturbed "
+            "level (V = M / rho0 - d L the fluid's excess volume, L the tank's length)"
+        )
         self.variables = [
             sc.eta_variable(
                 f"datum z = depth = {case.depth:g} m; highest z on the gauge's vertical line "
@@ -56,14 +70,16 @@ class SolitaryProbe:
                 {
                     "long_name": "kinetic energy of the fluid",
                     "units": "J m-1",
-                    "comment": ENERGY_COMMENT.format(what="sum m |v|^2 / 2"),
+                    "comment": ENERGY_COMMENT.format(
+                        what="sum m |v|^2 / 2 over the fluid particles in the domain, m = rho0 dp^2"
+                    ),
                 },
             ),
             Variable(
                 "energy_potential",
                 ("time",),
                 {
-                    "long_name": "potential energy of the fluid above the still state",
+                    "long_name": "potential energy of the wave above the undisturbed level",
                     "units": "J m-1",
                     "comment": ENERGY_COMMENT.format(what=energy),
                 },
@@ -77,9 +93,12 @@ class SolitaryProbe:
         assert case.dp is not None
         fluid = self.fluid(engine)
         eta = free_surface_elevation(engine, self.xs, self.z_bed, self.z_top, case.depth)
-        kinetic, potential = energies(
-            engine.positions(), engine.velocities(), fluid, case.dp, case.tank_length
+        columns = free_surface_elevation(
+            engine, self.columns, np.zeros(self.columns.size), self.z_top, case.depth
         )
+        volume = float(np.count_nonzero(fluid)) * case.dp**2 - case.depth * case.tank_length
+        kinetic = kinetic_energy(engine.velocities(), fluid, case.dp)
+        potential = potential_energy(columns, case.dp, volume)
         return {
             "eta": eta,
             "energy_kinetic": kinetic,
