@@ -34,9 +34,18 @@ boundary=B threads=2``; machine heavily loaded, so the wall times are only relat
     mdbc_slip   1.0090           23.11 %   0.9867   0.9736       1.1262   423 s
 
 H/d = 0.1 at d/dp = 15 was not run (about 10 minutes). At H/d = 0.1, d/dp = 10 the wave is one
-dp high: its crest is not resolved and E(end)/E(0) > 1 shows that the energy series there is
-dominated by the whole layer's own settling (E_p is taken over every fluid particle), not by
-the wave.
+dp high: its crest is not resolved.
+
+The E(end)/E(0) above are of the former potential energy, the particles' sum m g z less that
+of a uniform layer: the particle layer's own settling moved it by 10.5 J/m in 5 s in a still
+tank (16 % of the wave's energy). Since 2026-12-17 E_p is read from the surface
+(docs/formulation.md, "Measurements"); re-measured (``--ratios 0.3 --resolutions 10 --set
+threads=1 [scheme]``, 1 shared core under load, so the wall times are only relative)::
+
+    scheme (--set)                                   H lost over 20 d  c/c3(A)  E(end)/E(0)  wall
+    default (paper's: cubic 1.3 dp, Shepard 30)              24.37 %   0.9786       0.4805   533 s
+    kernel=wendland coef_h=2 viscosity=laminar
+      delta=0.1 shepard_every=0                               1.76 %   1.0004       0.9815   742 s
 """
 
 from __future__ import annotations

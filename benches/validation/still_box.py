@@ -1,13 +1,27 @@
 """Still water in a closed box under each boundary scheme (docs/formulation.md, "Boundary
-particles"): the dam-break case with the column filling the tank (d = 0.3 m, 0.9 m long,
-coef_sound 10), run for T seconds; prints the largest fluid speed over sqrt(g d), the mean
-height of the lowest fluid layer above the bed's interface (in dp; 0.5 at the start), the
-spread of the surface (highest particle of each column, in dp), the fluid volume change and
-the cost per step.
+particles", "Initial state"): the dam-break case with the column filling the tank (d = 0.3 m,
+0.9 m long, coef_sound 10), run for T seconds, optionally after a settling phase
+(:func:`sphwave.run.settle.settled_state`); prints the largest fluid speed over sqrt(g d)
+over the run (sampled every 0.25 s) and at its end, the mean height of the lowest fluid layer
+above the bed's interface (in dp; 0.5 at the start), the spread of the surface (highest
+particle of each column, in dp), the flatness of the surface read by the kernel fluid fraction
+(largest minus smallest eta over the columns at least 0.2 m from the walls, and over all
+columns, in dp), the fluid volume change and the cost per step.
 
 Usage (from a checkout, with sphwave installed)::
 
     nice -n 5 python benches/validation/still_box.py --duration 10 --dp 0.03
+    nice -n 5 python benches/validation/still_box.py --boundary dbc --settle 5 \
+        --set kernel=wendland coef_h=2 viscosity=laminar delta=0.1 shepard_every=0
+
+Measured 2026-12-17 (d/dp = 10, DBC, 1 thread; max |u| / sqrt(g d) sampled every 0.25 s over
+10 s; "inner" the surface flatness 0.2 m or more from the walls, "all" every column)::
+
+    scheme                  settle  max |u| over 10 s  at 10 s  inner   all (dp)
+    paper (cubic 1.3 dp)    none    0.0293             0.0108   0.029   0.634
+    paper                   5 s     0.0101             0.0059   0.065   0.728
+    wendland 2 dp + lam.    none    0.0275             0.0188   0.018   0.755
+    wendland 2 dp + lam.    5 s     see the report (docs/formulation.md, "Initial state")
 """
 
 from __future__ import annotations
@@ -17,14 +31,19 @@ import time
 
 import numpy as np
 
+from propagation import parse_option
 from sphwave import _core
 from sphwave.cases.dambreak import DamBreak, dambreak_scenario
+from sphwave.run.settle import settled_state
 
 DEPTH, LENGTH = 0.3, 0.9
 
 
-def engine(boundary: str, dp: float, threads: int = 1) -> _core.Engine:
-    """The still box (the column fills the tank)."""
+def engine(
+    boundary: str, dp: float, threads: int = 1, settle: float = 0.0, **options: object
+) -> tuple[_core.Engine, float]:
+    """The still box (the column fills the tank), settled for ``settle`` s first if > 0, and
+    the settling's residual max |u| / sqrt(g d) (NaN without)."""
     case = DamBreak(
         width=LENGTH - 1e-9,
         height=DEPTH,
@@ -34,9 +53,18 @@ def engine(boundary: str, dp: float, threads: int = 1) -> _core.Engine:
         coef_sound=10.0,
         boundary=boundary,
         threads=threads,
+        **options,
     )
     sc = dambreak_scenario(case)
-    return _core.Engine(**sc.particles.engine_arrays(), **sc.engine_kwargs)
+    e = _core.Engine(**sc.particles.engine_arrays(), **sc.engine_kwargs)
+    residual = float("nan")
+    if settle > 0:
+        state, residual = settled_state(
+            _core, sc.particles.engine_arrays(), sc.engine_kwargs, settle
+        )
+        e.set_state(state)
+        residual /= np.sqrt(9.81 * DEPTH)
+    return e, residual
 
 
 def measure(e: _core.Engine, dp: float) -> dict[str, float]:
@@ -46,13 +74,18 @@ def measure(e: _core.Engine, dp: float) -> dict[str, float]:
     x, z = pos[:, 0], pos[:, 1]
     inner = (x > 0.2) & (x < LENGTH - 0.2)
     lowest = np.sort(z[inner])[: int((LENGTH - 0.4) / dp)]
-    cols = np.round(x[inner] / dp)
+    cols = np.floor(x[inner] / dp)
     tops = np.array([z[inner][cols == c].max() for c in np.unique(cols)])
     vol = np.sum(np.asarray(e.masses())[fluid] / np.asarray(e.densities())[fluid])
+    xs = (np.arange(int(round(LENGTH / dp))) + 0.5) * dp
+    eta = np.asarray(e.free_surface(xs, np.zeros(xs.size), 2 * DEPTH))
+    away = (xs > 0.2) & (xs < LENGTH - 0.2)
     return {
         "u_max": float(np.hypot(vel[:, 0], vel[:, 1]).max() / np.sqrt(9.81 * DEPTH)),
         "lowest": float(lowest.mean() / dp),
         "spread": float((tops.max() - tops.min()) / dp),
+        "flat_inner": float(np.ptp(eta[away]) / dp),
+        "flat_all": float(np.ptp(eta) / dp),
         "volume": float(vol),
     }
 
@@ -62,17 +95,29 @@ def main() -> None:
     parser.add_argument("--duration", type=float, default=10.0)
     parser.add_argument("--dp", type=float, default=0.03)
     parser.add_argument("--boundary", nargs="+", default=["dbc", "mdbc", "mdbc_slip"])
+    parser.add_argument("--settle", type=float, default=0.0, help="settling time (s), 0 off")
+    parser.add_argument("--set", nargs="+", default=[], metavar="NAME=VALUE")
     args = parser.parse_args()
-    print("boundary   u_max/sqrt(gd)  lowest (dp)  surface spread (dp)  dV/V  steps  ms/step")
+    options = dict(parse_option(text) for text in args.set)
+    print(f"options: {options}, settle {args.settle:g} s")
+    print(
+        "boundary   settle residual  max|u|/sqrt(gd) over run  at end  lowest (dp)"
+        "  top spread (dp)  flat inner / all (dp)  dV/V  steps  ms/step"
+    )
     for b in args.boundary:
-        e = engine(b, args.dp)
+        e, residual = engine(b, args.dp, settle=args.settle, **options)
         v0 = measure(e, args.dp)["volume"]
         start = time.perf_counter()
-        e.advance(args.duration)
+        worst, t = 0.0, 0.0
+        while t < args.duration - 1e-9:
+            t = min(t + 0.25, args.duration)
+            e.advance(t)
+            worst = max(worst, measure(e, args.dp)["u_max"])
         wall = time.perf_counter() - start
         m = measure(e, args.dp)
         print(
-            f"{b:9s}  {m['u_max']:14.4f}  {m['lowest']:11.3f}  {m['spread']:19.3f}"
+            f"{b:9s}  {residual:15.4f}  {worst:24.4f}  {m['u_max']:6.4f}  {m['lowest']:11.3f}"
+            f"  {m['spread']:15.3f}  {m['flat_inner']:9.3f} / {m['flat_all']:.3f}"
             f"  {m['volume'] / v0 - 1:.1e}  {e.steps:5d}  {1e3 * wall / e.steps:7.3f}  "
             f"lost {e.n_lost}",
             flush=True,

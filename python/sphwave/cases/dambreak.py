@@ -16,7 +16,7 @@ from ..options import SolverOptions, check_positive, optional_field, replace_che
 from ..physics.constants import RHO0
 from ..physics.solitary import long_wave_speed
 from .casefile import CaseFile, case_type
-from .limits import check_intervals, check_samples, check_size
+from .limits import check_intervals, check_samples, check_settle, check_size
 from .particles import FIXED, FLUID, Particles, combine, drop_fluid_near_boundary
 from .particles import box_interface as box_walls
 from .particles import half_lattice as lattice
@@ -68,6 +68,10 @@ class DamBreak(SolverOptions, CaseFile):
         Points (x, z) (m, keyword-only, default None: none) where velocity u, w (m/s) and
         pressure p (Pa) are recorded (see :class:`~sphwave.Case`), each inside the tank:
         0 < x < tank_length, 0 < z <= tank_height.
+    settle:
+        Settling time before t = 0 (s, keyword-only, default None: none; else in (0, 100]),
+        as in :class:`~sphwave.Case`, for still water only: a column filling the tank
+        (``width`` > ``tank_length`` - ``dp``); a column with a free side would collapse.
     """
 
     width: float = 1.0
@@ -83,6 +87,7 @@ class DamBreak(SolverOptions, CaseFile):
     snapshot_interval: float | None = field(default=None, kw_only=True)
     checkpoint_interval: float | None = field(default=None, kw_only=True)
     probes: Sequence[tuple[float, float]] | None = optional_field(kw_only=True)
+    settle: float | None = optional_field(kw_only=True)
 
     def __post_init__(self) -> None:
         set_ = self._set
@@ -138,6 +143,13 @@ class DamBreak(SolverOptions, CaseFile):
                 f"{top:g} m",
             ),
         )
+        set_("settle", check_settle(self.settle))
+        if self.settle is not None and self.width <= self.tank_length - self.dp:
+            raise ValueError(
+                f"settle is for still water only: a column filling the tank, width > "
+                f"tank_length - dp = {self.tank_length - self.dp:g} m, got width={self.width!r}"
+                " (a column with a free side collapses while it settles)"
+            )
         self._check_solver()
         check_samples(self.duration, self.output_interval)
         sizes = (

@@ -8,6 +8,7 @@ from typing import Any
 
 from ..io.checkpoint import check_checkpoint_interval
 from ..io.snapshots import check_snapshot_interval
+from ..options import check_range
 
 BYTES_PER_PARTICLE = 1024
 """Memory budget per particle (bytes): the core's state, its sort buffers and the Python side's
@@ -18,6 +19,14 @@ BYTES_PER_CELL = 16
 
 MAX_SAMPLES = 10**7
 """Most output samples a run may take (duration / output_interval)."""
+
+MAX_SETTLE = 100.0
+"""Longest settling phase before t = 0 (s, :mod:`sphwave.run.settle`)."""
+
+
+def check_settle(value: Any) -> float | None:
+    """``settle`` (s) as a float in (0, MAX_SETTLE], or None; else ValueError naming it."""
+    return None if value is None else check_range("settle", value, 0.0, MAX_SETTLE)
 
 
 def check_samples(duration: float, output_interval: float) -> None:

@@ -31,6 +31,7 @@ from .estimate import Estimate, estimate_run
 from .health import check_health, dt_floor, no_panics
 from .progress import ProgressBar
 from .restart import Checkpointer, load_restart, run_files
+from .settle import settled_state
 
 log = logging.getLogger(__name__)
 
@@ -164,6 +165,14 @@ def simulate(
     kwargs = {"dt_floor": dt_floor(scenario.engine_kwargs), **scenario.engine_kwargs}
     with no_panics():
         engine = core.Engine(**particles.engine_arrays(), **kwargs)
+    settled: dict[str, float] = {}
+    settle = getattr(case, "settle", None)
+    if settle is not None and restart is None:
+        with no_panics():
+            state, residual = settled_state(core, particles.engine_arrays(), kwargs, settle)
+            engine.set_state(state)
+        settled = {"settle_residual": residual}
+        log.info("settled for %g s: largest fluid speed at its end %.3g m/s", settle, residual)
     ckpt = None
     if restart is not None:
         times = output_times(scenario.duration, scenario.output_interval)
@@ -184,6 +193,7 @@ def simulate(
         "n_fluid": particles.n_fluid,
         "n_boundary": particles.n_boundary,
         "n_particles": particles.n_fluid + particles.n_boundary,
+        **settled,
     }
     recorder = Recorder(
         Path(output) if output is not None else None,

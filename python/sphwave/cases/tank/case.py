@@ -25,7 +25,7 @@ from ...physics import beach, paddle
 from ...physics.beach import BREAKING_LIMIT
 from ...physics.solitary import long_wave_speed
 from ..casefile import CaseFile, case_type, load_case
-from ..limits import check_samples, check_size
+from ..limits import check_samples, check_settle, check_size
 from ..probes import check_probes
 from .geometry import bed_z, estimate_counts
 
@@ -115,6 +115,12 @@ class Case(SolverOptions, CaseFile):
         dimension; :mod:`sphwave.cases.probes`), e.g. ``[(4.0, 0.15)]``; default None: none.
         Each must lie in the tank, 0 < x < the beach's crest, above the bed and at most
         :attr:`crest_z`; NaN where the point is dry (fluid fraction below 0.5).
+    settle:
+        Settling time before t = 0 (s, default None: none; else in (0, 100]): the still
+        water runs this long with every boundary held still, 0.8 of it under the scheme
+        (the lattice rearranges), the rest with artificial viscosity alpha = 1, and the run
+        starts at rest from where it settled (:mod:`sphwave.run.settle`); the output's
+        attribute ``settle_residual`` is the largest fluid speed at its end (m/s).
     """
 
     depth: float = 0.3
@@ -130,6 +136,7 @@ class Case(SolverOptions, CaseFile):
     checkpoint_interval: float | None = None
     paddle: str = "goring"
     probes: Sequence[tuple[float, float]] | None = optional_field()
+    settle: float | None = optional_field()
 
     def __post_init__(self) -> None:
         set_ = self._set
@@ -180,6 +187,7 @@ class Case(SolverOptions, CaseFile):
         self._check_size()
         set_("gauges", self._checked_gauges())
         set_("probes", self._checked_probes())
+        set_("settle", check_settle(self.settle))
         if self.height / d > BREAKING_LIMIT:
             warnings.warn(
                 f"H/d = {self.height / d:.3g} is above McCowan's limit {BREAKING_LIMIT}: a "
