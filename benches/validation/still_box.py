@@ -19,9 +19,16 @@ Measured 2026-12-17 (d/dp = 10, DBC, 1 thread; max |u| / sqrt(g d) sampled every
 
     scheme                  settle  max |u| over 10 s  at 10 s  inner   all (dp)
     paper (cubic 1.3 dp)    none    0.0293             0.0108   0.029   0.634
-    paper                   5 s     0.0101             0.0059   0.065   0.728
+    paper                   5 s     0.0102             0.0055   0.064   0.728
     wendland 2 dp + lam.    none    0.0275             0.0188   0.018   0.755
-    wendland 2 dp + lam.    5 s     see the report (docs/formulation.md, "Initial state")
+    wendland 2 dp + lam.    5 s     0.0307             0.0274   0.019   0.758
+
+("wendland 2 dp + lam." is ``--set kernel=wendland coef_h=2 viscosity=laminar delta=0.1
+shepard_every=0``; the rows without settling were measured by the same loop outside this
+script.) Issue 13's target (max |u| < 0.01 sqrt(g d) for 10 s, surface flat within 0.1 dp)
+is met by neither: the paper's scheme settled is at 0.0102 (a current along the right wall
+at t = 5 s), the surface 0.2 m from the walls is flat within 0.07 dp, the columns next to the
+walls read up to 0.73 dp off.
 """
 
 from __future__ import annotations

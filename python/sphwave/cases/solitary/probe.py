@@ -24,8 +24,8 @@ def kinetic_energy(velocities: Any, fluid: Any, dp: float) -> float:
 def potential_energy(eta: Any, dx: float, excess_volume: float) -> float:
     """The wave's potential energy (J m-1) from the surface elevation ``eta`` (m) read on
     columns ``dx`` (m) apart along the whole tank, as for the same wave on undisturbed water of
-    unbounded extent (Lamb 1932, Hydrodynamics, s. 174; Longuet-Higgins 1974, Proc. R. Soc. A
-    337, 1-13):
+    unbounded extent, the solitary wave's rho0 g / 2 int eta^2 dx (Longuet-Higgins 1974, Proc.
+    R. Soc. A 337, 1-13):
 
         E_p = rho0 g / 2 sum_i (eta_i - a)^2 dx,   a = mean(eta) - V / L,
 
