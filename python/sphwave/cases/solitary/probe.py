@@ -44,7 +44,7 @@ class SolitaryProbe:
     """eta at the gauges, kinetic and potential energy of the fluid, its volume."""
 
     def __init__(self, case: SolitaryWave) -> None:
-        assert case.gauges is not None
+        assert case.gauges is not None and case.dp is not None
         self.case = case
         self.xs = np.asarray(case.gauges, dtype=float)
         self.z_bed = np.zeros(self.xs.size)
@@ -52,7 +52,7 @@ class SolitaryProbe:
         self.fluid = sc.FluidInDomain()
         self.statics = sc.gauge_statics(self.xs, "x position of the gauge from the left wall")
         n = int(round(case.tank_length / case.dp))
-        self.columns = (np.arange(n) + 0.5) * case.dp
+        self.columns = np.asarray((np.arange(n) + 0.5) * case.dp, dtype=np.float64)
         """x (m) of the columns, dp apart, where the surface is read for the potential energy."""
         energy = (
             "the wave's potential energy from the surface elevation eta read every dp along "
