@@ -207,3 +207,22 @@ def test_killed_run_leaves_a_readable_file(core, tmp_path):
     assert n >= 2
     np.testing.assert_allclose(back["time"].values, np.arange(n) * 0.05, atol=1e-9)
     assert np.all(np.isfinite(back["eta"].values))
+
+
+def test_gauges_are_selected_by_position(fake_core, tmp_path):
+    path = tmp_path / "run.nc"
+    ds = sphwave.simulate(output=path, progress=False, **{**TINY, "gauges": [1.5, 0.5]})
+    summary = sphwave.summarize(path)
+    assert summary["wave_height_ratio"].sel(gauge_x=1.5).dims == ()
+    for d in (ds, sphwave.open_dataset(path)):
+        one = d["eta"].sel(gauge_x=0.5)
+        assert one.dims == ("time",) and str(one["gauge_name"].values) == "gauge_2"
+        assert list(d["eta"].sel(gauge_x=[0.5, 1.5])["gauge_name"].values) == [
+            "gauge_2",
+            "gauge_1",
+        ]
+        assert d["eta"].isel(gauge=0)["gauge_name"] == "gauge_1"  # by number as before
+    plain = xr.open_dataset(path, decode_times=False)  # a file holds no index: set_xindex
+    assert "gauge_x" not in plain.xindexes
+    assert plain.set_xindex("gauge_x")["eta"].sel(gauge_x=1.5)["gauge_name"] == "gauge_1"
+    plain.close()

@@ -301,3 +301,19 @@ def test_unreadable_case_file_is_a_failure(base, tmp_path):
         ds["status"].values[0] == "failed"
         and "same directory for the workers" in ds.attrs["failures"][0]
     )
+
+
+def test_sweep_selects_gauges_by_position_and_joins_them_by_number(core, base, tmp_path):
+    ds = sphwave.sweep(base, output_dir=tmp_path / "same", H_over_d=[0.2, 0.4], progress=False)
+    assert ds["gauge_x"].dims == ("gauge",) and "gauge_x" in ds.xindexes
+    eta = ds["eta"].sel(gauge_x=0.6)
+    assert eta.dims == ("H_over_d", "time") and str(eta["gauge_name"].values) == "gauge_2"
+    np.testing.assert_array_equal(eta.values, ds["eta"].isel(gauge=1).values)
+    # default gauges every 1 m up to the shoreline: 1 gauge at flat_length 1, 2 at 2; joined by
+    # number (gauge_1 with gauge_1), not by position, and then no index (gauge_x is 2-D)
+    other = sphwave.Case(**{**TINY, "gauges": None})
+    ds = sphwave.sweep(other, output_dir=tmp_path / "moved", flat_length=[1.0, 2.0], progress=False)
+    assert ds["gauge_x"].dims == ("flat_length", "gauge") and "gauge_x" not in ds.xindexes
+    np.testing.assert_array_equal(ds["gauge_x"].values, [[1.0, np.nan], [1.0, 2.0]])
+    assert ds["eta"].sizes["gauge"] == 2
+    assert np.isnan(ds["eta"].sel(flat_length=1.0).isel(gauge=1)).all()

@@ -28,7 +28,7 @@ import xarray as xr
 
 from .._version import __version__
 from ..cases.tank.case import parse_slope
-from ..io.netcdf import open_dataset
+from ..io.netcdf import index_positions, open_dataset
 from ..measure.crest import CREST_THRESHOLD, celerity_fit, incident_crest
 from ..physics import solitary
 from ..physics.beach import synolakis_runup
@@ -129,7 +129,7 @@ def summarize(ds: xr.Dataset | str | os.PathLike[str]) -> xr.Dataset:
     if "sweep_axes" in ds.attrs:
         out.attrs["sweep_axes"] = ds.attrs["sweep_axes"]
         out = out.transpose(*ds.attrs["sweep_axes"].split(), ...)
-    return out
+    return index_positions(out)
 
 
 def _with(value: Any, long_name: str, units: str) -> xr.DataArray:

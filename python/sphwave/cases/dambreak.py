@@ -33,8 +33,10 @@ class DamBreak(SolverOptions, CaseFile):
     """A water column of ``width`` x ``height`` at the left wall of a closed tank, released at
     t = 0. x = 0 at the left wall, z = 0 on the bed (m).
 
-    Parameters (the solver's are documented in :class:`SolverOptions`)
-    -----------------------------------------------------------------
+    The solver's parameters are documented in :class:`SolverOptions`.
+
+    Parameters
+    ----------
     width:
         Column width a (m, default 1.0, > 0, < tank_length).
     height:

@@ -32,6 +32,15 @@ used is nominal: time is simulated time since the start of the run (t = 0, paddl
 SYNC_SECONDS = 2.0
 """Longest wall time (s) between two flushes of the file to disk."""
 
+INDEXED_POSITIONS = ("gauge_x",)
+"""Station positions that the Datasets sphwave returns are indexed by, so that a station is
+selected by where it is: ``ds.eta.sel(gauge_x=4.0)`` is the gauge at x = 4 m (and
+``ds.eta.isel(gauge=0)`` still the first, gauge_1). A file cannot store such an index (NetCDF
+indexes only a dimension's own coordinate variable, and gauges may be given in any order, which
+a CF coordinate variable may not be): :func:`open_dataset` and :func:`index_positions` rebuild
+it. Probes are not indexed: a probe is a point (x, z), and xarray selects with one index per
+dimension only."""
+
 
 @dataclass
 class Variable:
@@ -198,7 +207,7 @@ class Recorder:
         for s in self.statics:
             values = s.values.astype(object) if s.values.dtype.kind in "US" else s.values
             coords[s.name] = xr.Variable(s.dims, values, dict(s.attrs))
-        return xr.Dataset(data_vars, coords=coords, attrs=_nc_attrs(self.attrs))
+        return index_positions(xr.Dataset(data_vars, coords=coords, attrs=_nc_attrs(self.attrs)))
 
 
 def time_attrs() -> dict[str, str]:
@@ -213,15 +222,27 @@ def time_attrs() -> dict[str, str]:
     }
 
 
+def index_positions(ds: xr.Dataset) -> xr.Dataset:
+    """``ds`` with an index on each of :data:`INDEXED_POSITIONS` that it has along one dimension,
+    so that ``ds.eta.sel(gauge_x=4.0)`` selects the gauge at x = 4 m; a file opened with plain
+    xarray gets the same by ``ds.set_xindex("gauge_x")``. A position that varies along more
+    than one dimension (a sweep over the gauges) is left without an index."""
+    for name in INDEXED_POSITIONS:
+        if name in ds.coords and ds[name].ndim == 1 and name not in ds.xindexes:
+            ds = ds.set_xindex(name)
+    return ds
+
+
 def open_dataset(path: str | os.PathLike[str]) -> xr.Dataset:
-    """Open a sphwave NetCDF file with time kept in seconds (no datetime decoding), loaded.
+    """Open a sphwave NetCDF file with time kept in seconds (no datetime decoding), loaded, its
+    stations indexed by position (:func:`index_positions`: ``ds.eta.sel(gauge_x=4.0)``).
 
     The file is synced after every sample, so it can be read while its run goes on (or after
     the run was killed); HDF5 locks a file open for writing, so another process reading it
     mid-run needs the environment variable HDF5_USE_FILE_LOCKING=FALSE.
     """
     with xr.open_dataset(path, decode_times=False) as ds:
-        return ds.load()
+        return index_positions(ds.load())
 
 
 def _history() -> str:

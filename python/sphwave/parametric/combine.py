@@ -13,7 +13,7 @@ import numpy as np
 import xarray as xr
 
 from .._version import __version__
-from ..io.netcdf import open_dataset
+from ..io.netcdf import index_positions, open_dataset
 from ..options import case_attributes
 from .grid import label
 from .task import HASH_ATTR, PART_SUFFIX, Outcome, SweepCase
@@ -109,6 +109,8 @@ def _stack(
     for ds in runs.values():
         ds = ds.copy()
         ds.attrs = {}
+        # joined by gauge number, not by position: cases may put their gauges elsewhere
+        ds = ds.drop_indexes([n for n in ds.xindexes if n not in ds.dims])
         if "gauge" in ds.dims:
             ds = ds.assign_coords(gauge=np.arange(ds.sizes["gauge"]))
         parts.append(ds)
@@ -130,7 +132,7 @@ def _stack(
         target = coords if name in cat.coords else data_vars
         target[str(name)] = var
     out = xr.Dataset(data_vars, coords=coords)
-    return out.drop_vars("gauge", errors="ignore")
+    return index_positions(out.drop_vars("gauge", errors="ignore"))
 
 
 def _spread(

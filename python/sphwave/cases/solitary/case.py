@@ -62,8 +62,10 @@ class SolitaryWave(SolverOptions, CaseFile):
     right wall arrives; what the start radiates backwards (at most sqrt(g d), slower than the
     wave) comes back from the left wall behind the crest, since x0 >= WING / alpha.
 
-    Parameters (all keyword-only; the solver's are documented in :class:`SolverOptions`)
-    -----------------------------------------------------------------------------------
+    All parameters are keyword-only; the solver's are documented in :class:`SolverOptions`.
+
+    Parameters
+    ----------
     H_over_d:
         Wave height over depth H/d (dimensionless, default 0.3, in [0.001, 0.6]).
     depth:

@@ -65,8 +65,10 @@ class Case(SolverOptions, CaseFile):
     paddle) to x = ``flat_length``, then the beach rises at ``slope``, crosses still water at the
     shoreline and goes on to a crest above the largest expected run-up (:attr:`crest_z`).
 
-    Parameters (all keyword-only; the solver's are documented in :class:`SolverOptions`)
-    -----------------------------------------------------------------------------------
+    All parameters are keyword-only; the solver's are documented in :class:`SolverOptions`.
+
+    Parameters
+    ----------
     depth:
         Still-water depth d (m, default 0.3, > 0).
     wave_height:
