@@ -4,7 +4,8 @@ A water column of width a = 1 m and height 2a collapses at the left wall of a cl
 surge front x_front(t) is compared, in Martin & Moyce's dimensionless variables Z = x_front / a
 and T = t sqrt(2 g / a), with their Table 2 (``data/martin_moyce_1952_front.csv``). Prints the
 front's error at each measured T and plots both (``dambreak.png``). At dp = a / 25 (2,093
-particles, 1.4 s) it takes about a minute on 2 cores.
+particles, 1 s of collapse, T = 4.4, past the last measured point) it takes under a minute
+on 2 cores.
 
     python examples/dambreak.py
 
@@ -29,7 +30,7 @@ case = sphwave.DamBreak(
     tank_length=5 * a,
     tank_height=3 * a,
     dp=a / 10 if FAST else a / 25,
-    duration=0.1 if FAST else 1.4,
+    duration=0.1 if FAST else 1.0,
     output_interval=0.01,
 )
 ds = sphwave.simulate(case, output="dambreak.nc", overwrite=True, progress=False)

@@ -2,7 +2,8 @@
 
 Probes record the velocity (u, w) and the pressure at fixed points (x, z) by SPH interpolation,
 NaN where the point is dry. Here a vertical line of probes stands at the gauge x = 3 m of a
-shortened tank (H/d = 0.3, d/dp = 15, 3.5 s: about a minute on 2 cores). Before the wave
+shortened tank (H/d = 0.3, d/dp = 15, 3.5 s, 4,935 particles: estimated 2.5 minutes on 2 busy
+cores by ``sphwave run --dry-run``). Before the wave
 arrives the pressure is hydrostatic, rho g (d - z); under the crest the horizontal velocity is
 about the long-wave value c eta / (d + eta) (c = sqrt(g (d + H))). Prints both comparisons and
 plots u(t) and p(t) (``probes.png``).

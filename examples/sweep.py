@@ -4,7 +4,8 @@ Runs a shortened tank (flat bed 3 m, 45-degree beach, d/dp = 10) for three wave 
 H/d = 0.1, 0.2, 0.3, one case after the other (``sphwave.sweep``; with ``client=`` a Dask
 cluster runs them in parallel), into ``sweep/``; then ``sphwave.summarize`` measures each
 case's wave height, celerity and maximum run-up against theory, printed as a table and plotted
-against Synolakis (1987) (``sweep_runup.png``). About 3 minutes on 2 cores. Rerunning it skips
+against Synolakis (1987) (``sweep_runup.png``). 1,572 particles a case, estimated 34 s each on 2
+busy cores by ``sphwave run --dry-run``. Rerunning it skips
 the cases already done.
 
     python examples/sweep.py

@@ -1,9 +1,10 @@
 """The default tank and its gauges.
 
 Runs the default case, the paper's 10 m tank with a solitary wave of H/d = 0.3 made by a Goring
-piston (d/dp = 15, 10 s: about 2 1/2 minutes on 2 cores), writes ``tank.nc``, prints the crest
-height at each gauge, selects the gauge at x = 4 m by its position and plots eta(t) at every
-gauge against the theoretical solitary wave (``tank_gauges.png``).
+piston (d/dp = 15, 10 s, 9,165 particles: about 2 1/4 minutes on 2 idle cores), writes
+``tank.nc``, prints the crest height at each gauge, selects the gauge at x = 4 m by its
+position and plots eta(t) at every gauge against the theoretical solitary wave
+(``tank_gauges.png``).
 
     python examples/tank_gauges.py
 
