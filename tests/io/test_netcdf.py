@@ -213,8 +213,11 @@ def test_gauges_are_selected_by_position(fake_core, tmp_path):
     path = tmp_path / "run.nc"
     ds = sphwave.simulate(output=path, progress=False, **{**TINY, "gauges": [1.5, 0.5]})
     summary = sphwave.summarize(path)
+    assert "gauge_x" in summary.xindexes
     assert summary["wave_height_ratio"].sel(gauge_x=1.5).dims == ()
     for d in (ds, sphwave.open_dataset(path)):
+        # an index of its own: xarray before 2026 (2025.1 among them) selects only on indexes
+        assert "gauge_x" in d.xindexes
         one = d["eta"].sel(gauge_x=0.5)
         assert one.dims == ("time",) and str(one["gauge_name"].values) == "gauge_2"
         assert list(d["eta"].sel(gauge_x=[0.5, 1.5])["gauge_name"].values) == [

@@ -38,8 +38,9 @@ selected by where it is: ``ds.eta.sel(gauge_x=4.0)`` is the gauge at x = 4 m (an
 ``ds.eta.isel(gauge=0)`` still the first, gauge_1). A file cannot store such an index (NetCDF
 indexes only a dimension's own coordinate variable, and gauges may be given in any order, which
 a CF coordinate variable may not be): :func:`open_dataset` and :func:`index_positions` rebuild
-it. Probes are not indexed: a probe is a point (x, z), and xarray selects with one index per
-dimension only."""
+it. (xarray 2026.9 selects on a coordinate without an index too; 2025.1, within the package's
+requirement, does not.) Probes are not indexed: a probe is a point (x, z), and xarray selects
+with one index per dimension only."""
 
 
 @dataclass
