@@ -39,7 +39,7 @@ myst_heading_anchors = 3
 # extras needed (sphwave.plot needs matplotlib, which the docs extra brings)
 autodoc_member_order = "bysource"
 autodoc_typehints = "description"
-autodoc_default_options = {"members": True, "show-inheritance": False}
+autodoc_default_options = {"members": True}
 napoleon_google_docstring = False
 napoleon_numpy_docstring = True
 
