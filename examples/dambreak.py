@@ -3,9 +3,12 @@
 A water column of width a = 1 m and height 2a collapses at the left wall of a closed tank; the
 surge front x_front(t) is compared, in Martin & Moyce's dimensionless variables Z = x_front / a
 and T = t sqrt(2 g / a), with their Table 2 (``data/martin_moyce_1952_front.csv``). Prints the
-front's error at each measured T and plots both (``dambreak.png``). At dp = a / 25 (2,093
-particles, 1 s of collapse, T = 4.4, past the last measured point) it takes under a minute
-on 2 cores.
+front at each measured T and the front speed dZ/dT over T in [1.4, 3] against theirs, and plots
+both (``dambreak.png``). The measured front lags every numerical one by a nearly constant time
+(the experiment's finite release): the positions run ahead by 6-16 % here, the speed
+agrees within a few per cent (``tests/cases/test_dambreak.py`` holds the bounds). At
+dp = a / 25 (2,093 particles, 1 s of collapse, T = 4.4, past the last measured point): 33 s of
+CPU time (85 s of wall time on a busy 2-core machine).
 
     python examples/dambreak.py
 
@@ -45,6 +48,14 @@ Z_sph = np.interp(mm[inside, 0], T, Z)
 for (t_mm, z_mm), z in zip(mm[inside], Z_sph, strict=True):
     error = 100 * (z / z_mm - 1)
     print(f"T = {t_mm:4.2f}: Z = {z:5.3f} (Martin & Moyce {z_mm:4.2f}, {error:+5.1f} %)")
+
+# the front speed past the initial acceleration, by least squares
+fit = (mm[:, 0] >= 1.4) & (mm[:, 0] <= 3.0)
+mine = (T >= 1.4) & (T <= 3.0)
+if mine.sum() >= 2:
+    speed = np.polyfit(T[mine], Z[mine], 1)[0]
+    mm_speed = np.polyfit(mm[fit, 0], mm[fit, 1], 1)[0]
+    print(f"front speed dZ/dT over T in [1.4, 3]: {speed:.3f} (Martin & Moyce {mm_speed:.3f})")
 
 fig = Figure(figsize=(6, 4))
 ax = fig.add_subplot()
