@@ -2,11 +2,13 @@
 
 Probes record the velocity (u, w) and the pressure at fixed points (x, z) by SPH interpolation,
 NaN where the point is dry. Here a vertical line of probes stands at the gauge x = 3 m of a
-shortened tank (H/d = 0.3, d/dp = 15, 3.5 s, 4,935 particles: estimated 2.5 minutes on 2 busy
-cores by ``sphwave run --dry-run``). Before the wave
-arrives the pressure is hydrostatic, rho g (d - z); under the crest the horizontal velocity is
-about the long-wave value c eta / (d + eta) (c = sqrt(g (d + H))). Prints both comparisons and
-plots u(t) and p(t) (``probes.png``).
+shortened tank (H/d = 0.3, d/dp = 15, 3.5 s, 4,935 particles: 73 s of CPU time, 2 3/4 minutes
+of wall time on a busy 2-core machine). Before the wave arrives the pressure is hydrostatic,
+rho g (d - z); under the crest the horizontal velocity is about the long-wave value
+c eta / (d + eta) (c = sqrt(g (d + H))), a depth average: it is slower near the bed. Prints
+both comparisons and plots u(t) and p(t) (``probes.png``). Measured (the paper's scheme, the
+default on 2026-12-17): p within 1.5 % of hydrostatic at the three heights; u under the crest
+0.74, 0.86 and 0.93 of c eta / (d + eta) at z = 0.05, 0.15 and 0.25 m.
 
     python examples/probes.py
 
