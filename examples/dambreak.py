@@ -5,10 +5,10 @@ surge front x_front(t) is compared, in Martin & Moyce's dimensionless variables 
 and T = t sqrt(2 g / a), with their Table 2 (``data/martin_moyce_1952_front.csv``). Prints the
 front at each measured T and the front speed dZ/dT over T in [1.4, 3] against theirs, and plots
 both (``dambreak.png``). The measured front lags every numerical one by a nearly constant time
-(the experiment's finite release): the positions run ahead by 6-16 % here, the speed
-agrees within a few per cent (``tests/cases/test_dambreak.py`` holds the bounds). At
-dp = a / 25 (2,093 particles, 1 s of collapse, T = 4.4, past the last measured point): 33 s of
-CPU time (85 s of wall time on a busy 2-core machine).
+(the experiment's finite release): measured, the positions run ahead by 6-16 %, the speed is
+1.300 against 1.298 (``tests/cases/test_dambreak.py`` holds the bounds). At dp = a / 25 (2,093
+particles, 1 s of collapse, T = 4.4, past the last measured point): 24-33 s of CPU time (60-85 s
+of wall time on a busy 2-core machine).
 
     python examples/dambreak.py
 
