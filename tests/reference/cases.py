@@ -22,8 +22,9 @@ VOLATILE_ATTRS = ("history", "wall_time")
 every other attribute, global or of a variable, is compared exactly."""
 
 
-def _goring() -> Any:
-    """The tank with Goring's piston at d/dp = 10: the wave passes three gauges on a 2 m flat."""
+def _goring(**scheme: Any) -> Any:
+    """The tank with Goring's piston at d/dp = 10: the wave passes three gauges on a 2 m flat
+    (the default scheme, low_damping, or ``scheme``)."""
     return sphwave.Case(
         H_over_d=0.3,
         flat_length=2.0,
@@ -31,12 +32,21 @@ def _goring() -> Any:
         duration=1.6,
         output_interval=0.05,
         gauges=[0.5, 1.0, 1.5],
+        **scheme,
     )
 
 
+def _goring_paper() -> Any:
+    """The same tank with the seed paper's scheme (cubic spline, h = 1.3 dp, artificial
+    viscosity, Shepard filter every 30 steps)."""
+    return _goring(scheme="paper")
+
+
 def _rayleigh_delta() -> Any:
-    """The Rayleigh-type piston with delta-SPH in place of the Shepard filter."""
+    """The Rayleigh-type piston with delta-SPH in place of the Shepard filter, in the paper's
+    scheme otherwise (cubic spline, artificial viscosity)."""
     return sphwave.Case(
+        scheme="paper",
         H_over_d=0.5,
         flat_length=2.0,
         dp=0.03,
@@ -50,8 +60,10 @@ def _rayleigh_delta() -> Any:
 
 
 def _wendland_slip() -> Any:
-    """Wendland C2 at h = 2 dp with walls that exert no viscous stress, on a 1:5 beach."""
+    """Wendland C2 at h = 2 dp with walls that exert no viscous stress, on a 1:5 beach, in the
+    paper's scheme otherwise (artificial viscosity, Shepard filter)."""
     return sphwave.Case(
+        scheme="paper",
         H_over_d=0.3,
         flat_length=1.5,
         slope="1:5",
@@ -79,6 +91,7 @@ def _dambreak() -> Any:
 
 CASES: dict[str, Callable[[], Any]] = {
     "tank_goring": _goring,
+    "tank_goring_paper": _goring_paper,
     "tank_rayleigh_delta": _rayleigh_delta,
     "tank_wendland_slip": _wendland_slip,
     "breaking_0794": _breaking,

@@ -28,13 +28,16 @@ from .geometry import PADDLE_GROUP, bed_z, tank_particles
 
 PARAMETER_UNITS = (
     "depth: m; wave_height: m; H_over_d: 1; flat_length: m; slope: degree; dp: m; duration: s; "
-    "gauges: m; output_interval: s; paddle: name; alpha: 1; alpha_boundary_factor: 1; delta: 1; "
+    "gauges: m; output_interval: s; paddle: name; scheme: name; alpha: 1; "
+    "alpha_boundary_factor: 1; delta: 1; "
     "viscosity: name; nu: m2 s-1; shifting: 1; shifting_surface_threshold: 1; "
     "coef_h: 1; coef_sound: 1; cfl: 1; "
-    "shepard_every: steps; kernel: name; integrator: name; threads: count (none = all cores); "
+    "shepard_every: steps; kernel: name; boundary: name; integrator: name; "
+    "threads: count (none = all cores); "
     "c0: m s-1; h: m; "
     "rho0: kg m-3; gravity: m s-2; crest_z: m; stroke: m; dt_min: s; dt_max: s; wall_time: s; "
-    "snapshot_interval: s; checkpoint_interval: s; restart_time: s"
+    "snapshot_interval: s; checkpoint_interval: s; restart_time: s; settle: s; "
+    "settle_residual: m s-1"
 )
 """Units of the global attributes that record the case, in the output file."""
 
