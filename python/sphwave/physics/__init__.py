@@ -4,7 +4,11 @@
 - :mod:`~sphwave.physics.solitary`: the solitary wave (Boussinesq, Rayleigh, Grimshaw);
 - :mod:`~sphwave.physics.paddle`: the piston laws of the wave maker (Goring, Rayleigh type);
 - :mod:`~sphwave.physics.beach`: run-up and breaking on a plane beach (Synolakis, Grilli,
-  McCowan).
+  McCowan);
+- :mod:`~sphwave.physics.dispersion`: the linear dispersion relation, solved exactly;
+- :mod:`~sphwave.physics.wavemaker`: the piston's transfer function (Biesel) and second-order
+  stroke (Madsen) for periodic waves;
+- :mod:`~sphwave.physics.spectra`: the Pierson-Moskowitz and JONSWAP spectra, Hm0.
 
 Every function states its equation and reference; docs/formulation.md, "Theory for
 comparison" and "Wave makers", gathers them. Functions take floats or numpy arrays unless

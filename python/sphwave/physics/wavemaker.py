@@ -1,0 +1,81 @@
+"""Linear and second-order theory of the piston wave maker for periodic waves
+(docs/formulation.md, "Wave makers").
+
+A piston in depth d (m) moving as X(t) = (S/2) sin(omega t + delta) makes, far from the
+paddle, the progressive wave eta = (H/2) cos(k x - omega t - delta) with k the root of the
+dispersion relation (:mod:`~sphwave.physics.dispersion`) and
+
+    H / S = 2 (cosh 2kd - 1) / (sinh 2kd + 2kd) = 2 sinh^2 kd / (sinh kd cosh kd + kd)
+
+(Biesel & Suquet 1951, La Houille Blanche 6(2); Dean & Dalrymple 1991, Water Wave Mechanics for
+Engineers and Scientists, eq. 6.19): kd in shallow water (the long-wave volume balance
+H/S = kd), 2 in deep water.
+
+Second order (Madsen 1971, J. Geophys. Res. 76(36), 8672-8683; in the form given by Hughes
+1993, Physical Models and Laboratory Techniques in Coastal Engineering, World Scientific, and
+Altomare et al. 2017, Coastal Eng. 127, 37-54): adding
+
+    X2(t) = (H^2 / (32 d)) (3 cosh kd / sinh^3 kd - 2 / m1) sin(2 omega t + 2 delta),
+    m1 = H / S (the first-order transfer function),
+
+to the first-order stroke makes the Stokes second-order wave without the spurious free second
+harmonic. Its first term generates the bound harmonic of Stokes' theory, amplitude
+a2 = (k a^2 / 4) cosh kd (2 + cosh 2kd) / sinh^3 kd (a = H/2), which in shallow water
+(a2 -> 3 H^2 / (16 k^2 d^3), stroke a2 / (2kd) for a long wave of wave number 2k) it matches;
+the second, -2/m1, cancels the free wave the first-order paddle's own second-order boundary
+condition would radiate.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+
+def piston_transfer(kd: Any) -> Any:
+    """Height-to-stroke ratio H/S = 2 (cosh 2kd - 1) / (sinh 2kd + 2kd) (dimensionless) of a
+    piston wave maker for the dimensionless depth kd (Biesel & Suquet 1951; Dean & Dalrymple
+    1991, eq. 6.19). Written as 2 sinh^2 kd / (sinh kd cosh kd + kd) (the same ratio, no
+    cancellation at small kd) and as 2 tanh kd / (1 + kd / (sinh kd cosh kd)) past kd = 20
+    (no overflow; 2 to machine precision there)."""
+    kd = np.asarray(kd, dtype=float)
+    if not np.all(np.isfinite(kd) & (kd > 0.0)):
+        raise ValueError(f"kd must be a finite number > 0 (dimensionless), got {kd!r}")
+    small = np.minimum(kd, 20.0)
+    s, c = np.sinh(small), np.cosh(small)
+    ratio = np.where(kd <= 20.0, 2.0 * s * s / (s * c + small), 2.0 * np.tanh(kd))
+    return float(ratio) if ratio.ndim == 0 else ratio
+
+
+def stokes_second_harmonic(height: Any, k: Any, depth: Any) -> Any:
+    """Amplitude a2 (m) of the bound second harmonic of Stokes' second-order wave of height H
+    (m), wave number k (rad/m) in depth d (m): a2 = (k H^2 / 16) cosh kd (2 + cosh 2kd) /
+    sinh^3 kd (Dean & Dalrymple 1991, eq. 11.39), eta = (H/2) cos theta + a2 cos 2 theta."""
+    kd = np.asarray(k) * np.asarray(depth)
+    return (
+        np.asarray(k)
+        * np.asarray(height) ** 2
+        / 16.0
+        * np.cosh(kd)
+        * (2.0 + np.cosh(2.0 * kd))
+        / np.sinh(kd) ** 3
+    )
+
+
+def madsen_second_order_stroke(height: Any, k: Any, depth: Any) -> Any:
+    """Amplitude X2 (m) of the second-order paddle displacement X2 sin(2 omega t + 2 delta) of a
+    piston making the regular wave of height H (m), wave number k (rad/m) in depth d (m)
+    without a free second harmonic (Madsen 1971):
+
+        X2 = (H^2 / (32 d)) (3 cosh kd / sinh^3 kd - 2 / m1),   m1 = H/S = piston_transfer(kd).
+
+    Positive in shallow water (the bound harmonic dominates), it changes sign at kd = 1.157
+    and tends to -H^2 / (32 d) in deep water (3 cosh kd / sinh^3 kd -> 0, m1 -> 2)."""
+    kd = np.asarray(k) * np.asarray(depth)
+    m1 = piston_transfer(kd)
+    return (
+        np.asarray(height) ** 2
+        / (32.0 * np.asarray(depth))
+        * (3.0 * np.cosh(kd) / np.sinh(kd) ** 3 - 2.0 / m1)
+    )
