@@ -14,6 +14,7 @@ from typing import Any
 from ._version import __version__
 from .analysis.summary import summarize
 from .analysis.table1 import table1
+from .cases import waves
 from .cases.casefile import load_case
 from .cases.dambreak import DamBreak
 from .cases.solitary.case import SolitaryWave
@@ -52,6 +53,7 @@ __all__ = [
     "summarize",
     "sweep",
     "table1",
+    "waves",
 ]
 
 

@@ -371,6 +371,8 @@ def _canonical(value: Any) -> Any:
         return repr(value)  # exact, and NaN/inf safe
     if isinstance(value, (tuple, list)):
         return [_canonical(v) for v in value]
+    if hasattr(value, "to_mapping"):  # a wave description (sphwave.waves)
+        return {k: _canonical(v) for k, v in value.to_mapping().items()}
     return value
 
 
@@ -404,6 +406,8 @@ def case_attributes(obj: SolverOptions) -> dict[str, Any]:
             out[f.name] = int(value)
         elif isinstance(value, tuple):
             out[f.name] = [float(v) for v in value]
+        elif hasattr(value, "to_mapping"):  # a wave description: "type=regular, height=0.04, ..."
+            out[f.name] = ", ".join(f"{k}={v}" for k, v in value.to_mapping().items())
         else:
             out[f.name] = value
     return out

@@ -132,6 +132,10 @@ def _toml_value(value: Any) -> str:
         return json.dumps(value)  # a TOML basic string
     if isinstance(value, (list, tuple)):
         return "[" + ", ".join(_toml_value(v) for v in value) + "]"
+    if hasattr(value, "to_mapping"):  # a wave description (sphwave.waves): an inline table
+        value = value.to_mapping()
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{k} = {_toml_value(v)}" for k, v in value.items()) + "}"
     raise TypeError(f"cannot write {value!r} ({type(value).__name__}) as TOML")
 
 

@@ -45,7 +45,10 @@ pub const BUILD_ID: &str = env!("SPHWAVE_CORE_SOURCE_HASH");
 pub use engine::Engine;
 pub use error::SphError;
 pub use kernel::KernelKind;
-pub use motion::{goring::GoringPiston, guizien_barthelemy::RayleighPiston, Motion};
+pub use motion::{
+    goring::GoringPiston, guizien_barthelemy::RayleighPiston, harmonic_piston::HarmonicPiston,
+    Motion,
+};
 pub use params::{HealthLimits, SolverParams};
 pub use particles::{Kind, ParticleInit};
 pub use solver::Integrator;

@@ -5,7 +5,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use sphwave_core::motion::Still;
 use sphwave_core::params::GRAVITY;
-use sphwave_core::{GoringPiston, Motion, RayleighPiston};
+use sphwave_core::{GoringPiston, HarmonicPiston, Motion, RayleighPiston};
 
 use crate::errors::{invalid, to_py};
 
@@ -70,6 +70,21 @@ fn number(spec: &Bound<'_, PyDict>, key: &str, index: usize) -> PyResult<Option<
     }
 }
 
+fn numbers(spec: &Bound<'_, PyDict>, key: &str, index: usize, law: &str) -> PyResult<Vec<f64>> {
+    let value = spec.get_item(key)?.ok_or_else(|| {
+        invalid(
+            "motions",
+            format!("motion {index} ({law}) needs `{key}` (a list of numbers)"),
+        )
+    })?;
+    value.extract::<Vec<f64>>().map_err(|_| {
+        invalid(
+            "motions",
+            format!("motion {index}: `{key}` must be a list of numbers, got {value}"),
+        )
+    })
+}
+
 /// The core motions of a list of specification dicts; `gravity` (m/s^2) is the engine's,
 /// used where a dict gives none.
 pub fn laws(list: &Bound<'_, PyList>, gravity: f64) -> PyResult<Vec<Box<dyn Motion>>> {
@@ -98,18 +113,18 @@ fn from_spec(spec: &Bound<'_, PyAny>, index: usize, gravity: f64) -> PyResult<Bo
             ))
         }
     };
-    let need = |key: &str| -> PyResult<f64> {
+    let need = |key: &str, unit: &str| -> PyResult<f64> {
         number(spec, key, index)?.ok_or_else(|| {
             invalid(
                 "motions",
-                format!("motion {index} ({law}) needs `{key}` (m)"),
+                format!("motion {index} ({law}) needs `{key}` ({unit})"),
             )
         })
     };
     match law.as_str() {
         "goring" | "rayleigh" => {
-            let h = need("wave_height")?;
-            let d = need("depth")?;
+            let h = need("wave_height", "m")?;
+            let d = need("depth", "m")?;
             let g = number(spec, "gravity", index)?.unwrap_or(gravity);
             if law == "goring" {
                 Ok(Box::new(GoringPiston::new(h, d, g).map_err(to_py)?))
@@ -117,10 +132,19 @@ fn from_spec(spec: &Bound<'_, PyAny>, index: usize, gravity: f64) -> PyResult<Bo
                 Ok(Box::new(RayleighPiston::new(h, d, g).map_err(to_py)?))
             }
         }
+        "harmonic" => {
+            let piston = HarmonicPiston::new(
+                numbers(spec, "amplitudes", index, &law)?,
+                numbers(spec, "frequencies", index, &law)?,
+                numbers(spec, "phases", index, &law)?,
+                need("ramp", "s")?,
+            );
+            Ok(Box::new(piston.map_err(to_py)?))
+        }
         "still" => Ok(Box::new(Still)),
         other => Err(invalid(
             "motions",
-            format!("motion {index}: unknown law {other:?}; known laws: \"goring\", \"rayleigh\", \"still\""),
+            format!("motion {index}: unknown law {other:?}; known laws: \"goring\", \"rayleigh\", \"harmonic\", \"still\""),
         )),
     }
 }

@@ -23,10 +23,12 @@ from ...options import (
 )
 from ...physics import beach, paddle
 from ...physics.beach import BREAKING_LIMIT
+from ...physics.constants import GRAVITY
 from ...physics.solitary import long_wave_speed
 from ..casefile import CaseFile, case_type, load_case
 from ..limits import check_samples, check_size
 from ..probes import check_probes
+from ..waves import Irregular, Regular, wave_from_mapping
 from .geometry import bed_z, estimate_counts
 
 MIN_PARTICLES_PER_DEPTH = 10
@@ -115,6 +117,14 @@ class Case(SolverOptions, CaseFile):
         dimension; :mod:`sphwave.cases.probes`), e.g. ``[(4.0, 0.15)]``; default None: none.
         Each must lie in the tank, 0 < x < the beach's crest, above the bed and at most
         :attr:`crest_z`; NaN where the point is dry (fluid fraction below 0.5).
+    wave:
+        A wave train instead of the solitary wave (default None: the solitary wave of
+        ``wave_height`` by the ``paddle`` law): ``sphwave.waves.Regular(height=..., period=...)``
+        or ``sphwave.waves.Irregular(hm0=..., tp=...)`` (:mod:`sphwave.cases.waves`), or its
+        table (``{type = "regular", height = 0.04, period = 1.2}`` in a case file). The paddle
+        then moves as the wave's ramped sum of sinusoids; ``wave_height``, ``H_over_d`` and
+        ``paddle`` describe the solitary wave only and are not used (the tank's walls are
+        built for the wave's own height).
     """
 
     depth: float = 0.3
@@ -130,11 +140,15 @@ class Case(SolverOptions, CaseFile):
     checkpoint_interval: float | None = None
     paddle: str = "goring"
     probes: Sequence[tuple[float, float]] | None = optional_field()
+    wave: Regular | Irregular | None = optional_field()
 
     def __post_init__(self) -> None:
         set_ = self._set
         d = check_positive("depth", self.depth)
         set_("depth", d)
+        if self.wave is not None:
+            set_("wave", wave_from_mapping(self.wave))
+            self.wave.check_depth(d)  # type: ignore[union-attr]
         if self.wave_height is None and self.H_over_d is None:
             set_("H_over_d", 0.3)
         if self.wave_height is None:
@@ -180,7 +194,7 @@ class Case(SolverOptions, CaseFile):
         self._check_size()
         set_("gauges", self._checked_gauges())
         set_("probes", self._checked_probes())
-        if self.height / d > BREAKING_LIMIT:
+        if self.wave is None and self.height / d > BREAKING_LIMIT:
             warnings.warn(
                 f"H/d = {self.height / d:.3g} is above McCowan's limit {BREAKING_LIMIT}: a "
                 "solitary wave of that height cannot exist and will break; running it anyway",
@@ -268,8 +282,16 @@ class Case(SolverOptions, CaseFile):
 
     @property
     def crest_z(self) -> float:
-        """Height of the beach crest, back wall and paddle tops (m): d + max(2H, 1.5 R)."""
-        rise = max(2.0 * self.height, 1.5 * self.runup_estimate)
+        """Height of the beach crest, back wall and paddle tops (m): d + max(2H, 1.5 R), H the
+        wave's design height with a wave train (:attr:`wave`), R Synolakis' run-up of a
+        solitary wave of that height."""
+        if self.wave is None:
+            rise = max(2.0 * self.height, 1.5 * self.runup_estimate)
+        else:
+            h = self.wave.design_height
+            rise = max(
+                2.0 * h, 1.5 * beach.runup_estimate(h / self.depth, self.tan_beta, self.depth)
+            )
         return self.depth + math.ceil(rise / self.dp) * self.dp
 
     @property
@@ -285,8 +307,27 @@ class Case(SolverOptions, CaseFile):
     @property
     def stroke(self) -> float:
         """Paddle stroke (m): sqrt(16 H d / 3) for Goring, sqrt(16 H (d + H) / 3) for Rayleigh
-        (:func:`sphwave.physics.paddle.stroke`)."""
-        return paddle.stroke(self.paddle, self.height, self.depth)
+        (:func:`sphwave.physics.paddle.stroke`); with a wave train, the bound 2 sum |a_i| of its
+        stroke amplitudes."""
+        if self.wave is None:
+            return paddle.stroke(self.paddle, self.height, self.depth)
+        return 2.0 * self.paddle_backstroke
+
+    @property
+    def paddle_backstroke(self) -> float:
+        """How far the paddle can move behind its rest position (m): 0 for the solitary wave,
+        sum |a_i| for a wave train (the back wall stands that much further back)."""
+        if self.wave is None:
+            return 0.0
+        amplitudes = self.wave.paddle_components(self.depth)[0]
+        return float(sum(abs(a) for a in amplitudes))
+
+    def motion_spec(self) -> dict[str, Any]:
+        """The core's motion spec of the paddle: the solitary wave's law, or the wave train's
+        ramped sum of sinusoids."""
+        if self.wave is None:
+            return paddle.motion_spec(self.paddle, self.height, self.depth, GRAVITY)
+        return self.wave.motion_spec(self.depth, GRAVITY)
 
     # -- construction -------------------------------------------------------------------------
     def replace(self, **changes: Any) -> Case:

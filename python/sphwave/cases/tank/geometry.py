@@ -53,6 +53,8 @@ class Case(Protocol):
     def shoreline_x(self) -> float: ...
     @property
     def tan_beta(self) -> float: ...
+    @property
+    def paddle_backstroke(self) -> float: ...
     def boundary_layers(self) -> int: ...
 
 
@@ -61,8 +63,10 @@ PADDLE_GROUP = 0
 
 
 def back_wall_x(case: Case) -> float:
-    """x of the back wall's inner surface (m): one dp behind the paddle's back layer."""
-    return -(case.boundary_layers() + 1) * case.dp
+    """x of the back wall's inner surface (m): one dp behind the paddle's back layer, and as far
+    again as the paddle can move back (a wave train's; whole dp, 0 for the solitary wave)."""
+    back = math.ceil(case.paddle_backstroke / case.dp - 1e-9) * case.dp
+    return -(case.boundary_layers() + 1) * case.dp - back
 
 
 def beach_top_x(case: Case) -> float:

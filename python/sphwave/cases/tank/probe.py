@@ -11,8 +11,6 @@ from ...io.netcdf import Variable
 from ...measure.breaking import PADDLE_CLEARANCE, BreakDetector, overhang_x
 from ...measure.gauges import free_surface_elevation
 from ...measure.runup import runup
-from ...physics.constants import GRAVITY
-from ...physics.paddle import motion_spec
 from ..scenario import (
     FluidInDomain,
     Scenario,
@@ -88,7 +86,7 @@ class TankProbe:
                 ("time",),
                 {
                     "long_name": "paddle displacement from its rest position",
-                    "comment": PADDLE_COMMENTS[case.paddle],
+                    "comment": PADDLE_COMMENTS[case.paddle] if case.wave is None else WAVE_COMMENT,
                     "units": "m",
                 },
             ),
@@ -148,6 +146,12 @@ class TankProbe:
         return self.breaking.attrs()
 
 
+WAVE_COMMENT = (
+    "ramped sum of sinusoids from linear piston theory (Biesel's transfer function; Madsen 1971 "
+    "at second order), Case.wave"
+)
+
+
 def tank_summary(ds: Any) -> list[str]:
     """Max eta per gauge and max run-up of a tank run's Dataset, as text lines."""
     lines = ["max eta per gauge (m):"]
@@ -164,11 +168,16 @@ def tank_scenario(case: Case) -> Scenario:
         f"sphwave solitary wave tank: H/d = {case.H_over_d:.3g}, d = {case.depth:g} m, "
         f"beach {float(case.slope):.3g} degrees"
     )
+    if case.wave is not None:
+        title = (
+            f"sphwave wave tank: {type(case.wave).__name__.lower()} waves, d = {case.depth:g} m, "
+            f"beach {float(case.slope):.3g} degrees"
+        )
     return make_scenario(
         case,
         tank_particles(case),
         case.c0,
-        [motion_spec(case.paddle, case.height, case.depth, GRAVITY)],
+        [case.motion_spec()],
         TankProbe(case),
         title,
         crest_z=case.crest_z,

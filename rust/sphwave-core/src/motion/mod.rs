@@ -5,6 +5,7 @@
 
 pub mod goring;
 pub mod guizien_barthelemy;
+pub mod harmonic_piston;
 
 use crate::Vec2;
 

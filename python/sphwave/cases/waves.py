@@ -1,0 +1,236 @@
+"""Wave trains for the piston (``Case(wave=...)``, ``sphwave.waves``): regular waves, first or
+second order, and irregular seas from a spectrum (docs/formulation.md, "Wave makers").
+
+A description is checked when built (each parameter with its range) and against the tank's
+depth when the case is (:meth:`Regular.check_depth`); :meth:`motion_spec` gives the core's
+``harmonic`` piston: X_p(t) = r(t) sum_i a_i sin(omega_i t + phi_i), r a half-cosine ramp over
+``ramp_periods`` periods (rust ``motion/harmonic_piston.rs``), with the stroke amplitudes a_i
+from the piston transfer function H/S (:func:`sphwave.physics.wavemaker.piston_transfer`).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import numpy as np
+
+from ..options import check_positive, check_range
+from ..physics import spectra
+from ..physics.constants import GRAVITY
+from ..physics.dispersion import wave_number
+from ..physics.wavemaker import madsen_second_order_stroke, piston_transfer
+
+MICHE = 1.0 / 7.0
+"""Miche's (1944) limiting steepness H/L = (1/7) tanh(kd) (dimensionless): a regular wave
+steeper than this breaks."""
+
+SPECTRA = ("jonswap", "pierson-moskowitz")
+"""Names of the target spectra of :class:`Irregular` (:mod:`sphwave.physics.spectra`)."""
+
+
+def _spec(amplitudes: Any, omegas: Any, phases: Any, ramp: float) -> dict[str, Any]:
+    return {
+        "law": "harmonic",
+        "amplitudes": [float(a) for a in amplitudes],
+        "frequencies": [float(w) for w in omegas],
+        "phases": [float(p) for p in phases],
+        "ramp": float(ramp),
+    }
+
+
+@dataclass(frozen=True, kw_only=True)
+class Regular:
+    """A regular wave train from the piston.
+
+    height:
+        Target wave height H (m, > 0, below Miche's limit H/L < (1/7) tanh(kd) at the tank's
+        depth).
+    period:
+        Wave period T (s, > 0).
+    second_order:
+        Add Madsen's (1971) second-order stroke, which suppresses the free second harmonic
+        (default False: first order).
+    ramp_periods:
+        Duration of the half-cosine ramp-up of the stroke, in periods (default 2, in (0, 100]).
+    """
+
+    height: float
+    period: float
+    second_order: bool = False
+    ramp_periods: float = 2.0
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "height", check_positive("height", self.height))
+        object.__setattr__(self, "period", check_positive("period", self.period))
+        if not isinstance(self.second_order, bool):
+            raise ValueError(f"second_order must be True or False, got {self.second_order!r}")
+        ramp = check_range("ramp_periods", self.ramp_periods, 0.0, 100.0, lo_open=True)
+        object.__setattr__(self, "ramp_periods", ramp)
+
+    @property
+    def omega(self) -> float:
+        """Angular frequency 2 pi / T (rad/s)."""
+        return 2.0 * math.pi / self.period
+
+    @property
+    def design_height(self) -> float:
+        """Height the tank's walls are built for (m): H."""
+        return self.height
+
+    def check_depth(self, depth: float, gravity: float = GRAVITY) -> None:
+        """Refuse a wave steeper than Miche's limit at this depth (m)."""
+        k = wave_number(self.omega, depth, gravity)
+        limit = MICHE * math.tanh(k * depth) * 2.0 * math.pi / k
+        if self.height >= limit:
+            raise ValueError(
+                f"height must be below Miche's breaking limit H < (L/7) tanh(kd) = {limit:.4g} m "
+                f"for period={self.period!r} s at depth={depth!r} m (L = {2 * math.pi / k:.4g} m), "
+                f"got {self.height!r} m"
+            )
+
+    def paddle_components(self, depth: float, gravity: float = GRAVITY) -> tuple[list[float], ...]:
+        """(stroke amplitudes a_i (m), angular frequencies omega_i (rad/s), phases phi_i
+        (rad)) of the paddle: a_1 = H / (2 m1), m1 = H/S the transfer function at kd; with
+        ``second_order``, Madsen's X2 at 2 omega, phase 0."""
+        k = wave_number(self.omega, depth, gravity)
+        amps = [self.height / (2.0 * piston_transfer(k * depth))]
+        omegas, phases = [self.omega], [0.0]
+        if self.second_order:
+            amps.append(float(madsen_second_order_stroke(self.height, k, depth)))
+            omegas.append(2.0 * self.omega)
+            phases.append(0.0)
+        return amps, omegas, phases
+
+    def motion_spec(self, depth: float, gravity: float = GRAVITY) -> dict[str, Any]:
+        """The core's motion spec of this wave's paddle in depth d (m)."""
+        return _spec(*self.paddle_components(depth, gravity), self.ramp_periods * self.period)
+
+    def to_mapping(self) -> dict[str, Any]:
+        """The description as a TOML-able mapping, read back by :func:`wave_from_mapping`."""
+        return {"type": "regular", **asdict(self)}
+
+
+@dataclass(frozen=True, kw_only=True)
+class Irregular:
+    """An irregular sea from a target spectrum, first order, reproducible from its seed.
+
+    hm0:
+        Spectral significant wave height Hm0 = 4 sqrt(m0) (m, > 0).
+    tp:
+        Peak period Tp (s, > 0).
+    gamma:
+        JONSWAP peak enhancement factor (dimensionless, default 3.3, in [1, 20]; ignored by
+        ``"pierson-moskowitz"``).
+    spectrum:
+        ``"jonswap"`` (default) or ``"pierson-moskowitz"`` (:data:`SPECTRA`).
+    seed:
+        Seed of the random phases (an integer >= 0, default 0; numpy's default Generator, so
+        the same seed gives the same sea on every machine).
+    components:
+        Number of frequencies (default 200, in [1, 5000]), equally spaced between ``f_min`` and
+        ``f_max`` (the centres of equal bands; the sea repeats after 2 / df).
+    f_min, f_max:
+        Band of frequencies generated, in units of fp = 1/tp (dimensionless, defaults 0.5 and
+        3.0, 0 < f_min < 1 < f_max <= 10).
+    ramp_periods:
+        Duration of the ramp-up, in peak periods (default 2, in (0, 100]).
+    """
+
+    hm0: float
+    tp: float
+    gamma: float = 3.3
+    spectrum: str = "jonswap"
+    seed: int = 0
+    components: int = 200
+    f_min: float = 0.5
+    f_max: float = 3.0
+    ramp_periods: float = 2.0
+
+    def __post_init__(self) -> None:
+        set_ = object.__setattr__
+        set_(self, "hm0", check_positive("hm0", self.hm0))
+        set_(self, "tp", check_positive("tp", self.tp))
+        lo, hi = spectra.GAMMA_RANGE
+        set_(self, "gamma", check_range("gamma", self.gamma, lo, hi, lo_open=False))
+        if self.spectrum not in SPECTRA:
+            raise ValueError(f"spectrum must be one of {SPECTRA}, got {self.spectrum!r}")
+        for name, lo_, hi_ in (("seed", 0, 2**63 - 1), ("components", 1, 5000)):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+                raise ValueError(f"{name} must be an integer in [{lo_}, {hi_}], got {value!r}")
+            if not lo_ <= value <= hi_:
+                raise ValueError(f"{name} must be an integer in [{lo_}, {hi_}], got {value!r}")
+            set_(self, name, int(value))
+        set_(self, "f_min", check_range("f_min", self.f_min, 0.0, 1.0, lo_open=True, hi_open=True))
+        set_(self, "f_max", check_range("f_max", self.f_max, 1.0, 10.0, lo_open=True))
+        set_(
+            self,
+            "ramp_periods",
+            check_range("ramp_periods", self.ramp_periods, 0.0, 100.0, lo_open=True),
+        )
+
+    @property
+    def design_height(self) -> float:
+        """Height the tank's walls are built for (m): 2 Hm0 (above Goda's Hmax = 1.86 H1/3 of
+        1,000 waves)."""
+        return 2.0 * self.hm0
+
+    def check_depth(self, depth: float, gravity: float = GRAVITY) -> None:
+        """Nothing to refuse at any depth (a sea's steepest waves break, as in a flume)."""
+
+    def frequencies(self) -> np.ndarray:
+        """The component frequencies f_i (Hz): centres of ``components`` equal bands of
+        [f_min, f_max] fp."""
+        fp = 1.0 / self.tp
+        df = (self.f_max - self.f_min) * fp / self.components
+        return self.f_min * fp + (np.arange(self.components) + 0.5) * df
+
+    def paddle_components(self, depth: float, gravity: float = GRAVITY) -> tuple[np.ndarray, ...]:
+        """(stroke amplitudes a_i (m), omega_i (rad/s), phases phi_i (rad)): elevation
+        amplitudes sqrt(2 S(f_i) df) (the deterministic-amplitude, random-phase sea), each
+        divided by the transfer function m1(k_i d); phases uniform in [0, 2 pi) from
+        numpy.random.default_rng(seed)."""
+        f = self.frequencies()
+        df = f[1] - f[0] if f.size > 1 else (self.f_max - self.f_min) / self.tp
+        if self.spectrum == "jonswap":
+            s = spectra.jonswap(f, self.hm0, self.tp, self.gamma)
+        else:
+            s = spectra.pierson_moskowitz(f, self.hm0, self.tp)
+        omega = 2.0 * np.pi * f
+        k = wave_number(omega, depth, gravity)
+        amps = np.sqrt(2.0 * s * df) / piston_transfer(k * depth)
+        phases = np.random.default_rng(self.seed).uniform(0.0, 2.0 * np.pi, f.size)
+        return amps, omega, phases
+
+    def motion_spec(self, depth: float, gravity: float = GRAVITY) -> dict[str, Any]:
+        """The core's motion spec of this sea's paddle in depth d (m)."""
+        return _spec(*self.paddle_components(depth, gravity), self.ramp_periods * self.tp)
+
+    def to_mapping(self) -> dict[str, Any]:
+        """The description as a TOML-able mapping, read back by :func:`wave_from_mapping`."""
+        return {"type": "irregular", **asdict(self)}
+
+
+WAVES = {"regular": Regular, "irregular": Irregular}
+"""The wave descriptions by the ``type`` of their mapping."""
+
+
+def wave_from_mapping(value: Any) -> Regular | Irregular:
+    """A wave description from itself or from its mapping (``{"type": "regular", ...}``, as a
+    case file's ``wave`` table)."""
+    if isinstance(value, (Regular, Irregular)):
+        return value
+    if not isinstance(value, Mapping) or value.get("type") not in WAVES:
+        raise ValueError(
+            f"wave must be sphwave.waves.Regular(...), sphwave.waves.Irregular(...) or a table "
+            f"with type = 'regular' or 'irregular', got {value!r}"
+        )
+    data = {k: v for k, v in value.items() if k != "type"}
+    cls = WAVES[value["type"]]
+    try:
+        return cls(**data)
+    except TypeError as err:
+        raise ValueError(f"wave ({value['type']}): {err}") from None

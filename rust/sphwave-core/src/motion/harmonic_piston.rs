@@ -1,0 +1,247 @@
+//! A piston moving as a ramped sum of sinusoids: regular, second-order and irregular waves
+//! from linear wave-maker theory (docs/formulation.md, "Wave makers").
+//!
+//! ```text
+//! X_p(t) = r(t) S(t),          S(t) = sum_i a_i sin(omega_i t + phi_i)
+//! U_p(t) = r'(t) S(t) + r(t) sum_i a_i omega_i cos(omega_i t + phi_i)
+//! r(t)   = (1 - cos(pi t / T_r)) / 2 for 0 < t < T_r, 0 before, 1 after
+//! ```
+//!
+//! a_i (m) are the stroke amplitudes (half strokes), omega_i (rad/s) the angular frequencies
+//! and phi_i (rad) the phases; the caller computes them (from the piston transfer function,
+//! a spectrum, Madsen's second-order term: `sphwave.physics.wavemaker`). The half-cosine ramp
+//! r over T_r (s) starts the paddle at rest: X_p(0) = U_p(0) = 0, and U_p is continuous
+//! (r'(0) = r'(T_r) = 0). U_p is the exact derivative of X_p.
+
+use super::Motion;
+use crate::error::{Result, SphError};
+use crate::Vec2;
+
+/// A piston moving as r(t) sum_i a_i sin(omega_i t + phi_i).
+#[derive(Debug, Clone, PartialEq)]
+pub struct HarmonicPiston {
+    amplitudes: Vec<f64>,
+    frequencies: Vec<f64>,
+    phases: Vec<f64>,
+    ramp: f64,
+}
+
+fn check_all(name: &str, values: &[f64], ok: impl Fn(f64) -> bool, rule: &str) -> Result<()> {
+    match values.iter().position(|&v| !ok(v)) {
+        None => Ok(()),
+        Some(i) => Err(SphError::invalid(
+            name,
+            format!("{name}[{i}] must be {rule}, got {}", values[i]),
+        )),
+    }
+}
+
+impl HarmonicPiston {
+    /// Builds the motion: one amplitude a_i (m, finite), angular frequency omega_i (rad/s,
+    /// finite, > 0) and phase phi_i (rad, finite) per component (at least one, all three lists
+    /// of the same length), and the ramp duration T_r (s, finite, > 0).
+    pub fn new(
+        amplitudes: Vec<f64>,
+        frequencies: Vec<f64>,
+        phases: Vec<f64>,
+        ramp: f64,
+    ) -> Result<Self> {
+        let n = amplitudes.len();
+        if n == 0 || frequencies.len() != n || phases.len() != n {
+            return Err(SphError::invalid(
+                "amplitudes",
+                format!(
+                    "amplitudes, frequencies and phases must be non-empty lists of the same \
+                     length, got {n}, {} and {}",
+                    frequencies.len(),
+                    phases.len()
+                ),
+            ));
+        }
+        check_all(
+            "amplitudes",
+            &amplitudes,
+            f64::is_finite,
+            "a finite number (m)",
+        )?;
+        check_all(
+            "frequencies",
+            &frequencies,
+            |w| w.is_finite() && w > 0.0,
+            "a finite number > 0 (rad/s)",
+        )?;
+        check_all("phases", &phases, f64::is_finite, "a finite number (rad)")?;
+        if !(ramp.is_finite() && ramp > 0.0) {
+            return Err(SphError::invalid(
+                "ramp",
+                format!("must be a finite number > 0 (s), got {ramp}"),
+            ));
+        }
+        Ok(HarmonicPiston {
+            amplitudes,
+            frequencies,
+            phases,
+            ramp,
+        })
+    }
+
+    /// Ramp duration T_r (s).
+    pub fn ramp(&self) -> f64 {
+        self.ramp
+    }
+
+    /// r(t) and r'(t) (1/s) of the half-cosine ramp.
+    fn ramp_at(&self, t: f64) -> (f64, f64) {
+        if t <= 0.0 {
+            (0.0, 0.0)
+        } else if t >= self.ramp {
+            (1.0, 0.0)
+        } else {
+            let a = std::f64::consts::PI * t / self.ramp;
+            (
+                0.5 * (1.0 - a.cos()),
+                0.5 * std::f64::consts::PI / self.ramp * a.sin(),
+            )
+        }
+    }
+
+    /// (sum a_i sin(omega_i t + phi_i) (m), sum a_i omega_i cos(omega_i t + phi_i) (m/s)).
+    fn sums(&self, t: f64) -> (f64, f64) {
+        let mut s = 0.0;
+        let mut ds = 0.0;
+        for ((&a, &w), &p) in self
+            .amplitudes
+            .iter()
+            .zip(&self.frequencies)
+            .zip(&self.phases)
+        {
+            let (sin, cos) = (w * t + p).sin_cos();
+            s += a * sin;
+            ds += a * w * cos;
+        }
+        (s, ds)
+    }
+
+    /// Paddle displacement X_p(t) (m); 0 for t <= 0 or a non-finite t.
+    pub fn position(&self, t: f64) -> f64 {
+        if !(t.is_finite() && t > 0.0) {
+            return 0.0;
+        }
+        let (r, _) = self.ramp_at(t);
+        r * self.sums(t).0
+    }
+
+    /// Paddle velocity U_p(t) = dX_p/dt (m/s); 0 for t <= 0 or a non-finite t.
+    pub fn speed(&self, t: f64) -> f64 {
+        if !(t.is_finite() && t > 0.0) {
+            return 0.0;
+        }
+        let (r, dr) = self.ramp_at(t);
+        let (s, ds) = self.sums(t);
+        dr * s + r * ds
+    }
+}
+
+impl Motion for HarmonicPiston {
+    fn displacement(&self, t: f64) -> Vec2 {
+        Vec2::new(self.position(t), 0.0)
+    }
+    fn velocity(&self, t: f64) -> Vec2 {
+        Vec2::new(self.speed(t), 0.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A regular wave with its second harmonic (T = 1.2 s) and a third, incommensurate
+    /// component, ramped over two periods.
+    fn piston() -> HarmonicPiston {
+        let w = 2.0 * std::f64::consts::PI / 1.2;
+        HarmonicPiston::new(
+            vec![0.03, 0.004, -0.01],
+            vec![w, 2.0 * w, 1.37 * w],
+            vec![0.3, 0.6, -2.0],
+            2.4,
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn starts_at_rest() {
+        let p = piston();
+        assert_eq!(p.position(0.0), 0.0);
+        assert_eq!(p.speed(0.0), 0.0);
+        assert_eq!(p.position(-1.0), 0.0);
+        // continuous at t = 0+: X = O(t^2), U = O(t)
+        let t = 1e-6;
+        assert!(p.position(t).abs() < 1e-12, "{}", p.position(t));
+        assert!(p.speed(t).abs() < 1e-6, "{}", p.speed(t));
+    }
+
+    #[test]
+    fn displacement_is_the_integral_of_velocity() {
+        // Simpson's rule on U_p from 0 to t against X_p(t), through and after the ramp
+        let p = piston();
+        let n = 20_000;
+        let end = 6.0;
+        let h = end / n as f64;
+        let mut integral = 0.0;
+        for i in 0..n {
+            let (a, b) = (i as f64 * h, (i + 1) as f64 * h);
+            integral += h / 6.0 * (p.speed(a) + 4.0 * p.speed(0.5 * (a + b)) + p.speed(b));
+            if (i + 1) % 1000 == 0 {
+                assert!(
+                    (integral - p.position(b)).abs() < 1e-12,
+                    "t {b}: {integral} vs {}",
+                    p.position(b)
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn velocity_is_the_derivative_of_displacement() {
+        let p = piston();
+        for i in 1..600 {
+            let t = i as f64 * 0.01;
+            let e = 1e-6;
+            let numeric = (p.position(t + e) - p.position(t - e)) / (2.0 * e);
+            assert!(
+                (numeric - p.speed(t)).abs() < 1e-8,
+                "t {t}: {numeric} vs {}",
+                p.speed(t)
+            );
+        }
+    }
+
+    #[test]
+    fn after_the_ramp_it_is_the_plain_sum() {
+        let p = piston();
+        let t = 7.3;
+        let w = 2.0 * std::f64::consts::PI / 1.2;
+        let x = 0.03 * (w * t + 0.3).sin() + 0.004 * (2.0 * w * t + 0.6).sin()
+            - 0.01 * (1.37 * w * t - 2.0).sin();
+        assert!((p.position(t) - x).abs() < 1e-15);
+        // halfway through the ramp the motion is half the sum
+        let half = 1.2;
+        let (s, _) = p.sums(half);
+        assert!((p.position(half) - 0.5 * s).abs() < 1e-15);
+    }
+
+    #[test]
+    fn rejects_bad_parameters() {
+        let w = vec![1.0];
+        assert!(HarmonicPiston::new(vec![], vec![], vec![], 1.0).is_err());
+        assert!(HarmonicPiston::new(vec![0.1], vec![1.0, 2.0], vec![0.0], 1.0).is_err());
+        assert!(HarmonicPiston::new(vec![f64::NAN], w.clone(), vec![0.0], 1.0).is_err());
+        assert!(HarmonicPiston::new(vec![0.1], vec![0.0], vec![0.0], 1.0).is_err());
+        assert!(HarmonicPiston::new(vec![0.1], w.clone(), vec![f64::INFINITY], 1.0).is_err());
+        assert!(HarmonicPiston::new(vec![0.1], w.clone(), vec![0.0], 0.0).is_err());
+        let err = HarmonicPiston::new(vec![0.1, 0.2], vec![1.0, -1.0], vec![0.0, 0.0], 1.0)
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("frequencies[1]"), "{err}");
+    }
+}
