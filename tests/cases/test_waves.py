@@ -51,7 +51,7 @@ def test_irregular_sea_is_reproducible_from_its_seed_and_keeps_hm0():
     f = np.linspace(0.5, 3.0, 20001) / 1.5
     band_m0 = np.trapezoid(spectra.jonswap(f, 0.05, 1.5, 3.3), f)
     assert np.sum(eta_amps**2) / 2 == pytest.approx(band_m0, rel=1e-3)
-    assert band_m0 == pytest.approx(0.05**2 / 16, rel=0.03)  # the band holds 97 %+ of m0
+    assert band_m0 == pytest.approx(0.99 * 0.05**2 / 16, rel=1e-3)  # the band holds 99.0 % of m0
 
 
 @pytest.mark.parametrize(
@@ -121,9 +121,10 @@ def test_regular_wave_in_a_short_flat_tank(core):
     The period is the paddle's: exact to the sampling (0.02 s, 2 %). The height: first-order
     generation of so steep a wave (Ursell number H L^2 / d^3 = 15) makes a free second harmonic
     that modulates the height along the flume by up to twice its amplitude, and 10 particles
-    across the depth damp it; 12 % bounds both (measured: -7 % at this resolution), while a
-    stroke without the transfer function's depth dependence (H/S = kd, the shallow-water
-    law: S 1.9 times larger) or half the stroke fails it."""
+    across the depth damp it; 12 % bounds both (measured: -6.8 %, H = 0.0745 m). The test
+    fails when the stroke is wrong by a few per cent: the shallow-water law H/S = kd, a stroke
+    2.1 % smaller at this kd, gives H = 0.0684 m (-14.5 %; the one wave read is still growing
+    out of the ramp, so the height responds more than in proportion)."""
     d, period, height = 0.2, 1.0, 0.08
     case = sphwave.Case(
         depth=d,
