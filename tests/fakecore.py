@@ -95,6 +95,11 @@ class Engine:
 
     def motion_at(self, group: int, t: float) -> tuple[float, float, float, float]:
         m = self.motions[group]
+        if m["law"] == "harmonic":  # the paddle of a wave train: the sum, without its ramp
+            arg = np.multiply(m["frequencies"], t) + m["phases"]
+            x = float(np.dot(m["amplitudes"], np.sin(arg)))
+            u = float(np.dot(np.multiply(m["amplitudes"], m["frequencies"]), np.cos(arg)))
+            return x, 0.0, u, 0.0
         x, u = goring.motion(t, m["wave_height"], m["depth"])
         return x, 0.0, u, 0.0
 

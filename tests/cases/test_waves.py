@@ -156,3 +156,22 @@ def test_regular_wave_in_a_short_flat_tank(core):
     ramp = np.where(t < period, 0.5 * (1 - np.cos(np.pi * t / period)), 1.0)
     exact = amp * ramp * np.sin(2 * np.pi * t / period)
     assert np.max(np.abs(ds["paddle_x"].values - exact)) < 1e-12
+
+
+def test_a_wave_case_travels_with_its_file(fake_core, tmp_path):
+    wave = sphwave.waves.Regular(height=0.04, period=1.2, second_order=True)
+    case = sphwave.Case(depth=0.2, dp=0.02, flat_length=2.0, duration=0.1, gauges=[0.5], wave=wave)
+    ds = sphwave.simulate(case, output=tmp_path / "run.nc", progress=False)
+    assert (
+        ds.attrs["wave"] == "type=regular, height=0.04, period=1.2, second_order=True, "
+        "ramp_periods=2.0"
+    )
+    assert sphwave.Case.from_dataset(tmp_path / "run.nc") == case
+    assert (
+        "wave"
+        not in sphwave.simulate(
+            sphwave.Case(depth=0.2, dp=0.02, flat_length=2.0, duration=0.1, gauges=[0.5]),
+            output=None,
+            progress=False,
+        ).attrs
+    )
