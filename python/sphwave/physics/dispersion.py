@@ -3,7 +3,7 @@
     omega^2 = g k tanh(k d)
 
 (Airy 1845; Dean & Dalrymple 1991, Water Wave Mechanics for Engineers and Scientists, World
-Scientific, eq. 4.18), omega the angular frequency (rad/s), k the wave number (rad/m), d the
+Scientific, ch. 3), omega the angular frequency (rad/s), k the wave number (rad/m), d the
 still-water depth (m), g gravity (m/s^2). :func:`wave_number` solves it for k exactly (Newton's
 method to machine precision, any kd); :func:`angular_frequency` is the forward relation.
 Functions take floats or numpy arrays.
@@ -29,7 +29,7 @@ def _check_positive(name: str, value: Any, unit: str) -> np.ndarray:
 
 def angular_frequency(k: Any, depth: Any, gravity: float = GRAVITY) -> Any:
     """omega = sqrt(g k tanh(k d)) (rad/s) of a linear wave of wave number k (rad/m) in depth d
-    (m) (Dean & Dalrymple 1991, eq. 4.18)."""
+    (m) (Dean & Dalrymple 1991, ch. 3)."""
     return np.sqrt(gravity * np.asarray(k) * np.tanh(np.asarray(k) * np.asarray(depth)))
 
 

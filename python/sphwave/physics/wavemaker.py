@@ -8,7 +8,7 @@ dispersion relation (:mod:`~sphwave.physics.dispersion`) and
     H / S = 2 (cosh 2kd - 1) / (sinh 2kd + 2kd) = 2 sinh^2 kd / (sinh kd cosh kd + kd)
 
 (Biesel & Suquet 1951, La Houille Blanche 6(2); Dean & Dalrymple 1991, Water Wave Mechanics for
-Engineers and Scientists, eq. 6.19): kd in shallow water (the long-wave volume balance
+Engineers and Scientists, ch. 6): kd in shallow water (the long-wave volume balance
 H/S = kd), 2 in deep water.
 
 Second order (Madsen 1971, J. Geophys. Res. 76(36), 8672-8683; in the form given by Hughes
@@ -36,7 +36,7 @@ import numpy as np
 def piston_transfer(kd: Any) -> Any:
     """Height-to-stroke ratio H/S = 2 (cosh 2kd - 1) / (sinh 2kd + 2kd) (dimensionless) of a
     piston wave maker for the dimensionless depth kd (Biesel & Suquet 1951; Dean & Dalrymple
-    1991, eq. 6.19). Written as 2 sinh^2 kd / (sinh kd cosh kd + kd) (the same ratio, no
+    1991, ch. 6). Written as 2 sinh^2 kd / (sinh kd cosh kd + kd) (the same ratio, no
     cancellation at small kd) and as 2 tanh kd / (1 + kd / (sinh kd cosh kd)) past kd = 20
     (no overflow; 2 to machine precision there)."""
     kd = np.asarray(kd, dtype=float)
@@ -51,7 +51,7 @@ def piston_transfer(kd: Any) -> Any:
 def stokes_second_harmonic(height: Any, k: Any, depth: Any) -> Any:
     """Amplitude a2 (m) of the bound second harmonic of Stokes' second-order wave of height H
     (m), wave number k (rad/m) in depth d (m): a2 = (k H^2 / 16) cosh kd (2 + cosh 2kd) /
-    sinh^3 kd (Dean & Dalrymple 1991, eq. 11.39), eta = (H/2) cos theta + a2 cos 2 theta."""
+    sinh^3 kd (Stokes 1847; Dean & Dalrymple 1991), eta = (H/2) cos theta + a2 cos 2 theta."""
     kd = np.asarray(k) * np.asarray(depth)
     return (
         np.asarray(k)

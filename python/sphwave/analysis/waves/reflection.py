@@ -14,8 +14,8 @@ sum_p |noise_p|^2, i.e. they solve the 2 x 2 normal equations
     [ 3               sum e^(2ikx_p) ] [Z_I]   [ sum B_p e^(+ikx_p) ]
     [ sum e^(-2ikx_p) 3              ] [Z_R] = [ sum B_p e^(-ikx_p) ],
 
-Mansard & Funke's eq. 8-10 written with absolute positions instead of the spacings x_12,
-x_13 (the same solution; the phases of Z are referred to x = 0). The determinant,
+Mansard & Funke's least-squares equations written with absolute positions instead of the
+spacings x_12, x_13 (the same solution; the phases of Z are referred to x = 0). The determinant,
 9 - |sum e^(2ikx_p)|^2, vanishes when all spacings are multiples of half a wavelength; the
 authors recommend x_12 = L/10, L/6 < x_13 < L/3, x_13 != L/5 and 3L/10, L the wavelength of
 the peak. Frequencies with a determinant below ``min_determinant`` are left out (NaN). The
