@@ -22,11 +22,16 @@ installed example): the kernel (PySPH's ``WendlandQuintic`` is the Wendland C2 f
 support 2h: sphwave's ``kernel="wendland"``), h = 1.3 dx, rho0, Tait gamma 7, c0, Monaghan's
 viscosity alpha 0.1 and beta 0 on fluid and wall pairs, no density filter (no Shepard, no
 delta-SPH), no shifting, walls as particles whose density follows the continuity equation
-(sphwave's ``boundary="dbc"``). What it cannot: PySPH's integrator and time step (below), its
-tensile-instability correction and Hughes & Graham's wall-pressure correction, its wall
-layout (its own geometry module), its initial pressure (PySPH starts at rho0, sphwave
-hydrostatic). Every sphwave setting is passed explicitly (SPHWAVE below): none relies on a
-default.
+(sphwave's ``boundary="dbc"``), the time-step criterion (Monaghan & Kos: CFL min(h / (c +
+max mu), sqrt(h / |f|)); PySPH takes c0 where sphwave takes the local c). What it cannot:
+PySPH's PEC integrator (one evaluation a step) with CFL 0.3 and the step damped over the first
+50 steps (``n_damp``), its ``update_h`` (h follows the density) and Hughes & Graham's
+wall-pressure correction (``hg_correction``), its wall layout (4 layers, ``get_2d_tank``), its
+initial state (rho0 everywhere; sphwave starts hydrostatic). Every sphwave setting is passed
+explicitly (SPHWAVE below): none relies on a default.
+
+The front of both codes is sphwave's ``x_front`` (the main body's largest x plus dx/2, from
+the left wall's face: half a spacing left of PySPH's innermost wall particles, as in sphwave).
 """
 
 from __future__ import annotations
@@ -138,30 +143,38 @@ def run_sphwave(integrator: str) -> dict[str, Any]:
 READ_PYSPH = """
 import json, sys
 from pysph.solver.utils import get_files, load
-d = load(get_files(sys.argv[1])[-1])
-f = d["arrays"]["fluid"]
-s = d["solver_data"]
-print(json.dumps(dict(x=f.x.tolist(), y=f.y.tolist(), t=float(s["t"]), count=int(s["count"]))))
+files = get_files(sys.argv[1])
+first, last = load(files[0]), load(files[-1])
+f, b = last["arrays"]["fluid"], first["arrays"]["boundary"]
+s = last["solver_data"]
+print(json.dumps(dict(x=f.x.tolist(), y=f.y.tolist(), t=float(s["t"]), count=int(s["count"]),
+                      wall=float(b.x[b.x < 1.0].max()),
+                      x0=float(first["arrays"]["fluid"].x.max()))))
 """
 
 
-def run_pysph(venv: Path) -> dict[str, Any]:
+def run_pysph(venv: Path, dx: float = DX, tf: float = TF) -> dict[str, Any]:
     py, script = venv / "bin" / "python", venv / "db2d.py"
     env = dict(os.environ, OMP_NUM_THREADS=str(THREADS))
     load = os.getloadavg()[0]
     with tempfile.TemporaryDirectory() as out:
         cmd = [str(py), str(script), "--openmp", "--pfreq", "1000000", "-d", out]
-        cmd += ["--dx", str(DX), "--tf", str(TF)]
+        cmd += ["--dx", str(dx), "--tf", str(tf)]
         t0 = time.perf_counter()
-        done = subprocess.run(cmd, env=env, capture_output=True, text=True, check=True)
+        done = subprocess.run(cmd, env=env, capture_output=True, text=True, check=False)
         wall = time.perf_counter() - t0
         logs = "".join(p.read_text() for p in Path(out).glob("*.log"))
         took = re.search(r"Run took: ([0-9.]+) secs", done.stdout + logs)
+        # the example's post_process, after the run, plots with matplotlib (not installed):
+        # a failure there is fine, one before "Run took" is not
+        if took is None:
+            raise RuntimeError(f"PySPH failed: {done.stdout[-2000:]}{done.stderr[-2000:]}")
         npart = re.search(r"NPART total=(\d+)", done.stdout)
         state = subprocess.run(
             [str(py), "-c", READ_PYSPH, out], capture_output=True, text=True, check=True
         )
     s = json.loads(state.stdout.strip().splitlines()[-1])
+    face = s["wall"] + 0.5 * DX  # the left wall's face, as sphwave's (x = 0 there)
     return dict(
         code="PySPH 1.0b2",
         cfl=0.3,
@@ -170,7 +183,8 @@ def run_pysph(venv: Path) -> dict[str, Any]:
         steps=s["count"],
         evaluations=s["count"] + 1,  # PEC: one a step, and one before the first
         particles=int(npart.group(1)) if npart else -1,
-        x_front=front(np.array(s["x"]), np.array(s["y"]), DX),
+        x_front=front(np.array(s["x"]), np.array(s["y"]), DX) - face,
+        column_width=s["x0"] + 0.5 * DX - face,
         t_end=s["t"],
         load=load,
     )
@@ -251,6 +265,12 @@ def main() -> None:
     info = machine()
     info["nproc"] = subprocess.run(["nproc"], capture_output=True, text=True).stdout.strip()
     mm = martin_moyce_front(TF)
+    # untimed warm-up: PySPH compiles its generated code once (cached), sphwave's lazy imports
+    if not args.no_pysph:
+        run_pysph(args.pysph, dx=0.05, tf=0.002)
+    sphwave.simulate(
+        sphwave_case(args.integrators[0]).replace(dp=0.1, duration=0.01, output_interval=0.01)
+    )
     runs: dict[str, list[dict[str, Any]]] = {}
     for k in range(args.rounds):
         jobs = [] if args.no_pysph else [("pysph", None)]
@@ -265,7 +285,14 @@ def main() -> None:
                 file=sys.stderr,
                 flush=True,
             )
+        report(args, info, mm, runs, k + 1)
+
+
+def report(args: Any, info: dict[str, Any], mm: float, runs: dict[str, Any], done: int) -> None:
+    """peers.json and the peers' section of RESULTS.md from the rounds done so far (written
+    after every round, so that a run cut short keeps what it measured)."""
     info["load_average_at_end"] = os.getloadavg()
+    info["rounds_done"] = done
     rows = [summary(v) for v in runs.values()]
     args.json.write_text(
         json.dumps(
@@ -279,7 +306,8 @@ def main() -> None:
         loads = lambda xs: ", ".join(f"{x:.2f}" for x in xs)  # noqa: E731
         write_markdown(
             f"Machine: {info['cpu']}, `nproc` {info['nproc']}, {info['memory']}; sphwave at "
-            f"commit {info['commit']}; {THREADS} threads each; load average at start "
+            f"commit {info['commit']}; {THREADS} threads each; {done} round(s) of "
+            f"{args.rounds} (medians over the rounds done); load average at start "
             f"{loads(info['load_average_at_start'])}, at end "
             f"{loads(info['load_average_at_end'])}. Martin & Moyce's front at t = {TF:g} s "
             f"(T = {TF * math.sqrt(2 * G / WIDTH):.3f}, Table 2 interpolated): {mm:.4f} m.\n\n"
