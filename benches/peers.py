@@ -148,7 +148,7 @@ first, last = load(files[0]), load(files[-1])
 f, b = last["arrays"]["fluid"], first["arrays"]["boundary"]
 s = last["solver_data"]
 print(json.dumps(dict(x=f.x.tolist(), y=f.y.tolist(), t=float(s["t"]), count=int(s["count"]),
-                      wall=float(b.x[b.x < 1.0].max()),
+                      wall=float(b.x[(b.x < 0.5) & (b.y > 0.5)].max()),  # the left wall
                       x0=float(first["arrays"]["fluid"].x.max()))))
 """
 
