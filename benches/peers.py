@@ -13,9 +13,9 @@ then (medians of 3 rounds; writes benches/peers.json and the peers' section of R
 
 PySPH is run as ../shared/peers/pysph-dambreak.sh runs it (``db2d.py --openmp --pfreq 1000000
 --dx 0.0125 --tf 0.3``, OMP_NUM_THREADS=2) but with its output on, so that its last state (the
-particles at tf, its step count) can be read; it writes that state once, at the end. Its wall
-time is the whole process's (start-up and the cached compiled code included, about 1-2 s) and
-the solver's own "Run took" from its log.
+particles at tf, its step count) can be read; it writes the state at t = 0 and at the end only.
+Its wall time is the whole process's (start-up and the cached compiled code included, about
+1-2 s) and the solver's own "Run took" from its log.
 
 What sphwave matches (PySPH's ``WCSPHScheme`` as ``dam_break_2d.py`` sets it, read from the
 installed example): the kernel (PySPH's ``WendlandQuintic`` is the Wendland C2 function, 2D,
