@@ -187,10 +187,16 @@ def test_one_sample_is_not_a_break_two_are():
 
 @pytest.fixture(scope="module")
 def breaker():
-    """The paper's breaker (H/d = 0.794, 2 m flat, 1:10 beach) at d/dp = 10, past its break."""
+    """The paper's breaker (H/d = 0.794, 2 m flat, 1:10 beach) at d/dp = 10, past its break,
+    in the paper's scheme: with the default (low_damping) at d/dp = 10 no sample overhangs in
+    3 s (tests/reference/breaking_0794.nc before it was pinned to the paper's scheme: the jet
+    is thinner than its kernel support 4 dp = 0.12 m); at d/dp = 15 it breaks at x = 4.44 m,
+    t = 2.48 s (measured with the validation study's breaking run)."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", sphwave.BreakingWaveWarning)
-        case = sphwave.Case.paper_breaking(0.794, dp=0.03, duration=2.7, output_interval=0.05)
+        case = sphwave.Case.paper_breaking(
+            0.794, dp=0.03, duration=2.7, output_interval=0.05, scheme="paper"
+        )
     return case, sphwave.simulate(case, progress=False)
 
 

@@ -98,16 +98,22 @@ def test_gauges_read_a_known_non_flat_surface(core, shape):
     np.testing.assert_allclose(eta, truth, rtol=0, atol=dp / 4)
 
 
+@pytest.mark.parametrize("scheme", ["low_damping", "paper"])
 @pytest.mark.parametrize("slope", [45.0, "1:10"])
-def test_gauges_over_the_beach_read_still_water(core, slope):
+def test_gauges_over_the_beach_read_still_water(core, slope, scheme):
     """The tank at rest: gauges over the beach, searched from the beach surface up, read
-    eta = 0 wherever the still water is at least 3 dp deep (measured within 0.001 dp)."""
+    eta = 0 within 0.01 dp wherever the still water is at least 2.3 h deep: 3 dp at the
+    paper's h = 1.3 dp (measured within 0.006 dp), 4.6 dp at h = 2 dp (0.0035 dp). Closer to
+    the bed the fluid fraction, which counts fluid particles only, falls below 0.5 (at 2h:
+    -0.02 dp at h = 2 dp on 45 degrees; see the xfail below)."""
     from sphwave.cases.tank.probe import tank_scenario
 
-    case = sphwave.Case(flat_length=1.0, dp=0.02, slope=slope, duration=0.1, gauges=[0.5])
+    case = sphwave.Case(
+        flat_length=1.0, dp=0.02, slope=slope, duration=0.1, gauges=[0.5], scheme=scheme
+    )
     sc = tank_scenario(case)
     engine = core.Engine(**sc.particles.engine_arrays(), **sc.engine_kwargs)
-    xs = np.linspace(case.flat_length, case.shoreline_x - 3 * case.dp / case.tan_beta, 20)
+    xs = np.linspace(case.flat_length, case.shoreline_x - 2.3 * case.h / case.tan_beta, 20)
     z_bed = bed_z(case, xs)
     assert z_bed.max() > case.depth / 2  # half-way up the wet beach and beyond
     eta = free_surface_elevation(engine, xs, z_bed, case.crest_z + case.depth, case.depth)
@@ -202,13 +208,19 @@ def test_runup_band_scales_with_h():
     assert tongue_band(dp, 2.0) == pytest.approx(2.0 * dp * 2.0 / 1.3, rel=1e-15)
 
 
-@pytest.mark.parametrize(("disorder", "mean_bound"), [(0.0, 0.001), (0.2, 0.02)])
-def test_surface_read_on_still_water_has_no_shelf_sized_bias(core, disorder, mean_bound):
+@pytest.mark.parametrize(
+    ("scheme", "disorder", "mean_bound"),
+    [("paper", 0.0, 0.001), ("paper", 0.2, 0.02), ("low_damping", 0.0, 0.002)]
+    + [("low_damping", 0.2, 0.02)],
+)
+def test_surface_read_on_still_water_has_no_shelf_sized_bias(core, scheme, disorder, mean_bound):
     """Issue 13, the shelf behind the crest: is it an artefact of reading the surface? The
     gauge code on the still tank's particle set (the lattice, and the lattice with every fluid
     particle moved by up to +-0.2 dp in x and z, the disorder a wave leaves) reads a mean eta
-    over 13 gauges within 0.001 dp and 0.02 dp (measured: 2e-6 dp and 0.006 dp; largest
-    gauge 0.0006 dp and 0.14 dp), every gauge within dp/4.
+    over 13 gauges within 0.001 dp and 0.02 dp with the paper's kernel (measured: 2e-6 dp and
+    0.006 dp; largest gauge 0.0006 dp and 0.14 dp), within 0.002 dp and 0.02 dp with Wendland
+    at h = 2 dp (measured: -0.0013 dp and -0.0019 dp; largest 0.0018 dp and 0.083 dp), every
+    gauge within dp/4.
     The shelf measured behind the crest is 0.05 H = 0.15 dp at d/dp = 10, H/d = 0.3 and 0.15 H
     = 0.45 dp at d/dp = 30, H/d = 0.1 (issue 13): 8-20 times more; the particle count behind
     the crest (no surface read) shows it too, as the volume the decaying crest sheds
@@ -217,7 +229,7 @@ def test_surface_read_on_still_water_has_no_shelf_sized_bias(core, disorder, mea
     from sphwave.measure.gauges import free_surface_elevation
 
     gauges = [float(x) for x in np.arange(0.25, 1.76, 0.125)]
-    case = sphwave.Case(flat_length=2.0, dp=0.02, gauges=gauges)
+    case = sphwave.Case(flat_length=2.0, dp=0.02, gauges=gauges, scheme=scheme)
     sc = tank_scenario(case)
     arrs = sc.particles.engine_arrays()
     fluid = arrs["kind"] == 0

@@ -78,10 +78,13 @@ def _wendland_slip() -> Any:
 
 
 def _breaking() -> Any:
-    """The paper's breaking preset (H/d = 0.794, 1:10 beach) at d/dp = 10, until it breaks."""
+    """The paper's breaking preset (H/d = 0.794, 1:10 beach) at d/dp = 10, until it breaks, in
+    the paper's scheme (the default one shows no overhang at this resolution within 3 s)."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # the breaking warning is the point of this case
-        return sphwave.Case.paper_breaking(0.794, dp=0.03, duration=3.0, output_interval=0.05)
+        return sphwave.Case.paper_breaking(
+            0.794, dp=0.03, duration=3.0, output_interval=0.05, scheme="paper"
+        )
 
 
 def _dambreak() -> Any:
