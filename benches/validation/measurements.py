@@ -23,6 +23,7 @@ from _sphwave import (
     crest,
     max_runup,
     open_dataset,
+    propagation,
     solitary,
     tan_deg,
 )
@@ -257,8 +258,60 @@ def convergence_rows(rows: dict[str, Row]) -> list[Row]:
 
 
 def damping_rows(rows: dict[str, Row]) -> list[Row]:
-    """The artificial-viscosity probe (``damping_*``, d/dp = 10) with the default run at the same
-    resolution, by alpha."""
+    """The artificial-viscosity probe (``damping_*``, the paper's scheme at d/dp = 10, its
+    baseline alpha = 0.01 among them), by alpha."""
     probe = [r for r in rows.values() if r.name.startswith("damping_")]
-    base = rows.get("hd_goring_Hd0.300_dpd10")
-    return sorted([*probe, *([base] if base else [])], key=lambda r: r.attrs["alpha"])
+    return sorted(probe, key=lambda r: r.attrs["alpha"])
+
+
+@dataclass
+class PropRow:
+    """The measurements of one propagation-only run (``prop_``/``propp_``, a
+    :class:`sphwave.SolitaryWave` in a flat tank): ``h_first`` H(x1)/H at the first gauge,
+    ``h_lost`` 1 - H(x_last)/H(x1) over the 20 d of travel, ``c_ratio`` the mean celerity over
+    Grimshaw's c3 at the mean measured amplitude times the weakly compressible column's
+    c_wc/sqrt(g d), ``c_compressible`` that factor, ``energy_kept`` E(end)/E(0)."""
+
+    name: str
+    scheme: str
+    ratio: float
+    resolution: float
+    h_first: float
+    h_lost: float
+    c_ratio: float
+    c_compressible: float
+    energy_kept: float
+    attrs: dict[str, Any]
+
+
+def measure_propagation(name: str, ds: Any) -> PropRow:
+    """The :class:`PropRow` of a propagation-only run's Dataset."""
+    a = ds.attrs
+    d = float(a["depth"])
+    h = float(a.get("wave_height", float(a.get("H_over_d", math.nan)) * d))
+    p = propagation(ds)
+    g = float(a.get("gravity", GRAVITY))
+    c_wc = solitary.long_wave_speed_compressible(d, float(a["c0"]), float(a["gamma"]), g)
+    factor = float(c_wc / math.sqrt(g * d))
+    a_mean = float(np.nanmean(p.height)) if np.isfinite(p.height).any() else math.nan
+    c_ref = float(solitary.celerity_grimshaw(a_mean, d)) * factor
+    e0 = float(p.energy[0]) if p.energy.size else math.nan
+    return PropRow(
+        name=name,
+        scheme=str(a.get("scheme", "unknown")),
+        ratio=h / d,
+        resolution=d / float(a["dp"]),
+        h_first=float(p.height[0] / h),
+        h_lost=float(1.0 - p.height[-1] / p.height[0]),
+        c_ratio=float(p.celerity_mean / c_ref),
+        c_compressible=factor,
+        energy_kept=float(p.energy[-1] / e0) if e0 else math.nan,
+        attrs=dict(a),
+    )
+
+
+def pick_propagation(rows: dict[str, PropRow], prefix: str, res: float) -> list[PropRow]:
+    """The propagation runs ``<prefix>_Hd..._dpd<res>`` (``prop`` default, ``propp`` paper)."""
+    suffix = f"_dpd{res:g}"
+    picked = (r for n, r in rows.items() if n.startswith(f"{prefix}_Hd") and n.endswith(suffix))
+    return sorted(picked, key=lambda r: r.ratio)

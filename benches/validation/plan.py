@@ -10,8 +10,9 @@ from __future__ import annotations
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
-from _sphwave import DECAY, PAPER_RATIOS, Case, solitary
+from _sphwave import DECAY, PAPER_RATIOS, Case, SolitaryWave, solitary
 
 COMMAND = "python benches/validation/validate.py"
 """How the study is run (the report quotes it)."""
@@ -28,30 +29,26 @@ OUTPUT_INTERVAL = 0.02
 
 
 DAMPING_ALPHAS = (0.005, 0.05)
-"""Artificial viscosity of the damping probe (H/d = 0.3, d/dp = 10; the default is 0.01)."""
+"""Artificial viscosity of the damping probe (H/d = 0.3, d/dp = 10, the paper's scheme), beside
+its own alpha = 0.01 (``damping_alpha0.01_dpd10``, the probe's baseline)."""
 
 SOUND_PROBE = (20.0,)
 """coef_sound of the sound-speed probe (H/d = 0.3, d/dp = 10; the default is 10)."""
 
 SCHEME_PROBES = {
-    "slip": {"alpha_boundary_factor": 0.0},
-    "slip_noshepard": {"alpha_boundary_factor": 0.0, "shepard_every": 0},
-    "slip_alpha0.005": {"alpha_boundary_factor": 0.0, "alpha": 0.005},
-    "delta": {"delta": 0.1, "shepard_every": 0},
-    "delta_slip_alpha0.005": {
-        "delta": 0.1,
-        "shepard_every": 0,
-        "alpha_boundary_factor": 0.0,
-        "alpha": 0.005,
-    },
-    "wendland": {"kernel": "wendland"},
-    "wendland_h2": {"kernel": "wendland", "coef_h": 2.0},
+    "cubic_h1.3": {"kernel": "cubic", "coef_h": 1.3},
+    "artificial_alpha0.01": {"viscosity": "artificial", "alpha": 0.01},
+    "shepard30_delta0": {"shepard_every": 30, "delta": 0.0},
+    "mdbc_slip": {"boundary": "mdbc_slip"},
+    "shifting2": {"shifting": 2.0},
+    "leapfrog": {"integrator": "leapfrog"},
 }
-"""Scheme options probed against the default at H/d = 0.3, d/dp = 15 (``scheme_<name>``):
-no viscous stress from the walls (``alpha_boundary_factor`` 0), no Shepard filter, half the
-artificial viscosity, delta-SPH in place of the Shepard filter, the Wendland C2 kernel at
-h = 1.3 dp and at h = 2 dp (more neighbours: the SPH sums' particle-disorder error falls as
-h/dp grows, which a finer dp at fixed h/dp does not do)."""
+"""Scheme options probed against the DEFAULT scheme (``low_damping``: Wendland C2 at h = 2 dp,
+laminar viscosity, delta-SPH 0.1, no Shepard filter) at H/d = 0.3, d/dp = 15, Goring paddle
+(``scheme_<name>_dpd15``), one setting changed each: the cubic spline at h = 1.3 dp, artificial
+viscosity alpha = 0.01 in place of the laminar one, the Shepard filter every 30 steps in place
+of delta-SPH, modified dynamic boundaries with free slip, particle shifting 2, the leapfrog
+integrator."""
 
 SCHEME_RESOLUTION = 15.0
 """d/dp of the scheme probes: the default resolution, whose baseline run is in the study."""
@@ -59,12 +56,25 @@ SCHEME_RESOLUTION = 15.0
 SCHEME_DURATION = 6.5
 """Simulated time of the scheme probes (s): the crest passes x = 8 m at about 5.4 s."""
 
-KERNEL_STUDY = {"kernel": "wendland", "coef_h": 2.0}
-"""Scheme of the second H/d study (``hdw_goring_...``): the Wendland C2 kernel at h = 2 dp, the
-one scheme probe that met the decay and celerity targets at d/dp = 15."""
+PAPER = {"scheme": "paper"}
+"""The seed paper's scheme (cubic spline, h = 1.3 dp, DBC, artificial viscosity, Shepard every
+30): the second H/d study (``hdp_<law>_...``), its breaking runs (``breaking_paper_...``) and
+propagation runs (``propp_...``), beside the default's."""
 
-KERNEL_RESOLUTIONS = (15.0, 30.0)
-"""d/dp of the second H/d study: every H/d at the first, H/d = 0.3 at the others."""
+PAPER_RESOLUTIONS = (15.0, 30.0)
+"""d/dp of the paper-scheme H/d study: every H/d and both laws at the first, H/d = 0.3 (Goring)
+at the second."""
+
+PROPAGATION_RATIOS = (0.1, 0.2, 0.3, 0.4, 0.5, 0.6)
+"""H/d of the propagation-only study (``prop_Hd<H/d>_dpd<d/dp>``, :class:`sphwave.SolitaryWave`,
+issue 13 section 2)."""
+
+PROPAGATION_PATH = 20.0
+"""Depths of travel measured by the propagation-only runs (issue 13: 20 d)."""
+
+PROPAGATION_RESOLUTIONS = (15.0, 30.0)
+"""d/dp of the propagation-only study with the default scheme (every H/d); H/d = 0.3 also at
+every ``--convergence`` d/dp above 30 (60 if asked); the paper's scheme at the first only."""
 
 SNAPSHOT_INTERVAL = 0.1
 """Interval of the particle snapshots of the breaking runs (s), for the breaking figures."""
@@ -85,15 +95,33 @@ def _short_duration(ratio: float) -> float:
 
 @dataclass(frozen=True)
 class Run:
-    """One run of the study: ``group`` (hd, convergence, breaking), the case, its file name."""
+    """One run of the study: ``group`` (hd, paper, convergence, breaking, laws, damping, scheme,
+    propagation), the case (a :class:`sphwave.Case` or :class:`sphwave.SolitaryWave`), its file
+    name."""
 
     group: str
     name: str
-    case: Case
+    case: Any
     priority: int
 
     def path(self, runs: Path) -> Path:
         return runs / f"{self.name}.nc"
+
+
+def propagation_case(ratio: float, resolution: float, **options: Any) -> Any:
+    """The propagation-only run at H/d = ``ratio``, d/dp = ``resolution`` (``propagation.py``:
+    gauges from 3 / alpha ahead of the crest to 20 depths further, every 2 d)."""
+    depth = 0.3
+    lead = 3.0 / float(solitary.k_grimshaw(ratio * depth, depth))
+    base = SolitaryWave(
+        H_over_d=ratio,
+        depth=depth,
+        dp=depth / resolution,
+        travel=lead / depth + PROPAGATION_PATH,
+        **{"threads": 1, **options},
+    )
+    n = int(PROPAGATION_PATH / 2) + 1
+    return base.replace(gauges=[base.x0 + lead + 2.0 * depth * i for i in range(n)])
 
 
 def plan(
@@ -102,19 +130,35 @@ def plan(
     duration: float | None = None,
     ratios: tuple[float, ...] = PAPER_RATIOS,
 ) -> list[Run]:
-    """The runs of the study at ``resolution`` = d/dp, cheapest and most needed first."""
+    """The runs of the study at ``resolution`` = d/dp, cheapest and most needed first.
+
+    File names (stable; the report finds runs by them): ``hd_<law>_Hd<H/d>_dpd<d/dp>`` the
+    default scheme's H/d study (and its convergence runs at H/d = 0.3, Goring),
+    ``hdp_<law>_Hd..._dpd...`` the paper's scheme, ``breaking_Hd..._dpd...`` and
+    ``breaking_paper_Hd..._dpd...`` the breaking runs, ``laws_<law>_...`` the short tank,
+    ``scheme_<probe>_dpd15`` the one-setting probes, ``damping_alpha<a>_dpd10`` and
+    ``sound_c<c>_dpd10`` the paper scheme's viscosity and sound-speed probes,
+    ``prop_Hd..._dpd...`` and ``propp_Hd..._dpd...`` the propagation-only runs (default, paper).
+    """
     runs: list[Run] = []
     extra = {} if duration is None else {"duration": duration}
     common = dict(output_interval=OUTPUT_INTERVAL, threads=1, **extra)
     dp = 0.3 / resolution
-    for ratio in (0.794, 2.0):
-        name = f"breaking_Hd{ratio:.3f}_dpd{resolution:g}"
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            case = Case.paper_breaking(
-                ratio, dp=dp, gauges=[0.5, 1.0], snapshot_interval=SNAPSHOT_INTERVAL, **common
-            )
-        runs.append(Run("breaking", name, case, 0 if ratio < 1 else 4))
+    for tag, scheme in (("", {}), ("_paper", PAPER)):
+        for ratio in (0.794, 2.0):
+            name = f"breaking{tag}_Hd{ratio:.3f}_dpd{resolution:g}"
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                case = Case.paper_breaking(
+                    ratio,
+                    dp=dp,
+                    gauges=[0.5, 1.0],
+                    snapshot_interval=SNAPSHOT_INTERVAL,
+                    **common,
+                    **scheme,
+                )
+            prio = (0 if not tag else 2) if ratio < 1 else 6
+            runs.append(Run("breaking", name, case, prio))
     for ratio in LAW_RATIOS:  # the two paddle laws, cheaply: a short tank, crest to 2.5 m
         for law in ("goring", "rayleigh"):
             case = Case(
@@ -127,7 +171,7 @@ def plan(
                 output_interval=OUTPUT_INTERVAL,
                 threads=1,
             )
-            runs.append(Run("laws", f"laws_{law}_Hd{ratio:.3f}_dpd{resolution:g}", case, 1))
+            runs.append(Run("laws", f"laws_{law}_Hd{ratio:.3f}_dpd{resolution:g}", case, 3))
     for law in ("goring", "rayleigh"):
         for ratio in ratios:
             case = Case.paper(ratio, dp=dp, gauges=STUDY_GAUGES, paddle=law, **common)
@@ -135,19 +179,27 @@ def plan(
             if law == "goring":
                 prio = 1 if ratio == 0.3 else 2
             else:  # the laws differ most at large H/d: those first
-                prio = 3 if ratio >= 0.5 else 5
+                prio = 2 if ratio >= 0.5 else 3
             runs.append(Run("hd", name, case, prio))
+    for k, res in enumerate(PAPER_RESOLUTIONS):  # the same H/d study with the paper's scheme
+        for law in ("goring", "rayleigh") if k == 0 else ("goring",):
+            for ratio in ratios if k == 0 else (0.3,):
+                case = Case.paper(
+                    ratio, dp=0.3 / res, gauges=STUDY_GAUGES, paddle=law, **common, **PAPER
+                )
+                name = f"hdp_{law}_Hd{ratio:.3f}_dpd{res:g}"
+                runs.append(Run("paper", name, case, 4 + k))
     for res in convergence:
         if res == resolution:
             continue
         case = Case.paper(0.3, dp=0.3 / res, gauges=STUDY_GAUGES, **common)
         coarser = res < resolution
-        runs.append(Run("hd", f"hd_goring_Hd0.300_dpd{res:g}", case, 1 if coarser else 6))
-    alphas = DAMPING_ALPHAS if 10.0 in (resolution, *convergence) else (*DAMPING_ALPHAS, 0.01)
-    for alpha in alphas:  # which parameter controls the crest decay: a cheap probe
-        case = Case.paper(0.3, dp=0.03, gauges=STUDY_GAUGES, alpha=alpha, **common)
-        runs.append(Run("damping", f"damping_alpha{alpha:g}_dpd10", case, 4))
-    for label, options in SCHEME_PROBES.items():  # which parts of the scheme damp and slow
+        runs.append(Run("hd", f"hd_goring_Hd0.300_dpd{res:g}", case, 1 if coarser else 7))
+    runs += propagation_runs(convergence)
+    for alpha in (*DAMPING_ALPHAS, 0.01):  # what controls the paper scheme's crest decay
+        case = Case.paper(0.3, dp=0.03, gauges=STUDY_GAUGES, alpha=alpha, **common, **PAPER)
+        runs.append(Run("damping", f"damping_alpha{alpha:g}_dpd10", case, 5))
+    for label, options in SCHEME_PROBES.items():  # one setting of the default changed each
         case = Case.paper(
             0.3,
             dp=0.3 / SCHEME_RESOLUTION,
@@ -158,11 +210,24 @@ def plan(
             **options,
         )
         runs.append(Run("scheme", f"scheme_{label}_dpd{SCHEME_RESOLUTION:g}", case, 4))
-    for k, res in enumerate(KERNEL_RESOLUTIONS):  # the H/d study with the better kernel
-        for ratio in ratios if k == 0 else (0.3,):
-            case = Case.paper(ratio, dp=0.3 / res, gauges=STUDY_GAUGES, **common, **KERNEL_STUDY)
-            runs.append(Run("kernel", f"hdw_goring_Hd{ratio:.3f}_dpd{res:g}", case, 4 + k))
     for coef in SOUND_PROBE:  # does the numerical sound speed set the celerity deficit?
-        case = Case.paper(0.3, dp=0.03, gauges=STUDY_GAUGES, coef_sound=coef, **common)
-        runs.append(Run("damping", f"sound_c{coef:g}_dpd10", case, 4))
+        case = Case.paper(0.3, dp=0.03, gauges=STUDY_GAUGES, coef_sound=coef, **common, **PAPER)
+        runs.append(Run("damping", f"sound_c{coef:g}_dpd10", case, 5))
     return sorted(runs, key=lambda r: r.priority)
+
+
+def propagation_runs(convergence: list[float]) -> list[Run]:
+    """The propagation-only study: every H/d of :data:`PROPAGATION_RATIOS` at each d/dp of
+    :data:`PROPAGATION_RESOLUTIONS` (default scheme), H/d = 0.3 at the finer ``convergence``
+    d/dp, and every H/d with the paper's scheme at the first d/dp."""
+    runs = []
+    fine = [r for r in convergence if r > max(PROPAGATION_RESOLUTIONS)]
+    for k, res in enumerate((*PROPAGATION_RESOLUTIONS, *fine)):
+        for ratio in PROPAGATION_RATIOS if res in PROPAGATION_RESOLUTIONS else (0.3,):
+            name = f"prop_Hd{ratio:.3f}_dpd{res:g}"
+            runs.append(Run("propagation", name, propagation_case(ratio, res), 1 + 2 * k))
+    res = PROPAGATION_RESOLUTIONS[0]
+    for ratio in PROPAGATION_RATIOS:
+        name = f"propp_Hd{ratio:.3f}_dpd{res:g}"
+        runs.append(Run("propagation", name, propagation_case(ratio, res, **PAPER), 4))
+    return runs

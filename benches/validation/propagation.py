@@ -2,6 +2,11 @@
 no paddle, no beach), crest height lost over 20 depths of travel and celerity against
 Grimshaw's third order.
 
+The same runs (:func:`plan.propagation_case`, measured by
+:func:`measurements.measure_propagation`) are part of the study's plan: ``prop_Hd<H/d>_dpd<d/dp>``
+(the default scheme) and ``propp_...`` (the paper's) in ``validate.py``'s run folder, reported
+in ``docs/validation.md``. This script runs them without files, for a quick look.
+
 Usage (from a checkout, with sphwave installed; each run a few minutes on 2 cores)::
 
     nice -n 10 python benches/validation/propagation.py               # H/d 0.1 0.3 0.5, d/dp 10 15
@@ -15,7 +20,7 @@ Grimshaw's c3 of the mean measured amplitude times the weakly compressible colum
 c_lin(c0) / sqrt(g d) (:func:`~sphwave.physics.solitary.long_wave_speed_compressible`), the
 energy kept at the end, and the wall time.
 
-Measured 2026-12-16 (commit 6f3c9b5, today's default scheme: cubic spline, h = 1.3 dp, DBC,
+Measured 2026-12-16 (commit 6f3c9b5, the then default, now ``scheme="paper"``: cubic spline, h = 1.3 dp, DBC,
 alpha 0.01, Shepard every 30, coef_sound 10; 2 shared cores, nice 10)::
 
     H/d  d/dp  H(x1)/H  H lost over 20 d  c/c3(A)  c/c3(H)  E(end)/E(0)  particles  wall
@@ -42,47 +47,31 @@ the wave.
 from __future__ import annotations
 
 import argparse
-import math
 import time
 
-import numpy as np
-
-from _sphwave import GRAVITY, SolitaryWave, propagation, simulate, solitary
-
-PATH = 20.0
-"""Depths of travel measured: from the first gauge, 3 / alpha ahead of the crest at t = 0
-(sech^2(3) = 1 % of H: its record starts ahead of the wave), to the last, 20 depths further;
-gauges every 2 d between."""
+from _sphwave import simulate
+from measurements import measure_propagation
+from plan import propagation_case
 
 
 def run(
-    ratio: float, resolution: int, depth: float = 0.3, options: dict[str, object] | None = None
+    ratio: float, resolution: int, options: dict[str, object] | None = None
 ) -> dict[str, float]:
-    """One propagation run at H/d = ``ratio`` and d/dp = ``resolution``, measured; ``options``
-    are solver options of the case (SolverOptions' fields)."""
-    lead = 3.0 / float(solitary.k_grimshaw(ratio * depth, depth))
-    travel = lead / depth + PATH
-    base = SolitaryWave(
-        H_over_d=ratio, depth=depth, dp=depth / resolution, travel=travel, **(options or {})
-    )
-    gauges = [base.x0 + lead + 2.0 * depth * i for i in range(int(PATH / 2) + 1)]
-    case = base.replace(gauges=gauges)
+    """One propagation run at H/d = ``ratio`` and d/dp = ``resolution`` (the study's case,
+    :func:`plan.propagation_case`), measured (:func:`measurements.measure_propagation`);
+    ``options`` are solver options of the case (SolverOptions' fields)."""
+    case = propagation_case(ratio, resolution, **(options or {}))
     start = time.perf_counter()
     ds = simulate(case, progress=False)
     wall = time.perf_counter() - start
-    p = propagation(ds)
-    h = case.wave_height
-    a_mean = float(np.nanmean(p.height))
-    factor = solitary.long_wave_speed_compressible(depth, case.c0) / math.sqrt(GRAVITY * depth)
-    c_ref = float(solitary.celerity_grimshaw(a_mean, depth)) * factor
+    p = measure_propagation(f"prop_Hd{ratio:.3f}_dpd{resolution:g}", ds)
     return {
         "H_over_d": ratio,
         "d_over_dp": resolution,
-        "H_first": p.height[0] / h,
-        "H_lost": 1.0 - p.height[-1] / p.height[0],
-        "c_over_c3": p.celerity_mean / c_ref,
-        "c_over_c3_target": p.celerity_mean / (case.celerity * factor),
-        "energy_kept": float(p.energy[-1] / p.energy[0]),
+        "H_first": p.h_first,
+        "H_lost": p.h_lost,
+        "c_over_c3": p.c_ratio,
+        "energy_kept": p.energy_kept,
         "n_particles": float(ds.attrs["n_particles"]),
         "wall": wall,
     }
@@ -114,13 +103,13 @@ def main() -> None:
     options = dict(parse_option(text) for text in args.set)
     if options:
         print("options:", options)
-    print("H/d  d/dp  H(x1)/H  H lost over 20 d  c/c3(A)  c/c3(H)  E(end)/E(0)  particles  wall")
+    print("H/d  d/dp  H(x1)/H  H lost over 20 d  c/c3(A)  E(end)/E(0)  particles  wall")
     for res in args.resolutions:
         for ratio in args.ratios:
             r = run(ratio, res, options=options)
             print(
                 f"{r['H_over_d']:.1f}  {res:4d}  {r['H_first']:7.4f}  {100 * r['H_lost']:14.2f} %"
-                f"  {r['c_over_c3']:7.4f}  {r['c_over_c3_target']:7.4f}  {r['energy_kept']:11.4f}"
+                f"  {r['c_over_c3']:7.4f}  {r['energy_kept']:11.4f}"
                 f"  {r['n_particles']:9.0f}  {r['wall']:5.0f} s",
                 flush=True,
             )

@@ -16,15 +16,24 @@ import numpy as np
 
 import figures as figs
 from _sphwave import BreakDetector, estimate_counts
-from measurements import Row, load_runs, measure, pick
+from measurements import (
+    PropRow,
+    Row,
+    load_runs,
+    measure,
+    measure_propagation,
+    pick,
+    pick_propagation,
+)
 from plan import COMMAND, FULL_COMMAND, plan
 from text_breaking import breaking_lines
 from text_explain import explanation_lines
-from text_probes import damping_lines, kernel_lines, scheme_explanation, scheme_lines
+from text_probes import damping_lines, paper_lines, scheme_explanation, scheme_lines
 from text_tables import (
     convergence_lines,
     hd_table,
     laws_lines,
+    propagation_table,
     run_table,
     speed_table,
     table1_lines,
@@ -40,12 +49,13 @@ def write_report(
 ) -> Path:
     """Write ``docs/validation.md`` and its figures from the run files; its path."""
     dss = load_runs(runs)
-    probes = ("hd_", "hdw_", "damping_", "sound_", "scheme_")
+    probes = ("hd_", "hdp_", "damping_", "sound_", "scheme_")
     rows = {n: measure(n, ds) for n, ds in dss.items() if n.startswith(probes)}
+    props = {n: measure_propagation(n, ds) for n, ds in dss.items() if n.startswith("prop")}
     fig_dir = docs / "validation"
     fig_dir.mkdir(parents=True, exist_ok=True)
     figures = figs.make_all(rows, dss, fig_dir, resolution)
-    text = compose(rows, dss, figures, resolution, convergence, docs, command)
+    text = compose(rows, props, dss, figures, resolution, convergence, docs, command)
     out = docs / "validation.md"
     out.write_text(text, encoding="utf-8")
     return out
@@ -73,29 +83,37 @@ def cost_lines(dss: dict[str, Any]) -> list[str]:
         return ["No runs: cost not measured."]
     rate, fastest = float(np.median(rates)), float(np.max(rates))
     work, fine = 0.0, 0.0
-    for run in plan(30.0, [15.0, 20.0, 30.0, 40.0]):
+    for run in plan(30.0, [15.0, 30.0, 60.0]):
         key = run.name.rsplit("_dpd", 1)[0]
         ref = steps_per.get(key) or next(iter(steps_per.values()))
         steps = ref[0] * run.case.duration / run.case.dp
-        cost = estimate_counts(run.case)[0] * steps
+        counts = getattr(run.case, "_estimate_counts", None)
+        cost = (counts() if counts else estimate_counts(run.case))[0] * steps
         work += cost
-        fine += cost if run.name.endswith("_dpd40") else 0.0
+        fine += cost if run.name.endswith("_dpd60") else 0.0
     total = work / rate
     return [
         f"Measured median rate of these runs: {rate:.3g} particle-steps per second per run "
         f"(one thread each, on a 2-core machine shared with other jobs, load {_load()}).",
         f"Estimated cost of the full study ({FULL_COMMAND}: d/dp = 30, convergence "
-        f"15/20/30/40, both laws, breaking, damping, sound and scheme probes, the Wendland "
-        f"study): {total / 3600:.1f} run-hours at "
+        f"15/30/60, both laws, breaking, damping, sound and scheme probes, the paper "
+        f"scheme's study, the propagation runs): {total / 3600:.1f} run-hours at "
         f"that rate, so about {total / 3600 / 2:.1f} h with 2 jobs "
         "(the steps per run scale as 1/dp, the particles as 1/dp^2).",
         f"At the fastest rate measured here ({fastest:.3g} particle-steps/s, the least "
         f"contended run) it is {work / fastest / 3600:.1f} run-hours, "
-        f"{work / fastest / 3600 / 2:.1f} h with 2 jobs; the d/dp = 40 run is "
-        f"{100 * fine / work:.0f} % of the work; `--convergence 15,20,30` drops it. On free "
+        f"{work / fastest / 3600 / 2:.1f} h with 2 jobs, with the d/dp = 60 runs of "
+        f"`--convergence 15,30,60`, {100 * fine / work:.0f} % of that work (the default "
+        "`--convergence 15,30` leaves them out). On free "
         f"cores the study {'fits' if work / fastest / 7200 <= 4 else 'exceeds'} the issue's "
         "'few hours'; on a machine shared as this one was, it does not.",
     ]
+
+
+def _props(props: dict[str, PropRow], prefix: str) -> list[PropRow]:
+    """Every propagation run ``<prefix>_``, by d/dp then H/d."""
+    res = sorted({r.resolution for n, r in props.items() if n.startswith(f"{prefix}_")})
+    return [r for v in res for r in pick_propagation(props, prefix, round(v, 6))]
 
 
 def _load() -> str:
@@ -107,6 +125,7 @@ def _load() -> str:
 
 def compose(
     rows: dict[str, Row],
+    props: dict[str, PropRow],
     dss: dict[str, Any],
     figures: dict[str, Path],
     res: float,
@@ -129,6 +148,7 @@ def compose(
         else ", which this report does **not** show: see the last section."
     )
     n_rayleigh = len(pick(rows, "rayleigh", res))
+    resolutions = sorted({15.0, 30.0, res, *convergence})
     coarse = sorted({r.resolution for r in rows.values() if r.name.startswith("hd_")} - {res})
     also = [
         line
@@ -138,7 +158,7 @@ def compose(
             "",
             f"### The same checks at d/dp = {other:g}",
             "",
-            *target_lines(rows, other),
+            *target_lines(rows, props, dss, other, resolutions=resolutions),
         )
     ]
     out = [
@@ -156,7 +176,7 @@ def compose(
         "",
         "## Targets",
         "",
-        *target_lines(rows, res),
+        *target_lines(rows, props, dss, res, resolutions=resolutions),
         *also,
         "",
         "### What the runs say about the missed targets",
@@ -218,21 +238,38 @@ def compose(
         "",
         *convergence_lines(rows),
         "",
-        "## What controls the crest decay: artificial viscosity (H/d = 0.3, d/dp = 10)",
+        "## What controls the paper scheme's crest decay: artificial viscosity (H/d = 0.3, "
+        "d/dp = 10)",
         "",
         *damping_lines(rows),
         "",
-        "## Scheme probes: wall viscosity, Shepard filter, delta-SPH (H/d = 0.3, Goring)",
+        "## Scheme probes: one setting of the default changed each (H/d = 0.3, Goring)",
         "",
-        "The default run of the study against the same tank with one part of the scheme "
-        "changed: `alpha_boundary_factor = 0` (walls, bed and paddle exert no viscous "
-        "stress), `shepard_every = 0` (no Shepard filter), half the artificial viscosity, and "
-        "density diffusion (delta-SPH, `delta = 0.1`) in place of the Shepard filter. The "
-        "probes run 6.5 s (the crest passes 8 m at about 5.4 s), the default run 10 s.",
+        "The default scheme's run of the study (`low_damping`: Wendland C2 at h = 2 dp, laminar "
+        "viscosity, delta-SPH 0.1, no Shepard filter) against the same tank with one setting "
+        "changed (`plan.SCHEME_PROBES`): the cubic spline at h = 1.3 dp, artificial viscosity "
+        "alpha = 0.01, the Shepard filter every 30 steps with delta = 0, mDBC with free slip, "
+        "particle shifting 2, the leapfrog integrator. The probes run 6.5 s (the crest passes "
+        "8 m at about 5.4 s), the default run 10 s.",
         "",
         *scheme_lines(rows),
         "",
-        *kernel_lines(rows),
+        *paper_lines(rows, props, dss, res),
+        "## Propagation only: a solitary wave in a flat tank (`sphwave.SolitaryWave`)",
+        "",
+        "Grimshaw's third-order wave placed at t = 0, no paddle, no beach; gauges from "
+        "3/alpha ahead of the crest to 20 depths further, every 2 d. H(x1)/H at the first "
+        "gauge; H lost 1 - H(x_last)/H(x1); the mean celerity over Grimshaw's c3 at the mean "
+        "measured amplitude times the weakly compressible column c_wc/sqrt(g d) (its own "
+        "column before); E(end)/E(0) the energy (kinetic + potential above the still state) "
+        "kept. `prop_` the default scheme, `propp_` the paper's.",
+        "",
+        *(
+            propagation_table([r for p in ("prop", "propp") for r in _props(props, p)])
+            if props
+            else ["Not measured (no propagation runs finished)."]
+        ),
+        "",
         "## Breaking on the 1:10 beach",
         "",
         f"Detection (`{DETECTOR}`): the free surface of the main body of water is "

@@ -1,13 +1,15 @@
 """The report's probes of the scheme: artificial viscosity, wall viscosity, Shepard filter,
-delta-SPH, and the H/d study with the Wendland C2 kernel."""
+delta-SPH (one setting of the default changed each), and the H/d study with the paper's
+scheme."""
 
 from __future__ import annotations
 
 import math
+from typing import Any
 
 from measurements import Row, damping_rows, pick
-from plan import KERNEL_RESOLUTIONS, KERNEL_STUDY, SCHEME_RESOLUTION
-from text_tables import fmt, hd_table
+from plan import PAPER_RESOLUTIONS, SCHEME_RESOLUTION
+from text_tables import fmt, hd_table, speed_table
 from text_targets import TARGETS, target_lines
 
 
@@ -30,12 +32,22 @@ def damping_lines(rows: dict[str, Row]) -> list[str]:
     return lines
 
 
+SCHEME_COLUMNS = (
+    "kernel",
+    "coef_h",
+    "viscosity",
+    "alpha",
+    "shepard_every",
+    "delta",
+    "boundary",
+    "shifting",
+    "integrator",
+)
+"""The settings shown for each scheme probe (the run file's global attributes)."""
+
+
 def _scheme(r: Row) -> str:
-    a = r.attrs
-    return (
-        f"{float(a['alpha']):g} | {float(a.get('alpha_boundary_factor', 1.0)):g} | "
-        f"{int(a.get('shepard_every', 30))} | {float(a.get('delta', 0.0)):g}"
-    )
+    return " | ".join(str(r.attrs.get(k, "?")) for k in SCHEME_COLUMNS)
 
 
 def scheme_rows(rows: dict[str, Row]) -> tuple[Row | None, list[Row]]:
@@ -51,16 +63,16 @@ def scheme_lines(rows: dict[str, Row]) -> list[str]:
     if not probe:
         return ["Not measured (no scheme probes finished)."]
     lines = [
-        "| run | alpha | alpha_boundary_factor | shepard_every | delta | H(2)/H | H(4)/H | "
-        "H(8)/H | decay 2-8 m | c/sqrt(g(d+H)) | c/sqrt(g(d+H_m)) |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "| run | " + " | ".join(SCHEME_COLUMNS) + " | H(2)/H | H(4)/H | "
+        "H(8)/H | decay 2-8 m | c/sqrt(g(d+H)) | c/c3(A_m) |",
+        "|---|" + "---|" * len(SCHEME_COLUMNS) + "---|---|---|---|---|---|",
     ]
     for r in [*([base] if base else []), *probe]:
         h = r.attrs["wave_height"]
         lines.append(
             f"| {r.name} | {_scheme(r)} | {fmt(r.heights.get(2.0, math.nan) / h)} | "
             f"{fmt(r.h4)} | {fmt(r.heights.get(8.0, math.nan) / h)} | "
-            f"{fmt(100 * r.decay, '.1f')} % | {fmt(r.c_ratio)} | {fmt(r.c_local_ratio)} |"
+            f"{fmt(100 * r.decay, '.1f')} % | {fmt(r.c_ratio)} | {fmt(r.c_grimshaw_ratio)} |"
         )
     return lines
 
@@ -72,11 +84,10 @@ def scheme_explanation(rows: dict[str, Row]) -> list[str]:
         return []
     return [
         f"- Scheme probes (H/d = 0.3, d/dp = {base.resolution:.0f}; default: decay "
-        f"{100 * base.decay:.1f} %, c/sqrt(g(d+H)) {base.c_ratio:.3f}): "
+        f"{100 * base.decay:.1f} %, c/c3(A_m) {base.c_grimshaw_ratio:.3f}): "
         + "; ".join(
-            f"{r.name.removeprefix('scheme_').rsplit('_dpd', 1)[0]} (alpha, alpha_boundary_factor,"
-            f" shepard_every, delta = {_scheme(r).replace(' |', ',')}): decay "
-            f"{100 * r.decay:.1f} %, c {r.c_ratio:.3f}"
+            f"{r.name.removeprefix('scheme_').rsplit('_dpd', 1)[0]}: decay "
+            f"{100 * r.decay:.1f} %, c/c3(A_m) {r.c_grimshaw_ratio:.3f}"
             for r in probe
         )
         + "."
@@ -87,51 +98,43 @@ def _meeting_both(base: Row, probe: list[Row]) -> list[str]:
     ok = [
         r
         for r in probe
-        if abs(r.decay) < TARGETS["decay"] and abs(r.c_ratio - 1) <= TARGETS["celerity"]
+        if abs(r.decay) < TARGETS["decay"] and abs(r.c_grimshaw_ratio - 1) <= TARGETS["celerity"]
     ]
+    what = (
+        f"the decay (< {100 * TARGETS['decay']:g} %) and the celerity (within "
+        f"{100 * TARGETS['celerity']:g} % of c3(A_m)) targets at d/dp = {base.resolution:.0f}"
+    )
     if not ok:
-        return [
-            f"- No scheme probe meets both the decay and the celerity target at d/dp = "
-            f"{base.resolution:.0f}."
-        ]
-    return [
-        f"- Probes meeting both the decay (< 5 %) and the celerity (3 %) targets at d/dp = "
-        f"{base.resolution:.0f}: "
-        + ", ".join(r.name for r in ok)
-        + " (at this H/d: the Wendland H/d study below shows the other H/d); the decay left "
-        "with the default scheme at every d/dp goes with the kernel and h/dp, not with dp."
-        if all("wendland" in r.name for r in ok)
-        else f"- Probes meeting both targets at d/dp = {base.resolution:.0f}: "
-        + ", ".join(r.name for r in ok)
-        + "."
-    ]
+        return [f"- No scheme probe meets both {what}."]
+    return [f"- Probes meeting both {what}: " + ", ".join(r.name for r in ok) + "."]
 
 
-def kernel_lines(rows: dict[str, Row]) -> list[str]:
-    """The second H/d study: Wendland C2 at h = 2 dp (``plan.KERNEL_STUDY``)."""
-    opts = ", ".join(f"{k} = {v!r}" for k, v in KERNEL_STUDY.items())
+def paper_lines(
+    rows: dict[str, Row], props: dict[str, Any], dss: dict[str, Any], res: float
+) -> list[str]:
+    """The second H/d study: the paper's scheme (``scheme="paper"``, runs ``hdp_``), its
+    targets beside the default's, and its H/d tables."""
     out = [
-        f"## The H/d study with the Wendland C2 kernel at h = 2 dp ({opts})",
+        '## The same study with the paper\'s scheme (`scheme="paper"`)',
         "",
-        "The same tank, paddle (Goring) and measurements as the main study, with the kernel "
-        "of the `scheme_wendland_h2` probe; the Shepard filter, alpha and the walls' "
-        "viscosity as in the default scheme.",
+        "The same tanks, paddles and measurements as the main study, with the seed paper's "
+        "scheme (cubic spline at h = 1.3 dp, DBC, artificial viscosity alpha = 0.01, Shepard "
+        "filter every 30 steps): runs `hdp_<law>_...`, `breaking_paper_...`, `propp_...`.",
+        "",
+        f"### Targets with the paper's scheme, d/dp = {res:g}",
+        "",
+        *target_lines(rows, props, dss, res, paper=True),
         "",
     ]
     found = False
-    for res in KERNEL_RESOLUTIONS:
-        rs = pick(rows, "goring", res, "hdw")
-        if not rs:
-            continue
-        found = True
-        out += [
-            f"### d/dp = {res:g}",
-            "",
-            *target_lines(rows, res, "hdw", ("goring",)),
-            "",
-            *hd_table(rs),
-            "",
-        ]
+    for res_k in PAPER_RESOLUTIONS:
+        for law in ("goring", "rayleigh"):
+            rs = pick(rows, law, res_k, "hdp")
+            if not rs:
+                continue
+            found = True
+            out += [f"### {law.capitalize()} paddle, paper's scheme, d/dp = {res_k:g}", ""]
+            out += [*hd_table(rs), "", *speed_table(rs), ""]
     if not found:
-        out += ["Not measured (no runs finished).", ""]
+        out += ["Not measured (no `hdp_` runs finished).", ""]
     return out

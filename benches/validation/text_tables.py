@@ -7,7 +7,7 @@ import math
 from typing import Any
 
 from _sphwave import PAPER_RATIOS, crest, solitary, table1
-from measurements import PAPER_GAUGES, Row, convergence_rows, pick
+from measurements import PAPER_GAUGES, PropRow, Row, convergence_rows, pick
 
 
 def fmt(v: float, spec: str = ".3f") -> str:
@@ -156,5 +156,24 @@ def table1_lines(rows: dict[str, Row], res: float) -> list[str]:
             f"{fmt(2 * math.pi / g.shape.k) if g else 'not run'} | "
             f"{fmt(g.h4) if g else 'not run'} | {fmt(g.c_ratio) if g else 'not run'} | "
             f"{fmt(r.h4) if r else 'not run'} | {fmt(r.c_ratio) if r else 'not run'} |"
+        )
+    return lines
+
+
+def propagation_table(rows: list[PropRow]) -> list[str]:
+    """The propagation-only runs: crest kept, lost over 20 d, celerity, energy, cost."""
+    lines = [
+        "| run | scheme | H/d | d/dp | H(x1)/H | H lost over 20 d | c_wc/sqrt(g d) | "
+        "c/(c3(A) c_wc/sqrt(g d)) | E(end)/E(0) | particles | wall (s) |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        a = r.attrs
+        lines.append(
+            f"| {r.name} | {r.scheme} | {r.ratio:.1f} | {r.resolution:.0f} | "
+            f"{fmt(r.h_first, '.4f')} | {fmt(100 * r.h_lost, '.2f')} % | "
+            f"{fmt(r.c_compressible, '.4f')} | {fmt(r.c_ratio, '.4f')} | "
+            f"{fmt(r.energy_kept, '.4f')} | {a.get('n_particles', '?')} | "
+            f"{float(a.get('wall_time', math.nan)):.0f} |"
         )
     return lines

@@ -3,14 +3,16 @@
 Usage (from a checkout, with sphwave installed)::
 
     python benches/validation/validate.py                # full study: d/dp = 30, convergence
-                                                         # 15/20/30/40
-    python benches/validation/validate.py --quick        # d/dp = 15, convergence 10/15/20
+                                                         # 15/30 (--convergence 15,30,60 for 60)
+    python benches/validation/validate.py --quick        # d/dp = 15, convergence 10/15
     python benches/validation/validate.py --resolution 20 --jobs 2 --runs validation-runs
     python benches/validation/validate.py --report-only  # rewrite the report from the runs on disk
 
 Each run is a NetCDF file in ``--runs`` (default ``validation-runs/`` at the top of the checkout;
 kept: a finished run is not repeated), holding the measurements of :func:`sphwave.simulate`
-plus the commit of the checkout it ran from. The report (``report.py`` here) reads only those
+plus the commit of the checkout it ran from. The plan (``plan.py``) holds the default scheme's
+H/d study, the paper scheme's beside it, breaking, convergence, the scheme probes and the
+propagation-only runs (``sphwave.SolitaryWave``). The report (``report.py`` here) reads only those
 files, so every number in it comes from a run; it goes to ``--docs`` (default the checkout's
 ``docs/``).
 """
@@ -103,9 +105,12 @@ def run_all(todo: list[Run], runs: Path, jobs: int) -> None:
 def main(argv: list[str] | None = None) -> int:
     """Command line of the study (see the module docstring)."""
     p = argparse.ArgumentParser(prog=COMMAND, description=__doc__)
-    p.add_argument("--quick", action="store_true", help="d/dp = 15, convergence 10, 15, 20")
+    p.add_argument("--quick", action="store_true", help="d/dp = 15, convergence 10, 15")
     p.add_argument("--resolution", type=float, help="d/dp of the H/d and breaking runs (30)")
-    p.add_argument("--convergence", help="d/dp list of the H/d = 0.3 study, e.g. 15,20,30,40")
+    p.add_argument(
+        "--convergence",
+        help="d/dp list of the H/d = 0.3 study (tank and propagation), e.g. 15,30,60",
+    )
     p.add_argument("--duration", type=float, help="simulated time of every run (s, 10)")
     p.add_argument("--jobs", type=int, default=2, help="runs at a time (1 thread each)")
     p.add_argument("--runs", type=Path, default=CHECKOUT / "validation-runs", help="run files")
@@ -116,7 +121,7 @@ def main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(message)s", stream=sys.stdout)
     resolution = args.resolution or (15.0 if args.quick else 30.0)
-    conv = [10.0, 15.0, 20.0] if args.quick else [15.0, 20.0, 30.0, 40.0]
+    conv = [10.0, 15.0] if args.quick else [15.0, 30.0]
     if args.convergence:
         conv = [float(v) for v in args.convergence.split(",")]
     todo = plan(resolution, conv, args.duration)

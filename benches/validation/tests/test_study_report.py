@@ -105,11 +105,11 @@ def datum_fit(t: np.ndarray, eta: np.ndarray) -> tuple[tuple[float, float, float
 
 
 def test_plan_covers_the_study():
-    names = [r.name for r in plan(30.0, [15.0, 20.0, 30.0, 40.0])]
+    names = [r.name for r in plan(30.0, [15.0, 30.0, 60.0])]
     for law in ("goring", "rayleigh"):
         for ratio in (0.1, 0.4, 0.7):
             assert f"hd_{law}_Hd{ratio:.3f}_dpd30" in names
-    assert "hd_goring_Hd0.300_dpd40" in names and "breaking_Hd0.794_dpd30" in names
+    assert "hd_goring_Hd0.300_dpd60" in names and "breaking_Hd0.794_dpd30" in names
     assert "breaking_Hd2.000_dpd30" in names and len(names) == len(set(names))
     assert [r.priority for r in plan(15.0, [10.0])][0] == 0  # breaking first
 
@@ -117,7 +117,10 @@ def test_plan_covers_the_study():
 def test_report_from_a_real_run_says_what_is_not_measured(study):
     text, ds, docs = study
     assert "# Validation of the sphwave wave tank" in text
-    assert "| all | rayleigh | no runs | not measured |" in text
+    assert (
+        "| crest decay 2 -> 8 m < 2 % (Rayleigh, H/d <= 0.5) | hd_rayleigh_, d/dp = 10 | "
+        "no measured runs (0 of 5) | not measured |"
+    ) in text
     assert "No breaking run finished" in text
     row = table_row(text, "| run | d/dp |", NAME)
     assert row["d/dp"] == "10" and row["commit"] == "test-commit"

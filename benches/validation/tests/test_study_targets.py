@@ -4,7 +4,7 @@ Each stand-in run is a record of eta(x, t) = A(x) sech^2(w (t - t_a - x / c)) at
 gauges (every 0.5 m from 1 to 9.5 m), sampled every 0.02 s like the study: a wave of chosen
 speed c = r sqrt(g (d + H)) whose height A(x) falls linearly from a2 H at x = 2 m to a8 H at
 x = 8 m. So the report's numbers are known exactly: c/sqrt(g(d+H)) = r, H(4)/H = (2 a2 + a8)/3,
-decay 2-8 m = 1 - a8/a2, and each target's status follows from them.
+decay 2-8 m = 1 - a8/a2, the targets' logic is tested in test_study_targets13.py.
 """
 
 from __future__ import annotations
@@ -16,10 +16,9 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from _sphwave import GRAVITY, PAPER_RATIOS, solitary
+from _sphwave import GRAVITY, solitary
 from measurements import Row, measure
 from plan import STUDY_GAUGES
-from text_targets import target_lines
 
 DEPTH = 0.3
 
@@ -60,20 +59,6 @@ def exact_row(law: str, ratio: float, r: float, a2: float, a8: float, res: float
         },
     )
     return measure(f"hd_{law}_Hd{ratio:.3f}_dpd{res:g}", ds)
-
-
-def study(law: str = "goring", changed: dict | None = None, ratios=PAPER_RATIOS) -> dict:
-    """Rows of an H/d study in which every wave has r = 0.98, a2 = 1.03, a8 = 1.00 (celerity
-    2 % slow, H(4)/H = 1.02, decay 1 - 1/1.03 = 2.9 %: every target met), but those in
-    ``changed`` (H/d -> (r, a2, a8))."""
-    changed = changed or {}
-    rows = [exact_row(law, v, *changed.get(v, (0.98, 1.03, 1.00))) for v in ratios]
-    return {row.name: row for row in rows}
-
-
-def line(lines: list[str], start: str, law: str = "goring") -> str:
-    """The target line that starts with ``start`` for ``law``."""
-    return next(s for s in lines if s.startswith(f"| {start}") and f"| {law} |" in s)
 
 
 def test_the_measurements_recover_the_exact_wave():
@@ -121,53 +106,3 @@ def test_the_new_measures_on_the_exact_wave():
     assert row.toe_x == 9.5 and row.toe_height / h == pytest.approx(0.91, rel=1e-6)
     assert row.runup_theory_toe / DEPTH == pytest.approx(0.800418, rel=1e-5)
     assert row.c_compressible_ratio == pytest.approx(0.997601, abs=1e-6)
-
-
-def test_every_target_met():
-    lines = target_lines(study(), 30.0, laws=("goring",))
-    celerity = line(lines, "celerity")  # every H/d is 2.0 % slow: any is the worst
-    assert "| goring | worst 2.0 % (H/d = " in celerity
-    assert celerity.endswith("; 7 of 7 H/d run) | **met** |")
-    assert line(lines, "crest at x = 4 m").endswith("| goring | worst 2.0 % | **met** |")
-    assert line(lines, "H/d = 0.1").endswith("| 2.0 % at d/dp = 30 | **met** at this d/dp |")
-    decay = line(lines, "crest decay")
-    assert "0.1: 2.9 %, 0.2: 2.9 %" in decay and decay.endswith("| **met** |")
-
-
-def test_one_slow_wave_misses_the_celerity_target():
-    lines = target_lines(study(changed={0.4: (0.96, 1.03, 1.00)}), 30.0, laws=("goring",))
-    assert line(lines, "celerity").endswith(
-        "| goring | worst 4.0 % (H/d = 0.4; 7 of 7 H/d run) | **missed** |"
-    )
-    assert line(lines, "crest at x = 4 m").endswith("| **met** |")  # the others unchanged
-
-
-def test_a_low_decaying_crest_misses_height_and_decay():
-    # H/d = 0.6: a2 = 0.90, a8 = 0.84: H(4)/H = (1.80 + 0.84)/3 = 0.88 (12 % low, outside 10 %),
-    # decay 1 - 0.84/0.90 = 6.7 % (above 5 %)
-    lines = target_lines(study(changed={0.6: (0.98, 0.90, 0.84)}), 30.0, laws=("goring",))
-    assert line(lines, "crest at x = 4 m").endswith(
-        "| goring | worst 12.0 %; outside: H/d = 0.6 | **missed** |"
-    )
-    decay = line(lines, "crest decay")
-    assert "0.6: 6.7 %" in decay and decay.endswith("| **missed** |")
-    assert line(lines, "celerity").endswith("| **met** |")
-
-
-def test_an_incomplete_study_is_not_measured_and_a_law_without_runs_says_so():
-    rows = study(ratios=(0.2, 0.3, 0.4))  # 3 of 7 H/d, all within the targets
-    lines = target_lines(rows, 30.0)
-    assert line(lines, "celerity").endswith("; 3 of 7 H/d run) | not measured |")
-    assert line(lines, "crest at x = 4 m").endswith("| not measured |")
-    assert line(lines, "crest decay").endswith("| not measured |")
-    assert "| all | rayleigh | no runs | not measured |" in lines
-    # a miss is a miss even with H/d missing
-    slow = study(changed={0.3: (0.95, 1.03, 1.00)}, ratios=(0.2, 0.3, 0.4))
-    assert line(target_lines(slow, 30.0), "celerity").endswith("| **missed** |")
-
-
-def test_a_growing_crest_misses_the_decay_target_too():
-    # the target is |decay| < 5 %: H/d = 0.2 growing from 0.95 H to 1.01 H, 1 - 1.01/0.95 = -6.3 %
-    lines = target_lines(study(changed={0.2: (0.98, 0.95, 1.01)}), 30.0, laws=("goring",))
-    decay = line(lines, "crest decay")
-    assert "0.2: -6.3 %" in decay and decay.endswith("| **missed** |")
