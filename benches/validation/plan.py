@@ -195,7 +195,7 @@ def plan(
         case = Case.paper(0.3, dp=0.3 / res, gauges=STUDY_GAUGES, **common)
         coarser = res < resolution
         runs.append(Run("hd", f"hd_goring_Hd0.300_dpd{res:g}", case, 1 if coarser else 7))
-    runs += propagation_runs(convergence)
+    runs += propagation_runs(resolution, convergence, duration)
     for alpha in (*DAMPING_ALPHAS, 0.01):  # what controls the paper scheme's crest decay
         case = Case.paper(0.3, dp=0.03, gauges=STUDY_GAUGES, alpha=alpha, **common, **PAPER)
         runs.append(Run("damping", f"damping_alpha{alpha:g}_dpd10", case, 5))
@@ -216,18 +216,23 @@ def plan(
     return sorted(runs, key=lambda r: r.priority)
 
 
-def propagation_runs(convergence: list[float]) -> list[Run]:
+def propagation_runs(
+    resolution: float, convergence: list[float], duration: float | None = None
+) -> list[Run]:
     """The propagation-only study: every H/d of :data:`PROPAGATION_RATIOS` at each d/dp of
-    :data:`PROPAGATION_RESOLUTIONS` (default scheme), H/d = 0.3 at the finer ``convergence``
-    d/dp, and every H/d with the paper's scheme at the first d/dp."""
+    :data:`PROPAGATION_RESOLUTIONS` and at the study's ``resolution`` (default scheme), H/d = 0.3
+    at the finer ``convergence`` d/dp, and every H/d with the paper's scheme at the first d/dp;
+    ``duration`` (s) cuts every run short (a smoke run), else each runs its 20 d of travel."""
     runs = []
-    fine = [r for r in convergence if r > max(PROPAGATION_RESOLUTIONS)]
-    for k, res in enumerate((*PROPAGATION_RESOLUTIONS, *fine)):
-        for ratio in PROPAGATION_RATIOS if res in PROPAGATION_RESOLUTIONS else (0.3,):
-            name = f"prop_Hd{ratio:.3f}_dpd{res:g}"
-            runs.append(Run("propagation", name, propagation_case(ratio, res), 1 + 2 * k))
+    extra = {} if duration is None else {"duration": duration}
+    full = sorted({*PROPAGATION_RESOLUTIONS, resolution})
+    fine = [r for r in convergence if r > max(full)]
+    for k, res in enumerate((*full, *fine)):
+        for ratio in PROPAGATION_RATIOS if res in full else (0.3,):
+            case = propagation_case(ratio, res, **extra)
+            runs.append(Run("propagation", f"prop_Hd{ratio:.3f}_dpd{res:g}", case, 1 + 2 * k))
     res = PROPAGATION_RESOLUTIONS[0]
     for ratio in PROPAGATION_RATIOS:
-        name = f"propp_Hd{ratio:.3f}_dpd{res:g}"
-        runs.append(Run("propagation", name, propagation_case(ratio, res, **PAPER), 4))
+        case = propagation_case(ratio, res, **PAPER, **extra)
+        runs.append(Run("propagation", f"propp_Hd{ratio:.3f}_dpd{res:g}", case, 4))
     return runs

@@ -20,8 +20,8 @@ Grimshaw's c3 of the mean measured amplitude times the weakly compressible colum
 c_lin(c0) / sqrt(g d) (:func:`~sphwave.physics.solitary.long_wave_speed_compressible`), the
 energy kept at the end, and the wall time.
 
-Measured 2026-12-16 (commit 6f3c9b5, the then default, now ``scheme="paper"``: cubic spline, h = 1.3 dp, DBC,
-alpha 0.01, Shepard every 30, coef_sound 10; 2 shared cores, nice 10)::
+Measured 2026-12-16 (commit 6f3c9b5, the then default, now ``scheme="paper"``: cubic spline,
+h = 1.3 dp, DBC, alpha 0.01, Shepard every 30, coef_sound 10; 2 shared cores, nice 10)::
 
     H/d  d/dp  H(x1)/H  H lost over 20 d  c/c3(A)  c/c3(H)  E(end)/E(0)  particles  wall
     0.1    10   1.0648           60.00 %   0.8330   0.8203       1.3700       9356    169 s
