@@ -176,7 +176,7 @@ def test_the_entry_point_runs_as_a_script(tmp_path):
     subprocess.run(cmd, cwd=tmp_path, check=True, capture_output=True, timeout=300)
     text = (docs / "validation.md").read_text()
     assert f"Written by `python benches/validation/validate.py --report-only --runs {runs}" in text
-    n = len(plan(30.0, [15.0, 20.0, 30.0, 40.0]))  # the full study's runs, none finished
+    n = len(plan(30.0, [15.0, 30.0]))  # the full study's runs (its default), none finished
     assert f"- Runs of the study not finished ({n}): " in text
 
 
