@@ -121,11 +121,14 @@ def paper_lines(
         "scheme (cubic spline at h = 1.3 dp, DBC, artificial viscosity alpha = 0.01, Shepard "
         "filter every 30 steps): runs `hdp_<law>_...`, `breaking_paper_...`, `propp_...`.",
         "",
-        f"### Targets with the paper's scheme, d/dp = {res:g}",
-        "",
-        *target_lines(rows, props, dss, res, paper=True),
-        "",
     ]
+    for res_k in sorted({*PAPER_RESOLUTIONS, res}):  # the study's d/dp too: its breaking runs
+        out += [
+            f"### Targets with the paper's scheme, d/dp = {res_k:g}",
+            "",
+            *target_lines(rows, props, dss, res_k, paper=True),
+            "",
+        ]
     found = False
     for res_k in PAPER_RESOLUTIONS:
         for law in ("goring", "rayleigh"):
