@@ -121,7 +121,8 @@ def propagation_case(ratio: float, resolution: float, **options: Any) -> Any:
         **{"threads": 1, **options},
     )
     n = int(PROPAGATION_PATH / 2) + 1
-    return base.replace(gauges=[base.x0 + lead + 2.0 * depth * i for i in range(n)])
+    kept = {"duration": options["duration"]} if "duration" in options else {}  # else recomputed
+    return base.replace(gauges=[base.x0 + lead + 2.0 * depth * i for i in range(n)], **kept)
 
 
 def plan(

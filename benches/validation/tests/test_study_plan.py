@@ -89,3 +89,9 @@ def test_the_paper_scheme_probes_and_breaking_come_first():
     assert runs[0].name == "breaking_Hd0.794_dpd15"
     for name in ("damping_alpha0.01_dpd10", "damping_alpha0.005_dpd10", "sound_c20_dpd10"):
         assert next(r for r in runs if r.name == name).case.scheme == "paper"
+
+
+def test_duration_cuts_the_propagation_runs_short():
+    short = {r.name: r for r in plan(30.0, [15.0, 30.0], duration=1.0)}
+    assert short["prop_Hd0.300_dpd15"].case.duration == 1.0
+    assert by_name()["prop_Hd0.300_dpd15"].case.duration > 3.0  # its 20 d of travel
