@@ -1,11 +1,12 @@
-"""Accuracy targets that CI's validation (test_validation.py: H/d = 0.2 and 0.5, gauges to 2.5 m)
-does not reach, as strict xfail tests: each fails today, with the target and today's value in
-its reason, and passes (so, being strict, fails the run and gets noticed) when the accuracy
-work of issue 13 lands; then drop its mark.
+"""Accuracy targets of issue 13 beyond CI's validation (test_validation.py: H/d = 0.2 and 0.5,
+gauges to 2.5 m), on the default scheme (low_damping). The ones the paper's scheme missed were
+strict xfails until the default changed; those it now meets are plain tests (the paper's
+scheme's values in their docstrings), and the one it still misses stays a strict xfail with its
+target and value in the reason: it fails the run when it starts passing, to be noticed.
 
 The paper's tank (9.7 m flat, 45 degree beach), the Rayleigh paddle of Guizien & Barthelemy
 (issue 13's law), gauges at x = 2, 4, 6, 8 m, at d/dp = 10 (dp = 0.03 m): the resolution CI
-can afford for a wave that travels 6 m (the targets are set for d/dp = 30; today's scheme
+can afford for a wave that travels 6 m (the targets are set for d/dp = 30; the paper's scheme
 gives about the same decay at d/dp = 10 to 40, docs/validation.md). One run per H/d, shared
 by the module; each runs until the crest has passed x = 8 m and the sech^2 fit's window."""
 
@@ -49,45 +50,32 @@ def xfail(reason):
     return pytest.mark.xfail(strict=True, reason=reason)
 
 
-@pytest.mark.parametrize(
-    "ratio",
-    [
-        pytest.param(
-            0.1, marks=xfail("target (issue 13): |H(8)/H(2) - 1| < 2 %; today 34.8 % lost")
-        ),
-        pytest.param(
-            0.3, marks=xfail("target (issue 13): |H(8)/H(2) - 1| < 2 %; today 9.0 % lost")
-        ),
-    ],
-)
+@pytest.mark.parametrize("ratio", [0.1, 0.3])
 def test_crest_keeps_its_height_from_2_to_8_m_within_2_percent(crests, ratio):
+    """Target of issue 13: |H(8)/H(2) - 1| < 2 % (the paper's scheme: 34.8 % and 9.0 % lost)."""
     _, _, heights, _ = crests(ratio)
     assert abs(heights[-1] / heights[0] - 1) < 0.02, heights / heights[0]
 
 
-@pytest.mark.parametrize(
-    "ratio",
-    [
-        pytest.param(0.1, marks=xfail("target (issue 4): decay 2 -> 8 m < 5 %; today 34.8 %")),
-        pytest.param(0.3, marks=xfail("target (issue 4): decay 2 -> 8 m < 5 %; today 9.0 %")),
-    ],
-)
+@pytest.mark.parametrize("ratio", [0.1, 0.3])
 def test_crest_decay_from_2_to_8_m_below_5_percent(crests, ratio):
+    """Target of issue 4: decay 2 -> 8 m < 5 % (the paper's scheme: 34.8 % and 9.0 %)."""
     _, _, heights, _ = crests(ratio)
     assert 1 - heights[-1] / heights[0] < 0.05, heights / heights[0]
 
 
-@xfail(
-    "target (issue 13): celerity within 1 % of the exact (third-order) speed at the measured "
-    "amplitude, H/d = 0.1; today 5.0 % slow (c = 1.702 m/s against 1.792)"
-)
 def test_celerity_at_h_over_d_0_1_within_1_percent_of_the_exact_speed(crests):
+    """Target of issue 13: celerity within 1 % of the exact (third-order) speed at the measured
+    amplitude, H/d = 0.1 (the paper's scheme: 5.0 % slow, c = 1.702 m/s against 1.792)."""
     case, xs, heights, times = crests(0.1)
     c = analysis.celerity_fit(xs, times)
     assert c == pytest.approx(celerity_grimshaw(heights.mean(), case.depth), rel=0.01)
 
 
-@xfail("target (issue 13): crest at x = 4 m within 3 % of H, H/d = 0.1; today +4.8 %")
+@xfail(
+    "target (issue 13): crest at x = 4 m within 3 % of H, H/d = 0.1; missed by both schemes at "
+    "this d/dp (the paper's: +4.8 %)"
+)
 def test_crest_at_4_m_within_3_percent_at_h_over_d_0_1(crests):
     case, xs, heights, _ = crests(0.1)
     assert list(xs) == [2.0, 4.0, 6.0, 8.0]
