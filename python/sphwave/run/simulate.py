@@ -109,9 +109,11 @@ def simulate(
         A :class:`~sphwave.Case`, a :class:`~sphwave.DamBreak`, a
         :class:`~sphwave.SolitaryWave`, a path to a TOML case file, or
         None for the default case (positional or ``case=...``): the paper's tank at H/d = 0.3
-        (``Case()``), d/dp = 15:
-        7,380 fluid and 1,785 boundary particles, 35,459 steps for 10 s, about 265 s of CPU
-        time, i.e. about 2 1/4 minutes on 2 idle cores (measured 2026-12-13).
+        (``Case()``), d/dp = 15, the default scheme (low_damping):
+        7,380 fluid and 2,389 boundary particles, 23,516 steps for 10 s, 611 s of CPU time
+        measured on a loaded machine (2026-12-17), so about 5 minutes on 2 idle cores; the
+        paper's scheme (``scheme="paper"``): 1,785 boundary particles, 35,459 steps, 265 s of
+        CPU time on an idle machine (2026-12-13).
     output:
         Path of a NetCDF-4 file written as the run goes (one record per output interval), so
         that an interrupted or failed run leaves a valid file; None writes no file.
