@@ -52,7 +52,8 @@ def xfail(reason):
 
 @pytest.mark.parametrize("ratio", [0.1, 0.3])
 def test_crest_keeps_its_height_from_2_to_8_m_within_2_percent(crests, ratio):
-    """Target of issue 13: |H(8)/H(2) - 1| < 2 % (the paper's scheme: 34.8 % and 9.0 % lost)."""
+    """Target of issue 13: |H(8)/H(2) - 1| < 2 % (measured +1.8 % and +1.7 %; the paper's scheme:
+    34.8 % and 9.0 % lost)."""
     _, _, heights, _ = crests(ratio)
     assert abs(heights[-1] / heights[0] - 1) < 0.02, heights / heights[0]
 
@@ -66,7 +67,8 @@ def test_crest_decay_from_2_to_8_m_below_5_percent(crests, ratio):
 
 def test_celerity_at_h_over_d_0_1_within_1_percent_of_the_exact_speed(crests):
     """Target of issue 13: celerity within 1 % of the exact (third-order) speed at the measured
-    amplitude, H/d = 0.1 (the paper's scheme: 5.0 % slow, c = 1.702 m/s against 1.792)."""
+    amplitude, H/d = 0.1 (measured +0.67 %; the paper's scheme: 5.0 % slow, c = 1.702 m/s
+    against 1.792)."""
     case, xs, heights, times = crests(0.1)
     c = analysis.celerity_fit(xs, times)
     assert c == pytest.approx(celerity_grimshaw(heights.mean(), case.depth), rel=0.01)
@@ -74,7 +76,8 @@ def test_celerity_at_h_over_d_0_1_within_1_percent_of_the_exact_speed(crests):
 
 @xfail(
     "target (issue 13): crest at x = 4 m within 3 % of H, H/d = 0.1; missed by both schemes at "
-    "this d/dp (the paper's: +4.8 %)"
+    "this d/dp, where H = 1 dp: low_damping +9.2 % (H(2, 4, 6, 8 m)/H = 1.033, 1.092, 1.039, "
+    "1.052), the paper's +4.8 %"
 )
 def test_crest_at_4_m_within_3_percent_at_h_over_d_0_1(crests):
     case, xs, heights, _ = crests(0.1)
