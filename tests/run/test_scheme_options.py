@@ -43,6 +43,8 @@ def still_tank(threads: int = 1, stir: bool = False, **options) -> _core.Engine:
 
 
 def test_the_options_reach_the_core_and_unused_ones_change_nothing():
+    """On the paper's scheme (artificial viscosity): nu and the shifting's threshold are unused
+    there and change nothing; the laminar viscosity and the shifting change the run."""
     runs = {}
     for name, extra in {
         "plain": {},
@@ -50,7 +52,7 @@ def test_the_options_reach_the_core_and_unused_ones_change_nothing():
         "laminar": {"viscosity": "laminar"},
         "shifting": {"shifting": 2.0},
     }.items():
-        e = still_tank(stir=True, **extra)
+        e = still_tank(stir=True, scheme="paper", **extra)
         e.step(20)
         runs[name] = (e.positions(), e.velocities())
     assert np.array_equal(runs["plain"][0], runs["unused"][0])
@@ -88,10 +90,12 @@ def test_shifting_keeps_still_water_inside_its_surface():
     The DBC start is not still at d/dp = 10 (measured at 1 s, default scheme: fluid speeds up
     to 0.11 m/s = 0.065 sqrt(g d), the highest particle 0.23 dp above the start's; laminar +
     delta: 0.12 m/s, 0.20 dp; with shifting: 0.21 m/s, 0.23 dp), so the absolute stillness
-    of issue 13 (0.01 sqrt(g d)) is not asserted: the comparison is with shifting off."""
+    of issue 13 (0.01 sqrt(g d)) is not asserted: the comparison is with shifting off. The
+    cubic spline at h = 1.3 dp (the paper's kernel; with the default scheme's Wendland at
+    h = 2 dp the box reaches 0.31 m/s without shifting and 0.26 m/s with it at 1 s)."""
     rise, speed = {}, {}
     for a in (0.0, 2.0):
-        e = still_box(viscosity="laminar", delta=0.1, shepard_every=0, shifting=a)
+        e = still_box(scheme="paper", viscosity="laminar", delta=0.1, shepard_every=0, shifting=a)
         fluid = e.kinds() == 0
         z0, mass0 = e.positions()[fluid, 1].max(), e.masses().copy()
         e.advance(1.0)
