@@ -319,7 +319,7 @@ class Case(SolverOptions, CaseFile):
     @property
     def stroke(self) -> float:
         """Paddle stroke (m): sqrt(16 H d / 3) for Goring, sqrt(16 H (d + H) / 3) for Rayleigh
-        (:func:`sphwave.physics.paddle.stroke`); with a wave train, the bound 2 sum |a_i| of its
+        (:func:`sphwave.physics.paddle.stroke`); with a wave train, the bound 2 sum abs(a_i) of its
         stroke amplitudes."""
         if self.wave is None:
             return paddle.stroke(self.paddle, self.height, self.depth)
@@ -328,7 +328,7 @@ class Case(SolverOptions, CaseFile):
     @property
     def paddle_backstroke(self) -> float:
         """How far the paddle can move behind its rest position (m): 0 for the solitary wave,
-        sum |a_i| for a wave train (the back wall stands that much further back)."""
+        sum abs(a_i) for a wave train (the back wall stands that much further back)."""
         if self.wave is None:
             return 0.0
         amplitudes = self.wave.paddle_components(self.depth)[0]
