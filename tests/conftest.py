@@ -37,3 +37,15 @@ def fake_core(monkeypatch) -> SimpleNamespace:
     mod = fakecore.module()
     monkeypatch.setattr(sphwave.run.simulate, "_core_module", lambda: mod)
     return mod
+
+
+@pytest.fixture
+def sigint_raises():
+    """SIGINT raises KeyboardInterrupt during the test, whatever the runner set: a shell that
+    starts pytest in the background (``cmd &`` without job control) leaves SIGINT ignored, and
+    Python then installs no handler of its own. Restored afterwards."""
+    import signal
+
+    before = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, before)

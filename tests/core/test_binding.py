@@ -240,7 +240,7 @@ def test_simulation_error_is_a_runtime_error():
     assert issubclass(_core.SimulationError, RuntimeError)
 
 
-def test_ctrl_c_interrupts_advance_promptly():
+def test_ctrl_c_interrupts_advance_promptly(sigint_raises):
     """SIGINT during a long ``advance`` raises KeyboardInterrupt within a fraction of a second."""
     import os
     import signal

@@ -123,7 +123,7 @@ def test_interrupted_run_leaves_a_readable_series(fake_core, tmp_path):
     assert sphwave.read_snapshots(out).time.values.tolist() == pytest.approx([0.0, 0.1, 0.2])
 
 
-def test_real_run_interrupted_by_sigint_leaves_a_readable_series(core, tmp_path):
+def test_real_run_interrupted_by_sigint_leaves_a_readable_series(core, tmp_path, sigint_raises):
     """A real SIGINT mid-run: the index lists exactly the files written, every one reads,
     at the snapshot times 0, 0.1, ... up to the last sample, which the NetCDF file holds
     too."""

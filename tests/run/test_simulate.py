@@ -107,7 +107,7 @@ def test_toml_case_with_overrides(core, tmp_path):
     assert math.isclose(ds.attrs["duration"], 0.08)
 
 
-def test_ctrl_c_closes_the_file_and_propagates(core, tmp_path):
+def test_ctrl_c_closes_the_file_and_propagates(core, tmp_path, sigint_raises):
     """A real SIGINT mid-run: KeyboardInterrupt reaches the caller, the file is valid and
     holds the samples taken up to then."""
     import os
