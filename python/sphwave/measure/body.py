@@ -9,6 +9,8 @@ from scipy.sparse import coo_matrix  # type: ignore[import-untyped]
 from scipy.sparse.csgraph import connected_components  # type: ignore[import-untyped]
 from scipy.spatial import cKDTree  # type: ignore[import-untyped]
 
+from ..options import SCHEMES
+
 LINK_DISTANCE = 1.5
 """Two fluid particles closer than LINK_DISTANCE * dp belong to the same body of water."""
 
@@ -16,9 +18,9 @@ TONGUE_DISTANCE = 2.0
 """Width of the band of water lying on the bed, in dp at the smoothing length of the paper's
 scheme (:data:`TONGUE_COEF_H`); it scales with h (:func:`tongue_band`)."""
 
-TONGUE_COEF_H = 1.3
-"""The coef_h (h/dp) at which the band is TONGUE_DISTANCE dp: that of the paper's scheme, at
-which the band was calibrated (the default scheme's h = 2 dp gives (2 / 1.3) 2 dp)."""
+TONGUE_COEF_H = float(SCHEMES["paper"]["coef_h"])
+"""The coef_h (h/dp) at which the band is TONGUE_DISTANCE dp: that of the paper's scheme (1.3),
+at which the band was calibrated (the default scheme's h = 2 dp gives (2 / 1.3) 2 dp)."""
 
 
 def tongue_band(dp: float, coef_h: float = TONGUE_COEF_H) -> float:
