@@ -96,12 +96,8 @@ class Row:
     def decay(self) -> float:
         """1 - H(8)/H(2) of the least-squares line through the crest heights at the gauges
         from 2 to 8 m (one gauge's fit scatters by a few % on a particle-resolved crest)."""
-        pts = [(x, v) for x, v in self.heights.items() if 2.0 - 1e-9 <= x <= 8.0 + 1e-9]
-        pts = [(x, v) for x, v in pts if math.isfinite(v)]
-        if len(pts) < 2:
-            return math.nan
-        slope, icept = np.polyfit([p[0] for p in pts], [p[1] for p in pts], 1)
-        return float(1.0 - (icept + 8.0 * slope) / (icept + 2.0 * slope))
+        line = crest_line(self.heights)
+        return math.nan if line is None else float(1.0 - line(8.0) / line(2.0))
 
     @property
     def c_local_ratio(self) -> float:
@@ -156,9 +152,10 @@ def measure(name: str, ds: Any) -> Row:
     nan = math.nan
     datums = {float(x): f.datum if f else nan for x, f in zip(xs, fits, strict=True)}
     shelves = {float(x): f.shelf if f else nan for x, f in zip(xs, fits, strict=True)}
-    toe_x, toe_h = toe_crest(xs, fits, float(a["flat_length"]))
     tan_beta = tan_deg(float(a["slope"]))
     on = {float(x): float(v) for x, v in zip(xs, heights, strict=True)}
+    toe_x, line = float(a["flat_length"]), crest_line(on)
+    toe_h = math.nan if line is None else float(line(toe_x))  # the incident wave's, at the toe
     peaks = {float(x): float(v) for x, v in zip(xs, maxima, strict=True)}
     span = (xs >= 2.0 - 1e-9) & (xs <= 8.0 + 1e-9)
     c = crest.celerity_fit(xs[span], times[span])
@@ -199,11 +196,17 @@ def measure(name: str, ds: Any) -> Row:
     )
 
 
-def toe_crest(xs: np.ndarray, fits: list[Any], toe: float) -> tuple[float, float]:
-    """(x (m), fitted A (m)) at the last gauge on the flat (x < ``toe``, the beach's toe)
-    whose crest fit succeeded: the wave height nearest the beach; NaN, NaN if none."""
-    on = [(float(x), f.amplitude) for x, f in zip(xs, fits, strict=True) if x < toe and f]
-    return on[-1] if on else (math.nan, math.nan)
+def crest_line(heights: dict[float, float]) -> Any:
+    """The least-squares line through the crest heights (m) at the gauges from 2 to 8 m, as a
+    function of x (m); None with fewer than two finite heights. The incident wave's height
+    along the flat: the gauges nearer the beach see the incident and the reflected wave at once
+    (at x = 9.5 m, 0.2 m before the 45 degree beach, the crest fit reads 1.65 H at H/d = 0.1)."""
+    pts = [(x, v) for x, v in heights.items() if 2.0 - 1e-9 <= x <= 8.0 + 1e-9]
+    pts = [(x, v) for x, v in pts if math.isfinite(v)]
+    if len(pts) < 2:
+        return None
+    slope, icept = np.polyfit([p[0] for p in pts], [p[1] for p in pts], 1)
+    return lambda x: icept + slope * x
 
 
 def break_from_record(ds: Any) -> dict[str, float | int]:

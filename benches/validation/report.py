@@ -198,8 +198,10 @@ def compose(
         "profile H sech^2(k1 (x - c t)) within 1/(k1 c) of the crest, over H; maximum run-up "
         "against Synolakis' 2.831 sqrt(cot beta) (H/d)^(5/4); fluid mass kept (fixed-mass "
         "particles less lost ones); largest drift of the volume sum m/rho; lost particles; "
-        f"the first break detected (`{DETECTOR}`). H_toe is the fitted A at the last gauge "
-        "before the beach's toe, and Synolakis' law is evaluated at it as well as at H.",
+        f"the first break detected (`{DETECTOR}`). H_toe is the incident wave's height at the "
+        "beach's toe, the 2-8 m least-squares crest line evaluated there (the gauges nearer the "
+        "beach see the incident and the reflected wave at once), and Synolakis' law is "
+        "evaluated at it as well as at H.",
         "",
         'Celerity and levels (docs/formulation.md, "Measurements"): each gauge\'s datum is '
         "its mean level before the wave arrives (t < t0 - 3/w) and the crest is fitted as "

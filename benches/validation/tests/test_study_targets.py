@@ -17,7 +17,7 @@ import pytest
 import xarray as xr
 
 from _sphwave import GRAVITY, solitary
-from measurements import Row, measure
+from measurements import Row, crest_line, measure
 from plan import STUDY_GAUGES
 
 DEPTH = 0.3
@@ -90,9 +90,9 @@ def test_the_new_measures_on_the_exact_wave():
     over the 13 gauges from 2 to 8 m); c over Grimshaw's c3 at e = A_m/d = 0.4: c3^2/(g d) = 1
     + 0.4 - 0.008 - 3 * 0.064/70 = 1.3892571, c/c3 = 0.97 sqrt(1.4 / 1.3892571) = 0.973743;
     per 2 m segment, e = 1.04 * 0.4, 1.00 * 0.4, 0.96 * 0.4 (the segments' mean A); H at the
-    toe: the last gauge on the flat, x = 9.5 m, A = 1.06 - 0.12 * 7.5 / 6 = 0.91 H; run-up by
-    Synolakis at it, 2.831 (0.91 * 0.4)^1.25 = 2.831 * 0.364 * 0.364^0.25 = 2.831 * 0.364 *
-    0.776739 = 0.800418 d; the WCSPH column 0.997601."""
+    toe: the 2-8 m crest line at the toe, x = 9.7 m, A = 1.06 - 0.12 * 7.7 / 6 = 0.906 H; run-up
+    by Synolakis at it, 2.831 (0.906 * 0.4)^1.25 = 2.831 * 0.3624 * 0.3624^0.25 = 2.831 *
+    0.3624 * 0.775888 = 0.796022 d; the WCSPH column 0.997601."""
     row = exact_row("goring", 0.4, 0.97, 1.06, 0.94)
     h = row.attrs["wave_height"]
     assert max(abs(v) for v in row.datums.values()) < 1e-12
@@ -103,6 +103,17 @@ def test_the_new_measures_on_the_exact_wave():
         e = a * 0.4
         c3 = math.sqrt(GRAVITY * DEPTH * (1 + e - e**2 / 20 - 3 * e**3 / 70))
         assert seg == pytest.approx(0.97 * math.sqrt(GRAVITY * 0.42) / c3, rel=1e-6)
-    assert row.toe_x == 9.5 and row.toe_height / h == pytest.approx(0.91, rel=1e-6)
-    assert row.runup_theory_toe / DEPTH == pytest.approx(0.800418, rel=1e-5)
+    assert row.toe_x == 9.7 and row.toe_height / h == pytest.approx(0.906, rel=1e-6)
+    assert row.runup_theory_toe / DEPTH == pytest.approx(0.796022, rel=1e-5)
     assert row.c_compressible_ratio == pytest.approx(0.997601, abs=1e-6)
+
+
+def test_the_toe_height_is_the_incident_crest_line_not_the_gauge_by_the_beach():
+    """H_toe comes from the 2-8 m crest line (measurements.crest_line): a gauge by the beach
+    that reads incident and reflected wave at once (1.65 H at 9.5 m, as H/d = 0.1 at d/dp 15
+    did) does not move it; nor does a failed fit (NaN)."""
+    heights = {2.0 + 0.5 * i: 1.06 - 0.01 * i for i in range(13)}  # 1.06 at 2 m, 0.94 at 8 m
+    heights |= {8.5: 1.2, 9.0: 1.4, 9.5: 1.65, 5.25: math.nan}
+    line = crest_line(heights)
+    assert line(9.7) == pytest.approx(1.06 - 0.02 * 7.7, rel=1e-12)
+    assert crest_line({2.0: 1.0, 9.5: 1.65}) is None  # one gauge in 2-8 m: no line
