@@ -1,7 +1,7 @@
 """Solver parameters shared by every case (the tank and the dam break), and their checks.
 
 Every default and range of a solver setting is the core's: :data:`PARAMETERS` is
-``sphwave._core.PARAMETERS`` (the table of ``rust/sphwave-core/src/params.rs``), and
+``sphwave._core.PARAMETERS`` (the table of ``rust/sphwave-core/src/params/``), and
 :func:`check_parameter` checks a value against its entry. The rest are the generic checks and
 helpers of case dataclasses: unknown keys, replacement, attributes and the case hash.
 """
