@@ -1,0 +1,95 @@
+"""The boundary probe (issue 13, section 4): the default scheme's DBC boundaries against
+modified dynamic boundaries with free slip (``boundary="mdbc_slip"``) on the study's own runs at
+d/dp = 15: the propagation-only wave at H/d 0.3 and 0.5 and the Rayleigh tank at H/d 0.3 and
+0.5, each run once with each boundary, the rest of the case unchanged.
+
+    python benches/validation/boundary_probe.py --dbc RUNS_DBC --mdbc RUNS_MDBC [--jobs 2]
+
+Runs missing from either directory are run first (one thread each; the DBC ones are the
+study's own files, named as in ``plan.py``, so ``--dbc`` can be the study's ``--runs``); then
+a markdown table of the study's measures (``measurements.py``) for each pair is printed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import concurrent.futures as cf
+import dataclasses
+import math
+import warnings
+from pathlib import Path
+
+from _sphwave import open_dataset
+from measurements import measure, measure_propagation
+from plan import plan
+from validate import execute, is_done, sphwave_commit
+
+NAMES = (
+    "prop_Hd0.300_dpd15",
+    "prop_Hd0.500_dpd15",
+    "hd_rayleigh_Hd0.300_dpd15",
+    "hd_rayleigh_Hd0.500_dpd15",
+)
+"""The study's runs probed (``plan.plan(15, ...)`` names)."""
+
+PROBE = {"boundary": "mdbc_slip"}
+"""The one setting changed in the probe's runs."""
+
+
+def runs(dbc: Path, mdbc: Path) -> list[tuple[object, Path]]:
+    """(run, directory) for each probed run and boundary: the study's run into ``dbc``, its
+    copy with :data:`PROBE` into ``mdbc``."""
+    by = {r.name: r for r in plan(15.0, [10.0, 15.0])}
+    out = []
+    for name in NAMES:
+        r = by[name]
+        out.append((r, dbc))
+        out.append((dataclasses.replace(r, case=r.case.replace(**PROBE)), mdbc))
+    return out
+
+
+def row(path: Path) -> str:
+    """One markdown row of the run at ``path`` (a finished study run)."""
+    ds = open_dataset(path)
+    a = ds.attrs
+    lost, wall = int(a.get("n_lost", 0)), float(a["wall_time"])
+    if path.stem.startswith("prop"):
+        p = measure_propagation(path.stem, ds)
+        return (
+            f"| {path.stem} | {a['boundary']} | H(x1)/H {p.h_first:.4f}; lost over 20 d "
+            f"{100 * p.h_lost:.2f} %; c/(c_theory c_wc) {p.c_ratio:.4f}; E(end)/E(0) "
+            f"{p.energy_kept:.4f} | {lost} | {wall:.0f} |"
+        )
+    r = measure(path.stem, ds)
+    h, d = float(a["wave_height"]), float(a["depth"])
+    syn = r.runup / r.runup_theory_toe - 1.0 if r.runup_theory_toe > 0 else math.nan
+    return (
+        f"| {path.stem} | {a['boundary']} | H(4)/H {r.h4:.4f}; decay 2-8 m "
+        f"{100 * r.decay:.2f} %; c/c3(A_m) {r.c_grimshaw_ratio:.4f}; R/d {r.runup / d:.3f} "
+        f"({100 * syn:+.1f} % on Synolakis at H_toe); shelf {r.shelf_mean() / h:.4f} H "
+        f"| {lost} | {wall:.0f} |"
+    )
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--dbc", type=Path, required=True, help="the study's runs (DBC)")
+    p.add_argument("--mdbc", type=Path, required=True, help="the probe's runs (mDBC, slip)")
+    p.add_argument("--jobs", type=int, default=2, help="runs at a time (1 thread each)")
+    args = p.parse_args()
+    todo = [(r, d) for r, d in runs(args.dbc, args.mdbc) if not is_done(r, d)]
+    commit = sphwave_commit()
+    with cf.ProcessPoolExecutor(max_workers=args.jobs) as pool:
+        for fut in [pool.submit(execute, r, d, commit) for r, d in todo]:
+            print(fut.result(), flush=True)
+    print("| run | boundary | measures | lost particles | wall (s) |")
+    print("|---|---|---|---|---|")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        for name in NAMES:
+            for d in (args.dbc, args.mdbc):
+                print(row(d / f"{name}.nc"))
+
+
+if __name__ == "__main__":
+    main()
