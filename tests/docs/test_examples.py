@@ -1,6 +1,7 @@
 """The gallery's scripts (``examples/``) run, at the tiny size of their fast mode
 (``SPHWAVE_EXAMPLES_FAST=1``: coarse, short runs of a few seconds each), and make what they
-say they make: their figure and the numbers they print."""
+say they make: their figure and the numbers they print; for the wave-type examples, one
+physical number of the fast run is checked too (from the script's own variables)."""
 
 from __future__ import annotations
 
@@ -19,6 +20,44 @@ MAKES = {
     "probes.py": ("probes.png", "rho g (d - z) ="),
     "sweep.py": ("sweep_runup.png", "H/d = 0.3: measured/target H"),
     "runup_beach.py": ("runup_beach.png", "highest run-up"),
+    "regular_waves_flume.py": ("regular_waves_flume.png", "reflection coefficient Kr ="),
+    "irregular_waves.py": ("irregular_waves.png", "Hm0 = "),
+    "solitary_propagation.py": ("solitary_propagation.png", "E(end)/E(0) ="),
+    "breaking.py": ("breaking.png", "broke: yes, at x ="),
+}
+
+
+def regular_period(g):
+    """The waves' period at the first of the three gauges within 3 % of the paddle's (-0.5 %
+    measured in the fast run, 2026-12-17)."""
+    return g["waves"].mean_period / g["T"] == pytest.approx(1.0, abs=0.03)
+
+
+def irregular_hm0(g):
+    """Hm0 of the gauge's record within 30 % of the target's over the paddle's band (1.15
+    measured in the fast run: 2.8 s of a sea, about three waves)."""
+    return g["measured"].hm0 / g["target"].hm0 == pytest.approx(1.0, abs=0.3)
+
+
+def solitary_celerity(g):
+    """The celerity over the gauges within 6 % of Grimshaw's (1.034 measured in the fast run;
+    a linear long wave, sqrt(g d), is 0.88 of it)."""
+    return g["p"].celerity_mean / g["case"].celerity == pytest.approx(1.0, abs=0.06)
+
+
+def breaking_detected(g):
+    """The break detected on the beach, shoreward of the toe (x = 2 m) and short of the still
+    shoreline (x = 5 m): x = 4.68 m at t = 2.60 s in the fast run."""
+    attrs = g["ds"].attrs
+    return bool(attrs["broke"]) and 3.0 < attrs["break_x"] < 5.0
+
+
+# each wave-type example: a physical number of its fast run that can fail
+PHYSICS = {
+    "regular_waves_flume.py": regular_period,
+    "irregular_waves.py": irregular_hm0,
+    "solitary_propagation.py": solitary_celerity,
+    "breaking.py": breaking_detected,
 }
 
 
@@ -32,7 +71,9 @@ def test_example_runs_in_fast_mode(name, core, tmp_path, monkeypatch, capsys):
     monkeypatch.setenv("SPHWAVE_EXAMPLES_FAST", "1")
     monkeypatch.chdir(tmp_path)
     monkeypatch.setattr(sys, "argv", [str(EXAMPLES / name)])
-    runpy.run_path(str(EXAMPLES / name), run_name="__main__")
+    script = runpy.run_path(str(EXAMPLES / name), run_name="__main__")
     out = capsys.readouterr().out
     assert line in out, out
     assert (tmp_path / figure).stat().st_size > 5_000
+    if name in PHYSICS:
+        assert PHYSICS[name](script), f"{PHYSICS[name].__doc__}\n{out}"
