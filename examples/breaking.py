@@ -17,8 +17,8 @@ study detected it at x = 4.44 m, t = 2.48 s (``docs/validation.md``).
 
     python examples/breaking.py
 
-``SPHWAVE_EXAMPLES_FAST=1``: the same tank at d/dp = 10 for 2.8 s, 20 s of CPU time (2,672
-particles; the test suite's mode): the break at x = 4.68 m, t = 2.60 s.
+``SPHWAVE_EXAMPLES_FAST=1``: the same tank at d/dp = 10 for 2.7 s (snapshots every 0.2 s), 18 s
+of CPU time (2,672 particles; the test suite's mode): the break at x = 4.68 m, t = 2.60 s.
 """
 
 import math
@@ -36,9 +36,9 @@ with warnings.catch_warnings(record=True) as caught:
     case = sphwave.Case.paper_breaking(
         0.794,
         dp=0.03 if FAST else 0.015,
-        duration=2.8 if FAST else 3.5,
+        duration=2.7 if FAST else 3.5,
         output_interval=0.02,  # breaking is looked for at every sample
-        snapshot_interval=0.1,
+        snapshot_interval=0.2 if FAST else 0.1,
     )
 for w in caught:
     print(f"the case warns: {w.message}")

@@ -1,19 +1,20 @@
 """An irregular sea from a JONSWAP spectrum.
 
-The piston makes a JONSWAP sea (``sphwave.waves.Irregular``: Hm0 = 0.04 m, Tp = 1.2 s,
-gamma = 3.3, 200 components between 0.5 and 3 fp, random phases from ``seed=7``, so the same
-sea on every machine) in d = 0.3 m, in a flat tank 5 m long whose last 2.5 m (1.4 peak
-wavelengths) are a damping zone in front of a vertical wall. From the gauge at x = 1.5 m, over the record once the ramp has
-passed it, it prints the spectral significant height Hm0 = 4 sqrt(m0) and the peak period Tp
-of Welch's spectrum (``sphwave.analysis.waves.spectrum.welch``) against the target's (the
-target spectrum, ``sphwave.physics.spectra.jonswap``, over the band the paddle makes), and
+The piston makes a JONSWAP sea (``sphwave.waves.Irregular``: Hm0 = 0.04 m, Tp = 1.2 s, gamma =
+3.3, 200 components between 0.5 and 3 fp, random phases from ``seed=7``, so the same sea on
+every machine) in d = 0.3 m, in a flat tank 5 m long whose last 2.5 m (1.4 peak wavelengths) are
+a damping zone in front of a vertical wall. From the gauge at x = 1.5 m, over the record once
+the ramp has passed it, it prints the spectral significant height Hm0 = 4 sqrt(m0) and the peak
+period Tp of Welch's spectrum (``sphwave.analysis.waves.spectrum.welch``) against the target's
+(the target spectrum, ``sphwave.physics.spectra.jonswap``, over the band the paddle makes), and
 the significant height H1/3 of the individual waves (zero down-crossing); it plots the record
 and the spectrum against the target (``irregular_waves.png``). d/dp = 15 (dp = 0.02 m), 70 s
-simulated, 60 s analysed (50 peak periods: a spectrum with about 8 degrees of freedom, so the
-measured one scatters about the target by some 50 %): about 6,200 particles and 113,000
-steps, estimated at 20 minutes of CPU time (from the fast mode's rate, 2026-12-17; not run in
-full). The components above about 2 fp (wavelengths below 16 dp) are under-resolved and
-damped.
+simulated, 60 s analysed (50 peak periods, Welch segments of 20 s: df = 0.05 Hz, five averaged):
+5,098 particles, 113,940 steps, 1,087 s of CPU time (29 minutes of wall time on a busy 2-core
+machine, 2026-12-17). It prints Hm0 = 0.0381 m, 0.957 of the target's 0.0398 m over the paddle's
+band, Tp = 1.176 s (the bin at 0.85 Hz, next to 1/Tp = 0.833 Hz), Tm01 = 1.079 s against 1.026 s
+(the spectrum falls a little below the target above about 1.5 fp: the short waves are damped
+more) and H1/3 = 0.0366 m over 59 waves.
 
     python examples/irregular_waves.py
 
