@@ -8,8 +8,10 @@ Public API (stable): :class:`~sphwave.Case`, :func:`~sphwave.simulate`,
 :func:`~sphwave.open_dataset`, :func:`~sphwave.read_snapshots`, :func:`~sphwave.table1`.
 Internal modules (move with the package's layout): ``sphwave.physics.solitary`` (the solitary
 wave's shape and speed), ``sphwave.physics.beach`` (run-up and breaking laws, McCowan's limit),
-``sphwave.physics.paddle`` (the piston's start offset), ``sphwave.measure.crest`` (crest fits,
-celerity), ``sphwave.measure.runup``, ``sphwave.measure.conservation``,
+``sphwave.physics.paddle`` (the piston's start offset), ``sphwave.cases.solitary.case``
+(``theory_celerity``: the speed of the propagation case's initial-state theory),
+``sphwave.measure.crest`` (crest fits, celerity), ``sphwave.measure.runup``,
+``sphwave.measure.conservation``,
 ``sphwave.measure.propagation`` (H(x), c(x) of the propagation-only case),
 ``sphwave.measure.breaking`` (the break detector), ``sphwave.cases.tank.geometry`` (particle
 counts), ``sphwave.analysis.table1`` (the paper's H/d values).
@@ -21,6 +23,7 @@ import math
 
 from sphwave import Case, SolitaryWave, open_dataset, read_snapshots, simulate, table1
 from sphwave.analysis.table1 import PAPER_RATIOS
+from sphwave.cases.solitary.case import theory_celerity
 from sphwave.cases.tank.geometry import estimate_counts
 from sphwave.measure import crest
 from sphwave.measure.breaking import BreakDetector
@@ -58,4 +61,5 @@ __all__ = [
     "solitary",
     "table1",
     "tan_deg",
+    "theory_celerity",
 ]

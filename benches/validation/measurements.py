@@ -26,6 +26,7 @@ from _sphwave import (
     propagation,
     solitary,
     tan_deg,
+    theory_celerity,
 )
 
 PAPER_GAUGES = (2.0, 4.0, 6.0, 8.0)
@@ -269,11 +270,13 @@ class PropRow:
     """The measurements of one propagation-only run (``prop_``/``propp_``, a
     :class:`sphwave.SolitaryWave` in a flat tank): ``h_first`` H(x1)/H at the first gauge,
     ``h_lost`` 1 - H(x_last)/H(x1) over the 20 d of travel, ``c_ratio`` the mean celerity over
-    Grimshaw's c3 at the mean measured amplitude times the weakly compressible column's
+    the speed at the mean measured amplitude of the initial state's ``theory`` (Grimshaw's c3
+    or the exact wave's, the run's attribute) times the weakly compressible column's
     c_wc/sqrt(g d), ``c_compressible`` that factor, ``energy_kept`` E(end)/E(0)."""
 
     name: str
     scheme: str
+    theory: str
     ratio: float
     resolution: float
     h_first: float
@@ -294,11 +297,13 @@ def measure_propagation(name: str, ds: Any) -> PropRow:
     c_wc = solitary.long_wave_speed_compressible(d, float(a["c0"]), float(a["gamma"]), g)
     factor = float(c_wc / math.sqrt(g * d))
     a_mean = float(np.nanmean(p.height)) if np.isfinite(p.height).any() else math.nan
-    c_ref = float(solitary.celerity_grimshaw(a_mean, d)) * factor
+    theory = str(a.get("theory", "grimshaw"))  # files written before the option: Grimshaw's
+    c_ref = theory_celerity(theory, a_mean, d, g) * factor
     e0 = float(p.energy[0]) if p.energy.size else math.nan
     return PropRow(
         name=name,
         scheme=str(a.get("scheme", "unknown")),
+        theory=theory,
         ratio=h / d,
         resolution=d / float(a["dp"]),
         h_first=float(p.height[0] / h),

@@ -1,6 +1,7 @@
 """The scheme's own damping: a solitary wave placed in a flat tank (:class:`sphwave.SolitaryWave`,
-no paddle, no beach), crest height lost over 20 depths of travel and celerity against
-Grimshaw's third order.
+no paddle, no beach), crest height lost over 20 depths of travel and celerity against the
+speed of the initial state's theory (``--set theory=exact`` or ``grimshaw``, the case's
+option).
 
 The same runs (:func:`plan.propagation_case`, measured by
 :func:`measurements.measure_propagation`) are part of the study's plan: ``prop_Hd<H/d>_dpd<d/dp>``
@@ -16,7 +17,8 @@ Usage (from a checkout, with sphwave installed; each run a few minutes on 2 core
 
 For each run: H(x1) / H at the first gauge x1 = x0 + 3 / alpha (the crest after the start's
 adjustment), the crest lost from x1 to x1 + 20 d, the mean celerity over those gauges over
-Grimshaw's c3 of the mean measured amplitude times the weakly compressible column's factor
+the theory's speed (Grimshaw's c3, or the exact wave's) of the mean measured amplitude times
+the weakly compressible column's factor
 c_lin(c0) / sqrt(g d) (:func:`~sphwave.physics.solitary.long_wave_speed_compressible`), the
 energy kept at the end, and the wall time.
 
@@ -112,7 +114,7 @@ def main() -> None:
     options = dict(parse_option(text) for text in args.set)
     if options:
         print("options:", options)
-    print("H/d  d/dp  H(x1)/H  H lost over 20 d  c/c3(A)  E(end)/E(0)  particles  wall")
+    print("H/d  d/dp  H(x1)/H  H lost over 20 d  c/c(A)  E(end)/E(0)  particles  wall")
     for res in args.resolutions:
         for ratio in args.ratios:
             r = run(ratio, res, options=options)

@@ -258,10 +258,11 @@ def compose(
         *paper_lines(rows, props, dss, res),
         "## Propagation only: a solitary wave in a flat tank (`sphwave.SolitaryWave`)",
         "",
-        "Grimshaw's third-order wave placed at t = 0, no paddle, no beach; gauges from "
+        "A solitary wave placed at t = 0 (the run's `theory`: `grimshaw` Grimshaw's third "
+        "order, `exact` the fully nonlinear wave), no paddle, no beach; gauges from "
         "3/alpha ahead of the crest to 20 depths further, every 2 d. H(x1)/H at the first "
-        "gauge; H lost 1 - H(x_last)/H(x1); the mean celerity over Grimshaw's c3 at the mean "
-        "measured amplitude times the weakly compressible column c_wc/sqrt(g d) (its own "
+        "gauge; H lost 1 - H(x_last)/H(x1); the mean celerity over the theory's speed c(A) at "
+        "the mean measured amplitude times the weakly compressible column c_wc/sqrt(g d) (its own "
         "column before); E(end)/E(0) the energy (kinetic + potential above the still state) "
         "kept. `prop_` the default scheme, `propp_` the paper's.",
         "",

@@ -107,7 +107,7 @@ def propagation_targets(
             judge(loss, TARGETS["prop_loss"], n),
         ),
         Target(
-            "propagation: celerity within 0.5 % of c3(A) x c_wc/sqrt(g d)",
+            "propagation: celerity within 0.5 % of c(A) x c_wc/sqrt(g d) (c of the run's theory)",
             where,
             _worst(rs, cel, n),
             judge(cel, TARGETS["prop_celerity"], n),

@@ -11,9 +11,9 @@ import pytest
 
 import sphwave
 from sphwave import _core
-from sphwave.cases.casefile import case_from_mapping
+from sphwave.cases.casefile import case_from_mapping, parse_assignment
 from sphwave.cases.particles import FLUID, tait_density
-from sphwave.cases.presets import named_case
+from sphwave.cases.presets import named_case, resolve_case
 from sphwave.cases.solitary.case import solitary_particles
 from sphwave.cases.solitary.probe import solitary_scenario
 from sphwave.measure.propagation import propagation
@@ -26,6 +26,12 @@ from sphwave.physics.solitary import (
     pressure_grimshaw,
     surface_grimshaw,
     velocity_grimshaw,
+)
+from sphwave.physics.solitary_exact import (
+    celerity_exact,
+    pressure_exact,
+    surface_exact,
+    velocity_exact,
 )
 
 D = 0.3
@@ -86,6 +92,48 @@ def test_initial_velocity_pressure_and_density() -> None:
     still = np.copy(p.rho)
     p.set_hydrostatic(D, case.c0)
     assert np.allclose(still[far], p.rho[far], rtol=1e-12, atol=0)
+
+
+def test_exact_initial_state() -> None:
+    """theory="exact" at H/d = 0.6: each column's water reaches d + eta of the exact wave to
+    within dp/2; fluid particles carry its u, w (boundaries at rest), every particle below the
+    surface the Tait density of its pressure, zero pressure above; the default duration and
+    the recorded celerity are the exact wave's speed (0.33 % below Grimshaw's here)."""
+    case = sphwave.SolitaryWave(H_over_d=0.6, theory="exact", travel=2.0)
+    h = case.wave_height
+    p = solitary_particles(case)
+    fluid = p.kind == FLUID
+    cols, inv = np.unique(np.floor(p.x[fluid] / case.dp).astype(int), return_inverse=True)
+    top = np.full(cols.size, -np.inf)
+    np.maximum.at(top, inv, p.z[fluid])
+    eta = surface_exact((cols + 0.5) * case.dp, h, D, case.x0)
+    assert np.abs(top + 0.5 * case.dp - (D + eta)).max() <= 0.5 * case.dp + 1e-12
+    u, w = velocity_exact(p.x[fluid], p.z[fluid], h, D, case.x0)
+    assert np.array_equal(p.vx[fluid], u) and np.array_equal(p.vz[fluid], w)
+    assert not p.vx[~fluid].any() and not p.vz[~fluid].any()
+    below = p.z <= D + surface_exact(p.x, h, D, case.x0)
+    pressure = np.maximum(pressure_exact(p.x[below], p.z[below], h, D, RHO0, case.x0), 0.0)
+    assert np.array_equal(p.rho[below], tait_density(pressure, case.c0))
+    assert np.array_equal(p.rho[~below], tait_density(np.zeros((~below).sum()), case.c0))
+    assert case.celerity == celerity_exact(h, D) < 0.997 * celerity_grimshaw(h, D)
+    attrs = solitary_scenario(case).attrs
+    assert attrs["theory"] == "exact" and attrs["celerity"] == case.celerity
+
+
+def test_theory_is_checked_and_reachable_from_files_and_the_cli() -> None:
+    """An unknown theory is refused naming the parameter and its values; H/d above 0.6 needs
+    the exact theory, which takes it up to 0.78; a case file and ``--set`` choose it."""
+    with pytest.raises(ValueError, match=r"theory must be one of \('exact', 'grimshaw'\)"):
+        sphwave.SolitaryWave(theory="stokes")
+    with pytest.raises(ValueError, match=r"H_over_d must be in \[0.001, 0.6\]"):
+        sphwave.SolitaryWave(H_over_d=0.7, theory="grimshaw")
+    with pytest.raises(ValueError, match=r"H_over_d must be in \[0.001, 0.78\]"):
+        sphwave.SolitaryWave(H_over_d=0.79, theory="exact")
+    assert sphwave.SolitaryWave(H_over_d=0.7, theory="exact").H_over_d == 0.7
+    mapping = {"type": "solitary", "theory": "exact", "H_over_d": 0.65}
+    assert case_from_mapping(mapping).theory == "exact"
+    overrides = dict([parse_assignment('theory="exact"')])
+    assert resolve_case(named_case("solitary:0.3"), overrides).theory == "exact"
 
 
 def _initial_energies(n: int) -> tuple[float, float, float, float]:

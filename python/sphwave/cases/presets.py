@@ -74,7 +74,8 @@ FAMILIES: dict[str, tuple[str, Callable[[float], SolverOptions]]] = {
         Case.paper_breaking,
     ),
     "solitary": (
-        "a solitary wave of any H/d X in [0.001, 0.6] in a flat tank, as SolitaryWave(H_over_d=X)",
+        "a solitary wave of any H/d X in a flat tank, as SolitaryWave(H_over_d=X) "
+        "(X in [0.001, 0.6] of Grimshaw's theory, up to 0.78 of the exact one)",
         lambda ratio: SolitaryWave(H_over_d=ratio),
     ),
 }

@@ -2,6 +2,8 @@
 
 - :mod:`~sphwave.physics.constants`: gravity, the reference density and the Tait exponent;
 - :mod:`~sphwave.physics.solitary`: the solitary wave (Boussinesq, Rayleigh, Grimshaw);
+- :mod:`~sphwave.physics.solitary_exact`: the fully nonlinear solitary wave (Babenko's
+  equation, Clamond & Dutykh 2013);
 - :mod:`~sphwave.physics.paddle`: the piston laws of the wave maker (Goring, Rayleigh type);
 - :mod:`~sphwave.physics.beach`: run-up and breaking on a plane beach (Synolakis, Grilli,
   McCowan);

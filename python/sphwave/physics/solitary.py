@@ -213,6 +213,18 @@ def pressure_grimshaw(
     the crest."""
     u, w = velocity_grimshaw(x, z, wave_height, depth, x_crest, gravity)
     c = celerity_grimshaw(wave_height, depth, gravity)
+    return bernoulli_pressure(z, u, w, c, depth, rho0, gravity)
+
+
+def bernoulli_pressure(
+    z: Any, u: Any, w: Any, c: Any, depth: float, rho0: float, gravity: float = GRAVITY
+) -> Any:
+    """Pressure (Pa above the atmosphere) at height z (m, from the bed) where a steady wave of
+    speed c (m/s) moves the fluid at (u, w) (m/s, fixed frame): Bernoulli's law in the frame
+    moving with the wave, where the flow is steady and -c far away on still water of depth d
+    (p = rho0 g (d - z) there),
+
+        p = rho0 (g (d - z) + c u - (u^2 + w^2) / 2)."""
     return rho0 * (gravity * (depth - np.asarray(z, float)) + c * u - 0.5 * (u * u + w * w))
 
 

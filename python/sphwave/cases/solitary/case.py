@@ -5,7 +5,7 @@ paddle's generation and the beach's reflection."""
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -18,7 +18,8 @@ from ...options import (
     optional_field,
     replace_checked,
 )
-from ...physics.constants import RHO0
+from ...physics import solitary_exact
+from ...physics.constants import GRAVITY, RHO0
 from ...physics.solitary import (
     celerity_grimshaw,
     k_grimshaw,
@@ -42,8 +43,40 @@ MIN_H_OVER_D = 0.001
 tank of 360 d and more); far below, 1/alpha overflows (benches/fuzz.py found H/d = 5e-324)."""
 
 MAX_H_OVER_D = 0.6
-"""Largest H/d accepted: the third-order series' surface pressure, O(eps^4), is 0.18 rho0 g H
-at H/d = 0.5 and grows fast beyond (Fenton 1972 carries the series to ninth order for that)."""
+"""Largest H/d accepted for ``theory="grimshaw"``: the third-order series' surface pressure,
+O(eps^4), is 0.18 rho0 g H at H/d = 0.5 and grows fast beyond (Fenton 1972 carries the series
+to ninth order for that)."""
+
+MAX_H_OVER_D_EXACT = 0.78
+"""Largest H/d accepted for ``theory="exact"`` (:mod:`sphwave.physics.solitary_exact`, which
+computes up to 0.8): below the wave of greatest energy, about H/d = 0.78, beyond which the
+solitary wave is unstable (Tanaka 1986, Phys. Fluids 29, 650-655) and short of the highest,
+0.8332 (Williams 1981), whose crest is a 120 degree corner. The steady wave does not break;
+the tank (2 d + H high) holds it."""
+
+THEORIES: dict[str, tuple[Callable[..., Any], ...]] = {
+    "exact": (
+        solitary_exact.surface_exact,
+        solitary_exact.velocity_exact,
+        solitary_exact.pressure_exact,
+        solitary_exact.celerity_exact,
+    ),
+    "grimshaw": (surface_grimshaw, velocity_grimshaw, pressure_grimshaw, celerity_grimshaw),
+}
+"""The theories of the initial state, name -> (surface, velocity, pressure, celerity) of
+:mod:`sphwave.physics.solitary_exact` (the fully nonlinear wave) and
+:mod:`sphwave.physics.solitary` (Grimshaw's third order), with their signatures."""
+
+
+def theory_celerity(
+    theory: str, wave_height: float, depth: float, gravity: float = GRAVITY
+) -> float:
+    """Speed (m/s) of the solitary wave of height H (m) on depth d (m) of the ``theory``
+    (a key of :data:`THEORIES`): what the measurements compare a run with."""
+    if theory not in THEORIES:
+        raise ValueError(f"theory must be one of {tuple(THEORIES)}, got {theory!r}")
+    return float(THEORIES[theory][3](wave_height, depth, gravity))
+
 
 WING = 3.0
 """Half-width of the wave in units of 1/alpha: sech^2(3) = 1 % of H (dimensionless)."""
@@ -52,9 +85,10 @@ WING = 3.0
 @case_type("solitary")
 @dataclass(frozen=True, kw_only=True)
 class SolitaryWave(SolverOptions, CaseFile):
-    """A solitary wave of Grimshaw's (1971) third order (Fenton 1972, J. Fluid Mech. 53, 257-271;
-    :mod:`sphwave.physics.solitary`), crest at ``x0`` at t = 0, running towards +x in a flat
-    tank closed by fixed walls at x = 0 and x = :attr:`tank_length`, no paddle.
+    """A solitary wave, fully nonlinear (``theory="exact"``, :mod:`sphwave.physics.solitary_exact`)
+    or of Grimshaw's (1971) third order (``"grimshaw"``; Fenton 1972, J. Fluid Mech. 53,
+    257-271; :mod:`sphwave.physics.solitary`), crest at ``x0`` at t = 0, running towards +x in
+    a flat tank closed by fixed walls at x = 0 and x = :attr:`tank_length`, no paddle.
 
     Coordinates: x (m) from the left wall, z (m) up from the bed, still water at z = ``depth``.
     The tank is long enough that the crest travels ``travel`` depths from ``x0`` and its record
@@ -67,7 +101,15 @@ class SolitaryWave(SolverOptions, CaseFile):
     Parameters
     ----------
     H_over_d:
-        Wave height over depth H/d (dimensionless, default 0.3, in [0.001, 0.6]).
+        Wave height over depth H/d (dimensionless, default 0.3, in [0.001, 0.6] for
+        ``theory="grimshaw"``, [0.001, 0.78] for ``"exact"``).
+    theory:
+        Theory of the initial state (one of :data:`THEORIES`, default ``"grimshaw"``):
+        ``"exact"`` the steady solitary wave of the Euler equations to the solver's tolerance
+        (Clamond & Dutykh 2013), ``"grimshaw"`` Grimshaw's third-order series, whose surface
+        pressure is O((H/d)^4) (0.18 rho0 g H at H/d = 0.5): the placed wave sheds a tail.
+        Surface, velocity, pressure and celerity (the default duration's) are the theory's;
+        the tank's layout (x0, length) uses Grimshaw's width 1 / alpha for both.
     depth:
         Still-water depth d (m, default 0.3, > 0).
     dp:
@@ -80,7 +122,7 @@ class SolitaryWave(SolverOptions, CaseFile):
         [2, 1000]).
     duration:
         Simulated time (s, default None: the time the crest takes to travel ``travel``
-        depths and WING / alpha more, its record's tail, at the Grimshaw celerity, rounded up
+        depths and WING / alpha more, its record's tail, at the theory's celerity, rounded up
         to 0.01 s); in (0, 1.5 times that].
     gauges:
         x of the gauges (m, default every 2 d from x0 + 2 d to x0 + travel d), each inside
@@ -96,6 +138,7 @@ class SolitaryWave(SolverOptions, CaseFile):
     """
 
     H_over_d: float = 0.3
+    theory: str = "grimshaw"
     depth: float = 0.3
     dp: float | None = None
     x0: float | None = None
@@ -109,7 +152,10 @@ class SolitaryWave(SolverOptions, CaseFile):
 
     def __post_init__(self) -> None:
         set_ = self._set
-        ratio = check_range("H_over_d", self.H_over_d, MIN_H_OVER_D, MAX_H_OVER_D, lo_open=False)
+        if self.theory not in THEORIES:
+            raise ValueError(f"theory must be one of {tuple(THEORIES)}, got {self.theory!r}")
+        top = MAX_H_OVER_D_EXACT if self.theory == "exact" else MAX_H_OVER_D
+        ratio = check_range("H_over_d", self.H_over_d, MIN_H_OVER_D, top, lo_open=False)
         set_("H_over_d", ratio)
         set_("depth", check_positive("depth", self.depth))
         set_("travel", check_range("travel", self.travel, 2.0, 1000.0, lo_open=False))
@@ -185,8 +231,8 @@ class SolitaryWave(SolverOptions, CaseFile):
 
     @property
     def celerity(self) -> float:
-        """Grimshaw's third-order celerity (m/s), from :mod:`sphwave.physics.solitary`."""
-        return float(celerity_grimshaw(self.wave_height, self.depth))
+        """The wave's celerity (m/s) of the case's ``theory`` (:func:`theory_celerity`)."""
+        return theory_celerity(self.theory, self.wave_height, self.depth)
 
     @property
     def tank_length(self) -> float:
@@ -221,13 +267,14 @@ class SolitaryWave(SolverOptions, CaseFile):
 
 def solitary_particles(case: SolitaryWave, wave: bool = True) -> Particles:
     """Bed and end walls (fixed), and the fluid on the dp lattice below eta(x): cell centres
-    with z < d + eta(x), velocities, pressure and Tait density of the third-order wave;
-    the boundary particles take the same pressure formula at their positions (clipped at 0).
-    ``wave=False``: the same tank with still water at rest (eta = 0, hydrostatic), the
-    reference for the energy diagnostic's test."""
+    with z < d + eta(x), velocities, pressure and Tait density of the case's ``theory``; the
+    boundary particles take the same pressure formula at their positions (clipped at 0; zero
+    above the surface). ``wave=False``: the same tank with still water at rest (eta = 0,
+    hydrostatic), the reference for the energy diagnostic's test."""
     assert case.dp is not None and case.x0 is not None
     dp, layers, length = case.dp, case.boundary_layers(), case.tank_length
     d, height, top = case.depth, case.wave_height if wave else 0.0, 2.0 * case.depth
+    surface, velocity, pressure_of, _ = THEORIES[case.theory if wave else "grimshaw"]
     xs = lattice(-layers * dp, length + layers * dp, dp)
     zs = lattice(0.0, top, dp)
     bx, bz = [], []
@@ -235,16 +282,19 @@ def solitary_particles(case: SolitaryWave, wave: bool = True) -> Particles:
         off = (k - 0.5) * dp
         bx += [xs, np.full(zs.size, -off), np.full(zs.size, length + off)]
         bz += [np.full(xs.size, -off), zs, zs]
-    fx, fz = np.meshgrid(lattice(0.0, length, dp), lattice(0.0, d + height, dp), indexing="ij")
-    wet = fz < d + surface_grimshaw(fx, height, d, case.x0)
+    columns = lattice(0.0, length, dp)
+    fx, fz = np.meshgrid(columns, lattice(0.0, d + height, dp), indexing="ij")
+    wet = fz < d + surface(columns, height, d, case.x0)[:, None]
     wall_x, wall_z = np.concatenate(bx), np.concatenate(bz)
     fx, fz = drop_fluid_near_boundary(fx[wet], fz[wet], wall_x, wall_z, dp)
     p = combine([(fx, fz, FLUID, -1), (wall_x, wall_z, FIXED, -1)], dp, case.domain)
-    pressure = pressure_grimshaw(p.x, p.z, height, d, RHO0, case.x0)
-    pressure[p.z > d + surface_grimshaw(p.x, height, d, case.x0)] = 0.0
+    below = p.z <= d + surface(p.x, height, d, case.x0)
+    pressure = np.zeros(p.x.size)
+    pressure[below] = pressure_of(p.x[below], p.z[below], height, d, RHO0, case.x0)
     p.rho = tait_density(np.maximum(pressure, 0.0), case.c0)
-    u, w = velocity_grimshaw(p.x, p.z, height, d, case.x0)
     fluid = p.kind == FLUID
-    p.vx, p.vz = np.where(fluid, u, 0.0), np.where(fluid, w, 0.0)
+    u, w = velocity(p.x[fluid], p.z[fluid], height, d, case.x0)
+    p.vx, p.vz = np.zeros(p.x.size), np.zeros(p.x.size)
+    p.vx[fluid], p.vz[fluid] = u, w
     p.set_walls(p.kind == FIXED, box_walls(length, top))
     return p

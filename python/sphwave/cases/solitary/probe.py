@@ -9,6 +9,7 @@ import numpy as np
 from ...io.netcdf import Variable
 from ...measure.gauges import free_surface_elevation
 from ...physics.constants import GRAVITY, RHO0
+from ...physics.solitary import celerity_grimshaw
 from .. import scenario as sc
 from .case import SolitaryWave, solitary_particles
 
@@ -134,7 +135,8 @@ def solitary_scenario(case: SolitaryWave) -> sc.Scenario:
         SolitaryProbe(case),
         title,
         wave_height=case.wave_height,
-        celerity_grimshaw=case.celerity,
+        celerity=case.celerity,
+        celerity_grimshaw=float(celerity_grimshaw(case.wave_height, case.depth)),
         tank_length=case.tank_length,
         boundary_layers=case.boundary_layers(),
     )
