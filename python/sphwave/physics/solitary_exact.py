@@ -3,8 +3,8 @@ equations over a flat bed, exact to the solver's tolerance (docs/formulation.md,
 comparison").
 
 Method (Clamond & Dutykh 2013, "Fast accurate computation of the fully nonlinear solitary
-surface gravity waves", Computers & Fluids 84, 35-38; Babenko 1987, Sov. Phys. Dokl. 32,
-27-28). Lengths in units of the still depth d at infinity, speeds of sqrt(g d); in the frame
+surface gravity waves", Computers & Fluids 84, 35-38, who solve Babenko's (1987) equation).
+Lengths in units of the still depth d at infinity, speeds of sqrt(g d); in the frame
 moving with the wave the flow is steady, -c far away. The fluid is the conformal image of the
 strip 0 <= Im(zeta) <= d, zeta = alpha + i beta, bed Im(zeta) = 0, surface Im(zeta) = d:
 
@@ -28,8 +28,9 @@ tenth of the spectrum is below 1e-14 H.
 Still water at infinity: the periodic wave's trough, L/2 from the crest, is the solitary
 wave's far field to an exponentially small error. The tail decays as exp(-kappa |x|),
 tan(kappa d) / (kappa d) = F^2 (the linear dispersion relation at imaginary wavenumber), and
-L = 2 * 37 / kappa puts the trough where that is exp(-37) ~ 1e-16 of H: there eta, C(eta)
-(hence x_alpha - 1) and the fluid's velocity in the fixed frame are zero to that error, so the
+L = 2 * 37 / kappa (kappa of Grimshaw's F, a little above the exact) puts the trough where
+that is about exp(-37) ~ 1e-16 of H: there eta, C(eta) (hence x_alpha - 1) and the fluid's
+velocity in the fixed frame are zero to that error (measured 1e-16 to 5e-14), so the
 strip's depth d is the still depth at infinity, c the speed relative to still water and
 Bernoulli's constant c^2 / 2 that of the uniform stream there (``trough`` in
 :class:`ExactWave`, checked in tests/physics/test_solitary_exact.py). Points farther than
@@ -41,10 +42,10 @@ towards +x at c, the water still far away),
 
     u - i w = c (1 - 1 / G'(zeta)),   p = rho (g (d - z) + c u - (u^2 + w^2) / 2)
 
-(Bernoulli's law in the moving frame). Published checks: the Froude number has its maximum
-F = 1.294 near H/d = 0.79 (Longuet-Higgins & Fenton 1974, Proc. R. Soc. A 340, 471-493);
-the highest wave is H/d = 0.8332, F = 1.2909 (Williams 1981, Phil. Trans. R. Soc. A 302,
-139-188), which this Fourier method does not reach (its crest is a 120 degree corner).
+(Bernoulli's law in the moving frame). Checked against Grimshaw's series and published
+Froude numbers (Longuet-Higgins & Fenton 1974, Proc. R. Soc. A 340, 471-493) in
+tests/physics/test_solitary_exact.py; the highest wave, H/d = 0.8332 (Williams 1981, Phil.
+Trans. R. Soc. A 302, 139-188), has a 120 degree crest that no Fourier series reaches.
 """
 
 from __future__ import annotations
@@ -176,9 +177,6 @@ def _newton(eta: Array, f2: float, height: float, length: float) -> tuple[Array,
     lam = _symbol(n, length)
     tol = 1e-14 * height * lam[-1]  # round-off of C(eta): its largest multiplier, k_max coth
 
-    def even(v: Array) -> Array:
-        return 0.5 * (v + np.roll(v[::-1], 1))
-
     for _ in range(40):
         ce = _multiply(eta, lam)
         res = f2 * ce - eta - 0.5 * _multiply(eta * eta, lam) - eta * ce
@@ -198,7 +196,8 @@ def _newton(eta: Array, f2: float, height: float, length: float) -> tuple[Array,
             return np.concatenate([np.fft.irfft(np.fft.rfft(v[:n]) / pre, n), [v[n]]])
 
         step = _gmres(jac, precondition, rhs, max(1e-10 * _norm(rhs), 0.1 * tol))
-        eta, f2 = even(eta + step[:n]), f2 + float(step[n])
+        eta = eta + step[:n]
+        eta, f2 = 0.5 * (eta + np.roll(eta[::-1], 1)), f2 + float(step[n])  # kept even
         if np.abs(step).max() < 1e-15 * height:
             return eta, f2
     raise RuntimeError(f"Newton's method did not converge for the solitary wave H/d = {height}")
@@ -222,7 +221,7 @@ def _gmres(
             return x
         basis = [r / beta]
         hess = np.zeros((restart + 1, restart))
-        y = np.zeros(0)
+        y: Any = np.zeros(0)
         for j in range(restart):
             w = apply(precondition(basis[j]))
             for i in range(j + 1):
