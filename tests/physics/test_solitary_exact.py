@@ -12,6 +12,7 @@ import pytest
 
 from sphwave.physics.solitary import (
     celerity_grimshaw,
+    excess_volume_grimshaw,
     k_grimshaw,
     pressure_grimshaw,
     surface_grimshaw,
@@ -121,12 +122,18 @@ def test_surface_bed_and_far_field_conditions_hold_to_solver_tolerance(ratio: fl
 
 def test_excess_volume_is_the_integral_of_the_surface() -> None:
     """V = int eta dx (the spectral sum of eta x_alpha over the conformal grid) against the
-    trapezoidal rule on surface_exact, and against Grimshaw's closed form at small eps."""
+    trapezoidal rule on surface_exact at H/d = 0.5, and against Grimshaw's closed form
+    (d / alpha)(2 eps - eps^2 / 2 + 2 eps^3 / 25), whose relative error is O(eps^3): measured
+    0.27 eps^3 at eps = 0.05 and 0.1 (ratio 7.9 against 2^3)."""
     h = 0.5 * D
     x = np.linspace(-30.0, 30.0, 6001) * D
-    assert excess_volume_exact(h, D) == pytest.approx(
-        np.trapezoid(surface_exact(x, h, D), x), rel=1e-9
-    )
+    integral = np.trapezoid(surface_exact(x, h, D), x)
+    assert excess_volume_exact(h, D) == pytest.approx(integral, rel=1e-9)
+    error = {
+        e: excess_volume_exact(e * D, D) / excess_volume_grimshaw(e * D, D) - 1.0
+        for e in (0.05, 0.1)
+    }
+    assert 6.0 < error[0.1] / error[0.05] < 10.0 and 0 < error[0.05] < 0.5 * 0.05**3, error
 
 
 def test_heights_beyond_the_range_are_refused() -> None:
