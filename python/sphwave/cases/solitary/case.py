@@ -101,10 +101,10 @@ class SolitaryWave(SolverOptions, CaseFile):
     Parameters
     ----------
     H_over_d:
-        Wave height over depth H/d (dimensionless, default 0.3, in [0.001, 0.6] for
-        ``theory="grimshaw"``, [0.001, 0.78] for ``"exact"``).
+        Wave height over depth H/d (dimensionless, default 0.3, in [0.001, 0.78] for
+        ``theory="exact"``, [0.001, 0.6] for ``"grimshaw"``).
     theory:
-        Theory of the initial state (one of :data:`THEORIES`, default ``"grimshaw"``):
+        Theory of the initial state (one of :data:`THEORIES`, default ``"exact"``):
         ``"exact"`` the steady solitary wave of the Euler equations to the solver's tolerance
         (Clamond & Dutykh 2013), ``"grimshaw"`` Grimshaw's third-order series, whose surface
         pressure is O((H/d)^4) (0.18 rho0 g H at H/d = 0.5): the placed wave sheds a tail.
@@ -138,7 +138,7 @@ class SolitaryWave(SolverOptions, CaseFile):
     """
 
     H_over_d: float = 0.3
-    theory: str = "grimshaw"
+    theory: str = "exact"
     depth: float = 0.3
     dp: float | None = None
     x0: float | None = None
