@@ -3,10 +3,10 @@
 
 Each case is small enough for CI (seconds on 2 cores) and together they reach every option of
 the core: both paddle laws, the Shepard filter and delta-SPH, both kernels, the viscous-stress
-factor of the walls, the breaking detector and the dam break's probe. A change that alters
-results on purpose regenerates the files with ``python tests/reference/generate.py``
-in a commit that says so and why; any other change leaves them bit for bit
-(tests/regression/test_regression.py).
+factor of the walls, the breaking detector, the dam break's probe and the propagation-only
+solitary wave. A change that alters results on purpose regenerates the files with
+``python tests/reference/generate.py`` in a commit that says so and why; any other change
+leaves them bit for bit (tests/regression/test_regression.py).
 """
 
 from __future__ import annotations
@@ -87,6 +87,20 @@ def _breaking() -> Any:
         )
 
 
+def _solitary() -> Any:
+    """The propagation-only case (no paddle, no beach) at d/dp = 10, 1.2 s of travel, with
+    Grimshaw's closed-form initial state (the exact theory's Newton-GMRES solve is tested on
+    its own; a closed form keeps the reference independent of the linear algebra's rounding)."""
+    return sphwave.SolitaryWave(
+        H_over_d=0.4,
+        theory="grimshaw",
+        dp=0.03,
+        travel=8.0,
+        duration=1.2,
+        output_interval=0.05,
+    )
+
+
 def _dambreak() -> Any:
     """Martin & Moyce's column (1 m x 2 m) at a/dp = 20, 0.5 s of collapse."""
     return sphwave.DamBreak(dp=0.05, duration=0.5, output_interval=0.01)
@@ -99,5 +113,6 @@ CASES: dict[str, Callable[[], Any]] = {
     "tank_wendland_slip": _wendland_slip,
     "breaking_0794": _breaking,
     "dambreak": _dambreak,
+    "solitary_grimshaw": _solitary,
 }
 """Name (the file stem in tests/reference/) -> a function building the case."""
