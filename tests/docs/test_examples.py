@@ -39,10 +39,13 @@ def irregular_hm0(g):
     return g["measured"].hm0 / g["target"].hm0 == pytest.approx(1.0, abs=0.3)
 
 
-def solitary_celerity(g):
-    """The celerity over the gauges within 6 % of Grimshaw's (1.034 measured in the fast run;
-    a linear long wave, sqrt(g d), is 0.88 of it)."""
-    return g["p"].celerity_mean / g["case"].celerity == pytest.approx(1.0, abs=0.06)
+def solitary_energy(g):
+    """The wave's energy (kinetic + potential above the still state) kept within 1 % over the
+    fast run (E(end)/E(0) = 1.0028 measured, 2026-12-17, exact initial state). Its celerity is
+    not checked here: the fast run's gauges lie within 3/alpha of the start, where each record
+    begins inside the wave and the crest fits read the speed 8 % high (the study's gauges
+    start 3/alpha ahead for that reason)."""
+    return g["p"].energy[-1] / g["p"].energy[0] == pytest.approx(1.0, abs=0.01)
 
 
 def breaking_detected(g):
@@ -56,7 +59,7 @@ def breaking_detected(g):
 PHYSICS = {
     "regular_waves_flume.py": regular_period,
     "irregular_waves.py": irregular_hm0,
-    "solitary_propagation.py": solitary_celerity,
+    "solitary_propagation.py": solitary_energy,
     "breaking.py": breaking_detected,
 }
 
