@@ -96,7 +96,7 @@ pub struct SolverParams {
     /// Initial particle spacing dp, > 0; no default fits every case (default: 0.01, m).
     pub dp: f64,
     /// Smoothing length h, > 0, with h / dp = coef_h in [0.5, 3]; kernels have support 2h
-    /// (the low_damping scheme's; the paper's is 1.3 dp) (default: 2 dp = 0.02, m).
+    /// (the low_damping scheme's; the paper's is 1.3 dp) (default: 2.5 dp = 0.025, m).
     pub h: f64,
     /// Reference density rho0, > 0 (default: 1000, kg m-3).
     pub rho0: f64,

@@ -104,12 +104,13 @@ pub const SHIFTING_SURFACE_THRESHOLD: ParamSpec = ParamSpec {
 /// diffusion, Shepard filter, time integrator and Courant number. A caller's own value of any of them wins over its scheme's.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Scheme {
-    /// The default: Wendland C2 at h = 2 dp, the laminar viscosity of Lo & Shao (2002),
+    /// The default: Wendland C2 at h = 2.5 dp, the laminar viscosity of Lo & Shao (2002),
     /// delta-SPH 0.1, no Shepard filter, the leapfrog at CFL 0.3; its settings are the table's
     /// defaults. The leapfrog at 0.3 gives the symplectic integrator's crests at CFL 0.2 within
-    /// 0.06 % with a third of the force evaluations (benches/RESULTS.md, "Integrators"). A solitary
-    /// wave of H/d = 0.3 loses 0.7 % of its height over 20 depths at d/dp = 15 (24 % and
-    /// 14 % with the paper's at d/dp = 10 and 15; docs/validation.md).
+    /// 0.06 % with a third of the force evaluations (benches/RESULTS.md, "Integrators"). At
+    /// d/dp = 30 an exact solitary wave of H/d = 0.3, 0.5 and 0.6 loses 0.37, 0.26 and 0.04 % of
+    /// its height over 20 depths, where h = 2 dp lost 2.3, 2.6 and 3.9 %
+    /// (benches/validation/propagation.py; docs/validation.md).
     LowDamping,
     /// The seed paper's scheme: cubic spline at h = 1.3 dp, Monaghan's artificial viscosity
     /// (alpha), no density diffusion, the Shepard filter every 30 steps, the symplectic
@@ -216,7 +217,7 @@ pub const SCHEME: ParamSpec = ParamSpec {
     choices: Some(&Scheme::NAMES),
     unit: "-",
     doc: "Named scheme, the defaults of kernel, coef_h, viscosity, delta, shepard_every, \
-          integrator and cfl: low_damping (Wendland C2 at h = 2 dp, laminar viscosity, \
+          integrator and cfl: low_damping (Wendland C2 at h = 2.5 dp, laminar viscosity, \
           delta-SPH 0.1, no Shepard filter, leapfrog at CFL 0.3) or paper (the seed paper's \
           cubic spline at h = 1.3 dp, artificial viscosity, no diffusion, Shepard every 30 \
           steps, symplectic at CFL 0.2).",

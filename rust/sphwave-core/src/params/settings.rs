@@ -13,7 +13,7 @@ use crate::solver::Integrator;
 /// Smoothing length over particle spacing, h = coef_h dp: the core checks h / dp.
 pub const COEF_H: ParamSpec = ParamSpec {
     name: "coef_h",
-    default: Value::Float(2.0),
+    default: Value::Float(2.5),
     range: Range::closed(0.5, 3.0),
     choices: None,
     unit: "1",

@@ -34,7 +34,7 @@ fn every_default_lies_in_its_range_and_names_are_unique() {
 fn the_default_sound_speed_and_smoothing_length_follow_the_coefficients() {
     let p = SolverParams::default();
     assert_eq!(p.c0, 10.0 * (9.81_f64 * 0.3).sqrt());
-    assert_eq!(p.h, 2.0 * p.dp);
+    assert_eq!(p.h, 2.5 * p.dp);
     assert_eq!(
         HealthLimits::default().dt_floor(&p),
         1e-3 * 0.3 * p.h / p.c0
