@@ -14,7 +14,8 @@ wave's shape and speed), ``sphwave.physics.beach`` (run-up and breaking laws, Mc
 ``sphwave.measure.conservation``,
 ``sphwave.measure.propagation`` (H(x), c(x) of the propagation-only case),
 ``sphwave.measure.breaking`` (the break detector), ``sphwave.cases.tank.geometry`` (particle
-counts), ``sphwave.analysis.table1`` (the paper's H/d values).
+counts), ``sphwave.analysis.table1`` (the paper's H/d values), ``sphwave._core.SCHEMES`` (the
+named schemes' settings).
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ from __future__ import annotations
 import math
 
 from sphwave import Case, SolitaryWave, open_dataset, read_snapshots, simulate, table1
+from sphwave._core import SCHEMES
 from sphwave.analysis.table1 import PAPER_RATIOS
 from sphwave.cases.solitary.case import theory_celerity
 from sphwave.cases.tank.geometry import estimate_counts
@@ -63,3 +65,7 @@ __all__ = [
     "tan_deg",
     "theory_celerity",
 ]
+
+
+DEFAULT_COEF_H = float(SCHEMES["low_damping"]["coef_h"])
+"""h / dp of the default scheme (``low_damping``), from the core's table."""

@@ -43,7 +43,7 @@ SCHEME_PROBES = {
     "shifting2": {"shifting": 2.0},
     "symplectic_cfl0.2": {"integrator": "symplectic", "cfl": 0.2},
 }
-"""Scheme options probed against the DEFAULT scheme (``low_damping``: Wendland C2 at h = 2 dp,
+"""Scheme options probed against the DEFAULT scheme (``low_damping``: Wendland C2 at h = 2.5 dp,
 laminar viscosity, delta-SPH 0.1, no Shepard filter) at H/d = 0.3, d/dp = 15, Goring paddle
 (``scheme_<name>_dpd15``), one setting changed each: the cubic spline at h = 1.3 dp, artificial
 viscosity alpha = 0.01 in place of the laminar one, the Shepard filter every 30 steps in place

@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 import figures as figs
-from _sphwave import BreakDetector, estimate_counts
+from _sphwave import DEFAULT_COEF_H, BreakDetector, estimate_counts
 from measurements import (
     PropRow,
     Row,
@@ -38,7 +38,7 @@ from text_tables import (
     speed_table,
     table1_lines,
 )
-from text_targets import target_lines
+from text_targets import propagation_target_lines, target_lines
 
 DETECTOR = BreakDetector.__module__
 """The module of the break detector, as the report names it (``sphwave.breaking`` today)."""
@@ -145,6 +145,9 @@ def compose(
     target_note = "The issue's targets are set for d/dp = 30" + (
         ", the resolution of this study."
         if res == 30
+        else ", at which this report shows only the propagation-only runs (those that finished); "
+        "the tank's targets are **not** shown there: see the last section."
+        if pick_propagation(props, "prop", 30.0)
         else ", which this report does **not** show: see the last section."
     )
     n_rayleigh = len(pick(rows, "rayleigh", res))
@@ -153,7 +156,7 @@ def compose(
     also = [
         line
         for other in coarse
-        if len(pick(rows, "goring", other)) >= 2
+        if len(pick(rows, "goring", other)) >= 2 or pick(rows, "rayleigh", other)
         for line in (
             "",
             f"### The same checks at d/dp = {other:g}",
@@ -161,6 +164,9 @@ def compose(
             *target_lines(rows, props, dss, other, resolutions=resolutions),
         )
     ]
+    prop30 = [] if res == 30 else propagation_target_lines(props, 30.0, resolutions)
+    if prop30:
+        also += ["", "### The propagation-only targets at d/dp = 30", "", *prop30]
     out = [
         "# Validation of the sphwave wave tank",
         "",
@@ -247,7 +253,8 @@ def compose(
         "",
         "## Scheme probes: one setting of the default changed each (H/d = 0.3, Goring)",
         "",
-        "The default scheme's run of the study (`low_damping`: Wendland C2 at h = 2 dp, laminar "
+        "The default scheme's run of the study (`low_damping`: Wendland C2 at "
+        f"h = {DEFAULT_COEF_H:g} dp, laminar "
         "viscosity, delta-SPH 0.1, no Shepard filter, leapfrog at CFL 0.3) against the same "
         "tank with one setting "
         "changed (`plan.SCHEME_PROBES`): the cubic spline at h = 1.3 dp, artificial viscosity "
@@ -278,7 +285,8 @@ def compose(
         "",
         f"Detection (`{DETECTOR}`): the free surface of the main body of water is "
         "multivalued, some 2 dp wide column holding particles above a vertical gap of more than "
-        "3 dp (a jet over air), the jet clear of the bed by more than 2 dp, over air that opens "
+        "3 dp (a jet over air), the jet clear of the bed by more than the band (2 / 1.3) h "
+        f"({2 / 1.3 * DEFAULT_COEF_H:.2f} dp with the default scheme), over air that opens "
         "towards the shore, moving shoreward faster than sqrt(g h) (docs/formulation.md, "
         '"Breaking detection"), sampled every output interval (0.02 s).',
         "",

@@ -277,3 +277,20 @@ def target_lines(
     for t in targets(rows, props, dss, res, paper, resolutions):
         lines.append(f"| {t.what} | {t.runs} | {t.measured} | {t.status()} |")
     return lines
+
+
+def propagation_target_lines(
+    props: dict[str, PropRow], res: float, resolutions: Sequence[float]
+) -> list[str]:
+    """The default scheme's propagation loss and celerity targets at ``res`` as a Markdown
+    table (the propagation runs of a study whose tank runs are at another d/dp); empty if no
+    propagation run at ``res`` has finished."""
+    if not pick_propagation(props, "prop", res):
+        return []
+    lines = [
+        f"| target (issue 13, set for d/dp = 30) | runs | measured at d/dp = {res:g} | status |",
+        "|---|---|---|---|",
+    ]
+    for t in propagation_targets(props, res, "prop", resolutions)[:2]:
+        lines.append(f"| {t.what} | {t.runs} | {t.measured} | {t.status()} |")
+    return lines

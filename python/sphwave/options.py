@@ -173,18 +173,17 @@ class SolverOptions:
         Named scheme that gives the defaults of ``kernel``, ``coef_h``, ``viscosity``,
         ``delta``, ``shepard_every``, ``integrator`` and ``cfl`` (default low_damping, one of
         low_damping, paper; docs/formulation.md, "Options"); a value given for any of them
-        wins over the scheme's. ``"low_damping"``: Wendland C2 at h = 2 dp, laminar
+        wins over the scheme's. ``"low_damping"``: Wendland C2 at h = 2.5 dp, laminar
         viscosity, delta-SPH 0.1, no Shepard filter, the leapfrog at CFL 0.3. ``"paper"``: the
         seed paper's cubic spline at h = 1.3 dp, artificial viscosity ``alpha``, no density
         diffusion, the Shepard filter every 30 steps, as published, with the symplectic
         integrator at CFL 0.2. Measured on a solitary wave placed in a flat tank
-        (:class:`sphwave.SolitaryWave`, H/d = 0.3, 20 depths of travel;
-        ``benches/validation/propagation.py``): the crest loses 1.8 % (d/dp = 10) and 0.7 %
-        (d/dp = 15) with low_damping, 24 % and 14 % with paper, and travels within 0.3 % of
-        the third-order speed (2 % slow with paper), at 1.3-1.4 times the paper's wall time
-        with both on the symplectic integrator at CFL 0.2; the default's leapfrog at CFL 0.3
-        takes a third of those force evaluations (the default tank: 236 s of CPU time on a
-        loaded machine against the paper's 265 s on an idle one).
+        (:class:`sphwave.SolitaryWave`, 20 depths of travel;
+        ``benches/validation/propagation.py``): at H/d = 0.3 the crest loses 1.3 % (d/dp = 15)
+        and 0.4 % (d/dp = 30) with low_damping (14 % at d/dp = 15 with paper) and travels
+        within 0.2 % of the exact speed of its amplitude (2 % slow with paper); at d/dp = 30
+        it loses under 0.4 % at every H/d from 0.1 to 0.6. Its h = 2.5 dp costs about 1.05
+        times h = 2 dp's wall time per simulated second; h = 2 dp lost 2.3-3.9 % at d/dp = 30.
     alpha:
         Artificial-viscosity coefficient of Monaghan (1992) (dimensionless, default 0.01, range
         [0, 1]). 0.01 is the low end of the literature's 0.01-0.1 and the value DualSPHysics
@@ -230,7 +229,7 @@ class SolverOptions:
         DualSPHysics' value; 0 turns the surface treatment off).
     coef_h:
         Smoothing length over particle spacing, h = coef_h * dp (dimensionless, default the
-        scheme's: 2 (low_damping), 1.3 (paper); range [0.5, 3]).
+        scheme's: 2.5 (low_damping), 1.3 (paper); range [0.5, 3]).
     coef_sound:
         Numerical sound speed over the shallow-water speed, c0 = coef_sound * sqrt(g d)
         (dimensionless, default 10, range [2, 100]; d is the still-water depth, or the column
@@ -259,8 +258,9 @@ class SolverOptions:
         runs about 3 % slow. ``kernel="wendland", coef_h=2.0`` (about 1.5 times the work per
         simulated second: 2.4 times the neighbours, 0.65 times the steps) brings the celerity
         within 3 % at every H/d from 0.1 to 0.7 and the loss to 1-5 % for H/d <= 0.3 at
-        d/dp = 15, but not for H/d >= 0.4 (11-17 %). Wendland C2 at h = 1.3 dp is much
-        worse (too few neighbours).
+        d/dp = 15, but not for H/d >= 0.4 (11-17 %); at h = 2.5 dp, the default scheme's, the
+        solitary wave keeps its crest within 0.4 % over 20 depths at d/dp = 30 (``scheme``).
+        Wendland C2 at h = 1.3 dp is much worse (too few neighbours).
     boundary:
         Boundary particles (default dbc, one of dbc, mdbc, mdbc_slip; docs/formulation.md,
         "Boundary particles"). ``"dbc"`` is the dynamic boundary of Crespo et al. (2007):

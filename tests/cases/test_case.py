@@ -20,14 +20,14 @@ def test_defaults_are_the_papers_tank_at_h_over_d_0_3():
     assert c.gauges == (1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0)
     assert (c.alpha, c.coef_h, c.cfl, c.shepard_every, c.kernel, c.threads) == (
         0.01,
-        2.0,
+        2.5,
         0.3,
         0,
         "wendland",
         None,
     )
     assert c.c0 == pytest.approx(c.coef_sound * math.sqrt(9.81 * 0.3))
-    assert c.h == pytest.approx(2.0 * c.dp)
+    assert c.h == pytest.approx(2.5 * c.dp)
     # the default scheme (low_damping): delta-SPH, laminar viscosity, walls as viscous as the
     # fluid; the paper's by one name
     assert (c.scheme, c.delta, c.viscosity, c.alpha_boundary_factor) == (
@@ -51,10 +51,10 @@ def test_a_setting_given_wins_over_its_scheme_and_replace_follows_the_new_scheme
     c = Case(scheme="paper", kernel="wendland")
     assert (c.kernel, c.coef_h, c.shepard_every) == ("wendland", 1.3, 30)
     d = c.replace(scheme="low_damping")  # the given kernel stays, the rest follow
-    assert (d.kernel, d.coef_h, d.shepard_every, d.viscosity) == ("wendland", 2.0, 0, "laminar")
+    assert (d.kernel, d.coef_h, d.shepard_every, d.viscosity) == ("wendland", 2.5, 0, "laminar")
     e = Case().replace(scheme="paper")
     assert e == Case(scheme="paper")
-    assert Case(kernel="wendland", coef_h=2.0) == Case()  # the same run, the same hash
+    assert Case(kernel="wendland", coef_h=2.5) == Case()  # the same run, the same hash
     with pytest.raises(ValueError, match=r"scheme must be one of \('low_damping', 'paper'\)"):
         Case(scheme="dualsphysics")
 

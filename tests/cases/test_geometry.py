@@ -136,7 +136,7 @@ def test_bed_profile():
     np.testing.assert_allclose(bed_z(c, [0.0, 2.0, 2.5, 3.0]), [0.0, 0.0, 0.5, 1.0])
 
 
-@pytest.mark.parametrize(("scheme", "n_boundary"), [("low_damping", 2389), ("paper", 1785)])
+@pytest.mark.parametrize(("scheme", "n_boundary"), [("low_damping", 2998), ("paper", 1785)])
 def test_default_case_counts(scheme, n_boundary):
     c = Case(scheme=scheme)
     p = tank_particles(c)
@@ -149,12 +149,12 @@ def test_default_case_counts(scheme, n_boundary):
     assert abs(p.n_fluid - fluid_estimate) <= d / math.sin(beta) / dp
     assert p.n_fluid == 7380
     # Boundary: layers x wall length / dp. Layers fill the kernel support: ceil(2h/dp) =
-    # ceil(2.6) = 3 for the paper's h = 1.3 dp, 4 at h = 2 dp. Walls (m): bed from the back
-    # wall's outer face to the toe, 9.7 + (2 layers + 1) dp (back wall one dp behind the
-    # paddle's layers, itself as thick); the beach up to the crest, crest_z / sin 45; the back
-    # wall and the paddle, crest_z each; crest_z = d + 1.5 R rounded up to dp (Synolakis:
-    # R = 2.831 (0.3)^1.25 d = 0.189 m) = 0.6 m. That is 1783.3 (3 layers), 2385.7 (4); each
-    # of the 4 walls x layers may round by one particle: tolerance 4 layers.
+    # ceil(2.6) = 3 for the paper's h = 1.3 dp, 5 at the default h = 2.5 dp. Walls (m): bed
+    # from the back wall's outer face to the toe, 9.7 + (2 layers + 1) dp (back wall one dp
+    # behind the paddle's layers, itself as thick); the beach up to the crest, crest_z / sin
+    # 45; the back wall and the paddle, crest_z each; crest_z = d + 1.5 R rounded up to dp
+    # (Synolakis: R = 2.831 (0.3)^1.25 d = 0.189 m) = 0.6 m. That is 1783.3 (3 layers), 2992.1
+    # (5); each of the 4 walls x layers may round by one particle: tolerance 4 layers.
     layers = math.ceil(2 * c.coef_h)
     crest = d + math.ceil(1.5 * 2.831 * 0.3**1.25 * d / dp) * dp
     assert crest == pytest.approx(c.crest_z)
