@@ -100,6 +100,9 @@ class Engine:
             x = float(np.dot(m["amplitudes"], np.sin(arg)))
             u = float(np.dot(np.multiply(m["amplitudes"], m["frequencies"]), np.cos(arg)))
             return x, 0.0, u, 0.0
+        if m["law"] == "table":  # a tabulated paddle: linear in place of the core's Hermite
+            x = float(np.interp(t, m["time"], m["displacement"]))
+            return x, 0.0, float(np.interp(t, m["time"], m["velocity"])), 0.0
         x, u = goring.motion(t, m["wave_height"], m["depth"])
         return x, 0.0, u, 0.0
 

@@ -13,6 +13,7 @@ __all__ = [
     "goring_motion",
     "goring_stroke",
     "rayleigh_motion",
+    "table_motion",
     "__build__",
     "__version__",
 ]
@@ -72,7 +73,9 @@ class Engine:
     ``kernel`` "cubic" or "wendland"; ``domain`` (x_min, x_max, z_min, z_max) in m, outside
     which particles are flagged lost; ``motions`` list of dicts such as
     ``{"law": "goring", "wave_height": 0.09, "depth": 0.3}`` (or law "rayleigh", the Guizien &
-    Barthelemy 2002 stroke) or ``{"law": "still"}``; ``threads`` worker threads (0 = all
+    Barthelemy 2002 stroke), ``{"law": "table", "time": [...], "displacement": [...],
+    "velocity": [...]}`` (cubic Hermite through the samples, see :func:`table_motion`) or
+    ``{"law": "still"}``; ``threads`` worker threads (0 = all
     cores; results do not depend on it); ``dt_floor`` time step (s) below which the run stops
     as a blow-up; ``alpha_boundary_factor`` factor on ``alpha`` for fluid-boundary pairs (-;
     0 = no viscous stress from walls, bed and paddle); ``delta`` density diffusion coefficient
@@ -211,6 +214,13 @@ def rayleigh_motion(
     t: float, wave_height: float, depth: float, gravity: float | None = None
 ) -> tuple[float, float]:
     """Rayleigh-type piston (Guizien & Barthelemy 2002): X_p (m) and U_p (m/s) at time t (s)."""
+
+def table_motion(
+    t: float, time: list[float], displacement: list[float], velocity: list[float]
+) -> tuple[float, float]:
+    """X (m) and U (m/s) at time t (s) of the piston following the table (``time`` (s),
+    ``displacement`` (m), ``velocity`` (m/s)) by cubic Hermite interpolation, as the motion
+    ``{"law": "table", ...}``; at rest at the first and last displacement outside the table."""
 
 def goring_stroke(wave_height: float, depth: float) -> float:
     """Goring piston stroke sqrt(16 H d / 3) (m)."""

@@ -15,7 +15,8 @@
 //! - [`solver`]: continuity + momentum + artificial viscosity in one pass, the Shepard filter,
 //!   the CFL time step and the integrators (symplectic; kick-drift-kick leapfrog);
 //! - [`motion`]: prescribed motions of boundary particles: the Goring (1978) piston and the
-//!   Rayleigh-type piston of Guizien & Barthelemy (2002);
+//!   Rayleigh-type piston of Guizien & Barthelemy (2002), the harmonic piston of wave trains
+//!   and the tabulated piston that follows a caller's (t, X, U) samples;
 //! - [`measure`]: kernel interpolation at arbitrary points and the free-surface rule of gauges;
 //! - [`engine`]: the [`Engine`] that owns the state and runs the loop (construction, step,
 //!   state in and out, health checks, measurements);
@@ -47,7 +48,7 @@ pub use error::SphError;
 pub use kernel::KernelKind;
 pub use motion::{
     goring::GoringPiston, guizien_barthelemy::RayleighPiston, harmonic_piston::HarmonicPiston,
-    Motion,
+    tabulated::TabulatedPiston, Motion,
 };
 pub use params::{HealthLimits, SolverParams};
 pub use particles::{Kind, ParticleInit};

@@ -20,6 +20,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(motion::goring_motion, m)?)?;
     m.add_function(wrap_pyfunction!(motion::goring_stroke, m)?)?;
     m.add_function(wrap_pyfunction!(motion::rayleigh_motion, m)?)?;
+    m.add_function(wrap_pyfunction!(motion::table_motion, m)?)?;
     m.add(
         "SimulationError",
         m.py().get_type::<errors::SimulationError>(),

@@ -5,7 +5,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use sphwave_core::motion::Still;
 use sphwave_core::params::GRAVITY;
-use sphwave_core::{GoringPiston, HarmonicPiston, Motion, RayleighPiston};
+use sphwave_core::{GoringPiston, HarmonicPiston, Motion, RayleighPiston, TabulatedPiston};
 
 use crate::errors::{invalid, to_py};
 
@@ -48,6 +48,20 @@ pub fn rayleigh_motion(
     gravity: Option<f64>,
 ) -> PyResult<(f64, f64)> {
     piston_at(RayleighPiston::new, t, wave_height, depth, gravity)
+}
+
+/// Displacement X (m) and velocity U (m/s) at time t (s) of the piston that follows the table
+/// (`time` (s), `displacement` (m), `velocity` (m/s)) by cubic Hermite interpolation, as the
+/// engine's motion `{"law": "table", ...}` does.
+#[pyfunction]
+pub fn table_motion(
+    t: f64,
+    time: Vec<f64>,
+    displacement: Vec<f64>,
+    velocity: Vec<f64>,
+) -> PyResult<(f64, f64)> {
+    let table = TabulatedPiston::new(time, displacement, velocity).map_err(to_py)?;
+    Ok(table.at(t))
 }
 
 /// Goring piston stroke sqrt(16 H d / 3) (m).
@@ -141,10 +155,18 @@ fn from_spec(spec: &Bound<'_, PyAny>, index: usize, gravity: f64) -> PyResult<Bo
             );
             Ok(Box::new(piston.map_err(to_py)?))
         }
+        "table" => {
+            let piston = TabulatedPiston::new(
+                numbers(spec, "time", index, &law)?,
+                numbers(spec, "displacement", index, &law)?,
+                numbers(spec, "velocity", index, &law)?,
+            );
+            Ok(Box::new(piston.map_err(to_py)?))
+        }
         "still" => Ok(Box::new(Still)),
         other => Err(invalid(
             "motions",
-            format!("motion {index}: unknown law {other:?}; known laws: \"goring\", \"rayleigh\", \"harmonic\", \"still\""),
+            format!("motion {index}: unknown law {other:?}; known laws: \"goring\", \"rayleigh\", \"harmonic\", \"table\", \"still\""),
         )),
     }
 }

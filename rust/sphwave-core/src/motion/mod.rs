@@ -6,6 +6,7 @@
 pub mod goring;
 pub mod guizien_barthelemy;
 pub mod harmonic_piston;
+pub mod tabulated;
 
 use crate::Vec2;
 
