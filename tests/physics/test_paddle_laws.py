@@ -1,5 +1,6 @@
 """The piston laws of sphwave.physics.paddle: the core's Goring law against the tests' own
-pure-Python Newton solve, and the laws' shape parameters, strokes and durations."""
+pure-Python Newton solve, the sech^2 laws' shape parameters, strokes and durations, and the
+exact law's place among them (its own tests: test_paddle_exact.py)."""
 
 from __future__ import annotations
 
@@ -24,7 +25,11 @@ def test_core_goring_is_the_closed_form_to_1e15(core, ratio):
         assert abs(cu - u) <= 1e-15 * scale, (t, cu, u)
 
 
-@pytest.mark.parametrize("law", paddle.LAWS)
+SECH2_LAWS = ("goring", "rayleigh")
+"""The laws of a sech^2 wave, with a shape parameter and a closed form in the core."""
+
+
+@pytest.mark.parametrize("law", SECH2_LAWS)
 def test_motion_is_the_cores(core, law):
     laws = {"goring": core.goring_motion, "rayleigh": core.rayleigh_motion}
     for t in (0.0, 0.4, 1.3, 5.0):
@@ -33,7 +38,7 @@ def test_motion_is_the_cores(core, law):
         paddle.motion("kdv", 0.1, 0.12, 0.3)
 
 
-@pytest.mark.parametrize("law", paddle.LAWS)
+@pytest.mark.parametrize("law", SECH2_LAWS)
 def test_stroke_and_duration_follow_from_the_laws_k(law):
     h, d = 0.15, 0.3
     k = paddle.shape_parameter(law, h, d)
@@ -43,6 +48,20 @@ def test_stroke_and_duration_follow_from_the_laws_k(law):
     # Rayleigh's stroke is sqrt(1 + H/d) times Goring's (docs/formulation.md, "Wave makers")
     ratio = paddle.stroke("rayleigh", h, d) / paddle.stroke("goring", h, d)
     assert ratio == pytest.approx(math.sqrt(1.0 + h / d), rel=1e-14)
+
+
+def test_the_exact_law_is_a_law_of_its_own(core):
+    h, d = 0.15, 0.3
+    assert paddle.LAWS == ("goring", "rayleigh", "exact")
+    spec = paddle.motion_spec("exact", h, d)
+    for t in (0.0, 0.4, 1.3, 5.0):
+        args = (spec["time"], spec["displacement"], spec["velocity"])
+        assert paddle.motion("exact", t, h, d) == core.table_motion(t, *args)
+    with pytest.raises(ValueError, match="no sech\\^2 shape parameter"):
+        paddle.shape_parameter("exact", h, d)
+    # between Goring's stroke sqrt(16 H d / 3) and Rayleigh's sqrt(1 + H/d) times longer
+    assert paddle.stroke("goring", h, d) < paddle.stroke("exact", h, d)
+    assert paddle.stroke("exact", h, d) < paddle.stroke("rayleigh", h, d)
 
 
 def test_grimshaw_tends_to_first_order_for_small_waves():

@@ -4,7 +4,10 @@
 - :mod:`~sphwave.physics.solitary`: the solitary wave (Boussinesq, Rayleigh, Grimshaw);
 - :mod:`~sphwave.physics.solitary_exact`: the fully nonlinear solitary wave (Babenko's
   equation, Clamond & Dutykh 2013);
-- :mod:`~sphwave.physics.paddle`: the piston laws of the wave maker (Goring, Rayleigh type);
+- :mod:`~sphwave.physics.paddle`: the piston laws of the wave maker (Goring, Rayleigh type,
+  exact);
+- :mod:`~sphwave.physics.paddle_exact`: the exact law's samples, Goring's method applied to the
+  fully nonlinear solitary wave;
 - :mod:`~sphwave.physics.beach`: run-up and breaking on a plane beach (Synolakis, Grilli,
   McCowan);
 - :mod:`~sphwave.physics.dispersion`: the linear dispersion relation, solved exactly;

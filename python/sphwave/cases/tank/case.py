@@ -36,8 +36,8 @@ MIN_PARTICLES_PER_DEPTH = 10
 """Fewest particles across the still-water depth the tank accepts (d/dp)."""
 
 PADDLE_LAWS = paddle.LAWS
-"""Piston wave-maker laws (:mod:`sphwave.physics.paddle`): Goring (1978) and the Rayleigh type of
-Guizien & Barthelemy (2002)."""
+"""Piston wave-maker laws (:mod:`sphwave.physics.paddle`): Goring (1978), the Rayleigh type of
+Guizien & Barthelemy (2002) and Goring's method with the fully nonlinear wave."""
 
 
 @case_type("tank")
@@ -100,7 +100,9 @@ class Case(SolverOptions, CaseFile):
     paddle:
         Piston law (one of :data:`PADDLE_LAWS`): ``"goring"`` (default; Goring 1978, first
         order) or ``"rayleigh"`` (Guizien & Barthelemy 2002: Rayleigh's shape parameter
-        k = sqrt(3H / (4 d^2 (d + H))), which keeps more amplitude at large H/d).
+        k = sqrt(3H / (4 d^2 (d + H))), which keeps more amplitude at large H/d) or
+        ``"exact"`` (Goring's method with the fully nonlinear solitary wave of Clamond & Dutykh
+        2013: the paddle displaces the exact wave's volume flux; H/d in [0.001, 0.8]).
     probes:
         Points (x, z) (m) where velocity u, w (m/s) and pressure p (Pa) are recorded at every
         output time (variables ``probe_u``, ``probe_w``, ``probe_p`` along a ``probe``
@@ -198,6 +200,8 @@ class Case(SolverOptions, CaseFile):
         set_("checkpoint_interval", check_checkpoint_interval(self.checkpoint_interval, interval))
         if self.paddle not in PADDLE_LAWS:
             raise ValueError(f"paddle must be one of {PADDLE_LAWS}, got {self.paddle!r}")
+        if self.wave is None and self.paddle == "exact":
+            paddle.check(self.paddle, self.height, d)
         self._check_solver()
         check_samples(self.duration, interval)
         self._check_size()

@@ -58,6 +58,10 @@ PADDLE_COMMENTS = {
     "rayleigh": (
         "Rayleigh-type piston law of Guizien & Barthelemy (2002) (Case.paddle = 'rayleigh')"
     ),
+    "exact": (
+        "Goring's (1978) piston law with the fully nonlinear solitary wave (Clamond & Dutykh "
+        "2013) (Case.paddle = 'exact')"
+    ),
 }
 
 
