@@ -14,8 +14,8 @@ the implicit closed form
   (1876) wave, kappa = sqrt(3 H / (4 d^2 (d + H))), stroke sqrt(16 H (d + H) / 3).
 - ``"exact"``: Goring's method applied to the fully nonlinear solitary wave (Clamond & Dutykh
   2013, :mod:`~sphwave.physics.solitary_exact`), its exact eta and celerity: the paddle
-  displaces exactly the wave's volume flux, so the wave it makes is steady to the piston's
-  approximation (a velocity uniform over depth). Solved by quadrature in
+  displaces exactly the wave's volume flux, and the wave it makes is the exact one but for the
+  piston's approximation (a velocity uniform over depth). Solved by quadrature in
   :mod:`~sphwave.physics.paddle_exact`, which also chooses the start (eta = 2.0e-3 H at the
   paddle, as the other laws) and gives the stroke (the wave's volume within the motion / d)
   and duration; H/d in [0.001, 0.8].
