@@ -99,7 +99,7 @@ class Case(SolverOptions, CaseFile):
         (see :mod:`sphwave.run.restart`).
     paddle:
         Piston law (one of :data:`PADDLE_LAWS`): ``"goring"`` (default; Goring 1978, first
-        order) or ``"rayleigh"`` (Guizien & Barthelemy 2002: Rayleigh's shape parameter
+        order), ``"rayleigh"`` (Guizien & Barthelemy 2002: Rayleigh's shape parameter
         k = sqrt(3H / (4 d^2 (d + H))), which keeps more amplitude at large H/d) or
         ``"exact"`` (Goring's method with the fully nonlinear solitary wave of Clamond & Dutykh
         2013: the paddle displaces the exact wave's volume flux; H/d in [0.001, 0.8]).
