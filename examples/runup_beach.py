@@ -4,9 +4,10 @@ A solitary wave of H/d = 0.3 made by the piston runs over a 2 m flat bed onto th
 beach (d = 0.3 m, d/dp = 20, 3,954 particles, 3.5 s); particle snapshots are written every
 0.05 s, and three of them are drawn near the beach, fluid coloured by speed: 0.6 s and 0.3 s
 before the highest run-up, and at it. The figure goes to ``docs/figures/runup_beach.png`` (or
-the directory given as the first argument). 49 s of CPU time with the default scheme (5
-minutes of wall time on a busy 2-core machine, 2026-12-17); it prints the highest run-up,
-0.210 m at t = 2.65 s against Synolakis' law's 0.189 m.
+the directory given as the first argument). 26 s of CPU time with the default scheme (h =
+2.5 dp; 10 minutes of wall time on a 2-core machine at load 6-7, 2026-12-17); it prints the
+highest run-up, 0.205 m at t = 2.60 s against Synolakis' law's 0.189 m (0.210 m at 2.65 s with
+h = 2 dp).
 
     python examples/runup_beach.py docs/figures
 

@@ -54,28 +54,23 @@ def xfail(reason):
 @pytest.mark.parametrize(
     "ratio",
     [
-        pytest.param(
-            0.1,
-            marks=xfail(
-                "target (issue 13): |H(8)/H(2) - 1| < 2 %, H/d = 0.1, where H = 1 dp: the default "
-                "(leapfrog at CFL 0.3) gives +2.34 % (H(4, 6, 8)/H(2) = 1.057, 1.006, 1.023); "
-                "the symplectic integrator at CFL 0.2 gave +1.8 %, the paper's scheme 34.8 % lost"
-            ),
-        ),
+        0.1,
         pytest.param(
             0.3,
             marks=xfail(
-                "target (issue 13): |H(8)/H(2) - 1| < 2 %, H/d = 0.3: the default (leapfrog at "
-                "CFL 0.3) gives +2.06 % (H(4, 6, 8)/H(2) = 0.990, 1.004, 1.021); the symplectic "
-                "integrator at CFL 0.2 gave +1.7 %, the paper's scheme 9.0 % lost"
+                "target (issue 13): |H(8)/H(2) - 1| < 2 %, H/d = 0.3: the default (h = 2.5 dp) "
+                "gives -3.46 % (H(4, 6, 8)/H(2) = 0.976, 0.978, 0.965); h = 2 dp gave +2.06 % "
+                "(0.990, 1.004, 1.021), the paper's scheme 9.0 % lost"
             ),
         ),
     ],
 )
 def test_crest_keeps_its_height_from_2_to_8_m_within_2_percent(crests, ratio):
-    """Target of issue 13: |H(8)/H(2) - 1| < 2 %, set for d/dp = 30; here at d/dp = 10 the crest
-    grows by a little more than that with the default integrator (strict xfails: they fail the
-    run when the target is met, to be noticed)."""
+    """Target of issue 13: |H(8)/H(2) - 1| < 2 %, set for d/dp = 30; here at d/dp = 10. The
+    default (h = 2.5 dp, 2026-12-17) meets it at H/d = 0.1, where H = 1 dp: -1.83 %
+    (H(4, 6, 8)/H(2) = 1.040, 0.999, 0.982; h = 2 dp gave +2.34 %, the paper's scheme 34.8 %
+    lost), and misses it at H/d = 0.3 (a strict xfail: it fails the run when the target is
+    met, to be noticed)."""
     _, _, heights, _ = crests(ratio)
     assert abs(heights[-1] / heights[0] - 1) < 0.02, heights / heights[0]
 
@@ -89,8 +84,8 @@ def test_crest_decay_from_2_to_8_m_below_5_percent(crests, ratio):
 
 def test_celerity_at_h_over_d_0_1_within_1_percent_of_the_exact_speed(crests):
     """Target of issue 13: celerity within 1 % of the exact (third-order) speed at the measured
-    amplitude, H/d = 0.1 (measured +0.67 %; the paper's scheme: 5.0 % slow, c = 1.702 m/s
-    against 1.792)."""
+    amplitude, H/d = 0.1 (measured +0.34 % with h = 2.5 dp, +0.67 % with h = 2 dp; the paper's
+    scheme: 5.0 % slow, c = 1.702 m/s against 1.792)."""
     case, xs, heights, times = crests(0.1)
     c = analysis.celerity_fit(xs, times)
     assert c == pytest.approx(celerity_grimshaw(heights.mean(), case.depth), rel=0.01)

@@ -45,13 +45,11 @@ def test_still_water_reads_zero_within_a_quarter_dp_for_one_second(still_tank):
     assert ds.attrs["n_lost"] == 0
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="target: still water's run-up stays within dp/2 of 0; today the shoreline's wedge "
-    "of particles climbs the 45 degree beach: 1.08 dp at t = 0.55 s (d/dp = 15; 1.2 dp at "
-    "d/dp = 10, 0.4 dp on 1:10), pushed up by the boundary particles",
-)
 def test_still_water_runup_stays_at_zero(still_tank):
+    """Still water's run-up stays within dp/2 of 0 for 1 s on the 45 degree beach (d/dp = 15):
+    0.42 dp at most (at t = 0.95 s) with the default h = 2.5 dp, 2026-12-17. At h = 2 dp the
+    shoreline's wedge of particles climbed the beach, pushed up by the boundary particles:
+    1.08 dp at t = 0.55 s (1.2 dp at d/dp = 10, 0.4 dp on 1:10; this was a strict xfail)."""
     case, ds = still_tank
     assert np.abs(ds["runup"].values).max() <= case.dp / 2
 
