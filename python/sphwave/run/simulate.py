@@ -112,10 +112,10 @@ def simulate(
         A :class:`~sphwave.Case`, a :class:`~sphwave.DamBreak`, a
         :class:`~sphwave.SolitaryWave`, a path to a TOML case file, or
         None for the default case (positional or ``case=...``): the paper's tank at H/d = 0.3
-        (``Case()``), d/dp = 15, the default scheme (low_damping):
-        7,380 fluid and 2,389 boundary particles, 15,676 leapfrog steps for 10 s, 236 s of
-        CPU time measured on a loaded machine (2026-12-17), so about 2 minutes on 2 idle
-        cores; the
+        (``Case()``), d/dp = 15, the default scheme (low_damping, h = 2.5 dp):
+        7,380 fluid and 2,998 boundary particles, about 13,800 leapfrog steps for 10 s (the
+        validation study's run of it, sampled every 0.02 s: 13,834 steps, 304 s of wall time
+        on one thread at load 6, 2026-12-17); the
         paper's scheme (``scheme="paper"``): 1,785 boundary particles, 35,459 steps, 265 s of
         CPU time on an idle machine (2026-12-13).
     output:
