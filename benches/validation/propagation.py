@@ -81,15 +81,21 @@ per-gauge readings scatter by about 1 % of H at d/dp 30::
     0.6    30  coef_h=2.5    0.9859           0.04 %   1.0108       0.9746      48050   432 s
     0.6    15  coef_h=3.0    0.9988           1.73 %   1.0035       0.9954      14572    53 s
     0.6    30  coef_h=3.0    0.9944          -0.71 %   1.0029       1.0080      49497   452 s
+    0.3    30  coef_h=3.0    1.0149          -0.70 %   1.0009       1.0079      57947  1580 s
+    0.5    30  coef_h=3.0    1.0025          -0.09 %   1.0020       1.0049      51740   959 s
 
-(Stop 23, the default at H/d 0.6, d/dp 15: 11.86 %, 1.0290, 0.875.) From d/dp 15 to 30 the
-default's loss falls at H/d 0.5-0.6 but grows at 0.3 (0.71 -> 2.26 %, energy 0.985 -> 0.963): a
-second loss that does not fall with dp, not explained. The kernel's support is the lever: with
-h = 2.5 dp the crest stays within the gauges' scatter over 20 d at d/dp 30 for H/d 0.1-0.6
-(h = 1.7 dp is worse than 2), the error falls from d/dp 15 to 30, and the celerity is within
-0.5 % at H/d 0.3 and 0.5 (0.64 % fast at 0.1, 1.08 % at 0.6; h = 3 dp: 0.29 % at 0.6). Its cost
-per simulated second is about the default's (the two H/d 0.5, d/dp 15 rows ran side by side:
-5,738 steps in 95 s against 7,145 in 91 s; 1.56 times the pairs, a 1.25 times longer step).
+(Stop 23, the default at H/d 0.6, d/dp 15: 11.86 %, 1.0290, 0.875. "default" is h = 2 dp, the
+default until 2026-12-17, when h = 2.5 dp became it; the coef_h = 3.0 rows at H/d 0.3 and 0.5
+ran on 2026-12-17 at load 6-7.) From d/dp 15 to 30 the h = 2 dp default's loss falls at H/d
+0.5-0.6 but grows at 0.3 (0.71 -> 2.26 %, energy 0.985 -> 0.963): a second loss that does not
+fall with dp, not explained. The kernel's support is the lever: with h = 2.5 dp the crest stays
+within the gauges' scatter over 20 d at d/dp 30 for H/d 0.1-0.6 (h = 1.7 dp is worse than 2),
+the error falls from d/dp 15 to 30, and the celerity is within 0.5 % at H/d 0.3 and 0.5
+(0.64 % fast at 0.1, 1.08 % at 0.6). h = 3 dp is within 0.3 % at H/d 0.3-0.6 but the crest
+grows by 0.1-0.7 % and the energy by 0.5-0.8 % over 20 d, for 1.44 times h = 2.5 dp's pairs
+(not chosen: it also sits at the top of coef_h's range). h = 2.5 dp's cost per simulated second
+is about h = 2 dp's (the two H/d 0.5, d/dp 15 rows ran side by side: 5,738 steps in 95 s
+against 7,145 in 91 s; 1.56 times the pairs, a 1.25 times longer step).
 Shifting (Lind) helps the crest less; its runs ran at a heavier load (their wall is not a cost).
 """
 
