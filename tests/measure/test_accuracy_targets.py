@@ -93,8 +93,8 @@ def test_celerity_at_h_over_d_0_1_within_1_percent_of_the_exact_speed(crests):
 
 @xfail(
     "target (issue 13): crest at x = 4 m within 3 % of H, H/d = 0.1; missed by both schemes at "
-    "this d/dp, where H = 1 dp: low_damping +9.2 % (H(2, 4, 6, 8 m)/H = 1.033, 1.092, 1.039, "
-    "1.052), the paper's +4.8 %"
+    "this d/dp, where H = 1 dp: low_damping +8.5 % with h = 2.5 dp (H(2, 4, 6, 8 m)/H = 1.043, "
+    "1.085, 1.042, 1.024), +9.2 % with h = 2 dp, the paper's +4.8 %"
 )
 def test_crest_at_4_m_within_3_percent_at_h_over_d_0_1(crests):
     case, xs, heights, _ = crests(0.1)
