@@ -153,10 +153,14 @@ def compose(
     n_rayleigh = len(pick(rows, "rayleigh", res))
     resolutions = sorted({15.0, 30.0, res, *convergence})
     coarse = sorted({r.resolution for r in rows.values() if r.name.startswith("hd_")} - {res})
-    also = [
-        line
+    checked = [  # the resolutions with tank runs enough for their own targets table
+        other
         for other in coarse
         if len(pick(rows, "goring", other)) >= 2 or pick(rows, "rayleigh", other)
+    ]
+    also = [
+        line
+        for other in checked
         for line in (
             "",
             f"### The same checks at d/dp = {other:g}",
@@ -164,7 +168,8 @@ def compose(
             *target_lines(rows, props, dss, other, resolutions=resolutions),
         )
     ]
-    prop30 = [] if res == 30 else propagation_target_lines(props, 30.0, resolutions)
+    shown = res == 30 or 30.0 in checked  # else the propagation runs' targets at 30 alone
+    prop30 = [] if shown else propagation_target_lines(props, 30.0, resolutions)
     if prop30:
         also += ["", "### The propagation-only targets at d/dp = 30", "", *prop30]
     out = [

@@ -14,7 +14,13 @@ from types import SimpleNamespace
 import pytest
 
 from _sphwave import PAPER_RATIOS
-from text_targets import PROPAGATION_TARGET_RATIOS, TARGETS, target_lines, targets
+from text_targets import (
+    PROPAGATION_TARGET_RATIOS,
+    TARGETS,
+    propagation_target_lines,
+    target_lines,
+    targets,
+)
 
 
 def tank(law, ratio, res=30.0, prefix="hd", seg=1.004, h4=1.01, decay=0.01, runup=1.02):
@@ -159,3 +165,15 @@ def test_the_paper_scheme_targets_read_its_own_runs():
     )
     assert not any(s.startswith("| cost") for s in lines)
     assert TARGETS["prop_loss"] == 0.01  # the issue's numbers, one home
+
+
+def test_the_propagation_targets_alone_read_the_runs_at_their_resolution():
+    """A d/dp 15 study with propagation runs at 30: their loss and celerity rows at 30 only."""
+    _, props, _ = stand_ins()
+    lines = propagation_target_lines(props, 30.0, (15.0, 30.0))
+    assert len(lines) == 4 and all("prop_, d/dp = 30" in s for s in lines[2:])
+    assert all(s.endswith("| **met** |") for s in lines[2:])
+    props["prop_Hd0.500_dpd30"].h_lost = 0.0101
+    lines = propagation_target_lines(props, 30.0, (15.0, 30.0))
+    assert lines[2].endswith("| **missed** |") and "H/d = 0.5" in lines[2]
+    assert propagation_target_lines(props, 60.0, (15.0, 30.0)) == []
