@@ -86,7 +86,14 @@ def explanation_lines(rows: dict[str, Row], res: float) -> list[str]:
             + ", ".join(f"{r.h4:.3f}" for r in sound)
             + "."
         )
-    every = sorted({id(r): r for r in [*conv, *probe, *sound]}.values(), key=lambda r: nu_art(r))
+    every = sorted(  # the runs whose viscous term is Monaghan's (not the laminar one)
+        (
+            r
+            for r in {id(r): r for r in [*conv, *probe, *sound]}.values()
+            if r.attrs.get("viscosity", "artificial") == "artificial"
+        ),
+        key=lambda r: nu_art(r),
+    )
     if len(every) >= 3:
         out.append(
             "- Against the artificial viscosity nu = alpha h c0 / 8 of each run above "
@@ -134,8 +141,8 @@ def explanation_lines(rows: dict[str, Row], res: float) -> list[str]:
             f"- The celerity ratio hardly moves with resolution (spread {max(cs) - min(cs):.3f} "
             "over d/dp = " + ", ".join(f"{r.resolution:.0f}" for r in conv) + "): the deficit "
             "is not a resolution effect, so a lost depth proportional to dp (for instance the "
-            "boundary particles' stand-off from the bed) does not explain it; against alpha "
-            f"the deficit {_trend([1 - r.c_ratio for r in probe])}, against c0 it "
+            "boundary particles' stand-off from the bed) does not explain it; the deficit "
+            f"against alpha: {_trend([1 - r.c_ratio for r in probe])}, against c0: "
             f"{_trend([1 - r.c_ratio for r in sound])}. Not tested: the CFL number "
             "(the kernel, the Shepard filter and the walls' viscosity: see the scheme probes)."
         )

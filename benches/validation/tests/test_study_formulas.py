@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from _sphwave import GRAVITY, beach, crest, solitary, tan_deg
-from text_explain import nu_art
+from text_explain import explanation_lines, nu_art
 
 
 @pytest.mark.parametrize(
@@ -85,6 +85,33 @@ def test_artificial_viscosity_of_a_run():
     c0 = 17.155 m/s (coef_sound 10 at d = 0.3 m): 0.01 * 0.039 * 17.155 / 8 = 8.363e-4 m^2/s."""
     row = SimpleNamespace(attrs={"alpha": 0.01, "h": 0.039, "c0": 17.155174})
     assert nu_art(row) == pytest.approx(8.363e-4, rel=1e-4)
+
+
+def test_the_viscosity_trend_reads_only_runs_with_the_artificial_viscosity():
+    """The decay against Monaghan's nu = alpha h c0 / 8 is drawn only from runs that have that
+    term: the default scheme's laminar runs carry an alpha they do not use (the report is asked
+    for d/dp 60, where these stand-ins have no H/d study of their own)."""
+
+    def run(res, viscosity):
+        attrs = {"alpha": 0.01, "h": 2.5 * 0.3 / res, "c0": 17.155, "coef_sound": 10.0}
+        return SimpleNamespace(
+            name=f"hd_goring_Hd0.300_dpd{res:g}",
+            resolution=res,
+            ratio=0.3,
+            decay=0.05,
+            c_ratio=0.99,
+            attrs={**attrs, "viscosity": viscosity},
+        )
+
+    laminar = {
+        r.name: r for r in (run(10.0, "laminar"), run(15.0, "laminar"), run(30.0, "laminar"))
+    }
+    assert not any("artificial viscosity nu" in s for s in explanation_lines(laminar, 60.0))
+    monaghan = {
+        r.name: r
+        for r in (run(10.0, "artificial"), run(15.0, "artificial"), run(30.0, "artificial"))
+    }
+    assert any("artificial viscosity nu" in s for s in explanation_lines(monaghan, 60.0))
 
 
 def _record(amplitude: float, k: float, c: float, t0: float = 2.0):
