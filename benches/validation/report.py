@@ -142,14 +142,6 @@ def compose(
 
     wall = sum(float(ds.attrs["wall_time"]) for ds in dss.values())
     missing = missing_runs(dss, res, convergence)
-    target_note = "The issue's targets are set for d/dp = 30" + (
-        ", the resolution of this study."
-        if res == 30
-        else ", at which this report shows only the propagation-only runs (those that finished); "
-        "the tank's targets are **not** shown there: see the last section."
-        if pick_propagation(props, "prop", 30.0)
-        else ", which this report does **not** show: see the last section."
-    )
     n_rayleigh = len(pick(rows, "rayleigh", res))
     resolutions = sorted({15.0, 30.0, res, *convergence})
     coarse = sorted({r.resolution for r in rows.values() if r.name.startswith("hd_")} - {res})
@@ -168,6 +160,18 @@ def compose(
             *target_lines(rows, props, dss, other, resolutions=resolutions),
         )
     ]
+    target_note = "The issue's targets are set for d/dp = 30" + (
+        ", the resolution of this study."
+        if res == 30
+        else ", at which this report shows the runs that finished there (the propagation-only "
+        "runs and the tank runs listed under 'The same checks at d/dp = 30'): see the last "
+        "section for the rest."
+        if 30.0 in checked
+        else ", at which this report shows only the propagation-only runs (those that finished); "
+        "the tank's targets are **not** shown there: see the last section."
+        if pick_propagation(props, "prop", 30.0)
+        else ", which this report does **not** show: see the last section."
+    )
     shown = res == 30 or 30.0 in checked  # else the propagation runs' targets at 30 alone
     prop30 = [] if shown else propagation_target_lines(props, 30.0, resolutions)
     if prop30:
