@@ -83,10 +83,14 @@ per-gauge readings scatter by about 1 % of H at d/dp 30::
     0.6    30  coef_h=3.0    0.9944          -0.71 %   1.0029       1.0080      49497   452 s
     0.3    30  coef_h=3.0    1.0149          -0.70 %   1.0009       1.0079      57947  1580 s
     0.5    30  coef_h=3.0    1.0025          -0.09 %   1.0020       1.0049      51740   959 s
+    0.3    15  h2.5 cs=20    0.9941           0.75 %   0.9988       0.9937      16179   334 s
+    0.5    15  h2.5 cs=20    0.9950           0.28 %   1.0013       1.0049      14459   294 s
 
 (Stop 23, the default at H/d 0.6, d/dp 15: 11.86 %, 1.0290, 0.875. "default" is h = 2 dp, the
 default until 2026-12-17, when h = 2.5 dp became it; the coef_h = 3.0 rows at H/d 0.3 and 0.5
-ran on 2026-12-17 at load 6-7.) From d/dp 15 to 30 the h = 2 dp default's loss falls at H/d
+ran on 2026-12-17 at load 6-7, as did "h2.5 cs=20", coef_h=2.5 with coef_sound=20: its celerity,
+compressibility column divided out, is within 0.07 % of coef_sound 10's, so the column is
+right.) From d/dp 15 to 30 the h = 2 dp default's loss falls at H/d
 0.5-0.6 but grows at 0.3 (0.71 -> 2.26 %, energy 0.985 -> 0.963): a second loss that does not
 fall with dp, not explained. The kernel's support is the lever: with h = 2.5 dp the crest stays
 within the gauges' scatter over 20 d at d/dp 30 for H/d 0.1-0.6 (h = 1.7 dp is worse than 2),
