@@ -1,6 +1,6 @@
 //! Criterion benches of the core (issues 5 and 14): neighbour grid build + sort, one force
 //! evaluation with each kernel (the paper's cubic spline at h = 1.3 dp, the default scheme's
-//! Wendland C2 at h = 2 dp), one full step of each integrator with each (symplectic: two
+//! Wendland C2 at h = 2.5 dp), one full step of each integrator with each (symplectic: two
 //! evaluations; leapfrog: one) and the free surface at 100 gauges, on a still tank of about
 //! 10k, 100k and 1M particles, on 1 and 2 threads. Throughput is in particles (particle-steps
 //! for the step; gauges for the gauge bench). The sort and gauge benches run on the paper's

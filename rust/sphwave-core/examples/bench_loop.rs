@@ -4,7 +4,7 @@
 //! `cargo run --release -p sphwave-core --example bench_loop -- forces 100000 2 50 [scheme]`
 //! (operation: sort | forces | step; particles; threads; iterations; the scheme's tank and
 //! integrator, paper (the default here: cubic spline, h = 1.3 dp, symplectic) or low_damping
-//! (Wendland C2, h = 2 dp, leapfrog)).
+//! (Wendland C2, h = 2.5 dp, leapfrog)).
 
 #[path = "../benches/common/mod.rs"]
 mod common;

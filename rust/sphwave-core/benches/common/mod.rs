@@ -1,6 +1,6 @@
 //! Bench cases: a still tank of water at rest in hydrostatic balance, sized to a particle
 //! count, with layers of fixed boundary particles along the bed and the side walls (three for
-//! the paper's scheme, h = 1.3 dp; four for the default scheme, h = 2 dp: enough to fill the
+//! the paper's scheme, h = 1.3 dp; five for the default scheme, h = 2.5 dp: enough to fill the
 //! kernel's support 2h).
 #![allow(dead_code)]
 
