@@ -13,6 +13,7 @@ wave's shape and speed), ``sphwave.physics.beach`` (run-up and breaking laws, Mc
 ``sphwave.measure.crest`` (crest fits, celerity), ``sphwave.measure.runup``,
 ``sphwave.measure.conservation``,
 ``sphwave.measure.propagation`` (H(x), c(x) of the propagation-only case),
+``sphwave.measure.body`` (the run-up tongue's band),
 ``sphwave.measure.breaking`` (the break detector), ``sphwave.cases.tank.geometry`` (particle
 counts), ``sphwave.analysis.table1`` (the paper's H/d values), ``sphwave._core.SCHEMES`` (the
 named schemes' settings).
@@ -28,6 +29,7 @@ from sphwave.analysis.table1 import PAPER_RATIOS
 from sphwave.cases.solitary.case import theory_celerity
 from sphwave.cases.tank.geometry import estimate_counts
 from sphwave.measure import crest
+from sphwave.measure.body import tongue_band
 from sphwave.measure.breaking import BreakDetector
 from sphwave.measure.conservation import conservation
 from sphwave.measure.propagation import propagation
@@ -64,6 +66,7 @@ __all__ = [
     "table1",
     "tan_deg",
     "theory_celerity",
+    "tongue_band",
 ]
 
 

@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 import figures as figs
-from _sphwave import DEFAULT_COEF_H, BreakDetector, estimate_counts
+from _sphwave import DEFAULT_COEF_H, BreakDetector, estimate_counts, tongue_band
 from measurements import (
     PropRow,
     Row,
@@ -123,6 +123,26 @@ def _load() -> str:
         return "unknown"
 
 
+def _at_30(res: float, tanks: bool, props: bool) -> str:
+    """How much of d/dp = 30, the targets' resolution, the report shows: the whole study, its
+    tank runs there (``tanks``) and the propagation runs, the propagation runs alone
+    (``props``), or nothing."""
+    if res == 30:
+        return ", the resolution of this study."
+    if tanks:
+        return (
+            ", at which this report shows the runs that finished there (the propagation-only "
+            "runs and the tank runs listed under 'The same checks at d/dp = 30'): see the last "
+            "section for the rest."
+        )
+    if props:
+        return (
+            ", at which this report shows only the propagation-only runs (those that finished); "
+            "the tank's targets are **not** shown there: see the last section."
+        )
+    return ", which this report does **not** show: see the last section."
+
+
 def compose(
     rows: dict[str, Row],
     props: dict[str, PropRow],
@@ -160,22 +180,11 @@ def compose(
             *target_lines(rows, props, dss, other, resolutions=resolutions),
         )
     ]
-    target_note = "The issue's targets are set for d/dp = 30" + (
-        ", the resolution of this study."
-        if res == 30
-        else ", at which this report shows the runs that finished there (the propagation-only "
-        "runs and the tank runs listed under 'The same checks at d/dp = 30'): see the last "
-        "section for the rest."
-        if 30.0 in checked
-        else ", at which this report shows only the propagation-only runs (those that finished); "
-        "the tank's targets are **not** shown there: see the last section."
-        if pick_propagation(props, "prop", 30.0)
-        else ", which this report does **not** show: see the last section."
-    )
     shown = res == 30 or 30.0 in checked  # else the propagation runs' targets at 30 alone
     prop30 = [] if shown else propagation_target_lines(props, 30.0, resolutions)
     if prop30:
         also += ["", "### The propagation-only targets at d/dp = 30", "", *prop30]
+    target_note = "The issue's targets are set for d/dp = 30" + _at_30(res, shown, bool(prop30))
     out = [
         "# Validation of the sphwave wave tank",
         "",
@@ -295,7 +304,7 @@ def compose(
         f"Detection (`{DETECTOR}`): the free surface of the main body of water is "
         "multivalued, some 2 dp wide column holding particles above a vertical gap of more than "
         "3 dp (a jet over air), the jet clear of the bed by more than the band (2 / 1.3) h "
-        f"({2 / 1.3 * DEFAULT_COEF_H:.2f} dp with the default scheme), over air that opens "
+        f"({tongue_band(1.0, DEFAULT_COEF_H):.2f} dp with the default scheme), over air that opens "
         "towards the shore, moving shoreward faster than sqrt(g h) (docs/formulation.md, "
         '"Breaking detection"), sampled every output interval (0.02 s).',
         "",

@@ -270,13 +270,16 @@ def target_lines(
     resolutions: Sequence[float] = (15.0, 30.0, 60.0),
 ) -> list[str]:
     """The targets as a Markdown table."""
-    lines = [
+    return _table(targets(rows, props, dss, res, paper, resolutions), res)
+
+
+def _table(ts: Sequence[Target], res: float) -> list[str]:
+    """Targets measured at d/dp = ``res`` as the rows of a Markdown table, with its header."""
+    return [
         f"| target (issue 13, set for d/dp = 30) | runs | measured at d/dp = {res:g} | status |",
         "|---|---|---|---|",
+        *(f"| {t.what} | {t.runs} | {t.measured} | {t.status()} |" for t in ts),
     ]
-    for t in targets(rows, props, dss, res, paper, resolutions):
-        lines.append(f"| {t.what} | {t.runs} | {t.measured} | {t.status()} |")
-    return lines
 
 
 def propagation_target_lines(
@@ -287,10 +290,4 @@ def propagation_target_lines(
     propagation run at ``res`` has finished."""
     if not pick_propagation(props, "prop", res):
         return []
-    lines = [
-        f"| target (issue 13, set for d/dp = 30) | runs | measured at d/dp = {res:g} | status |",
-        "|---|---|---|---|",
-    ]
-    for t in propagation_targets(props, res, "prop", resolutions)[:2]:
-        lines.append(f"| {t.what} | {t.runs} | {t.measured} | {t.status()} |")
-    return lines
+    return _table(propagation_targets(props, res, "prop", resolutions)[:2], res)

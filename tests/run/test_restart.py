@@ -24,6 +24,27 @@ T = 0.12
 """Half the run (s): the straight run goes to 2T, the first leg to T."""
 
 
+def continue_in_new_process(case, checkpoint, duration, output, timeout=300) -> None:
+    """Run ``sphwave run CASE --restart CHECKPOINT`` to ``duration`` (s) into ``output`` in a
+    new Python process (nothing cached from the first leg), asserting that it succeeds."""
+    cmd = [
+        sys.executable,
+        "-m",
+        "sphwave",
+        "run",
+        str(case),
+        "--set",
+        f"duration={duration}",
+        "--restart",
+        str(checkpoint),
+        "-o",
+        str(output),
+        "--no-progress",
+    ]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    assert proc.returncode == 0, proc.stderr
+
+
 def assert_same_state(a, b) -> None:
     sa, sb = read_checkpoint(a), read_checkpoint(b)
     assert sa.state.keys() == sb.state.keys()
@@ -52,22 +73,7 @@ def test_restart_in_a_new_process_is_bit_identical(legs):
     assert first.time == pytest.approx(T) and first.times.size == 7
     kept = first.state["ax"].size
     assert kept == (first.state["x"].size if "leapfrog" in case.read_text() else 0)
-    cmd = [
-        sys.executable,
-        "-m",
-        "sphwave",
-        "run",
-        str(case),
-        "--set",
-        f"duration={2 * T}",
-        "--restart",
-        str(d / "first.ckpt"),
-        "-o",
-        str(d / "second.nc"),
-        "--no-progress",
-    ]
-    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
-    assert proc.returncode == 0, proc.stderr
+    continue_in_new_process(case, d / "first.ckpt", 2 * T, d / "second.nc")
     assert_same_variables(d / "straight.nc", d / "second.nc")
     assert_same_state(d / "straight.ckpt", d / "second.ckpt")
     a, b = sphwave.open_dataset(d / "straight.nc"), sphwave.open_dataset(d / "second.nc")

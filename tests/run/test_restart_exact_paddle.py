@@ -5,12 +5,9 @@ bit-identical to the uninterrupted one (the patterns of test_restart.py)."""
 
 from __future__ import annotations
 
-import subprocess
-import sys
-
 import pytest
 from ncompare import assert_same_variables
-from test_restart import assert_same_state
+from test_restart import assert_same_state, continue_in_new_process
 
 import sphwave
 from sphwave.physics import paddle
@@ -56,21 +53,6 @@ def test_a_second_run_is_the_same(legs):
 
 def test_restart_in_a_new_process_is_bit_identical(legs):
     d, case = legs
-    cmd = [
-        sys.executable,
-        "-m",
-        "sphwave",
-        "run",
-        str(case),
-        "--set",
-        f"duration={2 * T}",
-        "--restart",
-        str(d / "first.ckpt"),
-        "-o",
-        str(d / "second.nc"),
-        "--no-progress",
-    ]
-    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
-    assert proc.returncode == 0, proc.stderr
+    continue_in_new_process(case, d / "first.ckpt", 2 * T, d / "second.nc", timeout=600)
     assert_same_variables(d / "straight.nc", d / "second.nc")
     assert_same_state(d / "straight.ckpt", d / "second.ckpt")
