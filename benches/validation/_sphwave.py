@@ -26,7 +26,7 @@ import math
 from sphwave import Case, SolitaryWave, open_dataset, read_snapshots, simulate, table1
 from sphwave._core import SCHEMES
 from sphwave.analysis.table1 import PAPER_RATIOS
-from sphwave.cases.solitary.case import theory_celerity
+from sphwave.cases.solitary.case import THEORIES, theory_celerity
 from sphwave.cases.tank.geometry import estimate_counts
 from sphwave.measure import crest
 from sphwave.measure.body import tongue_band
@@ -50,6 +50,7 @@ __all__ = [
     "DECAY",
     "GRAVITY",
     "PAPER_RATIOS",
+    "THEORIES",
     "BreakDetector",
     "Case",
     "SolitaryWave",

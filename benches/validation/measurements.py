@@ -7,6 +7,7 @@ only format and draw these rows.
 
 from __future__ import annotations
 
+import functools
 import math
 import os
 from dataclasses import dataclass
@@ -17,6 +18,7 @@ import numpy as np
 
 from _sphwave import (
     GRAVITY,
+    THEORIES,
     BreakDetector,
     beach,
     conservation,
@@ -62,7 +64,9 @@ def segments(xs: np.ndarray, amps: np.ndarray, times: np.ndarray) -> list[Segmen
 
 @dataclass
 class Row:
-    """The measurements of one non-breaking run."""
+    """The measurements of one non-breaking run (``runup_theory``: Synolakis' law at the target
+    H; ``runup_theory_toe``: at the toe's measured height; ``runup_linear_toe``: his linear
+    solution there, :func:`sphwave.physics.beach.synolakis_runup_linear`; all m)."""
 
     name: str
     law: str
@@ -80,6 +84,7 @@ class Row:
     toe_x: float
     toe_height: float
     runup_theory_toe: float
+    runup_linear_toe: float
     datums: dict[float, float]
     shelves: dict[float, float]
     segments: list[Segment]
@@ -186,6 +191,9 @@ def measure(name: str, ds: Any) -> Row:
         toe_x=toe_x,
         toe_height=toe_h,
         runup_theory_toe=beach.synolakis_runup(toe_h / d, tan_beta) * d,
+        runup_linear_toe=(
+            beach.synolakis_runup_linear(toe_h / d, tan_beta) * d if toe_h > 0 else math.nan
+        ),
         datums=datums,
         shelves=shelves,
         segments=segments(xs, heights, times),
@@ -275,7 +283,10 @@ class PropRow:
     ``h_lost`` 1 - H(x_last)/H(x1) over the 20 d of travel, ``c_ratio`` the mean celerity over
     the speed at the mean measured amplitude of the initial state's ``theory`` (Grimshaw's c3
     or the exact wave's, the run's attribute) times the weakly compressible column's
-    c_wc/sqrt(g d), ``c_compressible`` that factor, ``energy_kept`` E(end)/E(0)."""
+    c_wc/sqrt(g d), ``c_compressible`` that factor, ``energy_kept`` E(end)/E(0);
+    ``fit_bias`` the crest fit's A/H on the theory's own wave at the measured amplitude
+    (:func:`fit_bias`) and ``c_ratio_fit`` the celerity over the speed at the fitted amplitude
+    itself, uncorrected (``c_ratio`` takes the amplitude as A / fit_bias)."""
 
     name: str
     scheme: str
@@ -288,6 +299,30 @@ class PropRow:
     c_compressible: float
     energy_kept: float
     attrs: dict[str, Any]
+    fit_bias: float = math.nan
+    c_ratio_fit: float = math.nan
+
+
+@functools.lru_cache(maxsize=64)
+def fit_bias(theory: str, ratio: float, depth: float, interval: float) -> float:
+    """A / H of the crest fit (:func:`sphwave.measure.crest.crest_fit`, A sech^2(w (t - t0))
+    + b) applied to the ``theory``'s own wave of H/d = ``ratio`` (a key of
+    :data:`sphwave.cases.solitary.case.THEORIES`) passing 11 gauges 2 d apart, sampled every
+    ``interval`` (s) as a run's records are: the fit's reading of a wave whose amplitude is
+    known. The exact wave's crest is sharper than sech^2, so the fit reads it low: 0.998 at
+    H/d 0.1, 0.983 at 0.5, 0.975 at 0.6 (d = 0.3 m, 0.02 s); the speed at that amplitude is
+    then too low and c / c(A) too high by up to 0.4 %."""
+    surface, celerity = THEORIES[theory][0], THEORIES[theory][3]
+    h = ratio * depth
+    c = float(celerity(h, depth, GRAVITY))
+    xs = 2.0 * depth * np.arange(11)
+    t = np.arange(0.0, (xs[-1] + 12.0 * depth) / c, interval)
+    lead = 6.0 * depth / c  # the crest reaches x = 0 at t = lead
+    amps = []
+    for x in xs:
+        fit = crest.crest_fit(t, np.asarray(surface(x - c * (t - lead), h, depth), dtype=float))
+        amps.append(fit.amplitude if fit else math.nan)
+    return float(np.nanmean(amps)) / h
 
 
 def measure_propagation(name: str, ds: Any) -> PropRow:
@@ -301,7 +336,12 @@ def measure_propagation(name: str, ds: Any) -> PropRow:
     factor = float(c_wc / math.sqrt(g * d))
     a_mean = float(np.nanmean(p.height)) if np.isfinite(p.height).any() else math.nan
     theory = str(a.get("theory", "grimshaw"))  # files written before the option: Grimshaw's
-    c_ref = theory_celerity(theory, a_mean, d, g) * factor
+    bias = math.nan
+    if math.isfinite(a_mean) and a_mean > 0:  # the fit's bias at the wave's own amplitude
+        bias = fit_bias(theory, round(a_mean / d, 3), d, float(a["output_interval"]))
+        bias = fit_bias(theory, round(a_mean / (bias * d), 3), d, float(a["output_interval"]))
+    c_fit = theory_celerity(theory, a_mean, d, g) * factor
+    c_ref = theory_celerity(theory, a_mean / bias, d, g) * factor
     e0 = float(p.energy[0]) if p.energy.size else math.nan
     return PropRow(
         name=name,
@@ -315,6 +355,8 @@ def measure_propagation(name: str, ds: Any) -> PropRow:
         c_compressible=factor,
         energy_kept=float(p.energy[-1] / e0) if e0 else math.nan,
         attrs=dict(a),
+        fit_bias=bias,
+        c_ratio_fit=float(p.celerity_mean / c_fit),
     )
 
 

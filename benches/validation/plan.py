@@ -80,6 +80,12 @@ SNAPSHOT_INTERVAL = 0.1
 """Interval of the particle snapshots of the breaking runs (s), for the breaking figures."""
 
 
+TANK_LAWS = ("goring", "rayleigh", "exact")
+"""Paddle laws of the H/d study (``hd_<law>_...``): Goring's and the Rayleigh type, the
+first-order laws the paper's tank was set for, and the exact one (Goring's method with Clamond
+& Dutykh's fully nonlinear wave), which separates the first-order laws' waves from the
+scheme's own damping."""
+
 LAW_RATIOS = (0.5, 0.7)
 """H/d of the short-tank comparison of the paddle laws."""
 
@@ -173,12 +179,14 @@ def plan(
                 threads=1,
             )
             runs.append(Run("laws", f"laws_{law}_Hd{ratio:.3f}_dpd{resolution:g}", case, 3))
-    for law in ("goring", "rayleigh"):
+    for law in TANK_LAWS:
         for ratio in ratios:
             case = Case.paper(ratio, dp=dp, gauges=STUDY_GAUGES, paddle=law, **common)
             name = f"hd_{law}_Hd{ratio:.3f}_dpd{resolution:g}"
             if law == "goring":
                 prio = 1 if ratio == 0.3 else 2
+            elif law == "exact":  # the exact wave: what the scheme does with a steady wave
+                prio = 2
             else:  # the laws differ most at large H/d: those first
                 prio = 2 if ratio >= 0.5 else 3
             runs.append(Run("hd", name, case, prio))

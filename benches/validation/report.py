@@ -291,7 +291,12 @@ def compose(
         "gauge; H lost 1 - H(x_last)/H(x1); the mean celerity over the theory's speed c(A) at "
         "the mean measured amplitude times the weakly compressible column c_wc/sqrt(g d) (its own "
         "column before); E(end)/E(0) the energy (kinetic + potential above the still state) "
-        "kept. `prop_` the default scheme, `propp_` the paper's.",
+        "kept. `prop_` the default scheme, `propp_` the paper's. The amplitude: the crest fit "
+        "A sech^2(w (t - t0)) + b reads the theory's own wave low where its crest is sharper "
+        "than sech^2 (the fit's A/H on that wave sampled as the runs are, `fit_bias` in "
+        "measurements.py: 0.998 at H/d 0.1, 0.983 at 0.5, 0.975 at 0.6 for the exact wave), "
+        "which makes c(A_fit) too low; c(A) takes A = A_fit / (that ratio), and the targets "
+        "use it.",
         "",
         *(
             propagation_table([r for p in ("prop", "propp") for r in _props(props, p)])

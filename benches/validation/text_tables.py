@@ -38,8 +38,8 @@ def hd_table(rows: list[Row]) -> list[str]:
         "| H/d | H(2)/H | H(4)/H | H(6)/H | H(8)/H | max eta(4)/H | decay 2-8 m | "
         "c/sqrt(g(d+H)) | c/sqrt(g(d+H_m)) | c 2-4, 4-6, 6-8 m (m/s) | k_fit/k1 | "
         "k_fit/k_Grimshaw | rms fit | rms vs target | R/d | R/d Synolakis | H_toe/H | "
-        "R/d Synolakis at H_toe | mass | max volume drift | lost | break |",
-        "|" + "---|" * 22,
+        "R/d Synolakis at H_toe | R/d linear at H_toe | mass | max volume drift | lost | break |",
+        "|" + "---|" * 23,
     ]
     for r in rows:
         h = r.attrs["wave_height"]
@@ -54,7 +54,8 @@ def hd_table(rows: list[Row]) -> list[str]:
             + f" | {fmt(r.shape.k / r.k1)} | {fmt(r.shape.k / r.kg)} | "
             f"{fmt(r.shape.fit_rms)} | {fmt(r.shape.target_rms)} | {fmt(r.runup / d)} | "
             f"{fmt(r.runup_theory / d)} | {fmt(r.toe_height / h)} | "
-            f"{fmt(r.runup_theory_toe / d)} | {fmt(r.cons['mass'], '.4f')} | "
+            f"{fmt(r.runup_theory_toe / d)} | {fmt(r.runup_linear_toe / d)} | "
+            f"{fmt(r.cons['mass'], '.4f')} | "
             f"{fmt(r.cons['volume_drift'], '.2e')} | {r.cons['lost']:.0f} | "
             f"{'t = ' + fmt(r.break_t, '.2f') + ' s' if r.broke else 'none'} |"
         )
@@ -164,15 +165,17 @@ def propagation_table(rows: list[PropRow]) -> list[str]:
     """The propagation-only runs: crest kept, lost over 20 d, celerity, energy, cost."""
     lines = [
         "| run | scheme | theory | H/d | d/dp | H(x1)/H | H lost over 20 d | c_wc/sqrt(g d) | "
+        "fit's A/H on the theory's wave | c/(c(A_fit) c_wc/sqrt(g d)) | "
         "c/(c(A) c_wc/sqrt(g d)) | E(end)/E(0) | particles | wall (s) |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         a = r.attrs
         lines.append(
             f"| {r.name} | {r.scheme} | {r.theory} | {r.ratio:.1f} | {r.resolution:.0f} | "
             f"{fmt(r.h_first, '.4f')} | {fmt(100 * r.h_lost, '.2f')} % | "
-            f"{fmt(r.c_compressible, '.4f')} | {fmt(r.c_ratio, '.4f')} | "
+            f"{fmt(r.c_compressible, '.4f')} | {fmt(r.fit_bias, '.4f')} | "
+            f"{fmt(r.c_ratio_fit, '.4f')} | {fmt(r.c_ratio, '.4f')} | "
             f"{fmt(r.energy_kept, '.4f')} | {a.get('n_particles', '?')} | "
             f"{float(a.get('wall_time', math.nan)):.0f} |"
         )

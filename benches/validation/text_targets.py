@@ -56,8 +56,17 @@ class Target:
     ok: bool | None
     reported: bool = False
     """A number reported beside the targets, with no tolerance: "reported" once measured."""
+    beside: bool = False
+    """A target's tolerance applied beside it, to runs or a theory the issue does not name
+    (the exact paddle law, Synolakis' linear solution): "within" or "outside" it; such a
+    line is also ``reported`` (it does not decide the issue's target)."""
+
+    def __post_init__(self) -> None:
+        self.reported = self.reported or self.beside
 
     def status(self) -> str:
+        if self.beside and self.ok is not None:
+            return "within (beside the target)" if self.ok else "outside (beside the target)"
         if self.reported:
             return "not measured" if self.ok is None else "reported"
         return status_text(self.ok)
@@ -107,7 +116,8 @@ def propagation_targets(
             judge(loss, TARGETS["prop_loss"], n),
         ),
         Target(
-            "propagation: celerity within 0.5 % of c(A) x c_wc/sqrt(g d) (c of the run's theory)",
+            "propagation: celerity within 0.5 % of c(A) x c_wc/sqrt(g d) (c of the run's theory, "
+            "A the fit's amplitude over its bias on that wave)",
             where,
             _worst(rs, cel, n),
             judge(cel, TARGETS["prop_celerity"], n),
@@ -143,66 +153,77 @@ def propagation_targets(
 
 
 def tank_targets(rows: dict[str, Row], res: float, prefix: str) -> list[Target]:
-    """Celerity, crest at 4 m, decay and run-up of the tank runs ``<prefix>_<law>_``."""
+    """Celerity, crest at 4 m, decay and run-up of the tank runs ``<prefix>_<law>_``: the
+    issue's targets on the Goring and Rayleigh laws, and the same tolerances beside them for
+    the exact law and for Synolakis' linear solution."""
     n = len(PAPER_RATIOS)
     out = []
-    both = [(law, r) for law in ("goring", "rayleigh") for r in pick(rows, law, res, prefix)]
-    seg = [max((abs(v - 1.0) for v in r.c_segment_ratios), default=math.nan) for _, r in both]
-    seg = [e if math.isfinite(e) else math.nan for e in seg]
-    out.append(
-        Target(
-            "tank, both laws, H/d 0.1-0.7: celerity of every 2 m segment within 1 % of c3 at "
-            "the segment's amplitude",
-            f"{prefix}_, d/dp = {res:g}",
-            _worst([r for _, r in both], seg, 2 * n),
-            judge(seg, TARGETS["celerity"], 2 * n),
+    for laws, beside in ((("goring", "rayleigh"), False), (("exact",), True)):
+        both = [r for law in laws for r in pick(rows, law, res, prefix)]
+        seg = [max((abs(v - 1.0) for v in r.c_segment_ratios), default=math.nan) for r in both]
+        seg = [e if math.isfinite(e) else math.nan for e in seg]
+        out.append(
+            Target(
+                ("tank, both laws" if not beside else "tank, the exact law")
+                + ", H/d 0.1-0.7: celerity of every 2 m segment within 1 % of c3 at the "
+                "segment's amplitude",
+                f"{prefix}_{'' if not beside else 'exact_'}, d/dp = {res:g}",
+                _worst(both, seg, len(laws) * n),
+                judge(seg, TARGETS["celerity"], len(laws) * n),
+                beside=beside,
+            )
         )
-    )
-    for law in ("rayleigh", "goring"):
+    for law in ("rayleigh", "goring", "exact"):
         rs = pick(rows, law, res, prefix)
         h4 = [r.h4 - 1.0 for r in rs]
-        ok = judge(h4, TARGETS["height"], n)
         out.append(
             Target(
                 f"crest at x = 4 m within 3 % of H ({law}"
-                + ("" if law == "rayleigh" else ": reported, the target is Rayleigh's")
+                + ("" if law == "rayleigh" else ": beside the target, which is Rayleigh's")
                 + ")",
                 f"{prefix}_{law}_, d/dp = {res:g}",
                 _worst(rs, h4, n),
-                ok if law == "rayleigh" else (True if any(map(math.isfinite, h4)) else None),
-                reported=law != "rayleigh",
+                judge(h4, TARGETS["height"], n),
+                beside=law != "rayleigh",
             )
         )
-    rs = [r for r in pick(rows, "rayleigh", res, prefix) if r.ratio <= 0.5 + 1e-9]
-    dec = [r.decay for r in rs]
-    n_dec = sum(1 for v in PAPER_RATIOS if v <= 0.5 + 1e-9)
-    rest = [r for r in pick(rows, "rayleigh", res, prefix) if r.ratio > 0.5 + 1e-9]
-    out.append(
-        Target(
-            "crest decay 2 -> 8 m < 2 % (Rayleigh, H/d <= 0.5)",
-            f"{prefix}_rayleigh_, d/dp = {res:g}",
-            _worst(rs, dec, n_dec)
-            + "".join(
-                f"; H/d {r.ratio:.1f} (reported): {fmt(100 * r.decay, '.1f')} %" for r in rest
-            ),
-            judge(dec, TARGETS["decay"], n_dec),
+    for law in ("rayleigh", "exact"):
+        rs = [r for r in pick(rows, law, res, prefix) if r.ratio <= 0.5 + 1e-9]
+        dec = [r.decay for r in rs]
+        n_dec = sum(1 for v in PAPER_RATIOS if v <= 0.5 + 1e-9)
+        rest = [r for r in pick(rows, law, res, prefix) if r.ratio > 0.5 + 1e-9]
+        out.append(
+            Target(
+                f"crest decay 2 -> 8 m < 2 % ({law.capitalize()}, H/d <= 0.5"
+                + ("" if law == "rayleigh" else "; beside the target, which is Rayleigh's")
+                + ")",
+                f"{prefix}_{law}_, d/dp = {res:g}",
+                _worst(rs, dec, n_dec)
+                + "".join(
+                    f"; H/d {r.ratio:.1f} (reported): {fmt(100 * r.decay, '.1f')} %" for r in rest
+                ),
+                judge(dec, TARGETS["decay"], n_dec),
+                beside=law != "rayleigh",
+            )
         )
-    )
-    both = [
-        r
-        for law in ("goring", "rayleigh")
-        for r in pick(rows, law, res, prefix)
-        if _near(r.ratio, RUNUP_RATIOS)
-    ]
-    run = [r.runup / r.runup_theory_toe - 1.0 for r in both]
-    out.append(
-        Target(
-            "run-up within 5 % of Synolakis' law at the toe's measured height, H/d 0.1-0.4",
-            f"{prefix}_<law>_, d/dp = {res:g}",
-            _worst(both, run, 2 * len(RUNUP_RATIOS)),
-            judge(run, TARGETS["runup"], 2 * len(RUNUP_RATIOS)),
+    for laws, theory in ((("goring", "rayleigh"), "law"), (("goring", "rayleigh", "exact"), "")):
+        both = [
+            r for law in laws for r in pick(rows, law, res, prefix) if _near(r.ratio, RUNUP_RATIOS)
+        ]
+        ref = [r.runup_theory_toe if theory else r.runup_linear_toe for r in both]
+        run = [r.runup / v - 1.0 if v > 0 else math.nan for r, v in zip(both, ref, strict=True)]
+        out.append(
+            Target(
+                "run-up within 5 % of Synolakis' "
+                + ("law" if theory else "linear solution (the law before its asymptotic step)")
+                + " at the toe's measured height, H/d 0.1-0.4"
+                + ("" if theory else ", every law"),
+                f"{prefix}_<law>_, d/dp = {res:g}",
+                _worst(both, run, len(laws) * len(RUNUP_RATIOS)),
+                judge(run, TARGETS["runup"], len(laws) * len(RUNUP_RATIOS)),
+                beside=not theory,
+            )
         )
-    )
     return out
 
 

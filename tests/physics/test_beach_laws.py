@@ -37,3 +37,40 @@ def test_grilli_breaking_criterion_and_types():
 def test_runup_estimate_picks_the_branch():
     assert beach.runup_estimate(0.3, 1.0, 0.3) == beach.synolakis_runup(0.3, 1.0, 0.3)
     assert beach.runup_estimate(0.794, 0.1, 0.3) == beach.synolakis_runup_breaking(0.794, 0.3)
+
+
+def _runup_quadrature(h: float, x1: float) -> float:
+    """Synolakis' linear shoreline elevation, maximised over t, by quadrature of the analytic
+    spectrum of H sech^2(gamma t): pi w H / (gamma^2 sinh(pi w / (2 gamma))) (no FFT)."""
+    from scipy import integrate, optimize, special
+
+    gamma = math.sqrt(0.75 * h)
+
+    def shore(t: float) -> float:
+        def integrand(w: float) -> float:
+            a = math.pi * w * h / (gamma**2 * math.sinh(math.pi * w / (2 * gamma)))
+            z = 2 * w * x1
+            return (a * 2 / complex(special.j0(z), special.j1(z)) * np.exp(1j * w * t)).real
+
+        return integrate.quad(integrand, 1e-12, 60 * gamma, limit=400)[0] / math.pi
+
+    best = optimize.minimize_scalar(lambda t: -shore(t), bounds=(-5, 4 * x1 + 5), method="bounded")
+    return -float(best.fun)
+
+
+@pytest.mark.parametrize("cot", [1.0, 4.0])
+def test_synolakis_linear_runup_against_quadrature(cot):
+    # the FFT evaluation against a quadrature of the same integral with the exact spectrum
+    got = beach.synolakis_runup_linear(0.2, 1.0 / cot)
+    assert got == pytest.approx(_runup_quadrature(0.2, cot), rel=2e-4)
+
+
+def test_synolakis_linear_runup_limits():
+    # mild beaches: the asymptotic law 2.831 sqrt(cot beta) (H/d)^(5/4) is its limit
+    for cot, tol in ((19.85, 0.007), (50.0, 0.0025)):
+        law = beach.synolakis_runup(0.3, 1.0 / cot)
+        assert beach.synolakis_runup_linear(0.3, 1.0 / cot) == pytest.approx(law, rel=tol)
+    # a (nearly) vertical wall doubles the wave: R = 2 H
+    assert beach.synolakis_runup_linear(0.1, 100.0, depth=0.3) == pytest.approx(0.06, rel=1e-6)
+    # the paper's 45 degree beach: well above the asymptotic law (the wave is long there)
+    assert beach.synolakis_runup_linear(0.3, 1.0) > 1.15 * beach.synolakis_runup(0.3, 1.0)

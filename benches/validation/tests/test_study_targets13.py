@@ -32,6 +32,7 @@ def tank(law, ratio, res=30.0, prefix="hd", seg=1.004, h4=1.01, decay=0.01, runu
         decay=decay,
         runup=runup,
         runup_theory_toe=1.0,
+        runup_linear_toe=1.0,
         attrs={"wall_time": 100.0 if prefix == "hd" else 50.0, "simulated_time": 10.0},
     )
 
@@ -45,7 +46,8 @@ def prop(ratio, res=30.0, prefix="prop", lost=0.005, c=1.002):
 def stand_ins(changed=None, ratios=PAPER_RATIOS):
     """Rows of a complete default study at d/dp 30 (and 15 for the propagation's fall with dp),
     the paper's H/d = 0.3 Goring run for the cost; ``changed``: name -> {field: value}."""
-    rows = {r.name: r for law in ("goring", "rayleigh") for v in ratios for r in [tank(law, v)]}
+    laws = ("goring", "rayleigh", "exact")
+    rows = {r.name: r for law in laws for v in ratios for r in [tank(law, v)]}
     rows["hdp_goring_Hd0.300_dpd30"] = tank("goring", 0.3, prefix="hdp")
     props = {r.name: r for v in PROPAGATION_TARGET_RATIOS for r in [prop(v)]}
     props |= {
@@ -90,9 +92,15 @@ CASES = [
         [1.0, 0.989, 1.0],
     ),
     ("crest at x = 4 m within 3 % of H (rayleigh", "hd_rayleigh_Hd0.200_dpd30", "h4", 0.971, 0.969),
-    ("crest decay", "hd_rayleigh_Hd0.500_dpd30", "decay", 0.0199, 0.0201),
-    ("crest decay", "hd_rayleigh_Hd0.100_dpd30", "decay", -0.0199, -0.0201),
-    ("run-up", "hd_goring_Hd0.400_dpd30", "runup", 1.049, 1.051),
+    ("crest decay 2 -> 8 m < 2 % (Rayleigh", "hd_rayleigh_Hd0.500_dpd30", "decay", 0.0199, 0.0201),
+    (
+        "crest decay 2 -> 8 m < 2 % (Rayleigh",
+        "hd_rayleigh_Hd0.100_dpd30",
+        "decay",
+        -0.0199,
+        -0.0201,
+    ),
+    ("run-up within 5 % of Synolakis' law", "hd_goring_Hd0.400_dpd30", "runup", 1.049, 1.051),
     ("breaking", "breaking_Hd0.794_dpd30", "break_x", 4.49, 4.51),
 ]
 
@@ -106,7 +114,9 @@ def test_each_target_flips_at_its_threshold(what, name, field, inside, outside):
 def test_every_target_of_the_complete_stand_in_study_is_met_and_cost_is_reported():
     rows, props, dss = stand_ins()
     found = targets(rows, props, dss, 30.0, resolutions=(15.0, 30.0))
-    assert len(found) == 10
+    assert len(found) == 14  # 10 of the issue, 4 beside them (the exact law, the linear run-up)
+    assert sum(t.beside for t in found) == 5  # and Goring's crest at 4 m
+    assert all(t.status() == "within (beside the target)" for t in found if t.beside)
     assert {t.what: t.status() for t in found if not t.reported} == {
         t.what: "**met**" for t in found if not t.reported
     }
@@ -118,10 +128,44 @@ def test_every_target_of_the_complete_stand_in_study_is_met_and_cost_is_reported
 
 def test_targets_outside_their_range_do_not_count():
     # decay is a target for Rayleigh H/d <= 0.5 only; run-up for H/d 0.1-0.4; H(4) for Rayleigh
-    assert status("crest decay", changed={"hd_rayleigh_Hd0.600_dpd30": {"decay": 0.2}}) == "**met**"
-    assert status("run-up", changed={"hd_goring_Hd0.500_dpd30": {"runup": 2.0}}) == "**met**"
+    decay = "crest decay 2 -> 8 m < 2 % (Rayleigh"
+    assert status(decay, changed={"hd_rayleigh_Hd0.600_dpd30": {"decay": 0.2}}) == "**met**"
+    runup = "run-up within 5 % of Synolakis' law"
+    assert status(runup, changed={"hd_goring_Hd0.500_dpd30": {"runup": 2.0}}) == "**met**"
     goring = "crest at x = 4 m within 3 % of H (goring"
-    assert status(goring, changed={"hd_goring_Hd0.300_dpd30": {"h4": 0.5}}) == "reported"
+    outside = "outside (beside the target)"
+    assert status(goring, changed={"hd_goring_Hd0.300_dpd30": {"h4": 0.5}}) == outside
+    # the exact law's runs and the linear solution do not decide the issue's targets
+    assert status(runup, changed={"hd_exact_Hd0.300_dpd30": {"runup": 2.0}}) == "**met**"
+    assert (
+        status("tank, both laws", changed={"hd_exact_Hd0.300_dpd30": {"c_segment_ratios": [1.1]}})
+        == "**met**"
+    )
+    assert (
+        status(
+            "crest at x = 4 m within 3 % of H (rayleigh",
+            changed={"hd_exact_Hd0.300_dpd30": {"h4": 0.5}},
+        )
+        == "**met**"
+    )
+
+
+BESIDE = [
+    ("tank, the exact law", "c_segment_ratios", [1.0, 0.991, 1.0], [1.0, 0.989, 1.0], "exact"),
+    ("crest at x = 4 m within 3 % of H (exact", "h4", 0.971, 0.969, "exact"),
+    ("crest decay 2 -> 8 m < 2 % (Exact", "decay", 0.0199, 0.0201, "exact"),
+    ("run-up within 5 % of Synolakis' linear", "runup", 1.049, 1.051, "exact"),
+    ("run-up within 5 % of Synolakis' linear", "runup", 1.049, 1.051, "rayleigh"),
+]
+
+
+@pytest.mark.parametrize(("what", "field", "inside", "outside", "law"), BESIDE)
+def test_the_lines_beside_the_targets_flip_at_the_same_thresholds(
+    what, field, inside, outside, law
+):
+    name = f"hd_{law}_Hd0.300_dpd30"
+    assert status(what, changed={name: {field: inside}}) == "within (beside the target)"
+    assert status(what, changed={name: {field: outside}}) == "outside (beside the target)"
 
 
 def test_errors_that_grow_with_resolution_miss_the_convergence_target():

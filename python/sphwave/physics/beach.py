@@ -7,7 +7,8 @@ caller converts degrees once, so that a case and its derived quantities use one 
 
 - Synolakis (1987), J. Fluid Mech. 185, 523-545: maximum run-up of a non-breaking solitary wave,
   R/d = 2.831 sqrt(cot beta) (H/d)^(5/4); of a breaking one (his fit on a 1:19.85 beach),
-  R/d = 0.918 (H/d)^0.606.
+  R/d = 0.918 (H/d)^0.606; and the linear solution that law approximates,
+  :func:`synolakis_runup_linear`, valid on any slope.
 - Grilli, Svendsen & Subramanya (1997), J. Waterway Port Coastal Ocean Eng. 123(3), 102-112:
   slope parameter S0 = 1.521 tan(beta) / sqrt(H/d); breaking for S0 < 0.37, surging for
   0.30 < S0 < 0.37, plunging for 0.025 < S0 <= 0.30, spilling below; breaking depth
@@ -17,9 +18,11 @@ caller converts degrees once, so that a case and its derived quantities use one 
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
+from scipy import special
 
 SYNOLAKIS = 2.831
 """Coefficient of Synolakis' (1987) run-up law for non-breaking solitary waves (dimensionless)."""
@@ -35,6 +38,38 @@ def synolakis_runup(H_over_d: Any, tan_beta: Any, depth: Any = 1.0) -> Any:
     """Synolakis' (1987) maximum run-up of a non-breaking solitary wave,
     R = 2.831 d sqrt(cot beta) (H/d)^(5/4) (m for ``depth`` d in m; R/d with the default 1)."""
     return SYNOLAKIS * depth * np.sqrt(1.0 / tan_beta) * H_over_d**1.25
+
+
+def synolakis_runup_linear(H_over_d: float, tan_beta: float, depth: float = 1.0) -> float:
+    """Maximum run-up of a solitary wave by Synolakis' (1987, section 2) linear solution for
+    a plane beach joined to a flat bed, before its asymptotic approximation (m for ``depth``
+    in m; R/d with the default 1).
+
+    In units of d and sqrt(d/g), with X1 = cot beta the toe's distance from the shoreline, the
+    linear shallow-water equations give on the beach eta = B(w) J0(2 w sqrt(x X1)) e^(-i w t);
+    matching eta and eta_x at the toe to an incident wave a(w) e^(-i w (x + t)) and its
+    reflection gives the shoreline's elevation
+
+        R(t) = integral of 2 a_toe(w) e^(-i w t) / (J0(2 w X1) - i J1(2 w X1)) dw,
+
+    a_toe the spectrum of the incident wave at the toe, here H sech^2(gamma t), gamma =
+    sqrt(3 H / 4) (linear speed 1), evaluated by FFT. For large w X1 the denominator is
+    sqrt(1 / (pi w X1)) e^(-i (2 w X1 - pi / 4)), which gives 2.831 sqrt(cot beta) (H/d)^(5/4)
+    (:func:`synolakis_runup`), and is close to it only when the wave is short against the
+    beach: 1.2 % above it at H/d = 0.3 on a 1:10 beach, 17 % above on a 45 degree beach, 36 %
+    at H/d 0.1 there (docs/formulation.md, "Theory for comparison"). As cot beta -> 0 it
+    tends to a vertical wall's 2 H. Non-breaking waves only (a linear theory: no breaking, no
+    dispersion, the wave's nonlinear steepening ignored)."""
+    h = float(H_over_d)
+    x1 = 1.0 / float(tan_beta)
+    gamma = math.sqrt(0.75 * h)
+    span = 80.0 / gamma + 8.0 * x1  # the pulse (sech^2 < 1e-30 at its ends) and the delay 2 X1
+    n = 1 << max(12, math.ceil(math.log2(span / (0.05 / gamma))))
+    t = (np.arange(n) - n // 2) * (span / n)
+    spectrum = np.fft.rfft(h / np.cosh(gamma * t) ** 2)
+    z = 4.0 * np.pi * np.fft.rfftfreq(n, span / n) * x1  # 2 w X1; numpy's e^(+i w t)
+    shore = np.fft.irfft(spectrum * 2.0 / (special.j0(z) + 1j * special.j1(z)), n)
+    return float(shore.max()) * float(depth)
 
 
 def synolakis_runup_breaking(H_over_d: Any, depth: Any = 1.0) -> Any:
