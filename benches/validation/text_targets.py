@@ -158,7 +158,9 @@ def tank_targets(rows: dict[str, Row], res: float, prefix: str) -> list[Target]:
     the exact law and for Synolakis' linear solution."""
     n = len(PAPER_RATIOS)
     out = []
-    for laws, beside in ((("goring", "rayleigh"), False), (("exact",), True)):
+    exact = ("exact",) if prefix == "hd" else ()  # the study runs it with the default scheme
+    groups = [(("goring", "rayleigh"), False)] + ([(exact, True)] if exact else [])
+    for laws, beside in groups:
         both = [r for law in laws for r in pick(rows, law, res, prefix)]
         seg = [max((abs(v - 1.0) for v in r.c_segment_ratios), default=math.nan) for r in both]
         seg = [e if math.isfinite(e) else math.nan for e in seg]
@@ -173,7 +175,7 @@ def tank_targets(rows: dict[str, Row], res: float, prefix: str) -> list[Target]:
                 beside=beside,
             )
         )
-    for law in ("rayleigh", "goring", "exact"):
+    for law in ("rayleigh", "goring", *exact):
         rs = pick(rows, law, res, prefix)
         h4 = [r.h4 - 1.0 for r in rs]
         out.append(
@@ -187,7 +189,7 @@ def tank_targets(rows: dict[str, Row], res: float, prefix: str) -> list[Target]:
                 beside=law != "rayleigh",
             )
         )
-    for law in ("rayleigh", "exact"):
+    for law in ("rayleigh", *exact):
         rs = [r for r in pick(rows, law, res, prefix) if r.ratio <= 0.5 + 1e-9]
         dec = [r.decay for r in rs]
         n_dec = sum(1 for v in PAPER_RATIOS if v <= 0.5 + 1e-9)
@@ -206,7 +208,7 @@ def tank_targets(rows: dict[str, Row], res: float, prefix: str) -> list[Target]:
                 beside=law != "rayleigh",
             )
         )
-    for laws, theory in ((("goring", "rayleigh"), "law"), (("goring", "rayleigh", "exact"), "")):
+    for laws, theory in ((("goring", "rayleigh"), "law"), (("goring", "rayleigh", *exact), "")):
         both = [
             r for law in laws for r in pick(rows, law, res, prefix) if _near(r.ratio, RUNUP_RATIOS)
         ]
