@@ -11,6 +11,7 @@ import xarray as xr
 
 import sphwave
 from sphwave.analysis.table import format_summary
+from sphwave.physics import beach
 from sphwave.physics.constants import GRAVITY
 
 D, H, SLOPE = 0.3, 0.09, 45.0
@@ -58,8 +59,14 @@ def test_runup_against_synolakis():
     syn = D * 2.831 * (H / D) ** 1.25  # cot 45 degrees = 1
     assert s["runup_synolakis"].item() == pytest.approx(syn, rel=1e-12)
     assert s["runup_ratio"].item() == pytest.approx(0.2 / syn, rel=1e-9)
+    lin = D * beach.synolakis_runup_linear(H / D, 1.0)
+    assert s["runup_linear"].item() == pytest.approx(lin, rel=1e-12) and lin > 1.1 * syn
+    assert s["runup_linear_ratio"].item() == pytest.approx(0.2 / lin, rel=1e-9)
     s = sphwave.summarize(record().assign_attrs(slope=math.degrees(math.atan(0.1))))
     assert s["runup_synolakis"].item() == pytest.approx(syn * math.sqrt(10), rel=1e-9)
+    assert s["runup_linear"].item() == pytest.approx(
+        D * beach.synolakis_runup_linear(H / D, 0.1), rel=1e-9
+    )
 
 
 def test_gauge_the_wave_has_not_passed_is_nan():

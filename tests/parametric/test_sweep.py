@@ -16,6 +16,7 @@ from sphwave.cli import main
 from sphwave.cli.sweep import frange, parse_axis
 from sphwave.options import case_hash
 from sphwave.parametric.task import HASH_EXCLUDED, file_name
+from sphwave.physics.beach import synolakis_runup_linear
 
 TINY = dict(
     flat_length=1.0, depth=0.1, dp=0.01, duration=0.1, output_interval=0.02, gauges=[0.3, 0.6]
@@ -261,6 +262,8 @@ def test_two_axes_give_two_dimensions_and_per_case_parameters(core, base, tmp_pa
     assert summary["runup_synolakis"].dims == ("H_over_d", "slope")
     syn = summary["runup_synolakis"].sel(H_over_d=0.4)
     np.testing.assert_allclose(syn, 0.1 * 2.831 * np.sqrt([1.0, 2.0]) * 0.4**1.25)
+    lin = summary["runup_linear"].sel(H_over_d=0.4)
+    np.testing.assert_allclose(lin, [0.1 * synolakis_runup_linear(0.4, t) for t in (1.0, 0.5)])
 
 
 def test_grid_checks_axes(base, tmp_path):

@@ -32,7 +32,7 @@ from ..cases.waves import require_solitary
 from ..io.netcdf import index_positions, open_dataset
 from ..measure.crest import CREST_THRESHOLD, celerity_fit, incident_crest
 from ..physics import solitary
-from ..physics.beach import synolakis_runup
+from ..physics.beach import synolakis_runup, synolakis_runup_linear
 from ..physics.constants import GRAVITY
 
 
@@ -56,6 +56,10 @@ def summarize(ds: xr.Dataset | str | os.PathLike[str]) -> xr.Dataset:
     - ``runup_max`` (m): highest run-up above still water over the record;
     - ``runup_synolakis`` (m): d 2.831 sqrt(cot beta) (H/d)^(5/4), Synolakis' law for
       non-breaking waves; ``runup_ratio`` (1): ``runup_max / runup_synolakis``;
+    - ``runup_linear`` (m): Synolakis' linear solution that law approximates
+      (:func:`~sphwave.physics.beach.synolakis_runup_linear`), the reference on steep beaches
+      (1.17 times the law at H/d = 0.3 on a 45 degree beach); ``runup_linear_ratio`` (1):
+      ``runup_max / runup_linear``;
     - ``broke`` (1, 0 or NaN for unknown), ``break_x`` (m), ``break_t`` (s): see the module.
 
     A case whose ``status`` is not "complete" (a failed case of a sweep) is all NaN. A wave
@@ -94,6 +98,9 @@ def summarize(ds: xr.Dataset | str | os.PathLike[str]) -> xr.Dataset:
     c_theory = solitary.celerity(height, depth, gravity)
     runup_max = ds["runup"].max("time", skipna=True) if ds.sizes["time"] else np.nan
     runup_syn = synolakis_runup(height / depth, tan_beta, depth)
+    runup_lin = xr.apply_ufunc(
+        np.vectorize(synolakis_runup_linear, otypes=[float]), height / depth, tan_beta, depth
+    )
     broke, break_x, break_t = _breaking(ds)
 
     out = xr.Dataset(
@@ -109,6 +116,12 @@ def summarize(ds: xr.Dataset | str | os.PathLike[str]) -> xr.Dataset:
                 runup_syn, "Synolakis (1987): d 2.831 sqrt(cot beta) (H/d)^(5/4)", "m"
             ),
             "runup_ratio": _with(runup_max / runup_syn, "maximum run-up over Synolakis'", "1"),
+            "runup_linear": _with(
+                runup_lin, "Synolakis (1987): linear solution for a plane beach and flat bed", "m"
+            ),
+            "runup_linear_ratio": _with(
+                runup_max / runup_lin, "maximum run-up over Synolakis' linear solution", "1"
+            ),
             "broke": _with(broke, "1 if the wave broke, 0 if not, NaN if unknown", "1"),
             "break_x": _with(break_x, "x of the break", "m"),
             "break_t": _with(break_t, "time of the break", "s"),

@@ -59,9 +59,12 @@ def synolakis_runup_linear(H_over_d: float, tan_beta: float, depth: float = 1.0)
     beach: 1.2 % above it at H/d = 0.3 on a 1:10 beach, 17 % above on a 45 degree beach, 36 %
     at H/d 0.1 there (docs/formulation.md, "Theory for comparison"). As cot beta -> 0 it
     tends to a vertical wall's 2 H. Non-breaking waves only (a linear theory: no breaking, no
-    dispersion, the wave's nonlinear steepening ignored)."""
+    dispersion, the wave's nonlinear steepening ignored); NaN unless H/d > 0 and
+    0 < beta < 90 degrees."""
     h = float(H_over_d)
     x1 = 1.0 / float(tan_beta)
+    if not (math.isfinite(h) and math.isfinite(x1) and h > 0.0 and x1 > 0.0):
+        return math.nan  # no wave, or no beach (a failed case of a sweep reads NaN)
     gamma = math.sqrt(0.75 * h)
     span = 80.0 / gamma + 8.0 * x1  # the pulse (sech^2 < 1e-30 at its ends) and the delay 2 X1
     n = 1 << max(12, math.ceil(math.log2(span / (0.05 / gamma))))
