@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 
 from _sphwave import GRAVITY, PAPER_RATIOS, solitary
-from measurements import Row, convergence_rows, damping_rows, pick
+from measurements import Row, convergence_rows, damping_rows, fit_bias, pick
 
 
 def _trend(values: list[float]) -> str:
@@ -135,6 +135,7 @@ def explanation_lines(rows: dict[str, Row], res: float) -> list[str]:
             "H is a few dp) or a crest sharper than sech^2 (large H/d) makes the difference; "
             "the targets above use the fit amplitude."
         )
+    out += runup_lines(rows) + law_lines(rows)
     cs = [r.c_ratio for r in conv]
     if len(cs) >= 3 and max(cs) - min(cs) < 0.01:
         out.append(
@@ -150,5 +151,64 @@ def explanation_lines(rows: dict[str, Row], res: float) -> list[str]:
         out.append(
             "- Not tested: the kernel, the CFL number, and a lost depth from the boundary "
             "particles' stand-off from the bed."
+        )
+    return out
+
+
+def _tank_runs(rows: dict[str, Row]) -> list[Row]:
+    runs = [r for n, r in rows.items() if n.startswith("hd_")]
+    return sorted(runs, key=lambda r: (r.resolution, r.law, r.ratio))
+
+
+def runup_lines(rows: dict[str, Row]) -> list[str]:
+    """Run-up against Synolakis' law and against the linear solution it approximates."""
+    rs = [r for r in _tank_runs(rows) if r.runup_linear_toe > 0 and r.runup_theory_toe > 0]
+    if not rs:
+        return []
+    off = [abs(r.runup / r.runup_linear_toe - 1.0) for r in rs if r.ratio <= 0.4 + 1e-9]
+    return [
+        "- Run-up on the 45 degree beach, R over Synolakis' law and over his linear solution "
+        "(`synolakis_runup_linear`), both at the toe's measured height, and the solution over "
+        "the law (law, d/dp, H/d: R/law, R/solution, solution/law): "
+        + "; ".join(
+            f"{r.law} {r.resolution:.0f} {r.ratio:.1f}: {r.runup / r.runup_theory_toe:.3f}, "
+            f"{r.runup / r.runup_linear_toe:.3f}, {r.runup_linear_toe / r.runup_theory_toe:.3f}"
+            for r in rs
+        )
+        + ". The law is the solution's asymptotic form for a wave short against the beach; "
+        "here the toe is one depth from the shoreline and the wave several depths long, so "
+        "the solution lies above the law"
+        + (
+            f", and the runs at H/d <= 0.4 are within {100 * max(off):.1f} % of the solution "
+            "(worst)."
+            if off
+            else "."
+        )
+    ]
+
+
+def _interval(laws: dict[str, Row]) -> float:
+    return float(laws["exact"].attrs["output_interval"])
+
+
+def law_lines(rows: dict[str, Row]) -> list[str]:
+    """The three paddle laws at the same H/d and resolution: decay and crest at 4 m."""
+    out = []
+    by: dict[tuple[float, float], dict[str, Row]] = {}
+    for r in _tank_runs(rows):
+        by.setdefault((r.resolution, round(r.ratio, 3)), {})[r.law] = r
+    for (res, ratio), laws in sorted(by.items()):
+        if "exact" not in laws or len(laws) < 2:
+            continue
+        out.append(
+            f"- Paddle laws at H/d = {ratio:.1f}, d/dp = {res:.0f} (H(4)/H, decay 2-8 m): "
+            + "; ".join(
+                f"{law} {r.h4:.3f}, {100 * r.decay:.1f} %" for law, r in sorted(laws.items())
+            )
+            + ". The exact law makes the steady wave, so its decay is the scheme's own; the "
+            "first-order laws' waves change shape as they run. The crest fit reads the exact "
+            "wave of this H/d at "
+            + f"{fit_bias('exact', ratio, laws['exact'].attrs['depth'], _interval(laws)):.3f}"
+            + " of its height (`fit_bias`)."
         )
     return out
