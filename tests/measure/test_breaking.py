@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 import sphwave
-from sphwave.measure.breaking import BreakDetector, overhang_columns, overhang_x
+from sphwave.measure.breaking import PERSIST_TIME, BreakDetector, overhang_columns, overhang_x
 
 DP = 0.02
 DEPTH = 0.3  # still-water level (m) of the synthetic sets
@@ -175,11 +175,23 @@ def test_the_bed_band_scales_with_h():
 
 
 def test_one_sample_is_not_a_break_two_are():
+    # at the default output interval, 0.05 s: two consecutive samples span PERSIST_TIME
     det = BreakDetector()
-    for t, x in [(1.0, math.nan), (1.02, 3.0), (1.04, math.nan), (1.06, 3.5), (1.08, 3.6)]:
+    for t, x in [(1.0, math.nan), (1.05, 3.0), (1.1, math.nan), (1.15, 3.5), (1.2, 3.6)]:
         det.update(t, x)
-    assert det.attrs() == {"broke": 1, "break_x": 3.5, "break_t": 1.06}
+    assert det.attrs() == {"broke": 1, "break_x": 3.5, "break_t": 1.15}
     assert BreakDetector().attrs()["broke"] == 0
+
+
+def test_a_break_must_last_persist_time_at_any_sampling():
+    # at 0.02 s, two or three samples (0.02, 0.04 s) are a spill off a crest, four a jet
+    det = BreakDetector()
+    track = [(1.0, 1.7), (1.02, 1.7), (1.04, math.nan), (1.10, 2.3), (1.12, 2.3), (1.14, 2.4)]
+    track += [(1.16, math.nan), (1.5, 3.9), (1.52, 4.0), (1.54, 4.1), (1.56, 4.1)]
+    for t, x in track:
+        det.update(t, x)
+    assert det.attrs() == {"broke": 1, "break_x": 3.9, "break_t": 1.5}
+    assert PERSIST_TIME == 0.05
 
 
 # -- real waves on the real core -----------------------------------------------------------

@@ -39,9 +39,11 @@ the particles, at one instant:
 4. the surface is multivalued when at least ``MIN_COLUMNS`` adjacent columns overhang (one: at
    d/dp = 15 the jet of the paper's H/d = 0.794 breaker is one or two particles thick).
 
-The first time this holds at ``PERSIST`` consecutive samples is ``break_t`` (s) and the
-middle of the first run of overhanging columns then is ``break_x`` (m): a jet lasts a few
-tenths of a second, a particle briefly lifted off a steep crest one sample.
+The first time this holds at consecutive samples spanning at least ``PERSIST_TIME`` (and at
+least ``PERSIST`` samples) is ``break_t`` (s), and the middle of the first run of overhanging
+columns then is ``break_x`` (m): a plunging jet lasts a few tenths of a second (its fall from
+the crest takes about sqrt(2 H / g), 0.22 s for the paper's H = 0.24 m), a cluster of particles
+lifted off a steep crest one or two samples at 0.02 s.
 
 Thresholds and resolution: every length is a fixed number of particle spacings (GAP,
 COLUMN_WIDTH in dp; the bed band and PADDLE_CLEARANCE in h = coef_h dp), because what they must
@@ -84,7 +86,15 @@ MIN_COLUMNS = 1
 """Fewest adjacent overhanging columns for the surface to count as multivalued."""
 
 PERSIST = 2
-"""Consecutive samples (output intervals) the surface must stay multivalued."""
+"""Fewest consecutive samples (output intervals) the surface must stay multivalued."""
+
+PERSIST_TIME = 0.05
+"""Shortest time (s) from the first to the last of those samples. At the default output
+interval (0.05 s) it is two samples; at the validation study's 0.02 s, four: at d/dp = 30
+the paper's H/d = 0.794 wave, above the solitary limit, spills at its crest over the flat bed
+and lifts particle clusters off it for one or two samples (nine such groups between t = 1.32
+and 2.22 s, x = 1.7-3.8 m, in the study's run) before its jet forms at x = 3.9 m and stays
+for 0.38 s (19 samples)."""
 
 PADDLE_CLEARANCE = 4.0
 """Columns closer than this many h ahead of the paddle face are not examined."""
@@ -228,7 +238,8 @@ class BreakDetector:
             self._run.clear()
             return
         self._run.append((float(t), float(x)))
-        if len(self._run) >= PERSIST:
+        span = self._run[-1][0] - self._run[0][0]
+        if len(self._run) >= PERSIST and span >= PERSIST_TIME - 1e-9:
             self.break_t, self.break_x = self._run[0]
 
     @property
