@@ -13,7 +13,9 @@ wave's shape and speed), ``sphwave.physics.beach`` (run-up and breaking laws, Mc
 ``sphwave.measure.crest`` (crest fits, celerity), ``sphwave.measure.runup``,
 ``sphwave.measure.conservation``,
 ``sphwave.measure.propagation`` (H(x), c(x) of the propagation-only case),
-``sphwave.measure.body`` (the run-up tongue's band),
+``sphwave.measure.body`` (the run-up tongue's band, the main body of water),
+``sphwave.physics.paddle_exact`` (the exact paddle law's offset and celerity),
+``sphwave.io.snapshots`` (``read_index``: the snapshots' times),
 ``sphwave.measure.breaking`` (the break detector), ``sphwave.cases.tank.geometry`` (particle
 counts), ``sphwave.analysis.table1`` (the paper's H/d values), ``sphwave._core.SCHEMES`` (the
 named schemes' settings).
@@ -28,8 +30,9 @@ from sphwave._core import SCHEMES
 from sphwave.analysis.table1 import PAPER_RATIOS
 from sphwave.cases.solitary.case import theory_celerity
 from sphwave.cases.tank.geometry import estimate_counts
+from sphwave.io.snapshots import read_index
 from sphwave.measure import crest
-from sphwave.measure.body import tongue_band
+from sphwave.measure.body import main_body, tongue_band
 from sphwave.measure.breaking import BreakDetector
 from sphwave.measure.conservation import conservation
 from sphwave.measure.propagation import propagation
@@ -38,6 +41,7 @@ from sphwave.physics import beach, solitary
 from sphwave.physics.beach import BREAKING_LIMIT
 from sphwave.physics.constants import GRAVITY
 from sphwave.physics.paddle import DECAY
+from sphwave.physics.paddle_exact import exact_paddle
 
 
 def tan_deg(slope_deg: float) -> float:
@@ -57,9 +61,12 @@ __all__ = [
     "conservation",
     "crest",
     "estimate_counts",
+    "exact_paddle",
+    "main_body",
     "max_runup",
     "open_dataset",
     "propagation",
+    "read_index",
     "read_snapshots",
     "simulate",
     "solitary",

@@ -1,0 +1,360 @@
+"""Run-up on Synolakis' (1987) laboratory beach: a solitary wave on a 1:19.85 plane beach.
+
+Synolakis, C. E. (1987), "The runup of solitary waves", J. Fluid Mech. 185, 523-545: 77
+laboratory run-ups R/d against H/d and the measured free surface of an H/d = 0.30 (breaking)
+wave at t sqrt(g/d) = 15, 20, 25, 30 (``validation-data/synolakis1987``; the repository's copy
+is ``examples/data/synolakis1987``). The runs (:func:`plan`): d = 0.3 m, the exact paddle law,
+the default scheme, H/d = 0.1, 0.2, 0.3, 0.4 at d/dp = 20 and H/d = 0.3 at d/dp = 30; the flat
+ends 8 d past the point X1 where Synolakis' time origin puts the crest (t = 0 when the crest
+is X1 = d [cot(beta) + arccosh(sqrt(20)) / sqrt(3H/(4d))] offshore of the shoreline). Usage::
+
+    nice -n 10 python benches/validation/synolakis_beach.py --runs /work/runs/synolakis26
+    python benches/validation/synolakis_beach.py --runs DIR --report-only
+
+runs what is missing, one at a time (one thread each), then writes docs/validation-synolakis.md
+and docs/validation/synolakis_profiles_Hd0.30.png from the run files (``synolakis_report.py``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import sys
+import time
+import warnings
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from scipy.spatial import cKDTree  # type: ignore[import-untyped]
+
+from _sphwave import (
+    Case,
+    exact_paddle,
+    main_body,
+    open_dataset,
+    read_index,
+    read_snapshots,
+    simulate,
+    tongue_band,
+)
+
+CHECKOUT = Path(__file__).resolve().parents[2]
+DATA = Path(os.environ.get("SYNOLAKIS_DATA", CHECKOUT / "examples" / "data" / "synolakis1987"))
+"""The laboratory data (Synolakis 1987): the repository's copy of validation-data/synolakis1987."""
+
+COT_BETA = 19.85
+SLOPE = "1:19.85"
+DEPTH = 0.3
+"""Still-water depth d (m); the lab's were 6-38 cm (the H/d = 0.3 runs near 15-20 cm)."""
+
+RATIOS = (0.1, 0.2, 0.3, 0.4)
+"""H/d of the runs: the lab's breaking range (waves break above H/d ~ 0.045 on this beach)."""
+
+RESOLUTION = 20.0
+"""d/dp of every H/d; H/d = 0.3 also at :data:`FINE`."""
+
+FINE = 30.0
+COARSE = 10.0
+"""H/d = 0.3 also at d/dp = FINE and COARSE (the resolution of the fast test)."""
+
+LEAD = 8.0
+"""Depths of flat between the paddle and X1 (where Synolakis' t = 0 puts the crest)."""
+
+T_END = 55.0
+"""The runs end at t sqrt(g/d) = T_END in Synolakis' time (theory's origin, :func:`t_origin`)."""
+
+PROFILE_TIMES = (15.0, 20.0, 25.0, 30.0)
+OUTPUT_INTERVAL = 0.02
+SNAPSHOT_INTERVAL = 0.04
+"""Particle snapshots every 0.04 s (0.23 sqrt(d/g)): the profiles and the tongue's tip."""
+
+GAUGE_SPACING = 0.5
+"""Gauges every 0.5 d from 1 d to the shoreline (the crest track and the measured height)."""
+
+G = 9.81
+
+
+def x1(ratio: float) -> float:
+    """Synolakis' X1 / d: the crest's distance offshore of the shoreline at t = 0."""
+    return COT_BETA + math.acosh(math.sqrt(20.0)) / math.sqrt(0.75 * ratio)
+
+
+def case(
+    ratio: float,
+    resolution: float,
+    depth: float = DEPTH,
+    lead: float = LEAD,
+    t_end: float = T_END,
+    **options: object,
+) -> Case:
+    """The tank: ``lead`` d of flat before X1, then the 1:19.85 beach; the exact paddle law;
+    to t sqrt(g/d) = ``t_end`` in Synolakis' time (theory's origin)."""
+    flat = (x1(ratio) - COT_BETA + lead) * depth
+    shore = flat + COT_BETA * depth
+    n = int(math.floor((shore / depth - 1.0) / GAUGE_SPACING - 1e-9))
+    gauges = [depth * (1.0 + GAUGE_SPACING * i) for i in range(n + 1)]
+    duration = t_origin(ratio, depth, lead) + t_end * math.sqrt(depth / G)
+    kw: dict[str, object] = dict(
+        slope=SLOPE,
+        H_over_d=ratio,
+        depth=depth,
+        flat_length=flat,
+        paddle="exact",
+        dp=depth / resolution,
+        duration=round(duration, 2),
+        gauges=gauges,
+        output_interval=OUTPUT_INTERVAL,
+        snapshot_interval=SNAPSHOT_INTERVAL,
+        threads=1,
+    )
+    kw.update(options)
+    return Case(**kw)  # type: ignore[arg-type]
+
+
+def t_origin(ratio: float, depth: float = DEPTH, lead: float = LEAD) -> float:
+    """Theory's time (s) when the crest is at X1: the exact law's paddle starts with its wave
+    offset lambda behind the paddle (crest at x = -lambda), which then travels at the exact
+    celerity c: t = (LEAD d + lambda) / c."""
+    law = exact_paddle(ratio * depth, depth)
+    return (LEAD * depth + law.offset) / law.celerity
+
+
+@dataclass(frozen=True)
+class Run:
+    name: str
+    ratio: float
+    resolution: float
+
+    def case(self) -> Case:
+        return case(self.ratio, self.resolution)
+
+    def path(self, runs: Path) -> Path:
+        return runs / f"{self.name}.nc"
+
+
+def plan() -> list[Run]:
+    """The runs, in the order they are made."""
+    out = [Run(f"syn_Hd{r:.3f}_dpd{RESOLUTION:g}", r, RESOLUTION) for r in (0.3, 0.1, 0.2, 0.4)]
+    return out + [Run(f"syn_Hd0.300_dpd{res:g}", 0.3, res) for res in (FINE, COARSE)]
+
+
+# -- measurement ----------------------------------------------------------------------------
+
+
+def crest_track(ds) -> tuple[np.ndarray, np.ndarray, np.ndarray]:  # type: ignore[no-untyped-def]
+    """(x, t, H) of the crest at each gauge (m, s, m): the time and height of the largest eta
+    (parabola through the three samples about it) on the gauges up to the toe."""
+    eta = ds["eta"].values  # (time, gauge)
+    t = ds["time"].values
+    xs = ds["gauge_x"].values
+    flat = float(ds.attrs["flat_length"])
+    out = []
+    for j, x in enumerate(xs):
+        if x > flat:
+            break
+        e = np.nan_to_num(eta[:, j], nan=-np.inf)
+        i = int(np.argmax(e))
+        if 0 < i < len(t) - 1 and np.all(np.isfinite(e[i - 1 : i + 2])):
+            a, b, c = e[i - 1], e[i], e[i + 1]
+            den = a - 2 * b + c
+            s = 0.5 * (a - c) / den if den < 0 else 0.0
+            out.append((x, t[i] + s * (t[1] - t[0]), b - 0.25 * (a - c) * s))
+    return tuple(np.array(v) for v in zip(*out, strict=True))  # type: ignore[return-value]
+
+
+def measured_origin(ds) -> tuple[float, float]:  # type: ignore[no-untyped-def]
+    """(t0, H) : the time (s) the crest passes X1, by a straight line through the crest times
+    at the gauges within 3 d of X1, and the crest's height there (m, their mean)."""
+    d = float(ds.attrs["depth"])
+    ratio = float(ds.attrs["H_over_d"])
+    shore = float(ds.attrs["flat_length"]) + COT_BETA * d
+    xs, ts, hs = crest_track(ds)
+    at = shore - x1(ratio) * d
+    near = np.abs(xs - at) <= 3.0 * d + 1e-9
+    slope, icpt = np.polyfit(xs[near], ts[near], 1)
+    return float(slope * at + icpt), float(hs[near].mean())
+
+
+def on_bed(x: np.ndarray, z: np.ndarray, flat: float, tan_b: float, dp: float, coef_h: float):  # type: ignore[no-untyped-def]
+    """Mask of the particles lying on the beach: x past the toe, within the run-up detector's
+    tongue band ((2/1.3) h) of the beach surface, normal to it."""
+    beta = math.atan(tan_b)
+    height = (z - (x - flat) * tan_b) * math.cos(beta)
+    return (x > flat) & (height <= tongue_band(dp, coef_h)) & (height >= -dp)
+
+
+def water(x: np.ndarray, z: np.ndarray, flat: float, tan_b: float, dp: float, coef_h: float):  # type: ignore[no-untyped-def]
+    """Mask of the water: the main body (particles linked within 1.5 dp) and every particle
+    lying on the beach (:func:`on_bed`): on a mild slope the up-rush is a sheet one particle
+    thick whose particles are further apart than the main body's link, spray is not on the
+    bed."""
+    return main_body(np.column_stack([x, z]), dp) | on_bed(x, z, flat, tan_b, dp, coef_h)
+
+
+def wet_line(x: np.ndarray, z: np.ndarray, flat: float, tan_b: float, dp: float, coef_h: float):  # type: ignore[no-untyped-def]
+    """(elevation of the wet line, top of the highest particle on the bed) (m, from the bed
+    of the flat): the wet line is the beach's elevation at the up-slope end of the sheet, the
+    furthest particle on the bed (:func:`on_bed`) with another one within 2 h (a lone drop
+    does not count), plus dp/2 along the slope."""
+    bed = on_bed(x, z, flat, tan_b, dp, coef_h)
+    if bed.sum() < 2:
+        return math.nan, math.nan
+    pts = np.column_stack([x[bed], z[bed]])
+    dist, _ = cKDTree(pts).query(pts, k=2)
+    paired = dist[:, 1] <= 2.0 * coef_h * dp
+    if not paired.any():
+        return math.nan, math.nan
+    beta = math.atan(tan_b)
+    xt = pts[paired, 0].max() + 0.5 * dp * math.cos(beta)
+    return float((xt - flat) * tan_b), float(pts[paired, 1].max() + 0.5 * dp)
+
+
+def surface(x: np.ndarray, z: np.ndarray, grid: np.ndarray, dp: float) -> np.ndarray:
+    """Free surface (m) on ``grid`` (m) from the water's particles ``x``, ``z``: the top
+    (centre + dp/2) of the highest one within dp of each grid x; NaN where there is none."""
+    order = np.argsort(x)
+    x, z = x[order], z[order]
+    lo = np.searchsorted(x, grid - dp)
+    hi = np.searchsorted(x, grid + dp)
+    out = np.full(grid.size, np.nan)
+    for k, (a, b) in enumerate(zip(lo, hi, strict=True)):
+        if b > a:
+            out[k] = z[a:b].max() + 0.5 * dp
+    return out
+
+
+def measure(path: Path) -> dict[str, object]:
+    """The run's numbers (all lengths over d, times in sqrt(d/g)): target and measured H/d,
+    the run-up detector's maximum R/d and its time, the wet line's maximum R/d from the
+    snapshots (:func:`wet_line`; with the top of the highest particle on the bed then), the
+    time origins, and the surface profiles at :data:`PROFILE_TIMES`."""
+    ds = open_dataset(path)
+    a = ds.attrs
+    d, dp = float(a["depth"]), float(a["dp"])
+    flat, tan_b = float(a["flat_length"]), math.tan(math.radians(float(a["slope"])))
+    ratio = float(a["H_over_d"])
+    tau = math.sqrt(d / G)
+    t0, h_meas = measured_origin(ds)
+    shore = flat + COT_BETA * d
+    t0_theory = t_origin(ratio, d, (shore - x1(ratio) * d) / d)
+    r = ds["runup"].values
+    i_max = int(np.nanargmax(r))
+    t = ds["time"].values
+    index = snapshot_times(path)
+    coef_h = float(a["coef_h"])
+    # the wet line from every snapshot after the crest passes X1 (the run-up's)
+    sel = [k for k, ts in enumerate(index) if ts >= t0]
+    feet, tops = np.full(len(sel), np.nan), np.full(len(sel), np.nan)
+    for lo in range(0, len(sel), 40):  # in blocks, to bound the memory
+        snaps = read_snapshots(path, times=sel[lo : lo + 40])
+        fluid = snaps["kind"].values == 0
+        for k in range(snaps.sizes["time"]):
+            keep = fluid & ~snaps["lost"].values[k]
+            xk, zk = snaps["x"].values[k][keep], snaps["z"].values[k][keep]
+            feet[lo + k], tops[lo + k] = wet_line(xk, zk, flat, tan_b, dp, coef_h)
+    k_max = int(np.nanargmax(feet))
+    sheet = sheet_stats(read_snapshots(path, times=[sel[k_max]]), flat, tan_b, d, dp, coef_h)
+    profiles = {}
+    if math.isclose(ratio, 0.3):
+        grid = shore - np.arange(-12.0, 21.0, 0.05) * d
+        for ts in PROFILE_TIMES:
+            want = t0 + ts * tau
+            k = int(np.argmin(np.abs(np.array(index) - want)))
+            s = read_snapshots(path, times=[k])
+            keep = (s["kind"].values == 0) & ~s["lost"].values[0]
+            xk, zk = s["x"].values[0][keep], s["z"].values[0][keep]
+            wet = water(xk, zk, flat, tan_b, dp, coef_h)
+            eta = surface(xk[wet], zk[wet], grid, dp) - d
+            profiles[ts] = {
+                "x_over_d": (shore - grid) / d,
+                "eta_over_d": eta / d,
+                "dt": (index[k] - want) / tau,
+            }
+    return {
+        "name": path.stem,
+        "ratio": ratio,
+        "resolution": d / dp,
+        "H_measured": h_meas / d,
+        "R_detector": float(r[i_max]) / d,
+        "t_R": (float(t[i_max]) - t0) / tau,
+        "R_top": (float(tops[k_max]) - d) / d,
+        "R_wetline": (float(feet[k_max]) - d) / d,
+        "t_wet": (index[sel[k_max]] - t0) / tau,
+        "wet_end": (float(feet[-1]) - d) / d,
+        "t0": t0,
+        "t0_theory": t0_theory,
+        "t0_shift": (t0 - t0_theory) / tau,
+        "runup_end": float(r[-1]) / d,
+        "end": (float(t[-1]) - t0) / tau,
+        "wall_time": float(a["wall_time"]),
+        "n_particles": int(a["n_particles"]),
+        "steps": int(a["steps"]),
+        "profiles": profiles,
+        **sheet,
+    }
+
+
+def sheet_stats(snap, flat: float, tan_b: float, d: float, dp: float, coef_h: float):  # type: ignore[no-untyped-def]
+    """The up-rush sheet at the run-up's maximum (one snapshot): its particles on the bed
+    above the still-water shoreline, how far their centres stand off the bed (median, in dp)
+    and the fraction of them in the main body (linked within 1.5 dp)."""
+    keep = (snap["kind"].values == 0) & ~snap["lost"].values[0]
+    x, z = snap["x"].values[0][keep], snap["z"].values[0][keep]
+    onshore = on_bed(x, z, flat, tan_b, dp, coef_h) & (z > d)
+    body = main_body(np.column_stack([x, z]), dp)
+    off = (z - (x - flat) * tan_b) * math.cos(math.atan(tan_b))
+    n = int(onshore.sum())
+    return {
+        "sheet_n": n,
+        "sheet_offset": float(np.median(off[onshore]) / dp) if n else math.nan,
+        "sheet_in_body": float(body[onshore].mean()) if n else math.nan,
+    }
+
+
+def snapshot_times(path: Path) -> list[float]:
+    """Times (s) of the run's particle snapshots."""
+    return [t for t, _ in read_index(path)]
+
+
+def run_missing(runs: Path, todo: list[Run]) -> None:
+    """Run every run of ``todo`` whose file is not complete, one at a time."""
+    runs.mkdir(parents=True, exist_ok=True)
+    for run in todo:
+        path = run.path(runs)
+        if path.exists() and open_dataset(path).attrs.get("status") == "complete":
+            continue
+        start = time.perf_counter()
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            ds = simulate(run.case(), output=path, progress=False, overwrite=True)
+        print(
+            f"{run.name}: {time.perf_counter() - start:.0f} s wall, {ds.attrs['n_particles']} "
+            f"particles, {ds.attrs['steps']} steps",
+            flush=True,
+        )
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--runs", type=Path, default=CHECKOUT / "validation-runs" / "synolakis")
+    p.add_argument("--docs", type=Path, default=CHECKOUT / "docs")
+    p.add_argument("--report-only", action="store_true")
+    p.add_argument("--runs-only", action="store_true")
+    p.add_argument("--only", help="run only the runs whose names start with these (a,b,...)")
+    args = p.parse_args(argv)
+    todo = plan()
+    if args.only:
+        todo = [r for r in todo if r.name.startswith(tuple(args.only.split(",")))]
+    if not args.report_only:
+        run_missing(args.runs, todo)
+    if not args.runs_only:
+        from synolakis_report import write_report
+
+        write_report(args.runs, args.docs, plan())
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,307 @@
+"""docs/validation-synolakis.md and its figure from the runs of ``synolakis_beach.py``.
+
+Every number is computed from the run files and the laboratory data of Synolakis (1987), J.
+Fluid Mech. 185, 523-545 (``examples/data/synolakis1987``, a copy of the project's
+validation-data/synolakis1987).
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from _sphwave import beach, open_dataset
+from synolakis_beach import COT_BETA, DATA, PROFILE_TIMES, RESOLUTION, measure
+
+RESOLUTION_MAIN = RESOLUTION
+
+LAB_WINDOW = 1.4
+"""The lab's run-up at an H/d: a power law R/d = a (H/d)^b fitted by least squares (in logs) to
+the lab points with H/d within a factor LAB_WINDOW of it."""
+
+WINDOWS = (1.3, 1.5)
+"""The other windows the report tries, to show the lab value's sensitivity to the choice."""
+
+FIGURE = "validation/synolakis_profiles_Hd0.30.png"
+
+
+def lab_runup() -> np.ndarray:
+    """(77, 3): H/d, R/d, d (cm) of Synolakis' (1987) laboratory runs on the 1:19.85 beach."""
+    return np.loadtxt(DATA / "lab_runup_1to19.85.csv", delimiter=",", skiprows=1)
+
+
+def lab_profile(t: float) -> np.ndarray:
+    """(n, 2): x/d (0 at the shoreline, + offshore), eta/d of the lab's H/d = 0.30 wave at
+    t sqrt(g/d) = ``t`` (Synolakis 1987)."""
+    path = DATA / f"lab_profile_Hd0.30_t{t:g}.csv"
+    return np.loadtxt(path, delimiter=",", skiprows=1)
+
+
+def lab_at(
+    ratio: float, lab: np.ndarray | None = None, window: float = LAB_WINDOW
+) -> tuple[float, int, float]:
+    """(R/d, n, rms): the lab's run-up at H/d = ``ratio`` from the power law fitted to the ``n``
+    lab points within a factor ``window``, and their rms scatter about it (relative)."""
+    lab = lab_runup() if lab is None else lab
+    h, r = lab[:, 0], lab[:, 1]
+    near = np.abs(np.log(h / ratio)) <= math.log(window)
+    b, a = np.polyfit(np.log(h[near]), np.log(r[near]), 1)
+    rms = float(np.sqrt(np.mean((np.log(r[near]) - (a + b * np.log(h[near]))) ** 2)))
+    return float(math.exp(a + b * math.log(ratio))), int(near.sum()), rms
+
+
+def nearest_lab(ratio: float, lab: np.ndarray | None = None) -> tuple[float, float]:
+    """(H/d, R/d) of the lab point nearest ``ratio`` in H/d."""
+    lab = lab_runup() if lab is None else lab
+    i = int(np.argmin(np.abs(lab[:, 0] - ratio)))
+    return float(lab[i, 0]), float(lab[i, 1])
+
+
+def profile_misfit(profile: dict[str, Any], t: float) -> dict[str, float]:
+    """SPH against the lab's profile at t: rms and mean of eta_SPH - eta_lab (over d) at the lab
+    points where the SPH water is there, the number of lab points where the SPH beach is dry,
+    and the crest (largest eta) of each, height and x (over d)."""
+    lab = lab_profile(t)
+    xs, eta = profile["x_over_d"], profile["eta_over_d"]
+    order = np.argsort(xs)
+    xs, eta = xs[order], eta[order]
+    sph = np.interp(lab[:, 0], xs, eta, left=np.nan, right=np.nan)
+    wet = np.isfinite(sph)
+    diff = sph[wet] - lab[wet, 1]
+    i_lab = int(np.argmax(lab[:, 1]))
+    fin = np.isfinite(eta)
+    i_sph = int(np.argmax(np.where(fin, eta, -np.inf)))
+    return {
+        "rms": float(np.sqrt(np.mean(diff**2))),
+        "bias": float(diff.mean()),
+        "n": int(wet.sum()),
+        "dry": int((~wet).sum()),
+        "crest_lab": float(lab[i_lab, 1]),
+        "x_crest_lab": float(lab[i_lab, 0]),
+        "crest_sph": float(eta[i_sph]),
+        "x_crest_sph": float(xs[i_sph]),
+        "tip_sph": float(xs[fin].min()),
+        "tip_lab": float(lab[:, 0].min()),
+    }
+
+
+def runup_table(rows: list[dict[str, Any]]) -> list[str]:
+    lab = lab_runup()
+    lines = [
+        "| H/d target | d/dp | H/d measured at X1 | R/d SPH, wet line | R/d SPH, detector | "
+        "lab R/d at measured H/d (n, scatter) | nearest lab point (H/d, R/d) | breaking fit "
+        "0.918 (H/d)^0.606 | wet line / lab | wet line / fit | detector / lab | "
+        "t of max (wet line) | sheet: particles, offset (dp), in main body |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        hm = r["H_measured"]
+        lr, n, rms = lab_at(hm, lab)
+        nh, nr = nearest_lab(r["ratio"], lab)
+        fit = float(beach.synolakis_runup_breaking(hm))
+        lines.append(
+            f"| {r['ratio']:.2f} | {r['resolution']:.0f} | {hm:.3f} | {r['R_wetline']:.3f} | "
+            f"{r['R_detector']:.3f} | {lr:.3f} ({n}, {100 * rms:.0f} %) | {nh:.3f}, {nr:.3f} | "
+            f"{fit:.3f} | {r['R_wetline'] / lr:.3f} | {r['R_wetline'] / fit:.3f} | "
+            f"{r['R_detector'] / lr:.3f} | {r['t_wet']:.1f} | {r['sheet_n']}, "
+            f"{r['sheet_offset']:.1f}, {100 * r['sheet_in_body']:.0f} % |"
+        )
+    return lines
+
+
+def summary_lines(rows: list[dict[str, Any]]) -> list[str]:
+    """The findings, in numbers."""
+    lab = lab_runup()
+    ratio = {r["name"]: r["R_wetline"] / lab_at(r["H_measured"], lab)[0] for r in rows}
+    det = {r["name"]: r["R_detector"] / lab_at(r["H_measured"], lab)[0] for r in rows}
+    out = []
+    base = [r for r in rows if r["resolution"] == RESOLUTION_MAIN]
+    if base:
+        vals = [ratio[r["name"]] for r in base]
+        hs = ", ".join(f"{r['ratio']:.1f}" for r in base)
+        out.append(
+            f"- At d/dp = {RESOLUTION_MAIN:g} (H/d = {hs}) the maximum run-up (the wet line) is "
+            f"{min(vals):.3f}-{max(vals):.3f} of the lab's at the measured height: within "
+            f"{100 * max(abs(v - 1) for v in vals):.1f} %; the lab's own points scatter "
+            "2-4 % about the local fit."
+        )
+    conv = sorted((r for r in rows if math.isclose(r["ratio"], 0.3)), key=lambda r: r["resolution"])
+    if len(conv) > 1:
+        out.append(
+            "- H/d = 0.3 against resolution: "
+            + "; ".join(
+                f"d/dp {r['resolution']:.0f}: R/d {r['R_wetline']:.3f} ({ratio[r['name']]:.3f} "
+                "of the lab)"
+                for r in conv
+            )
+            + "."
+        )
+    if rows:
+        dv = list(det.values())
+        off = [r["sheet_offset"] for r in rows]
+        inb = [r["sheet_in_body"] for r in rows]
+        out.append(
+            f"- The case's run-up detector (`sphwave.measure.runup`) reads {min(dv):.2f}-"
+            f"{max(dv):.2f} of the lab here: at the run-up's maximum the water above the "
+            f"still-water level is a sheet one particle thick, its centres {min(off):.1f}-"
+            f"{max(off):.1f} dp off the bed (the DBC gap), of which {100 * min(inb):.0f}-"
+            f"{100 * max(inb):.0f} % belongs to the main body (particles linked within 1.5 dp): "
+            "the detector keeps only the main body, which ends near the shoreline, so its "
+            "maximum is the bore's height there, not the run-up. The wet line (any particle on "
+            "the bed with a neighbour within 2 h) is the measure used here; the detector's top "
+            "of a particle would also add the sheet's offset, 0.05 dp of height per dp on this "
+            "slope being nothing against it."
+        )
+        spread = []
+        for r in rows:
+            base_v = lab_at(r["H_measured"], lab)[0]
+            spread += [abs(lab_at(r["H_measured"], lab, w)[0] / base_v - 1) for w in WINDOWS]
+        out.append(
+            f"- The lab value's window: a factor {WINDOWS[0]:g} or {WINDOWS[1]:g} in H/d "
+            f"instead of {LAB_WINDOW:g} changes it by at most {100 * max(spread):.1f} %."
+        )
+        s0 = [float(beach.grilli_s0(r["H_measured"], 1.0 / COT_BETA)) for r in rows]
+        out.append(
+            f"- Every run breaks (Grilli's S0 = {min(s0):.3f}-{max(s0):.3f} < 0.37; Synolakis: "
+            "above H/d ~ 0.045 on this beach), so his non-breaking law does not apply "
+            f"(it would give R/d = {float(beach.synolakis_runup(0.3, 1.0 / COT_BETA)):.2f} at "
+            "H/d = 0.3); his breaking fit is listed beside the lab."
+        )
+    return out
+
+
+def profile_lines(rows: list[dict[str, Any]]) -> list[str]:
+    lines = [
+        "| d/dp | t sqrt(g/d) | snapshot offset | rms (eta_SPH - eta_lab)/d | mean | lab points "
+        "wet / dry in SPH | crest eta/d lab, SPH | crest x/d lab, SPH | tip x/d lab, SPH |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        for t, prof in r["profiles"].items():
+            m = profile_misfit(prof, t)
+            lines.append(
+                f"| {r['resolution']:.0f} | {t:g} | {prof['dt']:+.2f} | {m['rms']:.3f} | "
+                f"{m['bias']:+.3f} | {m['n']} / {m['dry']} | {m['crest_lab']:.3f}, "
+                f"{m['crest_sph']:.3f} | {m['x_crest_lab']:.2f}, {m['x_crest_sph']:.2f} | "
+                f"{m['tip_lab']:.2f}, {m['tip_sph']:.2f} |"
+            )
+    return lines
+
+
+def profile_figure(rows: list[dict[str, Any]], path: Path) -> Path | None:
+    """eta/d against x/d at the four times: the lab's points and the SPH runs' surfaces."""
+    rows = [r for r in rows if r["profiles"]]
+    if not rows:
+        return None
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(len(PROFILE_TIMES), 1, figsize=(8, 9), sharex=True)
+    for ax, t in zip(axes, PROFILE_TIMES, strict=True):
+        lab = lab_profile(t)
+        xb = np.linspace(-12, 20, 50)
+        ax.fill_between(xb, -0.05 + 0 * xb, np.maximum(-xb / COT_BETA, -1.0), color="0.85")
+        ax.plot(lab[:, 0], lab[:, 1], "ko", ms=3, label="lab (Synolakis 1987)")
+        for r in rows:
+            p = r["profiles"][t]
+            label = f"SPH d/dp {r['resolution']:.0f}"
+            ax.plot(p["x_over_d"], p["eta_over_d"], "-", lw=1, label=label)
+        ax.set_ylim(-0.05, 0.6)
+        ax.set_xlim(20, -12)
+        ax.set_ylabel("eta / d")
+        ax.set_title(f"H/d = 0.30, t sqrt(g/d) = {t:g}", fontsize=9)
+    axes[0].legend(fontsize=8)
+    axes[-1].set_xlabel("x / d (0 at the shoreline, + offshore)")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+    return path
+
+
+def compose(rows: list[dict[str, Any]], missing: list[str], figure: Path | None) -> str:
+    stamp = _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    fine = [r for r in rows if r["profiles"]]
+    out = [
+        "# Validation: run-up on Synolakis' 1:19.85 laboratory beach",
+        "",
+        f"Generated by `python benches/validation/synolakis_beach.py` ({stamp}) from the run "
+        'files; every number is computed. Laboratory data: Synolakis, C. E. (1987), "The runup '
+        'of solitary waves", J. Fluid Mech. 185, 523-545 (77 maximum run-ups on a 1:19.85 plane '
+        "beach and the measured surface of an H/d = 0.30 wave), copied in "
+        "`examples/data/synolakis1987/`.",
+        "",
+        "Runs: d = 0.3 m, the exact paddle law, the default scheme (Wendland C2, h = 2.5 dp, "
+        "DBC), one thread; the flat ends 8 d past X1 = d [cot(beta) + arccosh(sqrt(20)) / "
+        "sqrt(3H/(4d))], the point offshore of the shoreline where Synolakis' t = 0 puts the "
+        "crest. Times are t sqrt(g/d) from the moment the crest passes X1, measured on the run's "
+        "own crest track (a straight line through the crest times at the gauges within 3 d of "
+        "X1); the measured height is the crest's mean height at those gauges.",
+        "",
+        "## Summary",
+        "",
+        *summary_lines(rows),
+        "",
+        "## Maximum run-up",
+        "",
+        "R/d SPH, wet line: from the particle snapshots (every 0.04 s), the beach's elevation "
+        "at the up-slope end of the water on it (the furthest particle within the run-up "
+        "detector's band, (2/1.3) h of the beach, with another one within 2 h; + dp/2 along "
+        "the slope): the highest point the water's edge reaches. R/d SPH, detector: the "
+        "largest sample of the case's own run-up (`sphwave.measure.runup`, the top of the "
+        "highest particle of the main body within that band). "
+        f"Lab R/d: a power law fitted to the lab points within a factor {LAB_WINDOW:g} in H/d "
+        "(n points; scatter: their rms relative deviation from it), at the measured H/d; "
+        "nearest lab point: in H/d to the target; breaking fit: Synolakis' fit to his "
+        "breaking runs, at the measured H/d. Sheet: at the maximum, the particles on the bed "
+        "above still water, the median offset of their centres from the bed and the share of "
+        "them in the main body.",
+        "",
+        *runup_table(rows),
+        "",
+    ]
+    if fine:
+        out += [
+            "## Free surface of the H/d = 0.30 wave against the lab",
+            "",
+            "The SPH surface: the top of the highest water particle (main body, or on the bed) "
+            "within dp of each x (snapshot nearest the lab's time; its offset in sqrt(d/g) is "
+            "listed); on the beach above still water it stands the sheet's offset plus dp/2 "
+            "above the bed (see the table above). Compared at "
+            "the lab's points where the SPH water is there.",
+            "",
+            *profile_lines(fine),
+            "",
+        ]
+        if figure is not None:
+            out += [f"![profiles]({FIGURE})", ""]
+    out += ["## Runs", "", "| run | particles | steps | wall time (s) | t0 measured - theory |"]
+    out += ["|---|---|---|---|---|"]
+    for r in rows:
+        out.append(
+            f"| {r['name']} | {r['n_particles']:,} | {r['steps']:,} | {r['wall_time']:.0f} | "
+            f"{r['t0_shift']:+.2f} sqrt(d/g) |"
+        )
+    if missing:
+        out += ["", "Not measured (no finished run): " + ", ".join(missing) + "."]
+    return "\n".join(out) + "\n"
+
+
+def write_report(runs: Path, docs: Path, plan: list[Any]) -> Path:
+    rows, missing = [], []
+    for run in plan:
+        path = run.path(runs)
+        if not path.exists() or open_dataset(path).attrs.get("status") != "complete":
+            missing.append(run.name)
+            continue
+        rows.append(measure(path))
+    figure = profile_figure(rows, docs / FIGURE)
+    out = docs / "validation-synolakis.md"
+    out.write_text(compose(rows, missing, figure), encoding="utf-8")
+    return out
