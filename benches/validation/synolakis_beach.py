@@ -4,8 +4,9 @@ Synolakis, C. E. (1987), "The runup of solitary waves", J. Fluid Mech. 185, 523-
 laboratory run-ups R/d against H/d and the measured free surface of an H/d = 0.30 (breaking)
 wave at t sqrt(g/d) = 15, 20, 25, 30 (``validation-data/synolakis1987``; the repository's copy
 is ``examples/data/synolakis1987``). The runs (:func:`plan`): d = 0.3 m, the exact paddle law,
-the default scheme, H/d = 0.1, 0.2, 0.3, 0.4 at d/dp = 20 and H/d = 0.3 at d/dp = 30; the flat
-ends 8 d past the point X1 where Synolakis' time origin puts the crest (t = 0 when the crest
+the default scheme, H/d = 0.1, 0.2, 0.3, 0.4 at d/dp = 20, H/d = 0.3 at d/dp = 10 and 30, H/d = 0.1
+at d/dp = 30 and with modified dynamic boundaries (:data:`BOUNDARY_PROBES`); the paddle
+stands 8 d offshore of X1, where Synolakis' time origin puts the crest (t = 0 when the crest
 is X1 = d [cot(beta) + arccosh(sqrt(20)) / sqrt(3H/(4d))] offshore of the shoreline). Usage::
 
     nice -n 10 python benches/validation/synolakis_beach.py --runs /work/runs/synolakis26
@@ -53,7 +54,7 @@ RATIOS = (0.1, 0.2, 0.3, 0.4)
 """H/d of the runs: the lab's breaking range (waves break above H/d ~ 0.045 on this beach)."""
 
 RESOLUTION = 20.0
-"""d/dp of every H/d; H/d = 0.3 also at :data:`FINE`."""
+"""d/dp of every H/d; H/d = 0.3 also at :data:`COARSE` and both 0.3 and 0.1 at :data:`FINE`."""
 
 FINE = 30.0
 COARSE = 10.0
@@ -123,21 +124,34 @@ def t_origin(ratio: float, depth: float = DEPTH, lead: float = LEAD) -> float:
 
 @dataclass(frozen=True)
 class Run:
+    """One run: its file's name, H/d, d/dp and the boundary (:data:`BOUNDARY_PROBES`)."""
+
     name: str
     ratio: float
     resolution: float
+    boundary: str | None = None
 
     def case(self) -> Case:
-        return case(self.ratio, self.resolution)
+        extra = {} if self.boundary is None else {"boundary": self.boundary}
+        return case(self.ratio, self.resolution, **extra)
 
     def path(self, runs: Path) -> Path:
         return runs / f"{self.name}.nc"
 
 
+BOUNDARY_PROBES = ("mdbc", "mdbc_slip")
+"""Boundaries tried at H/d = 0.1, d/dp = 20 beside the default's DBC (``_<boundary>`` runs):
+modified dynamic boundaries (English et al. 2022), no-slip and free-slip, which keep no gap of
+h between the water and the bed."""
+
+
 def plan() -> list[Run]:
     """The runs, in the order they are made."""
     out = [Run(f"syn_Hd{r:.3f}_dpd{RESOLUTION:g}", r, RESOLUTION) for r in (0.3, 0.1, 0.2, 0.4)]
-    return out + [Run(f"syn_Hd0.300_dpd{res:g}", 0.3, res) for res in (FINE, COARSE)]
+    out.append(Run(f"syn_Hd0.300_dpd{COARSE:g}", 0.3, COARSE))
+    for b in BOUNDARY_PROBES:
+        out.append(Run(f"syn_Hd0.100_dpd{RESOLUTION:g}_{b}", 0.1, RESOLUTION, b))
+    return out + [Run(f"syn_Hd{r:.3f}_dpd{FINE:g}", r, FINE) for r in (0.3, 0.1)]
 
 
 # -- measurement ----------------------------------------------------------------------------
@@ -276,6 +290,7 @@ def measure(path: Path) -> dict[str, object]:
         "name": path.stem,
         "ratio": ratio,
         "resolution": d / dp,
+        "boundary": str(a["boundary"]),
         "H_measured": h_meas / d,
         "R_detector": float(r[i_max]) / d,
         "t_R": (float(t[i_max]) - t0) / tau,

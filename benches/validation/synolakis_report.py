@@ -92,7 +92,8 @@ def profile_misfit(profile: dict[str, Any], t: float) -> dict[str, float]:
 def runup_table(rows: list[dict[str, Any]]) -> list[str]:
     lab = lab_runup()
     lines = [
-        "| H/d target | d/dp | H/d measured at X1 | R/d SPH, wet line | R/d SPH, detector | "
+        "| H/d target | d/dp (boundary) | H/d measured at X1 | R/d SPH, wet line | "
+        "R/d SPH, detector | "
         "lab R/d at measured H/d (n, scatter) | nearest lab point (H/d, R/d) | breaking fit "
         "0.918 (H/d)^0.606 | wet line / lab | wet line / fit | detector / lab | "
         "t of max (wet line) | sheet: particles, offset (dp), in main body |",
@@ -104,7 +105,7 @@ def runup_table(rows: list[dict[str, Any]]) -> list[str]:
         nh, nr = nearest_lab(r["ratio"], lab)
         fit = float(beach.synolakis_runup_breaking(hm))
         lines.append(
-            f"| {r['ratio']:.2f} | {r['resolution']:.0f} | {hm:.3f} | {r['R_wetline']:.3f} | "
+            f"| {r['ratio']:.2f} | {label(r)} | {hm:.3f} | {r['R_wetline']:.3f} | "
             f"{r['R_detector']:.3f} | {lr:.3f} ({n}, {100 * rms:.0f} %) | {nh:.3f}, {nr:.3f} | "
             f"{fit:.3f} | {r['R_wetline'] / lr:.3f} | {r['R_wetline'] / fit:.3f} | "
             f"{r['R_detector'] / lr:.3f} | {r['t_wet']:.1f} | {r['sheet_n']}, "
@@ -113,21 +114,30 @@ def runup_table(rows: list[dict[str, Any]]) -> list[str]:
     return lines
 
 
+def label(r: dict[str, Any]) -> str:
+    """d/dp, and the boundary if not the default DBC."""
+    res = f"{r['resolution']:.0f}"
+    return res if r["boundary"] == "dbc" else f"{res} ({r['boundary']})"
+
+
 def summary_lines(rows: list[dict[str, Any]]) -> list[str]:
     """The findings, in numbers."""
     lab = lab_runup()
     ratio = {r["name"]: r["R_wetline"] / lab_at(r["H_measured"], lab)[0] for r in rows}
+    probes = [r for r in rows if r["boundary"] != "dbc"]
+    rows = [r for r in rows if r["boundary"] == "dbc"]
     det = {r["name"]: r["R_detector"] / lab_at(r["H_measured"], lab)[0] for r in rows}
     out = []
     base = [r for r in rows if r["resolution"] == RESOLUTION_MAIN]
     if base:
-        vals = [ratio[r["name"]] for r in base]
-        hs = ", ".join(f"{r['ratio']:.1f}" for r in base)
+        each = "; ".join(
+            f"H/d {r['ratio']:.1f}: R/d {r['R_wetline']:.3f}, {ratio[r['name']]:.3f} of the lab"
+            for r in sorted(base, key=lambda r: r["ratio"])
+        )
         out.append(
-            f"- At d/dp = {RESOLUTION_MAIN:g} (H/d = {hs}) the maximum run-up (the wet line) is "
-            f"{min(vals):.3f}-{max(vals):.3f} of the lab's at the measured height: within "
-            f"{100 * max(abs(v - 1) for v in vals):.1f} %; the lab's own points scatter "
-            "2-4 % about the local fit."
+            f"- Maximum run-up (the wet line) at d/dp = {RESOLUTION_MAIN:g}, against the lab's at "
+            f"the measured height: {each}. The lab's own points scatter 2-4 % about the local "
+            "fit."
         )
     conv = sorted((r for r in rows if math.isclose(r["ratio"], 0.3)), key=lambda r: r["resolution"])
     if len(conv) > 1:
@@ -144,22 +154,34 @@ def summary_lines(rows: list[dict[str, Any]]) -> list[str]:
         dv = list(det.values())
         off = [r["sheet_offset"] for r in rows]
         inb = [r["sheet_in_body"] for r in rows]
+        gap = [(r["R_top"] - r["R_wetline"]) * r["resolution"] for r in rows]
         out.append(
             f"- The case's run-up detector (`sphwave.measure.runup`) reads {min(dv):.2f}-"
-            f"{max(dv):.2f} of the lab here: at the run-up's maximum the water above the "
-            f"still-water level is a sheet one particle thick, its centres {min(off):.1f}-"
-            f"{max(off):.1f} dp off the bed (the DBC gap), of which {100 * min(inb):.0f}-"
-            f"{100 * max(inb):.0f} % belongs to the main body (particles linked within 1.5 dp): "
-            "the detector keeps only the main body, which ends near the shoreline, so its "
-            "maximum is the bore's height there, not the run-up. The wet line (any particle on "
-            "the bed with a neighbour within 2 h) is the measure used here; the detector's top "
-            "of a particle would also add the sheet's offset, 0.05 dp of height per dp on this "
-            "slope being nothing against it."
+            f"{max(dv):.2f} of the lab here, not a run-up: on this slope the water above the "
+            "still-water level is a thin sheet, its particles on the bed "
+            f"{min(off):.1f}-{max(off):.1f} dp off it (median; the DBC gap), of which "
+            f"{100 * min(inb):.0f}-{100 * max(inb):.0f} % belongs to the main body (particles "
+            "linked within 1.5 dp) at the run-up's maximum. The detector keeps only the main "
+            "body (so it loses the sheet's tip) and reads the top of a particle (so it adds "
+            f"the sheet's offset: at the maximum the highest particle on the bed tops the wet "
+            f"line by {min(gap):.1f}-{max(gap):.1f} dp, where the band's 3.8 dp is 0.19 d at "
+            "d/dp 20). The wet line (any particle on the bed with a neighbour within 2 h; "
+            "particles on the bed are not spray) is the measure used here."
         )
         spread = []
         for r in rows:
             base_v = lab_at(r["H_measured"], lab)[0]
             spread += [abs(lab_at(r["H_measured"], lab, w)[0] / base_v - 1) for w in WINDOWS]
+        for r in probes:
+            same = [
+                q for q in rows if q["ratio"] == r["ratio"] and q["resolution"] == r["resolution"]
+            ]
+            ref = f" (DBC: {ratio[same[0]['name']]:.3f})" if same else ""
+            out.append(
+                f"- Boundary probe: H/d = {r['ratio']:.1f}, d/dp {r['resolution']:.0f} with "
+                f"{r['boundary']}: R/d {r['R_wetline']:.3f}, {ratio[r['name']]:.3f} of the lab"
+                f"{ref}; the sheet's centres {r['sheet_offset']:.1f} dp off the bed."
+            )
         out.append(
             f"- The lab value's window: a factor {WINDOWS[0]:g} or {WINDOWS[1]:g} in H/d "
             f"instead of {LAB_WINDOW:g} changes it by at most {100 * max(spread):.1f} %."
@@ -238,9 +260,9 @@ def compose(rows: list[dict[str, Any]], missing: list[str], figure: Path | None)
         "`examples/data/synolakis1987/`.",
         "",
         "Runs: d = 0.3 m, the exact paddle law, the default scheme (Wendland C2, h = 2.5 dp, "
-        "DBC), one thread; the flat ends 8 d past X1 = d [cot(beta) + arccosh(sqrt(20)) / "
-        "sqrt(3H/(4d))], the point offshore of the shoreline where Synolakis' t = 0 puts the "
-        "crest. Times are t sqrt(g/d) from the moment the crest passes X1, measured on the run's "
+        "DBC, unless a boundary is named), one thread; the paddle stands 8 d offshore of "
+        "X1 = d [cot(beta) + arccosh(sqrt(20)) / sqrt(3H/(4d))], the point offshore of the "
+        "shoreline where Synolakis' t = 0 puts the crest. Times are t sqrt(g/d) from the moment the crest passes X1, measured on the run's "
         "own crest track (a straight line through the crest times at the gauges within 3 d of "
         "X1); the measured height is the crest's mean height at those gauges.",
         "",
