@@ -262,7 +262,8 @@ def compose(rows: list[dict[str, Any]], missing: list[str], figure: Path | None)
         "Runs: d = 0.3 m, the exact paddle law, the default scheme (Wendland C2, h = 2.5 dp, "
         "DBC, unless a boundary is named), one thread; the paddle stands 8 d offshore of "
         "X1 = d [cot(beta) + arccosh(sqrt(20)) / sqrt(3H/(4d))], the point offshore of the "
-        "shoreline where Synolakis' t = 0 puts the crest. Times are t sqrt(g/d) from the moment the crest passes X1, measured on the run's "
+        "shoreline where Synolakis' t = 0 puts the crest. Times are t sqrt(g/d) from the "
+        "moment the crest passes X1, measured on the run's "
         "own crest track (a straight line through the crest times at the gauges within 3 d of "
         "X1); the measured height is the crest's mean height at those gauges.",
         "",
