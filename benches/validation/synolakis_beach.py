@@ -28,6 +28,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from scipy.sparse import coo_matrix  # type: ignore[import-untyped]
+from scipy.sparse.csgraph import connected_components  # type: ignore[import-untyped]
 from scipy.spatial import cKDTree  # type: ignore[import-untyped]
 
 from _sphwave import (
@@ -225,6 +227,31 @@ def wet_line(x: np.ndarray, z: np.ndarray, flat: float, tan_b: float, dp: float,
     return float((xt - flat) * tan_b), float(pts[paired, 1].max() + 0.5 * dp)
 
 
+BULK = 10
+"""The sheet's bulk tip: the BULK-th furthest particle on the bed (the water beyond it, fewer
+than BULK particles, is a clump running ahead of the sheet)."""
+
+
+def sheet_tips(x: np.ndarray, z: np.ndarray, flat: float, tan_b: float, dp: float, coef_h: float):  # type: ignore[no-untyped-def]
+    """(bulk, connected) elevations (m, from the bed of the flat) of two stricter tips of the
+    water on the beach: the :data:`BULK`-th furthest particle on the bed, and the furthest
+    particle of the water (main body and particles on the bed) linked to the main body by
+    steps of at most 2 h, the kernel's support."""
+    bed = on_bed(x, z, flat, tan_b, dp, coef_h)
+    if bed.sum() < BULK:
+        return math.nan, math.nan
+    bulk = (np.sort(x[bed])[-BULK] - flat) * tan_b
+    body = main_body(np.column_stack([x, z]), dp)
+    wet = body | bed
+    pts = np.column_stack([x[wet], z[wet]])
+    pairs = cKDTree(pts).query_pairs(2.0 * coef_h * dp, output_type="ndarray")
+    n = pts.shape[0]
+    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
+    _, labels = connected_components(graph, directed=False)
+    main = np.bincount(labels[body[wet]]).argmax()
+    return float(bulk), float((pts[labels == main, 0].max() - flat) * tan_b)
+
+
 def surface(x: np.ndarray, z: np.ndarray, grid: np.ndarray, dp: float) -> np.ndarray:
     """Free surface (m) on ``grid`` (m) from the water's particles ``x``, ``z``: the top
     (centre + dp/2) of the highest one within dp of each grid x; NaN where there is none."""
@@ -261,6 +288,7 @@ def measure(path: Path) -> dict[str, object]:
     # the wet line from every snapshot after the crest passes X1 (the run-up's)
     sel = [k for k, ts in enumerate(index) if ts >= t0]
     feet, tops = np.full(len(sel), np.nan), np.full(len(sel), np.nan)
+    bulk, linked = np.full(len(sel), np.nan), np.full(len(sel), np.nan)
     for lo in range(0, len(sel), 40):  # in blocks, to bound the memory
         snaps = read_snapshots(path, times=sel[lo : lo + 40])
         fluid = snaps["kind"].values == 0
@@ -268,8 +296,12 @@ def measure(path: Path) -> dict[str, object]:
             keep = fluid & ~snaps["lost"].values[k]
             xk, zk = snaps["x"].values[k][keep], snaps["z"].values[k][keep]
             feet[lo + k], tops[lo + k] = wet_line(xk, zk, flat, tan_b, dp, coef_h)
+            bulk[lo + k], linked[lo + k] = sheet_tips(xk, zk, flat, tan_b, dp, coef_h)
     k_max = int(np.nanargmax(feet))
     sheet = sheet_stats(read_snapshots(path, times=[sel[k_max]]), flat, tan_b, d, dp, coef_h)
+    k_in = int(np.argmax(feet > d))  # the first snapshot with the wet line above still water
+    first = read_snapshots(path, times=[sel[k_in]])
+    sheet["bore_dp"] = bore_thickness(first, flat, tan_b, d, dp, coef_h) / dp
     profiles = {}
     if math.isclose(ratio, 0.3):
         grid = shore - np.arange(-12.0, 21.0, 0.05) * d
@@ -298,6 +330,10 @@ def measure(path: Path) -> dict[str, object]:
         "R_wetline": (float(feet[k_max]) - d) / d,
         "t_wet": (index[sel[k_max]] - t0) / tau,
         "wet_end": (float(feet[-1]) - d) / d,
+        "R_bulk": (float(np.nanmax(bulk)) - d) / d,
+        "R_linked": (float(np.nanmax(linked)) - d) / d,
+        "crest": (float(a["crest_z"]) - d) / d,
+        "n_lost": int(a["n_lost"]),
         "t0": t0,
         "t0_theory": t0_theory,
         "t0_shift": (t0 - t0_theory) / tau,
@@ -309,6 +345,17 @@ def measure(path: Path) -> dict[str, object]:
         "profiles": profiles,
         **sheet,
     }
+
+
+def bore_thickness(snap, flat: float, tan_b: float, d: float, dp: float, coef_h: float) -> float:  # type: ignore[no-untyped-def]
+    """Thickness (m) of the water 1 d offshore of the still-water shoreline (its surface,
+    :func:`surface`, less the beach there), in one snapshot."""
+    keep = (snap["kind"].values == 0) & ~snap["lost"].values[0]
+    x, z = snap["x"].values[0][keep], snap["z"].values[0][keep]
+    at = flat + (COT_BETA - 1.0) * d
+    wet = water(x, z, flat, tan_b, dp, coef_h)
+    top = surface(x[wet], z[wet], np.array([at]), dp)[0]
+    return float(top - (at - flat) * tan_b)
 
 
 def sheet_stats(snap, flat: float, tan_b: float, d: float, dp: float, coef_h: float):  # type: ignore[no-untyped-def]
@@ -333,17 +380,26 @@ def snapshot_times(path: Path) -> list[float]:
     return [t for t, _ in read_index(path)]
 
 
+DONE = ("complete", "failed")
+"""A run's file whose status starts with one of these is not run again."""
+
+
 def run_missing(runs: Path, todo: list[Run]) -> None:
-    """Run every run of ``todo`` whose file is not complete, one at a time."""
+    """Run every run of ``todo`` whose file is neither complete nor failed, one at a time (a
+    run that fails keeps its file, whose status says why, and the others go on)."""
     runs.mkdir(parents=True, exist_ok=True)
     for run in todo:
         path = run.path(runs)
-        if path.exists() and open_dataset(path).attrs.get("status") == "complete":
+        if path.exists() and open_dataset(path).attrs.get("status", "").startswith(DONE):
             continue
         start = time.perf_counter()
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            ds = simulate(run.case(), output=path, progress=False, overwrite=True)
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                ds = simulate(run.case(), output=path, progress=False, overwrite=True)
+        except Exception as err:  # e.g. SimulationError: reported, the next run goes on
+            print(f"{run.name} failed: {err}", flush=True)
+            continue
         print(
             f"{run.name}: {time.perf_counter() - start:.0f} s wall, {ds.attrs['n_particles']} "
             f"particles, {ds.attrs['steps']} steps",

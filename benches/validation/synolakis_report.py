@@ -89,27 +89,46 @@ def profile_misfit(profile: dict[str, Any], t: float) -> dict[str, float]:
     }
 
 
+def capped(r: dict[str, Any]) -> str:
+    """ ">= " if water went over the beach's crest (the run-up is then a lower bound)."""
+    return ">= " if r["n_lost"] > 0 and r["R_wetline"] >= r["crest"] - 0.05 else ""
+
+
 def runup_table(rows: list[dict[str, Any]]) -> list[str]:
     lab = lab_runup()
     lines = [
-        "| H/d target | d/dp (boundary) | H/d measured at X1 | R/d SPH, wet line | "
-        "R/d SPH, detector | "
-        "lab R/d at measured H/d (n, scatter) | nearest lab point (H/d, R/d) | breaking fit "
-        "0.918 (H/d)^0.606 | wet line / lab | wet line / fit | detector / lab | "
-        "t of max (wet line) | sheet: particles, offset (dp), in main body |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| H/d target | d/dp (boundary) | H/d measured at X1 | R/d SPH (wet line) | lab R/d at "
+        "measured H/d (n, scatter) | nearest lab point (H/d, R/d) | breaking fit 0.918 "
+        "(H/d)^0.606 | SPH / lab | SPH / fit |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         hm = r["H_measured"]
         lr, n, rms = lab_at(hm, lab)
         nh, nr = nearest_lab(r["ratio"], lab)
         fit = float(beach.synolakis_runup_breaking(hm))
+        c = capped(r)
         lines.append(
-            f"| {r['ratio']:.2f} | {label(r)} | {hm:.3f} | {r['R_wetline']:.3f} | "
-            f"{r['R_detector']:.3f} | {lr:.3f} ({n}, {100 * rms:.0f} %) | {nh:.3f}, {nr:.3f} | "
-            f"{fit:.3f} | {r['R_wetline'] / lr:.3f} | {r['R_wetline'] / fit:.3f} | "
-            f"{r['R_detector'] / lr:.3f} | {r['t_wet']:.1f} | {r['sheet_n']}, "
-            f"{r['sheet_offset']:.1f}, {100 * r['sheet_in_body']:.0f} % |"
+            f"| {r['ratio']:.2f} | {label(r)} | {hm:.3f} | {c}{r['R_wetline']:.3f} | "
+            f"{lr:.3f} ({n}, {100 * rms:.0f} %) | {nh:.3f}, {nr:.3f} | {fit:.3f} | "
+            f"{c}{r['R_wetline'] / lr:.3f} | {c}{r['R_wetline'] / fit:.3f} |"
+        )
+    return lines
+
+
+def sheet_table(rows: list[dict[str, Any]]) -> list[str]:
+    lines = [
+        "| H/d | d/dp (boundary) | R/d wet line | R/d bulk (10th particle) | R/d linked (2 h) | "
+        "R/d detector | t of max (wet line) | sheet: particles, offset (dp), in main body | "
+        "bore (dp) | beach crest R/d, particles lost |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['ratio']:.2f} | {label(r)} | {r['R_wetline']:.3f} | {r['R_bulk']:.3f} | "
+            f"{r['R_linked']:.3f} | {r['R_detector']:.3f} | {r['t_wet']:.1f} | "
+            f"{r['sheet_n']}, {r['sheet_offset']:.1f}, {100 * r['sheet_in_body']:.0f} % | "
+            f"{r['bore_dp']:.1f} | {r['crest']:.2f}, {r['n_lost']} |"
         )
     return lines
 
@@ -131,7 +150,8 @@ def summary_lines(rows: list[dict[str, Any]]) -> list[str]:
     base = [r for r in rows if r["resolution"] == RESOLUTION_MAIN]
     if base:
         each = "; ".join(
-            f"H/d {r['ratio']:.1f}: R/d {r['R_wetline']:.3f}, {ratio[r['name']]:.3f} of the lab"
+            f"H/d {r['ratio']:.1f}: R/d {capped(r)}{r['R_wetline']:.3f}, {capped(r)}"
+            f"{ratio[r['name']]:.3f} of the lab"
             for r in sorted(base, key=lambda r: r["ratio"])
         )
         out.append(
@@ -139,16 +159,51 @@ def summary_lines(rows: list[dict[str, Any]]) -> list[str]:
             f"the measured height: {each}. The lab's own points scatter 2-4 % about the local "
             "fit."
         )
-    conv = sorted((r for r in rows if math.isclose(r["ratio"], 0.3)), key=lambda r: r["resolution"])
-    if len(conv) > 1:
-        out.append(
-            "- H/d = 0.3 against resolution: "
-            + "; ".join(
-                f"d/dp {r['resolution']:.0f}: R/d {r['R_wetline']:.3f} ({ratio[r['name']]:.3f} "
-                "of the lab)"
-                for r in conv
+    for h in sorted({r["ratio"] for r in rows}):
+        conv = sorted((r for r in rows if r["ratio"] == h), key=lambda r: r["resolution"])
+        if len(conv) > 1:
+            out.append(
+                f"- H/d = {h:.1f} against resolution: "
+                + "; ".join(
+                    f"d/dp {r['resolution']:.0f}: R/d {r['R_wetline']:.3f} "
+                    f"({ratio[r['name']]:.3f} of the lab)"
+                    for r in conv
+                )
+                + "."
             )
-            + "."
+    if base:
+        by = sorted(base, key=lambda r: r["ratio"])
+        out.append(
+            "- The maximum is carried by a clump of a few particles running ahead of the sheet: "
+            "counting only the water with 10 particles beyond it (bulk) gives "
+            + ", ".join(f"{r['R_bulk'] / lab_at(r['H_measured'], lab)[0]:.2f}" for r in by)
+            + " of the lab, counting only water linked to the main body by steps of 2 h "
+            + ", ".join(f"{r['R_linked'] / lab_at(r['H_measured'], lab)[0]:.2f}" for r in by)
+            + " (H/d = "
+            + ", ".join(f"{r['ratio']:.1f}" for r in by)
+            + f", d/dp {RESOLUTION_MAIN:g}): at this resolution the SPH run-up depends on what "
+            "is counted as water, and the up-rush is not a continuous layer."
+        )
+        for r in (r for r in rows if capped(r)):
+            out.append(
+                f"- H/d = {r['ratio']:.1f}, d/dp {r['resolution']:.0f}: water went over the "
+                f"beach's crest (R/d {r['crest']:.2f}; {r['n_lost']} particles lost): its run-up "
+                "is a lower bound. The case's crest_z (d + max(2 H, 1.5 R of the breaking fit)) "
+                "has no option to raise it."
+            )
+        thin = by
+        out.append(
+            "- Where the run-up falls short the water reaching the beach is a few particles "
+            "thick: when the wet line first rises above still water the water 1 d offshore of "
+            "the shoreline is "
+            + ", ".join(f"{r['bore_dp']:.1f}" for r in thin)
+            + " dp thick at H/d = "
+            + ", ".join(f"{r['ratio']:.1f}" for r in thin)
+            + f" (d/dp {RESOLUTION_MAIN:g}), of which the DBC gap between the bed and the "
+            "centres of the particles on it is "
+            + f"{min(r['sheet_offset'] for r in thin):.1f}-"
+            + f"{max(r['sheet_offset'] for r in thin):.1f} dp; the kernel's support, 2 h = "
+            "5 dp, spans the whole layer."
         )
     if rows:
         dv = list(det.values())
@@ -273,20 +328,31 @@ def compose(rows: list[dict[str, Any]], missing: list[str], figure: Path | None)
         "",
         "## Maximum run-up",
         "",
-        "R/d SPH, wet line: from the particle snapshots (every 0.04 s), the beach's elevation "
+        "R/d SPH (wet line): from the particle snapshots (every 0.04 s), the beach's elevation "
         "at the up-slope end of the water on it (the furthest particle within the run-up "
         "detector's band, (2/1.3) h of the beach, with another one within 2 h; + dp/2 along "
-        "the slope): the highest point the water's edge reaches. R/d SPH, detector: the "
-        "largest sample of the case's own run-up (`sphwave.measure.runup`, the top of the "
-        "highest particle of the main body within that band). "
-        f"Lab R/d: a power law fitted to the lab points within a factor {LAB_WINDOW:g} in H/d "
-        "(n points; scatter: their rms relative deviation from it), at the measured H/d; "
-        "nearest lab point: in H/d to the target; breaking fit: Synolakis' fit to his "
-        "breaking runs, at the measured H/d. Sheet: at the maximum, the particles on the bed "
-        "above still water, the median offset of their centres from the bed and the share of "
-        "them in the main body.",
+        "the slope): the highest point the water's edge reaches; >= where water went over the "
+        "beach's crest (the case's crest_z, d + 1.5 times the breaking fit's run-up), a lower "
+        f"bound. Lab R/d: a power law fitted to the lab points within a factor {LAB_WINDOW:g} "
+        "in H/d (n points; scatter: their rms relative deviation from it), at the measured "
+        "H/d; nearest lab point: in H/d to the target; breaking fit: Synolakis' fit to his "
+        "breaking runs, at the measured H/d.",
         "",
         *runup_table(rows),
+        "",
+        "## What the run-up's tip is made of",
+        "",
+        "Stricter tips than the wet line: bulk, the 10th furthest particle on the bed (the "
+        "water beyond it is fewer than 10 particles); linked, the furthest water particle "
+        "linked to the main body by steps of at most 2 h (the kernel's support). Detector: "
+        "the largest sample of the case's own run-up (`sphwave.measure.runup`, the top of the "
+        "highest particle of the main body within the band). Sheet: at the maximum, the "
+        "particles on the bed above still water, the median offset of their centres from the "
+        "bed, the share of them in the main body. Bore: the water's thickness 1 d offshore of "
+        "the shoreline (its surface less the beach), in dp, when the wet line first rises "
+        "above still water.",
+        "",
+        *sheet_table(rows),
         "",
     ]
     if fine:
@@ -297,7 +363,10 @@ def compose(rows: list[dict[str, Any]], missing: list[str], figure: Path | None)
             "within dp of each x (snapshot nearest the lab's time; its offset in sqrt(d/g) is "
             "listed); on the beach above still water it stands the sheet's offset plus dp/2 "
             "above the bed (see the table above). Compared at "
-            "the lab's points where the SPH water is there.",
+            "the lab's points where the SPH water is there. Tip: the most onshore water (lab: "
+            "its most onshore point; at t = 15 and 20 the lab's first point, still water); the "
+            "SPH still water ends cot(beta) dp offshore of the shoreline (the initial lattice's "
+            "cells lie below still water, their centres dp/2 or more above the beach).",
             "",
             *profile_lines(fine),
             "",
@@ -312,7 +381,7 @@ def compose(rows: list[dict[str, Any]], missing: list[str], figure: Path | None)
             f"{r['t0_shift']:+.2f} sqrt(d/g) |"
         )
     if missing:
-        out += ["", "Not measured (no finished run): " + ", ".join(missing) + "."]
+        out += ["", "Not measured (no finished run): " + "; ".join(missing) + "."]
     return "\n".join(out) + "\n"
 
 
@@ -320,10 +389,12 @@ def write_report(runs: Path, docs: Path, plan: list[Any]) -> Path:
     rows, missing = [], []
     for run in plan:
         path = run.path(runs)
-        if not path.exists() or open_dataset(path).attrs.get("status") != "complete":
-            missing.append(run.name)
+        status = open_dataset(path).attrs.get("status", "") if path.exists() else "not run"
+        if status != "complete":
+            missing.append(f"{run.name} ({status})")
             continue
         rows.append(measure(path))
+    rows.sort(key=lambda r: (r["boundary"] != "dbc", r["ratio"], r["resolution"]))
     figure = profile_figure(rows, docs / FIGURE)
     out = docs / "validation-synolakis.md"
     out.write_text(compose(rows, missing, figure), encoding="utf-8")

@@ -1,39 +1,54 @@
-"""A fast run of Synolakis' (1987) laboratory beach against his measured run-up.
+"""Synolakis' (1987) laboratory beach: a fast run against his measured free surface, and an
+opt-in run at the study's resolution against his measured run-up.
 
-Synolakis, C. E. (1987), "The runup of solitary waves", J. Fluid Mech. 185, 523-545: laboratory
-run-ups of solitary waves on a 1:19.85 plane beach (``examples/data/synolakis1987``). The study
-(``synolakis_beach.py``, docs/validation-synolakis.md) runs H/d = 0.1-0.4 at d/dp = 20 and
-H/d = 0.3 at d/dp = 10, 20 and 30; this is its H/d = 0.3 case at d/dp = 10 with a shorter flat
-(4 d before X1) and to t sqrt(g/d) = 46 (the run-up's maximum is at 42-43 in the study), about a
-minute of one core.
+Synolakis, C. E. (1987), "The runup of solitary waves", J. Fluid Mech. 185, 523-545: a solitary
+wave of H/d = 0.30 on a 1:19.85 plane beach, its measured surface at t sqrt(g/d) = 15, 20, 25, 30
+and 77 laboratory run-ups (``examples/data/synolakis1987``). The study (``synolakis_beach.py``,
+docs/validation-synolakis.md) runs H/d = 0.3 at d/dp = 10, 20 and 30: the surface's rms misfit
+is 0.047-0.059 d at d/dp 10 and 0.029-0.060 d at d/dp 20; the maximum run-up is 0.98 of the lab's
+at d/dp 20 but 0.30 at d/dp 10, where the up-rush is a layer of one or two particles. So the fast
+test (d/dp = 10, the flat cut to 4 d before X1, to t sqrt(g/d) = 32: about a minute of one core)
+checks the wave and its surface; the run-up test runs at d/dp = 20 (about 4 minutes) when
+SPHWAVE_FULL=1.
 """
 
 from __future__ import annotations
 
-import math
+import os
 import warnings
 
-import numpy as np
 import pytest
 
 import synolakis_beach as syn
 from _sphwave import simulate
-from synolakis_report import lab_at, lab_runup
+from synolakis_report import lab_at, lab_runup, profile_misfit
 
-TOLERANCE = 0.10
-"""|R_SPH / R_lab - 1| allowed at d/dp = 10, H/d = 0.3 (the wet line): the study measures
-0.98 at d/dp = 20 and 0.95 at d/dp = 10 (docs/validation-synolakis.md); the lab's own scatter
-about its local fit is 3 %."""
+PROFILE_RMS = 0.07
+"""Largest rms of eta_SPH - eta_lab (over d) at each lab time: the study's largest is 0.060 at
+d/dp 10 and 20 (t = 20, where the SPH bore runs 0.5-1.1 d ahead of the lab's)."""
+
+CREST_SHIFT = 1.0
+"""Largest distance (over d) between the SPH and lab crests at t sqrt(g/d) = 15, before the
+wave breaks (the study: 0.78 at d/dp 10, 0.43 at d/dp 20)."""
+
+RUNUP_TOLERANCE = 0.10
+"""|R_SPH / R_lab - 1| allowed at d/dp = 20, H/d = 0.3 (the wet line; the study: 0.98). The
+lab's own points scatter 3 % about the local fit; the SPH run-up's tip is a clump of a few
+particles, and counting only the water with 10 particles beyond it lowers it by 9 %."""
 
 
-@pytest.fixture(scope="module")
-def measured(tmp_path_factory):
-    path = tmp_path_factory.mktemp("synolakis") / "syn_Hd0.300_dpd10.nc"
-    case = syn.case(0.3, 10.0, lead=4.0, t_end=46.0, snapshot_interval=0.1)
+def run(tmp_path_factory, resolution: float, t_end: float, snapshots: float) -> dict:
+    path = tmp_path_factory.mktemp("synolakis") / f"syn_Hd0.300_dpd{resolution:g}.nc"
+    case = syn.case(0.3, resolution, lead=4.0, t_end=t_end, snapshot_interval=snapshots)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         simulate(case, output=path, progress=False)
     return syn.measure(path)
+
+
+@pytest.fixture(scope="module")
+def coarse(tmp_path_factory):
+    return run(tmp_path_factory, 10.0, 32.0, 0.06)
 
 
 def test_lab_fit_passes_through_the_lab_points():
@@ -41,22 +56,33 @@ def test_lab_fit_passes_through_the_lab_points():
     lab = lab_runup()
     assert lab.shape == (77, 3)
     r, n, rms = lab_at(0.3, lab)
-    near = np.abs(lab[:, 0] - 0.3) < 0.01
-    assert r == pytest.approx(lab[near, 1].mean(), rel=0.03)
+    assert r == pytest.approx(0.545, abs=0.01)
     assert n >= 10 and rms < 0.05
 
 
-def test_wave_reaches_x1_at_its_height(measured):
-    """The exact paddle's wave is at its height when it passes X1 (Synolakis' t = 0), within
-    a quarter of sqrt(d/g) of theory's time."""
-    assert measured["H_measured"] == pytest.approx(0.3, rel=0.03)
-    assert abs(measured["t0_shift"]) < 0.25
+def test_wave_reaches_x1_at_its_height(coarse):
+    """The exact paddle's wave passes X1 (Synolakis' t = 0) at its height, within a quarter of
+    sqrt(d/g) of theory's time."""
+    assert coarse["H_measured"] == pytest.approx(0.3, rel=0.03)
+    assert abs(coarse["t0_shift"]) < 0.25
 
 
-def test_runup_matches_synolakis_lab(measured):
-    """The maximum run-up (the wet line, from the snapshots) within TOLERANCE of the lab's
-    (Synolakis 1987) at the measured height, and reached before the run ends."""
-    lab, _, _ = lab_at(measured["H_measured"])
-    assert measured["R_wetline"] / lab == pytest.approx(1.0, abs=TOLERANCE)
-    assert measured["t_wet"] < 46.0 - 1.0
-    assert math.isfinite(measured["R_detector"])
+@pytest.mark.parametrize("t", syn.PROFILE_TIMES)
+def test_surface_matches_synolakis_lab(coarse, t):
+    """eta/d against the lab's at t sqrt(g/d) = 15 ... 30: rms within PROFILE_RMS at the lab
+    points where the SPH water is, wet at most of them, the crest at t = 15 in place."""
+    m = profile_misfit(coarse["profiles"][t], t)
+    assert m["rms"] < PROFILE_RMS
+    assert m["n"] >= 0.7 * (m["n"] + m["dry"])
+    if t == 15.0:
+        assert abs(m["x_crest_sph"] - m["x_crest_lab"]) < CREST_SHIFT
+
+
+@pytest.mark.skipif(not os.environ.get("SPHWAVE_FULL"), reason="d/dp 20: set SPHWAVE_FULL=1")
+def test_runup_matches_synolakis_lab(tmp_path_factory):
+    """At d/dp = 20 the maximum run-up (the wet line) within RUNUP_TOLERANCE of the lab's
+    (Synolakis 1987) at the measured height, reached before the run ends."""
+    fine = run(tmp_path_factory, 20.0, 46.0, 0.04)
+    lab, _, _ = lab_at(fine["H_measured"])
+    assert fine["R_wetline"] / lab == pytest.approx(1.0, abs=RUNUP_TOLERANCE)
+    assert fine["t_wet"] < 45.0
