@@ -193,9 +193,8 @@ def summary_lines(rows: list[dict[str, Any]]) -> list[str]:
             )
         thin = by
         out.append(
-            "- Where the run-up falls short the water reaching the beach is a few particles "
-            "thick: when the wet line first rises above still water the water 1 d offshore of "
-            "the shoreline is "
+            "- The water reaching the beach is a few particles thick: when the wet line first "
+            "rises above still water the water 1 d offshore of the shoreline is "
             + ", ".join(f"{r['bore_dp']:.1f}" for r in thin)
             + " dp thick at H/d = "
             + ", ".join(f"{r['ratio']:.1f}" for r in thin)
@@ -232,10 +231,24 @@ def summary_lines(rows: list[dict[str, Any]]) -> list[str]:
                 q for q in rows if q["ratio"] == r["ratio"] and q["resolution"] == r["resolution"]
             ]
             ref = f" (DBC: {ratio[same[0]['name']]:.3f})" if same else ""
+            c = capped(r)
             out.append(
                 f"- Boundary probe: H/d = {r['ratio']:.1f}, d/dp {r['resolution']:.0f} with "
-                f"{r['boundary']}: R/d {r['R_wetline']:.3f}, {ratio[r['name']]:.3f} of the lab"
-                f"{ref}; the sheet's centres {r['sheet_offset']:.1f} dp off the bed."
+                f"{r['boundary']} (measured H/d {r['H_measured']:.3f}): R/d {c}"
+                f"{r['R_wetline']:.3f}, {c}{ratio[r['name']]:.3f} of the lab{ref}; the sheet's "
+                f"centres {r['sheet_offset']:.1f} dp off the bed, the bore {r['bore_dp']:.1f} dp "
+                "thick."
+                + (
+                    f" Water went over the beach's crest ({r['n_lost']} particles lost)."
+                    if c
+                    else ""
+                )
+            )
+        if probes:
+            out.append(
+                "- So at this resolution the run-up on this beach is set by how the bed treats "
+                "the thin up-rush, its gap and its friction (DBC: no-slip and a gap of about h; "
+                "mdbc_slip: free slip), as much as by the wave."
             )
         out.append(
             f"- The lab value's window: a factor {WINDOWS[0]:g} or {WINDOWS[1]:g} in H/d "
@@ -325,6 +338,7 @@ def compose(rows: list[dict[str, Any]], missing: list[str], figure: Path | None)
         "## Summary",
         "",
         *summary_lines(rows),
+        *[f"- Failed: {m}." for m in missing if "(failed" in m],
         "",
         "## Maximum run-up",
         "",
