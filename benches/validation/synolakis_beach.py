@@ -121,7 +121,7 @@ def t_origin(ratio: float, depth: float = DEPTH, lead: float = LEAD) -> float:
     offset lambda behind the paddle (crest at x = -lambda), which then travels at the exact
     celerity c: t = (LEAD d + lambda) / c."""
     law = exact_paddle(ratio * depth, depth)
-    return (LEAD * depth + law.offset) / law.celerity
+    return (lead * depth + law.offset) / law.celerity
 
 
 @dataclass(frozen=True)
@@ -182,13 +182,15 @@ def crest_track(ds) -> tuple[np.ndarray, np.ndarray, np.ndarray]:  # type: ignor
 
 def measured_origin(ds) -> tuple[float, float]:  # type: ignore[no-untyped-def]
     """(t0, H) : the time (s) the crest passes X1, by a straight line through the crest times
-    at the gauges within 3 d of X1, and the crest's height there (m, their mean)."""
+    at the gauges within 3 d of X1 and at least the paddle's stroke + d from its rest position
+    (the paddle passes over the first ones), and the crest's height there (m, their mean)."""
     d = float(ds.attrs["depth"])
     ratio = float(ds.attrs["H_over_d"])
     shore = float(ds.attrs["flat_length"]) + COT_BETA * d
     xs, ts, hs = crest_track(ds)
     at = shore - x1(ratio) * d
-    near = np.abs(xs - at) <= 3.0 * d + 1e-9
+    clear = xs >= float(ds.attrs["stroke"]) + d
+    near = clear & (np.abs(xs - at) <= 3.0 * d + 1e-9)
     slope, icpt = np.polyfit(xs[near], ts[near], 1)
     return float(slope * at + icpt), float(hs[near].mean())
 

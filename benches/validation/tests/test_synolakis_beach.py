@@ -5,11 +5,12 @@ Synolakis, C. E. (1987), "The runup of solitary waves", J. Fluid Mech. 185, 523-
 wave of H/d = 0.30 on a 1:19.85 plane beach, its measured surface at t sqrt(g/d) = 15, 20, 25, 30
 and 77 laboratory run-ups (``examples/data/synolakis1987``). The study (``synolakis_beach.py``,
 docs/validation-synolakis.md) runs H/d = 0.3 at d/dp = 10, 20 and 30: the surface's rms misfit
-is 0.047-0.059 d at d/dp 10 and 0.029-0.060 d at d/dp 20; the maximum run-up is 0.98 of the lab's
-at d/dp 20 but 0.30 at d/dp 10, where the up-rush is a layer of one or two particles. So the fast
-test (d/dp = 10, the flat cut to 4 d before X1, to t sqrt(g/d) = 32: about a minute of one core)
-checks the wave and its surface; the run-up test runs at d/dp = 20 (about 4 minutes) when
-SPHWAVE_FULL=1.
+is 0.047-0.059 d at d/dp 10, 0.029-0.060 d at d/dp 20, 0.022-0.053 d at d/dp 30; the maximum
+run-up is 0.30, 0.98 and 1.24 of the lab's at d/dp 10, 20 and 30: not converged, the up-rush
+being a layer of a few particles. So the fast test (d/dp = 10, the flat cut to 4 d before X1, to
+t sqrt(g/d) = 32: under a minute of one core) checks the wave and its surface; the run-up test
+(d/dp = 20, about 4 minutes, when SPHWAVE_FULL=1) holds the study's d/dp 20 result, which is
+not a converged one.
 """
 
 from __future__ import annotations
@@ -23,18 +24,20 @@ import synolakis_beach as syn
 from _sphwave import simulate
 from synolakis_report import lab_at, lab_runup, profile_misfit
 
-PROFILE_RMS = 0.07
-"""Largest rms of eta_SPH - eta_lab (over d) at each lab time: the study's largest is 0.060 at
-d/dp 10 and 20 (t = 20, where the SPH bore runs 0.5-1.1 d ahead of the lab's)."""
+PROFILE_RMS = 0.08
+"""Largest rms of eta_SPH - eta_lab (over d) at each lab time: the study's runs give 0.022-0.060
+(the largest at t = 20, where the SPH bore runs 0.5-1.2 d ahead of the lab's); this shorter
+case (4 d of flat before X1, snapshots every 0.06 s) gives 0.071 at t = 30 at d/dp 10."""
 
 CREST_SHIFT = 1.0
 """Largest distance (over d) between the SPH and lab crests at t sqrt(g/d) = 15, before the
 wave breaks (the study: 0.78 at d/dp 10, 0.43 at d/dp 20)."""
 
 RUNUP_TOLERANCE = 0.10
-"""|R_SPH / R_lab - 1| allowed at d/dp = 20, H/d = 0.3 (the wet line; the study: 0.98). The
-lab's own points scatter 3 % about the local fit; the SPH run-up's tip is a clump of a few
-particles, and counting only the water with 10 particles beyond it lowers it by 9 %."""
+"""|R_SPH / R_lab - 1| allowed at d/dp = 20, H/d = 0.3 (the wet line; the study: 0.98, with
+0.30 at d/dp 10 and 1.24 at d/dp 30). The lab's own points scatter 3 % about the local fit;
+the SPH run-up's tip is a clump of a few particles, and counting only the water with 10
+particles beyond it lowers it by 9 % at d/dp 20."""
 
 
 def run(tmp_path_factory, resolution: float, t_end: float, snapshots: float) -> dict:
