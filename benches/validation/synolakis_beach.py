@@ -5,7 +5,7 @@ laboratory run-ups R/d against H/d and the measured free surface of an H/d = 0.3
 wave at t sqrt(g/d) = 15, 20, 25, 30 (``validation-data/synolakis1987``; the repository's copy
 is ``examples/data/synolakis1987``). The runs (:func:`plan`): d = 0.3 m, the exact paddle law,
 the default scheme, H/d = 0.1, 0.2, 0.3, 0.4 at d/dp = 20, H/d = 0.3 at d/dp = 10 and 30, H/d = 0.1
-at d/dp = 30 and with modified dynamic boundaries (:data:`BOUNDARY_PROBES`); the paddle
+with modified dynamic boundaries (:data:`BOUNDARY_PROBES`); the paddle
 stands 8 d offshore of X1, where Synolakis' time origin puts the crest (t = 0 when the crest
 is X1 = d [cot(beta) + arccosh(sqrt(20)) / sqrt(3H/(4d))] offshore of the shoreline). Usage::
 
@@ -56,7 +56,7 @@ RATIOS = (0.1, 0.2, 0.3, 0.4)
 """H/d of the runs: the lab's breaking range (waves break above H/d ~ 0.045 on this beach)."""
 
 RESOLUTION = 20.0
-"""d/dp of every H/d; H/d = 0.3 also at :data:`COARSE` and both 0.3 and 0.1 at :data:`FINE`."""
+"""d/dp of every H/d; H/d = 0.3 also at :data:`COARSE` and :data:`FINE`."""
 
 FINE = 30.0
 COARSE = 10.0
@@ -153,7 +153,7 @@ def plan() -> list[Run]:
     out.append(Run(f"syn_Hd0.300_dpd{COARSE:g}", 0.3, COARSE))
     for b in BOUNDARY_PROBES:
         out.append(Run(f"syn_Hd0.100_dpd{RESOLUTION:g}_{b}", 0.1, RESOLUTION, b))
-    return out + [Run(f"syn_Hd{r:.3f}_dpd{FINE:g}", r, FINE) for r in (0.3, 0.1)]
+    return out + [Run(f"syn_Hd0.300_dpd{FINE:g}", 0.3, FINE)]
 
 
 # -- measurement ----------------------------------------------------------------------------

@@ -387,6 +387,19 @@ def compose(rows: list[dict[str, Any]], missing: list[str], figure: Path | None)
         ]
         if figure is not None:
             out += [f"![profiles]({FIGURE})", ""]
+    out += [
+        "## Open",
+        "",
+        "- The run-up has not converged with dp at H/d = 0.3 (the summary's d/dp 10-30), and "
+        "runs that reach the beach's crest give only a lower bound: a taller beach (the case "
+        "has no option for it) and finer runs are the next step; H/d = 0.1 at d/dp 30 was "
+        "not run.",
+        "- The bed's treatment of a thin up-rush (the DBC gap and friction; mdbc no-slip "
+        "failed here) decides the run-up on this slope; a run-up measure that does not count "
+        "clumps ahead of the sheet, and the case's detector on mild slopes (it keeps only the "
+        "main body), are open questions.",
+        "",
+    ]
     out += ["## Runs", "", "| run | particles | steps | wall time (s) | t0 measured - theory |"]
     out += ["|---|---|---|---|---|"]
     for r in rows:
