@@ -96,10 +96,14 @@ def test_the_viscosity_trend_reads_only_runs_with_the_artificial_viscosity():
         attrs = {"alpha": 0.01, "h": 2.5 * 0.3 / res, "c0": 17.155, "coef_sound": 10.0}
         return SimpleNamespace(
             name=f"hd_goring_Hd0.300_dpd{res:g}",
+            law="goring",
             resolution=res,
             ratio=0.3,
             decay=0.05,
             c_ratio=0.99,
+            runup=0.2,
+            runup_theory_toe=math.nan,  # no run-up measured: no run-up line
+            runup_linear_toe=math.nan,
             attrs={**attrs, "viscosity": viscosity},
         )
 
