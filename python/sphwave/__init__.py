@@ -18,7 +18,7 @@ from .cases import waves
 from .cases.casefile import load_case
 from .cases.dambreak import DamBreak
 from .cases.solitary.case import SolitaryWave
-from .cases.tank.absorber import DampingZone
+from .cases.tank.absorber import Awas, DampingZone
 from .cases.tank.case import Case
 from .errors import (
     BreakingWaveWarning,
@@ -38,6 +38,7 @@ __all__ = [
     "Case",
     "CheckpointError",
     "DamBreak",
+    "Awas",
     "DampingZone",
     "InternalError",
     "MissingExtraError",

@@ -40,7 +40,9 @@ PARAMETERS: dict[str, _Parameter]
 ``c0``, ``rho0``, ``gamma``, ``gravity``, ``alpha``, ``alpha_boundary_factor``, ``viscosity``,
 ``nu``, ``laminar_alpha``, ``delta``, ``cfl``, ``shepard_every``, ``shifting``,
 ``shifting_surface_threshold``, ``kernel``, ``boundary``, ``integrator``, ``damping_x0``,
-``damping_x1``, ``damping_strength`` (the damping zone), ``threads``, ``dt_floor``, then the
+``damping_x1``, ``damping_strength`` (the damping zone), ``awas``, ``awas_depth``,
+``awas_still_level``, ``awas_gauge_distance``, ``awas_drift_time`` (the active absorption at the
+paddle), ``threads``, ``dt_floor``, then the
 health limits
 ``rho_min``, ``rho_max`` (fractions of rho0), ``max_lost_fraction`` and ``dt_floor_fraction``
 (of the nominal step cfl h / c0). Each entry holds ``default`` (float, int or str), ``min`` and
@@ -75,7 +77,9 @@ class Engine:
     ``{"law": "goring", "wave_height": 0.09, "depth": 0.3}`` (or law "rayleigh", the Guizien &
     Barthelemy 2002 stroke), ``{"law": "table", "time": [...], "displacement": [...],
     "velocity": [...]}`` (cubic Hermite through the samples, see :func:`table_motion`) or
-    ``{"law": "still"}``; ``threads`` worker threads (0 = all
+    ``{"law": "still"}``; a ``"harmonic"`` law (``amplitudes``, ``frequencies``, ``phases``,
+    ``ramp``) may state its target wave for active absorption (``elevations`` in m,
+    ``wave_numbers`` in rad/m, one per component); ``threads`` worker threads (0 = all
     cores; results do not depend on it); ``dt_floor`` time step (s) below which the run stops
     as a blow-up; ``alpha_boundary_factor`` factor on ``alpha`` for fluid-boundary pairs (-;
     0 = no viscous stress from walls, bed and paddle); ``delta`` density diffusion coefficient
@@ -93,7 +97,12 @@ class Engine:
     (kick-drift-kick, one); ``damping_x0``, ``damping_x1`` (m) and ``damping_strength``
     (beta, s^-1) the damping zone of Altomare et al. 2017 (fluid velocities times
     max(0, 1 - dt beta f(x)) at the end of every step, f rising quadratically from 0 at x0
-    to 1 at x1 and 1 beyond; off while x0 = x1, the default); ``scheme`` "low_damping" or
+    to 1 at x1 and 1 beyond; off while x0 = x1, the default); ``awas`` "off" or "on" the
+    active absorption at the paddle (motion group 0, whose law must state its target wave: its
+    velocity corrected by -sqrt(g/d) (eta_measured - eta_target)), ``awas_depth`` d (m),
+    ``awas_still_level`` the still-water z (m), ``awas_gauge_distance`` the gauge's distance in
+    front of the paddle's face (in h), ``awas_drift_time`` the drift filters' time constant
+    (s); ``scheme`` "low_damping" or
     "paper", whose settings
     (:data:`SCHEMES`) are the defaults of ``kernel``, ``viscosity``, ``delta`` and
     ``shepard_every`` (``h`` is always given). A setting left at None takes the core's
@@ -141,6 +150,11 @@ class Engine:
         damping_x1: float | None = None,
         damping_strength: float | None = None,
         laminar_alpha: float | None = None,
+        awas: str | None = None,
+        awas_depth: float | None = None,
+        awas_still_level: float | None = None,
+        awas_gauge_distance: float | None = None,
+        awas_drift_time: float | None = None,
     ) -> Engine: ...
     def advance(self, t_end: float) -> int:
         """Step until simulated time reaches ``t_end`` (s); returns the steps taken."""
@@ -203,7 +217,11 @@ class Engine:
     def set_state(self, state: dict[str, Any]) -> None:
         """Restore a ``state`` dict into an engine built for the same case."""
     def motion_at(self, group: int, t: float) -> tuple[float, float, float, float]:
-        """(dx, dz, u, w) of motion ``group`` at time t (s): displacement (m), velocity (m/s)."""
+        """(dx, dz, u, w) of motion ``group`` at time t (s): displacement (m), velocity (m/s);
+        with active absorption on, the paddle's (group 0) include its correction now."""
+    def awas_correction(self) -> tuple[float, float] | None:
+        """The active absorption's correction of the paddle now: (displacement (m), velocity
+        over the last step (m/s)); None when it is off."""
 
 def goring_motion(
     t: float, wave_height: float, depth: float, gravity: float | None = None

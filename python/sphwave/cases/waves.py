@@ -21,7 +21,11 @@ from ..options import case_attributes, check_positive, check_range
 from ..physics import spectra
 from ..physics.constants import GRAVITY
 from ..physics.dispersion import wave_number
-from ..physics.wavemaker import madsen_second_order_stroke, piston_transfer
+from ..physics.wavemaker import (
+    madsen_second_order_stroke,
+    piston_transfer,
+    stokes_second_harmonic,
+)
 
 MICHE = 1.0 / 7.0
 """Miche's (1944) limiting steepness H/L = (1/7) tanh(kd) (dimensionless): a regular wave
@@ -49,13 +53,19 @@ IRREGULAR_UNITS = (
 are in units of the peak frequency 1/tp, ramp_periods in (peak) periods."""
 
 
-def _spec(amplitudes: Any, omegas: Any, phases: Any, ramp: float) -> dict[str, Any]:
+def _spec(components: tuple[Any, ...], target: tuple[Any, Any], ramp: float) -> dict[str, Any]:
+    """The core's ``harmonic`` motion of the paddle components (a_i, omega_i, phi_i), with the
+    target wave (e_i (m), k_i (rad/m)) that active absorption compares the surface with (the
+    core ignores it while absorption is off)."""
+    amplitudes, omegas, phases = components
     return {
         "law": "harmonic",
         "amplitudes": [float(a) for a in amplitudes],
         "frequencies": [float(w) for w in omegas],
         "phases": [float(p) for p in phases],
         "ramp": float(ramp),
+        "elevations": [float(e) for e in target[0]],
+        "wave_numbers": [float(k) for k in target[1]],
     }
 
 
@@ -122,9 +132,25 @@ class Regular:
             phases.append(0.0)
         return amps, omegas, phases
 
+    def target_components(self, depth: float, gravity: float = GRAVITY) -> tuple[list[float], ...]:
+        """(elevation amplitudes e_i (m), wave numbers k_i (rad/m)) of the wave the paddle
+        components make by linear theory, eta = sum e_i cos(omega_i t + phi_i - k_i x) in
+        front of the paddle (active absorption's target): H/2 at k; with ``second_order``,
+        Stokes' bound harmonic a2 at 2k (Madsen's stroke leaves no free one)."""
+        k = wave_number(self.omega, depth, gravity)
+        elevations, wave_numbers = [0.5 * self.height], [float(k)]
+        if self.second_order:
+            elevations.append(float(stokes_second_harmonic(self.height, k, depth)))
+            wave_numbers.append(2.0 * float(k))
+        return elevations, wave_numbers
+
     def motion_spec(self, depth: float, gravity: float = GRAVITY) -> dict[str, Any]:
         """The core's motion spec of this wave's paddle in depth d (m)."""
-        return _spec(*self.paddle_components(depth, gravity), self.ramp_periods * self.period)
+        return _spec(
+            self.paddle_components(depth, gravity),
+            self.target_components(depth, gravity),
+            self.ramp_periods * self.period,
+        )
 
     def to_mapping(self) -> dict[str, Any]:
         """The description as a TOML-able mapping, read back by :func:`wave_from_mapping`."""
@@ -218,20 +244,35 @@ class Irregular:
         divided by the transfer function m1(k_i d); phases uniform in [0, 2 pi) from
         numpy.random.default_rng(seed)."""
         f = self.frequencies()
+        omega = 2.0 * np.pi * f
+        k = wave_number(omega, depth, gravity)
+        amps = self._elevations() / piston_transfer(k * depth)
+        phases = np.random.default_rng(self.seed).uniform(0.0, 2.0 * np.pi, f.size)
+        return amps, omega, phases
+
+    def _elevations(self) -> np.ndarray:
+        """Elevation amplitudes sqrt(2 S(f_i) df) (m) of the components."""
+        f = self.frequencies()
         df = f[1] - f[0] if f.size > 1 else (self.f_max - self.f_min) / self.tp
         if self.spectrum == "jonswap":
             s = spectra.jonswap(f, self.hm0, self.tp, self.gamma)
         else:
             s = spectra.pierson_moskowitz(f, self.hm0, self.tp)
-        omega = 2.0 * np.pi * f
-        k = wave_number(omega, depth, gravity)
-        amps = np.sqrt(2.0 * s * df) / piston_transfer(k * depth)
-        phases = np.random.default_rng(self.seed).uniform(0.0, 2.0 * np.pi, f.size)
-        return amps, omega, phases
+        return np.sqrt(2.0 * s * df)
+
+    def target_components(self, depth: float, gravity: float = GRAVITY) -> tuple[np.ndarray, ...]:
+        """(elevation amplitudes e_i (m), wave numbers k_i (rad/m)) of the sea by linear theory
+        (active absorption's target)."""
+        k = wave_number(2.0 * np.pi * self.frequencies(), depth, gravity)
+        return self._elevations(), np.asarray(k, dtype=float)
 
     def motion_spec(self, depth: float, gravity: float = GRAVITY) -> dict[str, Any]:
         """The core's motion spec of this sea's paddle in depth d (m)."""
-        return _spec(*self.paddle_components(depth, gravity), self.ramp_periods * self.tp)
+        return _spec(
+            self.paddle_components(depth, gravity),
+            self.target_components(depth, gravity),
+            self.ramp_periods * self.tp,
+        )
 
     def to_mapping(self) -> dict[str, Any]:
         """The description as a TOML-able mapping, read back by :func:`wave_from_mapping`."""

@@ -32,6 +32,8 @@ def settled_state(
     state, for ``Engine.set_state`` of the run's engine, and the residual: the largest fluid
     speed at the end of the damped part (m/s)."""
     still = dict(kwargs, motions=[{"law": "still"} for _ in kwargs.get("motions") or []])
+    if "awas" in kwargs:  # a still paddle does not absorb; the run's engine starts its own
+        still["awas"] = "off"
     free = core.Engine(**arrays, **still)
     free.advance(FREE_FRACTION * duration)
     damped = core.Engine(**arrays, **dict(still, alpha=DAMPING_ALPHA, viscosity="artificial"))
@@ -41,8 +43,10 @@ def settled_state(
     fluid = np.asarray(state["kind"]) == FLUID
     residual = float(np.hypot(state["vx"], state["vz"])[fluid].max())
     start = core.Engine(**arrays, **kwargs).state()
-    for key in ("time", "steps", "dt_last", "dt_min", "dt_max", "ax", "az", "drho", "dt_next"):
-        state[key] = start[key]
+    keys = ("time", "steps", "dt_last", "dt_min", "dt_max", "ax", "az", "drho", "dt_next", "awas")
+    for key in keys:
+        if key in start:
+            state[key] = start[key]
     state["vx"] = np.zeros_like(state["vx"])
     state["vz"] = np.zeros_like(state["vz"])
     return state, residual

@@ -14,7 +14,10 @@ mod tests;
 
 use std::sync::LazyLock;
 
-pub use absorption::{DAMPING_STRENGTH, DAMPING_X0, DAMPING_X1};
+pub use absorption::{
+    awas_refused, parse_awas, AWAS, AWAS_DEPTH, AWAS_DRIFT_TIME, AWAS_GAUGE_DISTANCE, AWAS_NAMES,
+    AWAS_STILL_LEVEL, DAMPING_STRENGTH, DAMPING_X0, DAMPING_X1,
+};
 pub use scheme::{
     Scheme, SchemeSettings, Viscosity, LAMINAR_ALPHA, NU, SCHEME, SHIFTING,
     SHIFTING_SURFACE_THRESHOLD, VISCOSITY,
@@ -24,6 +27,7 @@ pub use spec::{short, ParamSpec, Range, Value};
 
 use crate::error::{Result, SphError};
 use crate::kernel::KernelKind;
+use crate::solver::awas::AwasSettings;
 use crate::solver::damping_zone::DampingZone;
 use crate::solver::mdbc::BoundaryKind;
 use crate::solver::Integrator;
@@ -31,7 +35,7 @@ use crate::solver::Integrator;
 /// The whole table, in a fixed order: the solver's settings (with `coef_h` and `coef_sound`,
 /// from which the caller computes h and c0), then the health limits.
 pub fn specs() -> &'static [ParamSpec] {
-    static TABLE: LazyLock<[ParamSpec; 31]> = LazyLock::new(|| {
+    static TABLE: LazyLock<[ParamSpec; 36]> = LazyLock::new(|| {
         [
             SCHEME,
             COEF_H,
@@ -58,6 +62,11 @@ pub fn specs() -> &'static [ParamSpec] {
             DAMPING_X0,
             DAMPING_X1,
             DAMPING_STRENGTH,
+            AWAS,
+            AWAS_DEPTH,
+            AWAS_STILL_LEVEL,
+            AWAS_GAUGE_DISTANCE,
+            AWAS_DRIFT_TIME,
             THREADS,
             DT_FLOOR,
             RHO_MIN,
@@ -154,6 +163,14 @@ pub struct SolverParams {
     /// rising quadratically from 0 at `x0` to 1 at `x1` (m, finite); off while x0 = x1 or
     /// beta = 0 (default: off, x0 = 0 m, x1 = 0 m; strength beta in [0, 1000], 10 s-1).
     pub damping: DampingZone,
+    /// Active absorption at the paddle, motion group 0 ([`crate::solver::awas`]), "off" or
+    /// "on": its velocity corrected by -sqrt(g/d) (eta_measured - eta_target) from the surface
+    /// read `awas_gauge_distance` h in front of its face (the face dp/2 in front of its
+    /// foremost particle at rest), eta from the still-water z `awas_still_level` (m, finite),
+    /// d = `awas_depth` (m, > 0), drift filters of time constant `awas_drift_time` (s, in
+    /// [0.01, 1e6]); the gauge distance in [0.5, 1000] (default: "off", awas_depth 0.3 m,
+    /// awas_still_level 0.3 m, awas_gauge_distance 2 1, awas_drift_time 10 s).
+    pub awas: AwasSettings,
     /// Box outside which particles are flagged lost; finite, with at most 2e8 cells of size
     /// 2h. Every case sets its own (default: [-1, 11] x [-1, 2], m).
     pub domain: Domain,
@@ -188,6 +205,7 @@ impl Default for SolverParams {
             boundary: BoundaryKind::Dbc,
             integrator: DEFAULT_INTEGRATOR,
             damping: absorption::default_zone(),
+            awas: absorption::default_awas(),
             domain: Domain {
                 x_min: -1.0,
                 x_max: 11.0,
@@ -241,6 +259,7 @@ impl SolverParams {
         SHIFTING_SURFACE_THRESHOLD.check(self.shifting_surface_threshold)?;
         DT_FLOOR.check(self.dt_floor)?;
         absorption::check(&self.damping)?;
+        absorption::check_awas(&self.awas)?;
         let d = &self.domain;
         let all_finite = [d.x_min, d.x_max, d.z_min, d.z_max]
             .iter()

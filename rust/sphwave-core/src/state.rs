@@ -6,7 +6,8 @@
 //! Solver parameters and motion laws are not part of it: the caller rebuilds the engine from
 //! the same case, then restores the state. The leapfrog integrator carries the rates of its
 //! last force pass from one step to the next: they are part of its state (`acc`, `drho`,
-//! `dt_next`); the symplectic integrator carries none, and leaves them empty.
+//! `dt_next`); the symplectic integrator carries none, and leaves them empty. The active
+//! absorption's controller is state too (`awas`), empty when it is off.
 
 use crate::Vec2;
 
@@ -51,4 +52,8 @@ pub struct EngineState {
     pub drho: Vec<f64>,
     /// The leapfrog's next CFL step (s), from the kept rates; 0 when `acc` is empty.
     pub dt_next: f64,
+    /// The active absorption's controller ([`crate::solver::awas::AwasState::to_array`]:
+    /// X_c (m), U_c (m/s), the drift filter's mean (m), calibrated (0 or 1)); empty when it
+    /// is off.
+    pub awas: Vec<f64>,
 }

@@ -51,7 +51,9 @@ impl PyEngine {
         alpha_boundary_factor = None, delta = None, boundary = None, normal_x = None,
         normal_z = None, wall_distance = None, integrator = None, viscosity = None, nu = None,
         shifting = None, shifting_surface_threshold = None, scheme = None,
-        damping_x0 = None, damping_x1 = None, damping_strength = None, laminar_alpha = None
+        damping_x0 = None, damping_x1 = None, damping_strength = None, laminar_alpha = None,
+        awas = None, awas_depth = None, awas_still_level = None, awas_gauge_distance = None,
+        awas_drift_time = None
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -94,6 +96,11 @@ impl PyEngine {
         damping_x1: Option<f64>,
         damping_strength: Option<f64>,
         laminar_alpha: Option<f64>,
+        awas: Option<&str>,
+        awas_depth: Option<f64>,
+        awas_still_level: Option<f64>,
+        awas_gauge_distance: Option<f64>,
+        awas_drift_time: Option<f64>,
     ) -> PyResult<Self> {
         let init = particles::particle_init(&x, &z, &vx, &vz, &mass, &rho, &kind, group.as_ref())?;
         let walls =
@@ -121,6 +128,11 @@ impl PyEngine {
             damping_x0,
             damping_x1,
             damping_strength,
+            awas,
+            awas_depth,
+            awas_still_level,
+            awas_gauge_distance,
+            awas_drift_time,
         };
         let params = settings.solver_params(dp, h, c0, domain)?;
         let laws = match motions {
@@ -258,6 +270,12 @@ impl PyEngine {
             .motion_at(group, t)
             .ok_or_else(|| invalid("group", format!("no motion with index {group}")))?;
         Ok((d.x, d.y, u.x, u.y))
+    }
+
+    /// The active absorption's correction of the paddle now: (displacement X_c (m), velocity
+    /// U_c over the last step (m/s)), or None when it is off.
+    fn awas_correction(&self) -> Option<(f64, f64)> {
+        self.inner.awas_correction()
     }
 
     /// Raises SimulationError when a value is non-finite, a fluid density leaves

@@ -147,13 +147,23 @@ fn from_spec(spec: &Bound<'_, PyAny>, index: usize, gravity: f64) -> PyResult<Bo
             }
         }
         "harmonic" => {
-            let piston = HarmonicPiston::new(
+            let mut piston = HarmonicPiston::new(
                 numbers(spec, "amplitudes", index, &law)?,
                 numbers(spec, "frequencies", index, &law)?,
                 numbers(spec, "phases", index, &law)?,
                 need("ramp", "s")?,
-            );
-            Ok(Box::new(piston.map_err(to_py)?))
+            )
+            .map_err(to_py)?;
+            // the target wave of active absorption, when the spec states it
+            if spec.contains("elevations")? || spec.contains("wave_numbers")? {
+                piston = piston
+                    .with_target(
+                        numbers(spec, "elevations", index, &law)?,
+                        numbers(spec, "wave_numbers", index, &law)?,
+                    )
+                    .map_err(to_py)?;
+            }
+            Ok(Box::new(piston))
         }
         "table" => {
             let piston = TabulatedPiston::new(

@@ -6,9 +6,10 @@
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use sphwave_core::params::{
-    specs, Domain, HealthLimits, ParamSpec, Scheme, SolverParams, Value, Viscosity, SHEPARD_EVERY,
-    THREADS,
+    parse_awas, specs, Domain, HealthLimits, ParamSpec, Scheme, SolverParams, Value, Viscosity,
+    AWAS_NAMES, SHEPARD_EVERY, THREADS,
 };
+use sphwave_core::solver::awas::AwasSettings;
 use sphwave_core::solver::damping_zone::DampingZone;
 use sphwave_core::solver::mdbc::BoundaryKind;
 use sphwave_core::{Integrator, KernelKind};
@@ -88,6 +89,11 @@ pub struct Settings<'a> {
     pub damping_x0: Option<f64>,
     pub damping_x1: Option<f64>,
     pub damping_strength: Option<f64>,
+    pub awas: Option<&'a str>,
+    pub awas_depth: Option<f64>,
+    pub awas_still_level: Option<f64>,
+    pub awas_gauge_distance: Option<f64>,
+    pub awas_drift_time: Option<f64>,
 }
 
 /// A whole-number setting in the core's integer type, checked against its range first.
@@ -163,6 +169,7 @@ impl Settings<'_> {
             Viscosity::parse,
             &Viscosity::NAMES,
         )?;
+        let on = choice("awas", self.awas, d.awas.on, parse_awas, &AWAS_NAMES)?;
         Ok(SolverParams {
             dp,
             h,
@@ -193,6 +200,13 @@ impl Settings<'_> {
                 x0: self.damping_x0.unwrap_or(d.damping.x0),
                 x1: self.damping_x1.unwrap_or(d.damping.x1),
                 strength: self.damping_strength.unwrap_or(d.damping.strength),
+            },
+            awas: AwasSettings {
+                on,
+                depth: self.awas_depth.unwrap_or(d.awas.depth),
+                still_level: self.awas_still_level.unwrap_or(d.awas.still_level),
+                gauge_distance: self.awas_gauge_distance.unwrap_or(d.awas.gauge_distance),
+                drift_time: self.awas_drift_time.unwrap_or(d.awas.drift_time),
             },
             domain: Domain {
                 x_min: domain.0,

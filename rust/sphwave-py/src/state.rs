@@ -1,7 +1,8 @@
 //! The engine's checkpoint state ([`EngineState`]) as a dict of scalars and 1-D arrays
 //! (keys `time`, `steps`, `dt_last`, `dt_min`, `dt_max`, `n_lost`, `x`, `z`, `vx`, `vz`,
 //! `ox`, `oz`, `rho`, `mass`, `kind`, `group`, `id`, `lost`, and the leapfrog's kept rates
-//! `ax`, `az`, `drho`, `dt_next`, empty arrays and 0 for the symplectic integrator) and back.
+//! `ax`, `az`, `drho`, `dt_next`, empty arrays and 0 for the symplectic integrator, and the
+//! active absorption's controller `awas`, empty when it is off) and back.
 
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
@@ -38,11 +39,13 @@ pub fn to_dict(py: Python<'_>, s: EngineState) -> PyResult<Bound<'_, PyDict>> {
     d.set_item("az", zs(&s.acc).into_pyarray(py))?;
     d.set_item("drho", s.drho.into_pyarray(py))?;
     d.set_item("dt_next", s.dt_next)?;
+    d.set_item("awas", s.awas.into_pyarray(py))?;
     Ok(d)
 }
 
-/// The state from a dict of [`to_dict`]'s keys, every key required, each of the right type
-/// and range (the core then checks that it belongs to the engine's case).
+/// The state from a dict of [`to_dict`]'s keys, every key required (but `awas`, empty when
+/// absent), each of the right type and range (the core then checks that it belongs to the
+/// engine's case).
 pub fn from_dict(state: &Bound<'_, PyDict>) -> PyResult<EngineState> {
     let item = |key: &str| -> PyResult<Bound<'_, PyAny>> {
         state
@@ -99,5 +102,9 @@ pub fn from_dict(state: &Bound<'_, PyDict>) -> PyResult<EngineState> {
         acc: pair_vec(&f64s("ax")?, &f64s("az")?),
         drho: f64s("drho")?,
         dt_next: scalar("dt_next")?,
+        awas: match state.get_item("awas")? {
+            None => Vec::new(),
+            Some(_) => f64s("awas")?,
+        },
     })
 }

@@ -1,5 +1,7 @@
-"""The absorbing end of the tank (``Case(absorber=...)``): a damping zone in front of the end of
-the flat, as an alternative to a beach (docs/formulation.md, "Wave makers").
+"""Absorption in the tank: the absorbing end (``Case(absorber=...)``), a damping zone in front of
+the end of the flat, as an alternative to a beach (docs/formulation.md, "Wave makers"); and the
+active absorption at the paddle (``Case(absorption="awas")``, :class:`Awas`; docs/formulation.md,
+"Active absorption").
 
 :class:`DampingZone` is the velocity relaxation of Altomare et al. (2017), Coastal Eng. 127,
 37-54 (DualSPHysics' damping zone), computed by the core (rust ``solver/damping_zone.rs``): at
@@ -86,3 +88,86 @@ def absorber_from_mapping(value: Any) -> DampingZone:
         return DampingZone(**data)
     except TypeError as err:
         raise ValueError(f"absorber (damping_zone): {err}") from None
+
+
+@dataclass(frozen=True, kw_only=True)
+class Awas:
+    """Active absorption at the paddle (AWAS), computed by the core (rust ``solver/awas.rs``;
+    docs/formulation.md, "Active absorption"): the paddle's velocity corrected by
+    -sqrt(g/d) (eta_measured - eta_target) (Schaffer & Klopman 2000, shallow-water form; as
+    DualSPHysics' AWAS, Altomare et al. 2017), eta_measured read by a gauge that moves with the
+    paddle, eta_target the elevation the wave train's linear piston theory makes there, so
+    that waves coming back from the beach or the end wall leave the tank through the paddle
+    instead of re-reflecting. Needs a wave train (``Case(wave=...)``): the solitary-wave laws
+    state no target elevation. ``Case(absorption="awas")`` takes the defaults.
+
+    gauge_distance:
+        Distance of the gauge in front of the paddle's face, in units of the smoothing length
+        h (dimensionless, default 2, the core's ``awas_gauge_distance``, in [0.5, 1000]): 2 h
+        is the kernel's support, so that the paddle is out of the gauge's reading. The
+        reflected wave reaches the paddle that much later than the gauge (a phase error
+        k x of the correction): keep it short against the wavelength.
+    drift_time:
+        Time constant tau of the drift control (s, default 10, the core's
+        ``awas_drift_time``, in [0.01, 1e6]): a running mean of eta_measured - eta_target is
+        taken off and the correction's displacement leaks back to zero over tau, so that the
+        paddle does not wander; several wave periods, so that the waves are corrected
+        unchanged (a high-pass of cut-off 1 / (2 pi tau)).
+    """
+
+    gauge_distance: float = default("awas_gauge_distance")
+    drift_time: float = default("awas_drift_time")
+
+    def __post_init__(self) -> None:
+        for name, unit in (("gauge_distance", "h"), ("drift_time", "s")):
+            lo, hi = setting_range(f"awas_{name}")
+            try:
+                value = check_range(name, getattr(self, name), lo, hi, lo_open=False)
+            except ValueError as err:
+                raise ValueError(f"absorption (awas): {err} ({unit})") from None
+            object.__setattr__(self, name, value)
+
+    def check_tank(self, h: float, flat_length: float) -> None:
+        """Refuse a gauge (at gauge_distance h in front of the paddle, h in m) beyond the flat
+        bed (m)."""
+        x = self.gauge_distance * h
+        if x >= flat_length:
+            raise ValueError(
+                f"absorption (awas): gauge_distance must put the gauge on the flat bed: "
+                f"{self.gauge_distance!r} h = {x:g} m must be below flat_length = "
+                f"{flat_length:g} m"
+            )
+
+    def engine_kwargs(self, depth: float) -> dict[str, Any]:
+        """The core's settings of the absorption in a tank of still-water depth ``depth`` (m),
+        bed at z = 0."""
+        return {
+            "awas": "on",
+            "awas_depth": depth,
+            "awas_still_level": depth,
+            "awas_gauge_distance": self.gauge_distance,
+            "awas_drift_time": self.drift_time,
+        }
+
+    def to_mapping(self) -> dict[str, Any]:
+        """The description as a TOML-able mapping, read back by :func:`absorption_from_mapping`."""
+        return {"type": "awas", **asdict(self)}
+
+
+def absorption_from_mapping(value: Any) -> Awas:
+    """Active absorption from ``"awas"`` (the defaults), from itself or from its mapping
+    (``{"type": "awas", ...}``, as a case file's ``absorption`` table)."""
+    if isinstance(value, Awas):
+        return value
+    if isinstance(value, str) and value.lower() == "awas":
+        return Awas()
+    if not isinstance(value, Mapping) or value.get("type") != "awas":
+        raise ValueError(
+            f"absorption must be 'awas', sphwave.Awas(...) or a table with type = 'awas' "
+            f"(active absorption at the paddle), got {value!r}"
+        )
+    data = {k: v for k, v in value.items() if k != "type"}
+    try:
+        return Awas(**data)
+    except TypeError as err:
+        raise ValueError(f"absorption (awas): {err}") from None

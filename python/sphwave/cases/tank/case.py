@@ -29,7 +29,7 @@ from ..casefile import CaseFile, case_type, load_case
 from ..limits import check_samples, check_settle, check_size
 from ..probes import check_probes
 from ..waves import Irregular, Regular, wave_from_mapping
-from .absorber import DampingZone, absorber_from_mapping
+from .absorber import Awas, DampingZone, absorber_from_mapping, absorption_from_mapping
 from .geometry import bed_z, estimate_counts, parse_slope
 
 MIN_PARTICLES_PER_DEPTH = 10
@@ -131,6 +131,14 @@ class Case(SolverOptions, CaseFile):
         towards zero from x = flat_length - length (not at all) to x = flat_length (at the
         full ``strength``) and beyond (Altomare et al. 2017; docs/formulation.md, "Wave
         makers"). With ``slope=90``: a flat tank with an absorbing end.
+    absorption:
+        Active absorption at the paddle (default None: none): ``"awas"``, or
+        ``sphwave.Awas(gauge_distance=2, drift_time=10)`` for other settings
+        (:class:`sphwave.cases.tank.absorber.Awas`), or its table (``{type = "awas"}``); the
+        paddle's velocity is corrected from the surface measured in front of it so that waves
+        coming back from the beach or the end wall leave the tank (Schaffer & Klopman 2000;
+        docs/formulation.md, "Active absorption"). Needs a wave train (``wave``); the output's
+        ``paddle_x`` and ``paddle_u`` include the correction.
     """
 
     depth: float = 0.3
@@ -149,6 +157,7 @@ class Case(SolverOptions, CaseFile):
     settle: float | None = optional_field()
     wave: Regular | Irregular | None = optional_field()
     absorber: DampingZone | None = optional_field()
+    absorption: Awas | None = optional_field()
 
     def __post_init__(self) -> None:
         set_ = self._set
@@ -180,6 +189,14 @@ class Case(SolverOptions, CaseFile):
             self.absorber.check_tank(self.flat_length)  # type: ignore[union-attr]
         dp = check_positive("dp", self.dp)
         set_("dp", dp)
+        if self.absorption is not None:
+            set_("absorption", absorption_from_mapping(self.absorption))
+            if self.wave is None:
+                raise ValueError(
+                    "absorption='awas' needs a wave train (wave=sphwave.waves.Regular(...) or "
+                    "Irregular(...)): its target elevation at the paddle comes from the train's "
+                    "linear piston theory, which the solitary-wave paddle laws do not state"
+                )
         if d / dp < MIN_PARTICLES_PER_DEPTH - 1e-9:
             raise ValueError(
                 f"dp={dp!r} m is too coarse for depth={d!r} m: it gives {d / dp:.1f} particles "
@@ -203,6 +220,8 @@ class Case(SolverOptions, CaseFile):
         if self.wave is None and self.paddle == "exact":
             paddle.check(self.paddle, self.height, d)
         self._check_solver()
+        if self.absorption is not None:
+            self.absorption.check_tank(self.h, self.flat_length)  # type: ignore[union-attr]
         check_samples(self.duration, interval)
         self._check_size()
         set_("gauges", self._checked_gauges())

@@ -95,7 +95,9 @@ class TankProbe:
                 ("time",),
                 {
                     "long_name": "paddle displacement from its rest position",
-                    "comment": PADDLE_COMMENTS[case.paddle] if case.wave is None else WAVE_COMMENT,
+                    "comment": PADDLE_COMMENTS[case.paddle]
+                    if case.wave is None
+                    else WAVE_COMMENT + (AWAS_COMMENT if case.absorption is not None else ""),
                     "units": "m",
                 },
             ),
@@ -159,6 +161,10 @@ WAVE_COMMENT = (
     "ramped sum of sinusoids from linear piston theory (Biesel's transfer function; Madsen 1971 "
     "at second order), Case.wave"
 )
+AWAS_COMMENT = (
+    ", plus the active absorption's correction (Case.absorption; paddle_u: its velocity over the "
+    "last step)"
+)
 
 
 def tank_summary(ds: Any) -> list[str]:
@@ -184,6 +190,8 @@ def tank_scenario(case: Case) -> Scenario:
         )
     if case.absorber is not None:
         title += f", damping zone {case.absorber.length:g} m"
+    if case.absorption is not None:
+        title += ", active absorption"
     scenario = make_scenario(
         case,
         tank_particles(case),
@@ -199,6 +207,8 @@ def tank_scenario(case: Case) -> Scenario:
     )
     if case.absorber is not None:
         scenario.engine_kwargs.update(case.absorber.engine_kwargs(case.flat_length))
+    if case.absorption is not None:
+        scenario.engine_kwargs.update(case.absorption.engine_kwargs(case.depth))
     if case.wave is not None:  # the file describes the train, not the unused solitary wave
         scenario.attrs = train_attributes(scenario.attrs, case.wave)
     return scenario

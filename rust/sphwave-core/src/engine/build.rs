@@ -3,6 +3,7 @@
 
 use std::sync::Arc;
 
+use super::awas::awas_run;
 use super::boundary::checked_walls;
 use super::Engine;
 use crate::eos::Tait;
@@ -148,6 +149,7 @@ impl Engine {
             normal,
             wall_dist,
         };
+        let awas = awas_run(&params, &p, &motions)?;
         let mdbc_n = if params.boundary.is_mdbc() { n } else { 0 };
         let grid = CellGrid::new(&params.domain, 2.0 * params.h);
         let mut rates = Rates::default();
@@ -163,6 +165,7 @@ impl Engine {
             grid,
             motions,
             motion_now: vec![(Vec2::zeros(), Vec2::zeros()); n_motions],
+            awas,
             rates,
             kick,
             p_over_rho2: vec![0.0; n],

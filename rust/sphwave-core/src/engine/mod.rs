@@ -6,8 +6,10 @@
 //! corrector, Shepard filter) and its dispatch to `step_leapfrog`, the one-evaluation
 //! kick-drift-kick step; `state` the state in and out (the caller-order getters and
 //! the checkpoint state); `health` the health checks; `measure` the measurements at points;
-//! `boundary` the mDBC boundary densities before each force evaluation.
+//! `boundary` the mDBC boundary densities before each force evaluation; `awas` the active
+//! absorption at the paddle.
 
+mod awas;
 mod boundary;
 mod build;
 mod health;
@@ -45,6 +47,8 @@ pub struct Engine {
     grid: CellGrid,
     motions: Vec<Box<dyn Motion>>,
     motion_now: Vec<(Vec2, Vec2)>,
+    /// The active absorption at the paddle, when on.
+    awas: Option<awas::AwasRun>,
     rates: Rates,
     /// The leapfrog's rates kept from the last step (empty for the symplectic integrator).
     kick: KickRates,
@@ -133,10 +137,27 @@ impl Engine {
     }
 
     /// (displacement, velocity) of motion `group` at time `t`, or None for an unknown group.
+    /// With active absorption on, the paddle's (group 0) include the correction as it stands
+    /// now: its displacement at the engine's time and its velocity over the last step (exact
+    /// for t the engine's time).
     pub fn motion_at(&self, group: usize, t: f64) -> Option<(Vec2, Vec2)> {
-        self.motions
+        let (mut d, mut u) = self
+            .motions
             .get(group)
-            .map(|m| (m.displacement(t), m.velocity(t)))
+            .map(|m| (m.displacement(t), m.velocity(t)))?;
+        if let Some(run) = self.awas.as_ref().filter(|_| group == awas::PADDLE) {
+            d.x += run.state.displacement;
+            u.x += run.state.velocity;
+        }
+        Some((d, u))
+    }
+
+    /// The active absorption's (displacement X_c (m), velocity U_c (m/s)) correction of the
+    /// paddle now, None when it is off.
+    pub fn awas_correction(&self) -> Option<(f64, f64)> {
+        self.awas
+            .as_ref()
+            .map(|r| (r.state.displacement, r.state.velocity))
     }
 
     fn n_active(&self) -> usize {

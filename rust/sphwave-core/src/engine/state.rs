@@ -5,6 +5,7 @@
 use super::Engine;
 use crate::error::{Result, SphError};
 use crate::particles::{Kind, Particles};
+use crate::solver::awas::AwasState;
 use crate::state::EngineState;
 use crate::Vec2;
 
@@ -97,6 +98,10 @@ impl Engine {
             acc,
             drho,
             dt_next,
+            awas: self
+                .awas
+                .as_ref()
+                .map_or_else(Vec::new, |r| r.state.to_array().to_vec()),
         }
     }
 
@@ -143,6 +148,27 @@ impl Engine {
                 format!("must be > 0 with kept rates, got {}", s.dt_next),
             ));
         }
+        let awas = match (&self.awas, s.awas.as_slice()) {
+            (None, []) => None,
+            (Some(_), &[x, u, m, c]) if [x, u, m].iter().all(|v| v.is_finite()) => {
+                Some(AwasState::from_array([x, u, m, c]))
+            }
+            (on, a) => {
+                let (state, need) = if on.is_some() {
+                    ("on", "4 finite values")
+                } else {
+                    ("off", "none")
+                };
+                return Err(SphError::invalid(
+                    "state.awas",
+                    format!(
+                        "has {} value(s); this engine's active absorption is {state} and \
+                         needs {need}: the checkpoint belongs to another case",
+                        a.len()
+                    ),
+                ));
+            }
+        };
         let mut seen = vec![false; n];
         for &id in &s.id {
             let slot = seen.get_mut(id as usize).ok_or_else(|| {
@@ -205,6 +231,9 @@ impl Engine {
         self.dt_min = s.dt_min;
         self.dt_max = s.dt_max;
         self.n_lost = s.n_lost as usize;
+        if let (Some(run), Some(state)) = (&mut self.awas, awas) {
+            run.state = state;
+        }
         let keeps = !self.kick.acc.is_empty(); // the leapfrog's buffers exist
         self.kick.valid = keeps && kept;
         if self.kick.valid {

@@ -1,7 +1,7 @@
 //! The step loop (docs/formulation.md, "Time integration", "Time step", "Neighbour
 //! search"): sort by cell, equation of state and force pass, CFL step, predictor, force pass
-//! again, corrector, the damping zone and the particle shifting if on, and the Shepard filter every
-//! `shepard_every` steps; the leapfrog's step (one force evaluation) is `step_leapfrog`,
+//! again, corrector, the damping zone and the particle shifting if on, the active absorption's
+//! reading and correction of the paddle if on, and the Shepard filter every `shepard_every` steps; the leapfrog's step (one force evaluation) is `step_leapfrog`,
 //! chosen by `integrator`.
 
 use std::time::Instant;
@@ -28,6 +28,7 @@ impl Engine {
         for (slot, m) in self.motion_now.iter_mut().zip(self.motions.iter()) {
             *slot = (m.displacement(t), m.velocity(t));
         }
+        self.awas_add(t);
     }
 
     pub(super) fn place_moving(&mut self) {
@@ -167,6 +168,7 @@ impl Engine {
             self.steps += 1;
             return Ok(false);
         }
+        self.awas_start_step()?;
         Ok(true)
     }
 
@@ -211,7 +213,8 @@ impl Engine {
 
     /// What every step does last: the damping zone's relaxation of the velocities v^{n+1} at
     /// r^{n+1} if on (both integrators alike), the particle shifting if on, time, counters,
-    /// step range and the Shepard filter every `shepard_every` steps.
+    /// step range, the active absorption's state if on and the Shepard filter every
+    /// `shepard_every` steps.
     pub(super) fn finish_step(&mut self, dt: f64, dt_cfl: f64) {
         let zone = self.params.damping;
         if zone.is_on() {
@@ -221,6 +224,7 @@ impl Engine {
         if self.params.shifting > 0.0 {
             self.shift(dt);
         }
+        self.awas_end_step(dt);
         self.time += dt;
         self.steps += 1;
         self.dt_last = dt;

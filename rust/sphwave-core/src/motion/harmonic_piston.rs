@@ -12,6 +12,13 @@
 //! a spectrum, Madsen's second-order term: `sphwave.physics.wavemaker`). The half-cosine ramp
 //! r over T_r (s) starts the paddle at rest: X_p(0) = U_p(0) = 0, and U_p is continuous
 //! (r'(0) = r'(T_r) = 0). U_p is the exact derivative of X_p.
+//!
+//! Optionally the law states the wave it makes, for active absorption
+//! ([`HarmonicPiston::with_target`]): one elevation amplitude e_i (m) and wave number k_i
+//! (rad/m) per component, the progressive wave of linear theory
+//! eta_T(t, x) = r(t) sum_i e_i cos(omega_i t + phi_i - k_i x), in phase with the stroke's
+//! velocity at the face (x = 0); the caller computes e_i = (H/S)(k_i d) a_i from the transfer
+//! function (and the bound harmonic of Madsen's second-order term).
 
 use super::Motion;
 use crate::error::{Result, SphError};
@@ -24,6 +31,8 @@ pub struct HarmonicPiston {
     frequencies: Vec<f64>,
     phases: Vec<f64>,
     ramp: f64,
+    /// (e_i (m), k_i (rad/m)) of the target wave, empty when the law states none.
+    target: Vec<(f64, f64)>,
 }
 
 fn check_all(name: &str, values: &[f64], ok: impl Fn(f64) -> bool, rule: &str) -> Result<()> {
@@ -82,7 +91,39 @@ impl HarmonicPiston {
             frequencies,
             phases,
             ramp,
+            target: Vec::new(),
         })
+    }
+
+    /// The law with its target wave: one elevation amplitude e_i (m, finite) and wave number
+    /// k_i (rad/m, finite, >= 0) per component, as many as the components.
+    pub fn with_target(mut self, elevations: Vec<f64>, wave_numbers: Vec<f64>) -> Result<Self> {
+        let n = self.amplitudes.len();
+        if elevations.len() != n || wave_numbers.len() != n {
+            return Err(SphError::invalid(
+                "elevations",
+                format!(
+                    "elevations and wave_numbers must have one entry per component ({n}), got \
+                     {} and {}",
+                    elevations.len(),
+                    wave_numbers.len()
+                ),
+            ));
+        }
+        check_all(
+            "elevations",
+            &elevations,
+            f64::is_finite,
+            "a finite number (m)",
+        )?;
+        check_all(
+            "wave_numbers",
+            &wave_numbers,
+            |k| k.is_finite() && k >= 0.0,
+            "a finite number >= 0 (rad/m)",
+        )?;
+        self.target = elevations.into_iter().zip(wave_numbers).collect();
+        Ok(self)
     }
 
     /// Ramp duration T_r (s).
@@ -148,6 +189,21 @@ impl Motion for HarmonicPiston {
     }
     fn velocity(&self, t: f64) -> Vec2 {
         Vec2::new(self.speed(t), 0.0)
+    }
+    /// r(t) sum_i e_i cos(omega_i t + phi_i - k_i x); 0 for t <= 0 or a non-finite t.
+    fn target_elevation(&self, t: f64, x: f64) -> Option<f64> {
+        if self.target.is_empty() {
+            return None;
+        }
+        if !(t.is_finite() && t > 0.0) {
+            return Some(0.0);
+        }
+        let (r, _) = self.ramp_at(t);
+        let mut eta = 0.0;
+        for ((&w, &p), &(e, k)) in self.frequencies.iter().zip(&self.phases).zip(&self.target) {
+            eta += e * (w * t + p - k * x).cos();
+        }
+        Some(r * eta)
     }
 }
 
@@ -228,6 +284,44 @@ mod tests {
         let half = 1.2;
         let (s, _) = p.sums(half);
         assert!((p.position(half) - 0.5 * s).abs() < 1e-15);
+    }
+
+    #[test]
+    fn the_target_is_the_ramped_progressive_wave_in_phase_with_the_velocity() {
+        let p = piston();
+        assert_eq!(p.target_elevation(3.0, 0.0), None);
+        let w = 2.0 * std::f64::consts::PI / 1.2;
+        let e = [0.02, 0.001, -0.005];
+        let k = [3.0, 9.0, 4.0];
+        let p = piston().with_target(e.to_vec(), k.to_vec()).unwrap();
+        assert_eq!(p.target_elevation(0.0, 0.1), Some(0.0));
+        let (t, x) = (7.3, 0.4);
+        let want = 0.02 * (w * t + 0.3 - 3.0 * x).cos()
+            + 0.001 * (2.0 * w * t + 0.6 - 9.0 * x).cos()
+            - 0.005 * (1.37 * w * t - 2.0 - 4.0 * x).cos();
+        let got = p.target_elevation(t, x).unwrap();
+        assert!((got - want).abs() < 1e-15, "{got} vs {want}");
+        // at the face, each component peaks with its velocity a_i omega_i cos(...)
+        let single = HarmonicPiston::new(vec![0.03], vec![w], vec![0.3], 2.4)
+            .unwrap()
+            .with_target(vec![0.025], vec![3.0])
+            .unwrap();
+        for i in 0..50 {
+            let t = 3.0 + i as f64 * 0.05;
+            let ratio = single.target_elevation(t, 0.0).unwrap() / single.speed(t);
+            if single.speed(t).abs() > 1e-3 {
+                assert!((ratio - 0.025 / (0.03 * w)).abs() < 1e-9, "{ratio}");
+            }
+        }
+        // halfway through the ramp, half the wave
+        let full = 0.025 * (w * 1.2 + 0.3).cos();
+        assert!((single.target_elevation(1.2, 0.0).unwrap() - 0.5 * full).abs() < 1e-15);
+        assert!(piston().with_target(vec![0.1], vec![1.0]).is_err());
+        let err = piston()
+            .with_target(e.to_vec(), vec![1.0, -1.0, 1.0])
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("wave_numbers[1]"), "{err}");
     }
 
     #[test]

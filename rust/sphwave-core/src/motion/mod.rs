@@ -17,6 +17,13 @@ pub trait Motion: Send + Sync + std::fmt::Debug {
     fn displacement(&self, t: f64) -> Vec2;
     /// Velocity at time `t` (s), in m/s.
     fn velocity(&self, t: f64) -> Vec2;
+    /// The free-surface elevation (m) above still water that the law is designed to make at
+    /// time `t` (s) and distance `x` (m) in front of the paddle's face at rest, by linear
+    /// theory: the target of active absorption ([`crate::solver::awas`]). None (the default)
+    /// for a law that states none; such a law cannot absorb.
+    fn target_elevation(&self, _t: f64, _x: f64) -> Option<f64> {
+        None
+    }
 }
 
 /// A boundary group that never moves (useful for tests and still tanks).

@@ -1,10 +1,13 @@
-//! The table entries of issue 16's damping zone (Altomare et al. 2017; docs/formulation.md,
-//! "Wave makers"; [`crate::solver::damping_zone`]): where the velocity relaxation starts and
-//! ends and how strong it is. The zone is off by default (x0 = x1 = 0). Re-exported by
-//! [`super`].
+//! The table entries of issue 16's absorption: the damping zone (Altomare et al. 2017;
+//! docs/formulation.md, "Wave makers"; [`crate::solver::damping_zone`]): where the velocity
+//! relaxation starts and ends and how strong it is, off by default (x0 = x1 = 0); and the
+//! active absorption at the paddle (AWAS; docs/formulation.md, "Active absorption";
+//! [`crate::solver::awas`]), off by default. Re-exported by [`super`].
 
 use super::spec::{ParamSpec, Range, Value};
-use crate::error::Result;
+use super::PAPER_DEPTH;
+use crate::error::{Result, SphError};
+use crate::solver::awas::AwasSettings;
 use crate::solver::damping_zone::DampingZone;
 
 /// Start of the damping zone's ramp.
@@ -52,4 +55,94 @@ pub(super) fn check(zone: &DampingZone) -> Result<()> {
     DAMPING_X0.check(zone.x0)?;
     DAMPING_X1.check(zone.x1)?;
     DAMPING_STRENGTH.check(zone.strength)
+}
+
+/// The names of the choices of [`AWAS`]: off, on.
+pub const AWAS_NAMES: [&str; 2] = ["off", "on"];
+
+/// Active absorption at the paddle, on or off.
+pub const AWAS: ParamSpec = ParamSpec {
+    name: "awas",
+    default: Value::Text(AWAS_NAMES[0]),
+    range: Range::ANY,
+    choices: Some(&AWAS_NAMES),
+    unit: "-",
+    doc: "Active absorption at the paddle (motion group 0, whose law must state its target \
+          elevation): its velocity corrected by -sqrt(g/d) (eta_measured - eta_target) \
+          (Schaffer & Klopman 2000; DualSPHysics' AWAS, Altomare et al. 2017).",
+};
+/// Still-water depth in front of the paddle.
+pub const AWAS_DEPTH: ParamSpec = ParamSpec {
+    name: "awas_depth",
+    default: Value::Float(PAPER_DEPTH),
+    range: Range::POSITIVE,
+    choices: None,
+    unit: "m",
+    doc: "Active absorption: still-water depth d in front of the paddle, of the gain \
+          sqrt(g/d) (the default is the paper's tank's).",
+};
+/// z of the still-water surface.
+pub const AWAS_STILL_LEVEL: ParamSpec = ParamSpec {
+    name: "awas_still_level",
+    default: Value::Float(PAPER_DEPTH),
+    range: Range::ANY,
+    choices: None,
+    unit: "m",
+    doc: "Active absorption: z of the still-water surface, from which the gauge measures eta \
+          (the default: the paper's tank, bed at z = 0).",
+};
+/// Distance of the gauge in front of the paddle.
+pub const AWAS_GAUGE_DISTANCE: ParamSpec = ParamSpec {
+    name: "awas_gauge_distance",
+    default: Value::Float(2.0),
+    range: Range::closed(0.5, 1000.0),
+    choices: None,
+    unit: "1",
+    doc: "Active absorption: distance of the gauge in front of the paddle's face, in units of \
+          h; the gauge moves with the paddle. 2 (the kernel's support, 5 dp at h = 2.5 dp, \
+          DualSPHysics' default) keeps the paddle out of its reading.",
+};
+/// Time constant of the drift filters.
+pub const AWAS_DRIFT_TIME: ParamSpec = ParamSpec {
+    name: "awas_drift_time",
+    default: Value::Float(10.0),
+    range: Range::closed(0.01, 1e6),
+    choices: None,
+    unit: "s",
+    doc: "Active absorption: time constant tau of the drift control, a running mean of \
+          eta_measured - eta_target taken off and a leak -X_c / tau of the correction's \
+          displacement (a high-pass of cut-off 1 / (2 pi tau)): several wave periods.",
+};
+
+/// Parses a name of [`AWAS_NAMES`] (any case): false for off, true for on.
+pub fn parse_awas(name: &str) -> Option<bool> {
+    match name.to_ascii_lowercase().as_str() {
+        "off" => Some(false),
+        "on" => Some(true),
+        _ => None,
+    }
+}
+
+/// The default absorption: off, at the table's defaults.
+pub(super) fn default_awas() -> AwasSettings {
+    AwasSettings {
+        on: false,
+        depth: AWAS_DEPTH.default_f64(),
+        still_level: AWAS_STILL_LEVEL.default_f64(),
+        gauge_distance: AWAS_GAUGE_DISTANCE.default_f64(),
+        drift_time: AWAS_DRIFT_TIME.default_f64(),
+    }
+}
+
+/// Checks the absorption's settings against their ranges (checked whether on or off).
+pub(super) fn check_awas(awas: &AwasSettings) -> Result<()> {
+    AWAS_DEPTH.check(awas.depth)?;
+    AWAS_STILL_LEVEL.check(awas.still_level)?;
+    AWAS_GAUGE_DISTANCE.check(awas.gauge_distance)?;
+    AWAS_DRIFT_TIME.check(awas.drift_time)
+}
+
+/// The error of an engine asked to absorb with a paddle that cannot (`why`).
+pub fn awas_refused(why: &str) -> SphError {
+    SphError::invalid("awas", format!("= \"on\" {why}"))
 }

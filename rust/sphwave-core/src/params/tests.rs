@@ -64,6 +64,23 @@ fn the_field_docs_state_the_tables_defaults_units_and_ranges() {
             assert!(doc.contains(&DAMPING_STRENGTH.range.interval()), "{doc}");
             continue;
         }
+        if field == "awas" {
+            // the absorption's five entries in one struct
+            assert!(doc.contains("(default: \"off\""), "{doc}");
+            for s in [
+                AWAS_DEPTH,
+                AWAS_STILL_LEVEL,
+                AWAS_GAUGE_DISTANCE,
+                AWAS_DRIFT_TIME,
+            ] {
+                let stated = format!("{} {} {}", s.name, short(s.default_f64()), s.unit);
+                assert!(doc.contains(&stated), "`awas`: \"{stated}\": {doc}");
+            }
+            for s in [AWAS_GAUGE_DISTANCE, AWAS_DRIFT_TIME] {
+                assert!(doc.contains(&s.range.interval()), "{}: {doc}", s.name);
+            }
+            continue;
+        }
         let s = specs()
             .iter()
             .find(|s| s.name == field)
@@ -157,6 +174,17 @@ fn validate_takes_each_bound_and_refuses_just_past_it() {
     );
     assert_eq!(refused(|p| p.dt_floor = 0.0), "dt_floor");
     assert_eq!(refused(|p| p.c0 = f64::INFINITY), "c0");
+    accepted(|p| p.awas.gauge_distance = 0.5);
+    assert_eq!(
+        refused(|p| p.awas.gauge_distance = 0.49),
+        "awas_gauge_distance"
+    );
+    assert_eq!(refused(|p| p.awas.depth = 0.0), "awas_depth");
+    assert_eq!(refused(|p| p.awas.drift_time = 0.0), "awas_drift_time");
+    assert_eq!(
+        refused(|p| p.awas.still_level = f64::NAN),
+        "awas_still_level"
+    );
 }
 
 #[test]

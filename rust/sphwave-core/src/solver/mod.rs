@@ -1,8 +1,9 @@
 //! The WCSPH solver pieces: one fused force pass, the Shepard filter, the CFL time step,
 //! the integrators' updates (symplectic and leapfrog), the optional density diffusion
-//! (delta-SPH), the optional mDBC boundary densities, the optional particle shifting and the optional
-//! damping zone.
+//! (delta-SPH), the optional mDBC boundary densities, the optional particle shifting, the optional
+//! damping zone and the optional active absorption at the paddle.
 
+pub mod awas;
 pub mod damping_zone;
 pub mod density_diffusion;
 pub mod forces;

@@ -1,0 +1,117 @@
+//! The engine's active absorption ([`crate::solver::awas`]; docs/formulation.md, "Active
+//! absorption"): the paddle (motion group 0) checked at construction, its surface read at
+//! the start of every step (the particles then sorted: a deterministic reduction, the same
+//! for any thread count), the correction added to its law's motion over the step, and the
+//! controller's state advanced at its end.
+
+use super::Engine;
+use crate::error::Result;
+use crate::kernel::with_kernel;
+use crate::measure;
+use crate::motion::Motion;
+use crate::params::{awas_refused, SolverParams};
+use crate::particles::{Kind, Particles};
+use crate::solver::awas::{AwasSettings, AwasState};
+
+/// The motion group that absorbs.
+pub(super) const PADDLE: usize = 0;
+
+/// What the engine keeps of the absorption.
+#[derive(Debug, Clone)]
+pub(super) struct AwasRun {
+    settings: AwasSettings,
+    /// x of the paddle's face at rest (m): dp/2 in front of its foremost particle.
+    face: f64,
+    /// Distance of the gauge in front of the face (m).
+    distance: f64,
+    /// sqrt(g / d) (s-1).
+    gain: f64,
+    pub(super) state: AwasState,
+}
+
+/// The absorption of an engine about to be built: None when `awas` is off; refused (naming
+/// `awas`) when no particle moves with group 0 or its law states no target elevation.
+pub(super) fn awas_run(
+    params: &SolverParams,
+    p: &Particles,
+    motions: &[Box<dyn Motion>],
+) -> Result<Option<AwasRun>> {
+    let settings = params.awas;
+    if !settings.on {
+        return Ok(None);
+    }
+    let law = motions
+        .get(PADDLE)
+        .ok_or_else(|| awas_refused("needs a paddle, motion group 0; no motion is given"))?;
+    if law.target_elevation(1.0, 0.0).is_none() {
+        return Err(awas_refused(
+            "needs the paddle's law (motion group 0) to state its target elevation: a \
+             \"harmonic\" motion with `elevations` and `wave_numbers` (the solitary-wave \
+             laws and tables state none)",
+        ));
+    }
+    let foremost = (0..p.len())
+        .filter(|&i| p.kind[i] == Kind::Moving && p.group[i] as usize == PADDLE)
+        .map(|i| p.origin[i].x)
+        .fold(f64::NEG_INFINITY, f64::max);
+    if foremost == f64::NEG_INFINITY {
+        return Err(awas_refused(
+            "needs moving particles of motion group 0 (the paddle)",
+        ));
+    }
+    Ok(Some(AwasRun {
+        settings,
+        face: foremost + 0.5 * params.dp,
+        distance: settings.gauge_distance * params.h,
+        gain: settings.gain(params.gravity),
+        state: AwasState::default(),
+    }))
+}
+
+impl Engine {
+    /// Reads the surface at the gauge and sets the correction's velocity for the step about
+    /// to be taken (the particles sorted). A dry gauge stops the run as a blow-up.
+    pub(super) fn awas_start_step(&mut self) -> Result<()> {
+        let Some(run) = &self.awas else {
+            return Ok(());
+        };
+        let s = run.settings;
+        let law = &self.motions[PADDLE];
+        let offset = law.displacement(self.time).x + run.state.displacement + run.distance;
+        let x = run.face + offset;
+        let (lo, hi) = (s.still_level - s.depth, s.still_level + s.depth);
+        let (view, grid, dp) = (self.p.view(), &self.grid, self.params.dp);
+        let z = with_kernel!(self.params.kernel, self.params.h, |k| {
+            measure::free_surface(k, view, grid, &[x], &[lo], hi, dp)
+        })[0];
+        if !z.is_finite() {
+            return Err(self.blow_up(
+                format!("the active absorption's gauge at x = {x:.4} m found no water"),
+                0,
+            ));
+        }
+        let target = law.target_elevation(self.time, offset).unwrap_or(0.0);
+        let (gain, tau) = (run.gain, s.drift_time);
+        if let Some(run) = &mut self.awas {
+            run.state.start_step(z - s.still_level, target, gain, tau);
+        }
+        Ok(())
+    }
+
+    /// Adds the correction at time `t` (s) within the step to the paddle's (displacement,
+    /// velocity) in `motion_now`.
+    pub(super) fn awas_add(&mut self, t: f64) {
+        if let Some(run) = &self.awas {
+            let slot = &mut self.motion_now[PADDLE];
+            slot.0.x += run.state.displacement_at(t - self.time);
+            slot.1.x += run.state.velocity;
+        }
+    }
+
+    /// Advances the controller's state over the step of `dt` (s) just taken.
+    pub(super) fn awas_end_step(&mut self, dt: f64) {
+        if let Some(run) = &mut self.awas {
+            run.state.end_step(dt, run.settings.drift_time);
+        }
+    }
+}

@@ -1,0 +1,193 @@
+//! Active wave absorption at the piston (AWAS; docs/formulation.md, "Active absorption"):
+//! the paddle's velocity corrected in the time domain from the free surface measured in
+//! front of it, in the shallow-water form of Schaffer & Klopman (2000), J. Waterway Port
+//! Coastal Ocean Eng. 126(2), 88-97, as in DualSPHysics' AWAS (Altomare et al. 2017, Coastal
+//! Eng. 127, 37-54):
+//!
+//! ```text
+//! eta_R   = eta_measured - eta_target             (the wave coming back, m)
+//! U_c     = -sqrt(g / d) (eta_R - m) - X_c / tau   (the correction's velocity, m/s)
+//! dX_c/dt = U_c,   dm/dt = (eta_R - m) / tau        (its displacement, m; the drift filter, m)
+//! U_p     = U_law(t) + U_c,   X_p = X_law(t) + X_c
+//! ```
+//!
+//! A wave travelling towards the paddle in shallow water carries the velocity
+//! -sqrt(g/d) eta_R: moving with it, the paddle lets it leave the tank instead of
+//! re-reflecting it. eta_target is the elevation the generation law implies at the gauge
+//! (linear theory, [`crate::motion::Motion::target_elevation`]), so that the correction
+//! vanishes when nothing comes back.
+//!
+//! Drift control (DualSPHysics limits the stroke and pulls the paddle back when it wanders):
+//! here two first-order filters of one time constant tau (`awas_drift_time`). m, a running
+//! mean of eta_R, is taken off before the gain, so that a steady offset of the measurement
+//! (the gauge's kernel reading of the surface, a mean set-down) does not make the paddle
+//! walk at sqrt(g/d) times it; m starts at the first reading, so that still water's offset
+//! is calibrated out at once. The leak -X_c / tau pulls the correction's displacement back
+//! to zero. Both act as a high-pass of cut-off 1 / (2 pi tau): at omega tau = 60 (a period
+//! of tau / 10) they change the correction by 1/60 in phase, 1/7000 in amplitude.
+//!
+//! The update is explicit: U_c is computed from the state at the start of a step and held
+//! over it (the paddle's displacement stays the exact integral of its velocity). The state
+//! (X_c, U_c, m) is the engine's, and part of its checkpoint.
+
+/// The settings of [`crate::params::SolverParams`]: `awas`, `awas_depth`,
+/// `awas_still_level`, `awas_gauge_distance` and `awas_drift_time`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AwasSettings {
+    /// Whether the paddle (motion group 0) absorbs.
+    pub on: bool,
+    /// Still-water depth d in front of the paddle (m).
+    pub depth: f64,
+    /// z of the still-water surface (m): the gauge's eta is its reading minus this.
+    pub still_level: f64,
+    /// Distance of the gauge in front of the paddle's face, in units of h (1).
+    pub gauge_distance: f64,
+    /// Time constant tau of the drift filters (s).
+    pub drift_time: f64,
+}
+
+impl AwasSettings {
+    /// The gain sqrt(g / d) (s-1) of the shallow-water correction for gravity `g` (m s-2).
+    pub fn gain(&self, gravity: f64) -> f64 {
+        (gravity / self.depth).sqrt()
+    }
+}
+
+/// The controller's state: what the engine keeps from step to step and checkpoints.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AwasState {
+    /// The correction's displacement X_c (m).
+    pub displacement: f64,
+    /// The correction's velocity U_c over the current (or last) step (m/s).
+    pub velocity: f64,
+    /// The running mean m of eta_R (m).
+    pub mean: f64,
+    /// Whether m has been set from a first reading.
+    pub calibrated: bool,
+    /// eta_R - m read at the start of the current step (m); not state between steps.
+    reading: f64,
+}
+
+impl AwasState {
+    /// The state as the four numbers of a checkpoint: X_c, U_c, m, calibrated (0 or 1).
+    pub fn to_array(self) -> [f64; 4] {
+        [
+            self.displacement,
+            self.velocity,
+            self.mean,
+            f64::from(u8::from(self.calibrated)),
+        ]
+    }
+
+    /// The state from [`AwasState::to_array`]'s numbers.
+    pub fn from_array(a: [f64; 4]) -> AwasState {
+        AwasState {
+            displacement: a[0],
+            velocity: a[1],
+            mean: a[2],
+            calibrated: a[3] != 0.0,
+            reading: 0.0,
+        }
+    }
+
+    /// Sets U_c for the step about to be taken (and returns it) from the gauge's
+    /// eta_measured and the law's eta_target (m), with the gain sqrt(g/d) (s-1) and tau (s);
+    /// the first call sets m to that reading's eta_R.
+    pub fn start_step(&mut self, eta_measured: f64, eta_target: f64, gain: f64, tau: f64) -> f64 {
+        let reflected = eta_measured - eta_target;
+        if !self.calibrated {
+            self.mean = reflected;
+            self.calibrated = true;
+        }
+        self.reading = reflected - self.mean;
+        self.velocity = correction_velocity(self.reading, self.displacement, gain, tau);
+        self.velocity
+    }
+
+    /// The correction's displacement s (s) into the step (m): X_c + s U_c.
+    #[inline]
+    pub fn displacement_at(&self, s: f64) -> f64 {
+        self.displacement + s * self.velocity
+    }
+
+    /// Ends a step of dt (s): X_c += dt U_c, m += dt (eta_R - m) / tau.
+    pub fn end_step(&mut self, dt: f64, tau: f64) {
+        self.displacement += dt * self.velocity;
+        self.mean += dt / tau * self.reading;
+    }
+}
+
+/// U_c = -gain eta - x_c / tau (m/s): the correction's velocity for the wave eta (m) coming
+/// back (drift filter applied), the correction's displacement x_c (m), the gain sqrt(g/d)
+/// (s-1) and the drift time tau (s). Zero when nothing comes back and nothing has drifted.
+#[inline]
+pub fn correction_velocity(eta: f64, displacement: f64, gain: f64, tau: f64) -> f64 {
+    -gain * eta - displacement / tau
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const GAIN: f64 = 7.0;
+    const TAU: f64 = 10.0;
+
+    #[test]
+    fn the_correction_is_zero_when_the_surface_is_the_target() {
+        let mut s = AwasState::default();
+        for i in 0..1000 {
+            let t = i as f64 * 1e-3;
+            let eta = 0.02 * (6.0 * t).cos();
+            assert_eq!(s.start_step(eta, eta, GAIN, TAU), 0.0);
+            s.end_step(1e-3, TAU);
+        }
+        assert_eq!(s.to_array(), [0.0, 0.0, 0.0, 1.0]);
+        assert_eq!(correction_velocity(0.0, 0.0, GAIN, TAU), 0.0);
+    }
+
+    #[test]
+    fn a_wave_coming_back_moves_the_paddle_with_it() {
+        // calibrated on still water, then 1 cm more than the target: U_c = -sqrt(g/d) 0.01
+        let mut s = AwasState::default();
+        s.start_step(0.0, 0.0, GAIN, TAU);
+        s.end_step(1e-3, TAU);
+        assert_eq!(s.start_step(0.01, 0.0, GAIN, TAU), -GAIN * 0.01);
+        s.end_step(0.5, TAU);
+        assert_eq!(s.displacement, -GAIN * 0.01 * 0.5);
+        assert_eq!(s.displacement_at(0.0), s.displacement);
+        // the leak pulls the displacement back, the mean follows the reading
+        let u = s.start_step(0.01, 0.01, GAIN, TAU);
+        assert!((u - (GAIN * 0.01 * 0.5 / TAU + GAIN * 0.01 * 0.5 / TAU)).abs() < 1e-15);
+        assert!(s.mean > 0.0);
+    }
+
+    #[test]
+    fn a_steady_offset_is_filtered_out() {
+        // still water read 2 mm high from the start: no motion at all
+        let mut s = AwasState::default();
+        for _ in 0..100 {
+            assert_eq!(s.start_step(0.002, 0.0, GAIN, TAU), 0.0);
+            s.end_step(1e-2, TAU);
+        }
+        // an offset that appears later decays with tau and leaves the paddle near rest
+        let mut s = AwasState::default();
+        s.start_step(0.0, 0.0, GAIN, TAU);
+        s.end_step(1e-2, TAU);
+        for _ in 0..20_000 {
+            s.start_step(0.002, 0.0, GAIN, TAU);
+            s.end_step(1e-2, TAU);
+        }
+        assert!((s.mean - 0.002).abs() < 1e-4, "{}", s.mean);
+        assert!(s.displacement.abs() < 2e-3, "{}", s.displacement);
+    }
+
+    #[test]
+    fn the_state_round_trips_through_its_array() {
+        let mut s = AwasState::default();
+        s.start_step(0.003, 0.001, GAIN, TAU);
+        s.end_step(0.01, TAU);
+        s.start_step(0.004, 0.001, GAIN, TAU);
+        let back = AwasState::from_array(s.to_array());
+        assert_eq!(back.to_array(), s.to_array());
+    }
+}

@@ -1,0 +1,172 @@
+//! Active absorption at the paddle with the engine: a small tank with a harmonic piston whose
+//! law states its target wave; with `awas` on the correction acts (the paddle leaves its law),
+//! the run is bit-identical on one and two threads and across a restart from its state (the
+//! controller's state included), and the engine refuses what cannot absorb.
+
+use sphwave_core::eos::Tait;
+use sphwave_core::params::{Domain, Scheme};
+use sphwave_core::{Engine, HarmonicPiston, Kind, Motion, ParticleInit, SolverParams, Vec2};
+
+const DP: f64 = 0.02;
+const DEPTH: f64 = 0.1;
+const LENGTH: f64 = 0.5;
+const LAYERS: usize = 3;
+
+/// Regular waves T = 0.7 s, H = 0.01 m in d = 0.1 m (kd = 0.96, k = 9.6 rad/m, H/S = 0.93),
+/// ramped over 0.2 s; with their target wave when `target`.
+fn piston(target: bool) -> HarmonicPiston {
+    let w = 2.0 * std::f64::consts::PI / 0.7;
+    let p = HarmonicPiston::new(vec![0.0054], vec![w], vec![0.0], 0.2).unwrap();
+    if target {
+        p.with_target(vec![0.005], vec![9.6]).unwrap()
+    } else {
+        p
+    }
+}
+
+/// The tank [0, LENGTH] x [0, 2 DEPTH]: fluid to DEPTH, a bed and an end wall of LAYERS rows,
+/// the paddle (group 0) LAYERS columns behind x = 0; the paper's scheme, AWAS as `awas` sets.
+fn tank(threads: usize, law: Box<dyn Motion>, awas: impl FnOnce(&mut SolverParams)) -> Engine {
+    let margin = (LAYERS as f64 + 5.0) * DP;
+    let mut params = SolverParams {
+        dp: DP,
+        h: 1.3 * DP,
+        c0: 10.0 * (9.81 * DEPTH).sqrt(),
+        threads,
+        domain: Domain {
+            x_min: -margin,
+            x_max: LENGTH + margin,
+            z_min: -margin,
+            z_max: 3.0 * DEPTH,
+        },
+        ..SolverParams::for_scheme(Scheme::Paper)
+    };
+    params.awas.on = true;
+    params.awas.depth = DEPTH;
+    params.awas.still_level = DEPTH;
+    awas(&mut params);
+    let tait = Tait::new(params.rho0, params.gamma, params.c0);
+    let mut init = ParticleInit::default();
+    let mut push = |x: f64, z: f64, kind: Kind| {
+        init.pos.push(Vec2::new(x, z));
+        init.vel.push(Vec2::zeros());
+        init.mass.push(params.rho0 * DP * DP);
+        let rho = tait.hydrostatic_density((DEPTH - z).max(0.0), params.gravity);
+        init.rho.push(rho);
+        init.kind.push(kind);
+        init.group.push(0);
+    };
+    let (nx, nz) = (
+        (LENGTH / DP).round() as usize,
+        (DEPTH / DP).round() as usize,
+    );
+    for i in 0..nx {
+        for j in 0..nz {
+            push((i as f64 + 0.5) * DP, (j as f64 + 0.5) * DP, Kind::Fluid);
+        }
+    }
+    for l in 0..LAYERS {
+        let off = (l as f64 + 0.5) * DP;
+        for i in 0..(nx + 4 * LAYERS) {
+            push(
+                (i as f64 + 0.5) * DP - 2.0 * (LAYERS as f64) * DP,
+                -off,
+                Kind::Fixed,
+            );
+        }
+        for j in 0..2 * nz {
+            let z = (j as f64 + 0.5) * DP;
+            push(-off, z, Kind::Moving);
+            push(LENGTH + off, z, Kind::Fixed);
+        }
+    }
+    Engine::new(init, params, vec![law]).expect("valid test case")
+}
+
+fn absorbing(threads: usize) -> Engine {
+    tank(threads, Box::new(piston(true)), |_| {})
+}
+
+#[test]
+fn the_correction_moves_the_paddle_off_its_law() {
+    let mut e = absorbing(2);
+    e.advance(0.2, None).unwrap();
+    let (x_c, u_c) = e.awas_correction().expect("on");
+    assert!(x_c != 0.0 && u_c != 0.0, "{x_c} {u_c}");
+    // well below the stroke (5.4 mm): the surface in front of the paddle is near the target
+    assert!(x_c.abs() < 2e-3, "{x_c}");
+    let (d, u) = e.motion_at(0, e.time()).unwrap();
+    let law = piston(true);
+    assert_eq!(d.x, law.position(e.time()) + x_c);
+    assert_eq!(u.x, law.speed(e.time()) + u_c);
+    // off, the paddle follows its law exactly
+    let mut off = tank(2, Box::new(piston(true)), |p| p.awas.on = false);
+    off.advance(0.1, None).unwrap();
+    assert_eq!(off.awas_correction(), None);
+    assert_eq!(off.motion_at(0, 0.1).unwrap().0.x, law.position(0.1));
+    assert!(off.state().awas.is_empty());
+}
+
+#[test]
+fn bit_identical_on_one_and_two_threads() {
+    let run = |threads| {
+        let mut e = absorbing(threads);
+        e.advance(0.2, None).unwrap();
+        e.state()
+    };
+    let (one, two) = (run(1), run(2));
+    assert!(one.steps > 100, "{} steps", one.steps);
+    assert_eq!(one.awas.len(), 4);
+    assert!(one.awas[0] != 0.0);
+    assert_eq!(one, two);
+}
+
+/// Straight to 0.2 s, or to 0.1 s, state out, a new engine, state in, on to 0.2 s: every
+/// array bit-identical, the controller's state included; a state without it is refused.
+#[test]
+fn restart_from_state_is_bit_identical() {
+    let mut straight = absorbing(2);
+    straight.advance(0.1, None).unwrap();
+    straight.advance(0.2, None).unwrap();
+    let mut first = absorbing(1);
+    first.advance(0.1, None).unwrap();
+    let saved = first.state();
+    assert_eq!(saved.awas.len(), 4);
+    let mut second = absorbing(2);
+    second.set_state(saved.clone()).unwrap();
+    second.advance(0.2, None).unwrap();
+    assert_eq!(second.state(), straight.state());
+    // the controller's state matters: restarted from a fresh one, the run differs
+    let mut fresh = absorbing(2);
+    let mut reset = saved.clone();
+    reset.awas = vec![0.0; 4];
+    fresh.set_state(reset).unwrap();
+    fresh.advance(0.2, None).unwrap();
+    assert_ne!(fresh.state().pos, straight.state().pos);
+    let mut stripped = saved;
+    stripped.awas.clear();
+    let err = absorbing(1).set_state(stripped).unwrap_err().to_string();
+    assert!(err.contains("state.awas"), "{err}");
+}
+
+#[test]
+fn a_paddle_without_a_target_cannot_absorb() {
+    let law: Box<dyn Motion> = Box::new(piston(false));
+    let mut params = SolverParams::default();
+    params.awas.on = true;
+    let init = ParticleInit {
+        pos: vec![Vec2::new(0.0, 0.1), Vec2::new(0.1, 0.1)],
+        vel: vec![Vec2::zeros(); 2],
+        mass: vec![0.4; 2],
+        rho: vec![1000.0; 2],
+        kind: vec![Kind::Moving, Kind::Fluid],
+        group: vec![0; 2],
+    };
+    let err = Engine::new(init, params, vec![law])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("`awas`") && err.contains("target elevation"),
+        "{err}"
+    );
+}
