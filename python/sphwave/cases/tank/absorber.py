@@ -154,9 +154,16 @@ class Awas:
         return {"type": "awas", **asdict(self)}
 
 
-def absorption_from_mapping(value: Any) -> Awas:
+def absorption_from_mapping(value: Any, wave_train: bool = True) -> Awas:
     """Active absorption from ``"awas"`` (the defaults), from itself or from its mapping
-    (``{"type": "awas", ...}``, as a case file's ``absorption`` table)."""
+    (``{"type": "awas", ...}``, as a case file's ``absorption`` table); refused unless the
+    case makes a ``wave_train``."""
+    if not wave_train:
+        raise ValueError(
+            "absorption='awas' needs a wave train (wave=sphwave.waves.Regular(...) or "
+            "Irregular(...)): its target elevation at the paddle comes from the train's linear "
+            "piston theory, which the solitary-wave paddle laws do not state"
+        )
     if isinstance(value, Awas):
         return value
     if isinstance(value, str) and value.lower() == "awas":

@@ -190,13 +190,7 @@ class Case(SolverOptions, CaseFile):
         dp = check_positive("dp", self.dp)
         set_("dp", dp)
         if self.absorption is not None:
-            set_("absorption", absorption_from_mapping(self.absorption))
-            if self.wave is None:
-                raise ValueError(
-                    "absorption='awas' needs a wave train (wave=sphwave.waves.Regular(...) or "
-                    "Irregular(...)): its target elevation at the paddle comes from the train's "
-                    "linear piston theory, which the solitary-wave paddle laws do not state"
-                )
+            set_("absorption", absorption_from_mapping(self.absorption, self.wave is not None))
         if d / dp < MIN_PARTICLES_PER_DEPTH - 1e-9:
             raise ValueError(
                 f"dp={dp!r} m is too coarse for depth={d!r} m: it gives {d / dp:.1f} particles "

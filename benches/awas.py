@@ -1,0 +1,107 @@
+"""Active absorption at the paddle (issue 16, "Absorption": in a flat tank ending in a vertical
+wall, the height in front of the paddle stays within 5 % of the target for 30 periods with
+absorption on; show how it grows with it off). The fast version is
+tests/cases/test_awas.py (14 s at d/dp = 10).
+
+Regular waves of height ``HEIGHT`` and period ``PERIOD`` in d = 0.2 m (kd = 1.04, L = 1.21 m)
+at spacing ``dp``, the default scheme (leapfrog at CFL 0.3), in a flat tank 2 L long ending in
+a vertical wall (slope = 90, no damping zone); the incident wave in front of the paddle by
+Mansard & Funke's (1980) three-gauge analysis at x = 0.45, 0.571, 0.75 m (spacings L/10 and
+L/4) over consecutive windows of ``WINDOW`` periods (the band 0.5-1.5 f, the first harmonic).
+The wall reflects everything; without absorption the paddle re-reflects it and the incident
+height grows, with it the paddle lets it out. Each run appends one JSON line to
+benches/awas.jsonl and prints it:
+
+    nice -n 10 python benches/awas.py on off            # dp = 0.02 m, 30 periods
+    nice -n 10 python benches/awas.py on:0.01 off:0.01  # dp = 0.01 m
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+import sphwave
+from sphwave.analysis.waves.reflection import mansard_funke
+from sphwave.physics.dispersion import wave_number
+
+DEPTH, PERIOD, HEIGHT = 0.2, 1.0, 0.04
+GAUGES = (0.45, 0.571, 0.75)
+WINDOW = 3
+"""Periods per analysis window."""
+OUT = Path(__file__).with_name("awas.jsonl")
+
+
+def flume(absorption: str | None, dp: float, periods: int) -> sphwave.Case:
+    """The tank: 2 L of flat bed ending in a vertical wall, regular waves, gauges near the
+    paddle."""
+    length = 2.0 * np.pi / wave_number(2.0 * np.pi / PERIOD, DEPTH)
+    return sphwave.Case(
+        depth=DEPTH,
+        dp=dp,
+        flat_length=round(2.0 * length, 3),
+        slope=90.0,
+        duration=periods * PERIOD,
+        gauges=list(GAUGES),
+        output_interval=0.02,
+        wave=sphwave.waves.Regular(height=HEIGHT, period=PERIOD),
+        absorption=absorption,
+    )
+
+
+def incident_heights(ds, case: sphwave.Case) -> list[tuple[float, float, float]]:
+    """(window start (s), incident H (m), reflection coefficient) over consecutive windows of
+    WINDOW periods from t = 0."""
+    t, eta = ds["time"].values, ds["eta"].values.T
+    out = []
+    span = WINDOW * PERIOD
+    for start in np.arange(0.0, case.duration - span + 1e-9, span):
+        keep = (t >= start - 1e-9) & (t < start + span - 1e-9)
+        r = mansard_funke(
+            eta[:, keep], case.gauges, case.output_interval, case.depth, band=(0.5, 1.5)
+        )
+        out.append((float(start), r.incident_hm0 / np.sqrt(2.0), r.coefficient))
+    return out
+
+
+def run(absorption: str | None, dp: float, periods: int = 30) -> dict:
+    case = flume(absorption, dp, periods)
+    start = time.process_time()
+    ds = sphwave.simulate(case, output=None, progress=False)
+    cpu = time.process_time() - start
+    rows = incident_heights(ds, case)
+    first = rows[1][1]  # 3-6 s: generated, before the wall's reflection is back
+    return {
+        "absorption": absorption or "off",
+        "dp": dp,
+        "periods": periods,
+        "flat_length": case.flat_length,
+        "incident_H_by_window": [[s, round(h, 5), round(k, 3)] for s, h, k in rows],
+        "incident_H_3_6s": round(first, 5),
+        "max_dev_vs_3_6s": round(max(abs(h / first - 1.0) for _, h, _ in rows[1:]), 4),
+        "max_dev_vs_target": round(max(abs(h / HEIGHT - 1.0) for _, h, _ in rows[1:]), 4),
+        "paddle_x_range": [
+            round(float(ds["paddle_x"].min()), 4),
+            round(float(ds["paddle_x"].max()), 4),
+        ],
+        "steps": int(ds.attrs["steps"]),
+        "cpu_s": round(cpu, 1),
+    }
+
+
+def main(args: list[str]) -> None:
+    for arg in args:
+        mode, _, dp = arg.partition(":")
+        row = run("awas" if mode == "on" else None, float(dp or 0.02))
+        line = json.dumps(row)
+        print(line, flush=True)
+        with OUT.open("a") as f:
+            f.write(line + "\n")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])

@@ -1,0 +1,188 @@
+"""Active absorption at the paddle (Case(absorption="awas"), sphwave.Awas; the core's awas_*
+settings; docs/formulation.md, "Active absorption"): its checks before any compute, its case
+file, the core settings and target wave it gives, the paddle's correction and, in a flat tank
+ending in a vertical wall, the incident height in front of the paddle held where the
+paddle made it with absorption on, growing with it off (issue 16's target, fast version;
+benches/awas.py runs 30 periods)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import sphwave
+from sphwave.analysis.waves.reflection import mansard_funke
+from sphwave.cases.casefile import case_from_toml, case_toml
+from sphwave.cases.tank.probe import tank_scenario
+from sphwave.options import case_hash, default
+from sphwave.physics.dispersion import wave_number
+from sphwave.physics.wavemaker import piston_transfer, stokes_second_harmonic
+
+WAVE = sphwave.waves.Regular(height=0.04, period=1.0)
+
+
+def flume(**overrides):
+    """A flat tank 2.4 m long (2 L), 0.2 m deep, ending in a vertical wall; regular waves
+    H = 0.04 m, T = 1 s (kd = 1.04) at dp = 0.02 m (d/dp = 10)."""
+    base = dict(
+        depth=0.2,
+        dp=0.02,
+        flat_length=2.4,
+        slope=90.0,
+        duration=1.0,
+        gauges=[0.45, 0.571, 0.75],
+        output_interval=0.02,
+        wave=WAVE,
+        absorption="awas",
+    )
+    return sphwave.Case(**{**base, **overrides})
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "match"),
+    [
+        (dict(gauge_distance=0.4), r"gauge_distance must be in \[0.5, 1000\], got 0.4 \(h\)"),
+        (dict(gauge_distance=float("nan")), r"gauge_distance must be"),
+        (dict(drift_time=0.0), r"drift_time must be in \[0.01, 1e\+06\], got 0.0 \(s\)"),
+        (dict(drift_time="10"), r"drift_time must be a number"),
+    ],
+)
+def test_awas_rejects_bad_parameters(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        sphwave.Awas(**kwargs)
+
+
+def test_case_checks_the_absorption_before_any_compute():
+    with pytest.raises(ValueError, match=r"absorption='awas' needs a wave train"):
+        flume(wave=None, H_over_d=0.3)
+    with pytest.raises(ValueError, match=r"absorption must be 'awas', sphwave.Awas"):
+        flume(absorption="sponge")
+    with pytest.raises(ValueError, match=r"absorption \(awas\): .*unexpected keyword"):
+        flume(absorption={"type": "awas", "gain": 2.0})
+    with pytest.raises(ValueError, match=r"gauge on the flat bed: 1000.0 h = 50 m"):
+        flume(absorption=sphwave.Awas(gauge_distance=1000.0))
+    assert sphwave.Awas().gauge_distance == default("awas_gauge_distance") == 2.0
+    assert sphwave.Awas().drift_time == default("awas_drift_time") == 10.0
+
+
+def test_absorption_travels_with_its_case_and_gives_the_core_its_settings():
+    case = flume(absorption=sphwave.Awas(gauge_distance=3.0, drift_time=20.0))
+    text = case_toml(case)
+    assert 'absorption = {type = "awas", gauge_distance = 3.0, drift_time = 20.0}' in text
+    assert case_from_toml(text) == case
+    assert flume() == flume(absorption=sphwave.Awas()) == flume(absorption={"type": "awas"})
+    kwargs = tank_scenario(case).engine_kwargs
+    assert {k: v for k, v in kwargs.items() if k.startswith("awas")} == {
+        "awas": "on",
+        "awas_depth": 0.2,
+        "awas_still_level": 0.2,
+        "awas_gauge_distance": 3.0,
+        "awas_drift_time": 20.0,
+    }
+    # without it nothing changes: no setting for the core, the same hash and attributes
+    bare = flume(absorption=None)
+    assert not any(k.startswith("awas") for k in tank_scenario(bare).engine_kwargs)
+    assert "absorption" not in tank_scenario(bare).attrs
+    assert case_hash(bare) != case_hash(case)
+    assert (
+        tank_scenario(case).attrs["absorption"] == "type=awas, gauge_distance=3.0, drift_time=20.0"
+    )
+
+
+def test_the_target_wave_is_linear_theorys_in_phase_with_the_stroke_velocity():
+    d = 0.2
+    k = wave_number(WAVE.omega, d)
+    spec = WAVE.motion_spec(d)
+    assert spec["elevations"] == [0.02] and spec["wave_numbers"] == [pytest.approx(k, rel=1e-15)]
+    # e = (H/S) a: the elevation at the face over the stroke amplitude is the transfer function
+    assert spec["elevations"][0] / spec["amplitudes"][0] == pytest.approx(piston_transfer(k * d))
+    second = sphwave.waves.Regular(height=0.04, period=1.0, second_order=True).motion_spec(d)
+    assert second["wave_numbers"][1] == pytest.approx(2 * k)
+    assert second["elevations"][1] == pytest.approx(stokes_second_harmonic(0.04, k, d))
+    sea = sphwave.waves.Irregular(hm0=0.04, tp=1.0, components=20).motion_spec(d)
+    assert len(sea["elevations"]) == len(sea["wave_numbers"]) == 20
+
+
+def test_the_core_refuses_a_paddle_that_states_no_target(core):
+    x = np.array([-0.01, 0.05])
+    args = (x, np.full(2, 0.05), np.zeros(2), np.zeros(2), np.full(2, 0.4), np.full(2, 1e3))
+    kw = dict(dp=0.02, h=0.05, c0=10.0, domain=(-1.0, 1.0, -1.0, 1.0), awas="on")
+    kind = np.array([2, 0])
+    with pytest.raises(ValueError, match=r"awas.*target elevation"):
+        core.Engine(
+            *args, kind, motions=[{"law": "goring", "wave_height": 0.1, "depth": 0.2}], **kw
+        )
+    with pytest.raises(ValueError, match=r"awas.*motion group 0"):
+        core.Engine(*args, np.array([1, 0]), **kw)
+    with pytest.raises(ValueError, match=r"unknown awas \"maybe\""):
+        core.Engine(*args, kind, **dict(kw, awas="maybe"))
+
+
+def window_heights(ds, case, windows):
+    """Incident height (m) of Mansard & Funke's analysis of the run's three gauges over each
+    window (s, whole periods), in the band 0.5-1.5 f."""
+    t, eta = ds["time"].values, ds["eta"].values.T
+    out = []
+    for lo, hi in windows:
+        keep = (t >= lo - 1e-9) & (t < hi - 1e-9)
+        r = mansard_funke(
+            eta[:, keep], case.gauges, case.output_interval, case.depth, band=(0.5, 1.5)
+        )
+        out.append(r.incident_hm0 / math.sqrt(2.0))
+    return np.array(out)
+
+
+@pytest.fixture(scope="module")
+def runs(core):
+    """12 s (12 periods) of the flume with and without absorption. The wall's reflection is
+    back at the paddle after about 6 s (2 x 2.4 m at c_g = 0.93 m/s after the 2-period ramp);
+    without absorption the paddle re-reflects it and the incident wave grows by about 0.8 H
+    per round trip (5.2 s)."""
+    out = {}
+    for name, absorption in (("on", "awas"), ("off", None)):
+        case = flume(duration=12.0, absorption=absorption)
+        out[name] = (case, sphwave.simulate(case, output=None, progress=False))
+    return out
+
+
+WINDOWS = [(3.0, 6.0), (6.0, 9.0), (9.0, 12.0)]
+
+
+def test_with_absorption_the_incident_height_stays_at_the_target(runs):
+    """Issue 16's target (fast version; 30 periods in benches/awas.py): the incident height in
+    front of the paddle (Mansard & Funke at x = 0.45, 0.571, 0.75 m) over 3-6 s (generated,
+    nothing back yet), 6-9 s and 9-12 s (the wall's reflection back and through the paddle)
+    within 5 % of H = 0.04 m with absorption on: 0.0385, 0.0389, 0.0407 m measured (-3.9, -2.7,
+    +1.8 %). Off, it grows: 0.0380, 0.0547, 0.0658 m (x 1.73). Breaking the correction's sign
+    (solver/awas.rs) or dropping the settings on the way to the core (probe.py) fails the
+    first assertion."""
+    case, ds = runs["on"]
+    heights = window_heights(ds, case, WINDOWS)
+    np.testing.assert_allclose(heights, 0.04, rtol=0.05)
+    off_case, off = runs["off"]
+    grown = window_heights(off, off_case, WINDOWS)
+    assert grown[0] == pytest.approx(heights[0], rel=0.05)  # the same wave before reflection
+    assert grown[2] > 1.4 * grown[0] and grown[2] > 1.4 * heights[2]
+
+
+def test_the_paddle_records_its_correction_and_stays_near_home(runs):
+    """The output's paddle_x is the law's stroke plus the correction (X_c, the core's
+    awas_correction). The paddle walks back while the drift filters (drift_time 10 s) learn the
+    mean of eta_measured - eta_target (the standing wave's second-order set-up at the gauge,
+    which the linear target leaves out, and the gauge's offset): 5.4 cm at most by 12 s
+    measured (2.7 times the stroke amplitude), the bound 7 cm."""
+    case, ds = runs["on"]
+    spec = case.motion_spec()
+    t = ds["time"].values
+    law = np.zeros_like(t)
+    ramp = spec["ramp"]
+    r = np.where(t < ramp, 0.5 * (1.0 - np.cos(np.pi * np.minimum(t, ramp) / ramp)), 1.0)
+    for a, w, p in zip(spec["amplitudes"], spec["frequencies"], spec["phases"], strict=True):
+        law += r * a * np.sin(w * t + p)
+    correction = ds["paddle_x"].values - law
+    assert np.abs(correction).max() > 1e-3  # it acted
+    assert np.abs(correction).max() < 0.07
+    _, off = runs["off"]
+    np.testing.assert_allclose(off["paddle_x"].values, law, atol=1e-12)
