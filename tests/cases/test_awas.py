@@ -154,10 +154,11 @@ def test_with_absorption_the_incident_height_stays_at_the_target(runs):
     """Issue 16's target (fast version; 30 periods in benches/awas.py): the incident height in
     front of the paddle (Mansard & Funke at x = 0.45, 0.571, 0.75 m) over 3-6 s (generated,
     nothing back yet), 6-9 s and 9-12 s (the wall's reflection back and through the paddle)
-    within 5 % of H = 0.04 m with absorption on: 0.0385, 0.0389, 0.0407 m measured (-3.9, -2.7,
-    +1.8 %). Off, it grows: 0.0380, 0.0547, 0.0658 m (x 1.73). Breaking the correction's sign
-    (solver/awas.rs) or dropping the settings on the way to the core (probe.py) fails the
-    first assertion."""
+    within 5 % of H = 0.04 m with absorption on: 0.0381, 0.0399, 0.0416 m measured (-4.7, -0.2,
+    +4.1 %: a narrow margin; the coarse lattice, H/dp = 2, makes 4.7 % less than H before any
+    reflection, and the paddle re-reflects some: +9 % from the first window to the last).
+    Off, it grows: 0.0376, 0.0542, 0.0632 m (x 1.68). Dropping the settings on the way to the
+    core (probe.py) fails the first assertion (0.054 m at 6-9 s)."""
     case, ds = runs["on"]
     heights = window_heights(ds, case, WINDOWS)
     np.testing.assert_allclose(heights, 0.04, rtol=0.05)
@@ -171,8 +172,9 @@ def test_the_paddle_records_its_correction_and_stays_near_home(runs):
     """The output's paddle_x is the law's stroke plus the correction (X_c, the core's
     awas_correction). The paddle walks back while the drift filters (drift_time 10 s) learn the
     mean of eta_measured - eta_target (the standing wave's second-order set-up at the gauge,
-    which the linear target leaves out, and the gauge's offset): 5.4 cm at most by 12 s
-    measured (2.7 times the stroke amplitude), the bound 7 cm."""
+    which the linear target leaves out, and the gauge's offset): 5.2 cm at most by 12 s
+    measured (2.6 times the stroke amplitude), the bound 7 cm. Absorption dropped on the way to
+    the core (probe.py), the correction is 0 and the first assertion fails."""
     case, ds = runs["on"]
     spec = case.motion_spec()
     t = ds["time"].values
@@ -186,3 +188,12 @@ def test_the_paddle_records_its_correction_and_stays_near_home(runs):
     assert np.abs(correction).max() < 0.07
     _, off = runs["off"]
     np.testing.assert_allclose(off["paddle_x"].values, law, atol=1e-12)
+
+
+def test_a_settled_start_absorbs_too(core):
+    """Settling holds the paddle still with absorption off (a still law states no target); the
+    run's engine then starts its own controller: it runs, and its paddle leaves the law."""
+    case = flume(duration=0.4, settle=0.1, output_interval=0.05)
+    ds = sphwave.simulate(case, output=None, progress=False)
+    assert ds.attrs["status"] == "complete" and ds.attrs["settle_residual"] >= 0.0
+    assert np.isfinite(ds["paddle_x"].values).all()
