@@ -197,3 +197,12 @@ def test_a_settled_start_absorbs_too(core):
     ds = sphwave.simulate(case, output=None, progress=False)
     assert ds.attrs["status"] == "complete" and ds.attrs["settle_residual"] >= 0.0
     assert np.isfinite(ds["paddle_x"].values).all()
+
+
+def test_an_irregular_sea_absorbs_with_its_components_target(core):
+    """An irregular sea states its target too (one elevation and wave number per component):
+    the core accepts it and corrects the paddle."""
+    sea = sphwave.waves.Irregular(hm0=0.03, tp=1.0, components=20, ramp_periods=0.5)
+    ds = sphwave.simulate(flume(wave=sea, duration=0.5), output=None, progress=False)
+    assert ds.attrs["status"] == "complete"
+    assert ds.attrs["absorption"] == "type=awas, gauge_distance=2.0, drift_time=10.0"
