@@ -213,7 +213,9 @@ class Engine:
     def state(self) -> dict[str, Any]:
         """The complete dynamic state (scalars and 1-D arrays, internal order) for checkpoints;
         with the leapfrog integrator it includes the kept rates ``ax``, ``az`` (m/s^2),
-        ``drho`` (kg/m^3/s) and ``dt_next`` (s), empty (and 0) otherwise."""
+        ``drho`` (kg/m^3/s) and ``dt_next`` (s), empty (and 0) otherwise; ``awas`` the active
+        absorption's controller (correction displacement (m) and velocity (m/s), drift filter
+        mean (m), calibrated flag), empty when it is off."""
     def set_state(self, state: dict[str, Any]) -> None:
         """Restore a ``state`` dict into an engine built for the same case."""
     def motion_at(self, group: int, t: float) -> tuple[float, float, float, float]:

@@ -13,10 +13,12 @@
 //! - [`eos`]: the Tait equation of state;
 //! - [`neighbours`]: the cell-linked list with particles sorted by cell;
 //! - [`solver`]: continuity + momentum + artificial viscosity in one pass, the Shepard filter,
-//!   the CFL time step and the integrators (symplectic; kick-drift-kick leapfrog);
+//!   the CFL time step and the integrators (symplectic; kick-drift-kick leapfrog), the damping
+//!   zone and the active absorption at the paddle (AWAS);
 //! - [`motion`]: prescribed motions of boundary particles: the Goring (1978) piston and the
 //!   Rayleigh-type piston of Guizien & Barthelemy (2002), the harmonic piston of wave trains
-//!   and the tabulated piston that follows a caller's (t, X, U) samples;
+//!   and the tabulated piston that follows a caller's (t, X, U) samples; a law may state the
+//!   wave it makes, the target of active absorption;
 //! - [`measure`]: kernel interpolation at arbitrary points and the free-surface rule of gauges;
 //! - [`engine`]: the [`Engine`] that owns the state and runs the loop (construction, step,
 //!   state in and out, health checks, measurements);
