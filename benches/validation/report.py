@@ -25,7 +25,7 @@ from measurements import (
     pick,
     pick_propagation,
 )
-from plan import COMMAND, FULL_COMMAND, plan
+from plan import COMMAND, FULL_COMMAND, TANK_LAWS, plan
 from text_breaking import breaking_lines
 from text_explain import explanation_lines
 from text_probes import damping_lines, paper_lines, scheme_explanation, scheme_lines
@@ -39,6 +39,9 @@ from text_tables import (
     table1_lines,
 )
 from text_targets import propagation_target_lines, target_lines
+
+TARGET_RESOLUTION = 30.0
+"""d/dp at which issue 13 sets its targets: the report also tabulates the tank runs there."""
 
 DETECTOR = BreakDetector.__module__
 """The module of the break detector, as the report names it (``sphwave.breaking`` today)."""
@@ -239,14 +242,17 @@ def compose(
         "after the crest has passed (t > t0 + 3/w, to the incident cutoff) over the datum.",
         "",
     ]
-    for law in ("goring", "rayleigh"):
-        rs = pick(rows, law, res)
-        out += [f"### {law.capitalize()} paddle, d/dp = {res:g}", ""]
-        out += hd_table(rs) if rs else ["Not run yet."]
-        out += [""]
-        if rs:
-            out += [f"Celerity and levels, {law.capitalize()} paddle, d/dp = {res:g}:", ""]
-            out += [*speed_table(rs), ""]
+    for res_k in sorted({res, TARGET_RESOLUTION}):  # the study's d/dp and the targets'
+        for law in TANK_LAWS:
+            rs = pick(rows, law, res_k)
+            if not rs and (res_k != res or law == "exact"):
+                continue  # the laws and resolutions the study has not run are not listed
+            out += [f"### {law.capitalize()} paddle, d/dp = {res_k:g}", ""]
+            out += hd_table(rs) if rs else ["Not run yet."]
+            out += [""]
+            if rs:
+                out += [f"Celerity and levels, {law.capitalize()} paddle, d/dp = {res_k:g}:", ""]
+                out += [*speed_table(rs), ""]
     out += [
         "### The two paddle laws in a short tank (3.5 m flat, crest measured to x = 2.5 m)",
         "",
