@@ -4,21 +4,24 @@ The paper's breaking case (``sphwave.Case.paper_breaking(0.794)``): a solitary w
 H/d = 0.794 (above McCowan's limit 0.78, so the case warns) made by the piston in d = 0.3 m
 runs over a 2 m flat bed onto a 1:10 beach (the still shoreline at x = 5 m) and plunges. The
 run detects the break itself (``sphwave.measure.breaking``: the first time the free surface
-is multivalued, a jet over air thrown shoreward, for two samples running) and keeps it in its
+is multivalued, a jet over air thrown shoreward, for 0.05 s running) and keeps it in its
 attributes ``broke``, ``break_x`` and ``break_t``; this prints them against the paper's
 x = 4 m and Grilli et al.'s (1997) slope parameter, breaker type and breaking depth
 (``sphwave.physics.beach``), and draws the particles at the snapshot nearest the break
 (``sphwave.plot.snapshot``, ``breaking.png``). d/dp = 20 (dp = 0.015 m), 3.5 s simulated
-(the run-up is still rising at the end), snapshots every 0.1 s: 7,632 particles, 7,972 steps,
-108 s of CPU time (3 minutes of wall time on a busy 2-core machine, 2026-12-17); it prints
-the break at x = 4.21 m, t = 2.38 s (the still water 0.079 m deep there; Grilli's breaking
-depth 0.113 m is at x = 3.87 m), a plunging jet in the figure. At d/dp = 15 the validation
-study detected it at x = 4.44 m, t = 2.48 s (``docs/validation.md``).
+(the run-up is still rising at the end), snapshots every 0.1 s; it prints the break at
+x = 4.52 m, t = 2.52 s (h = 2.5 dp, 2026-12-17; Grilli's breaking depth 0.113 m is at
+x = 3.87 m), a plunging jet in the figure. Before it, at t = 1.60-1.64 s near x = 2.3 m, the
+crest of this wave (above the solitary limit) spills a few particles for 0.04 s, which the
+detector's 0.05 s persistence leaves out. The validation study detects the break at
+x = 4.58 m, t = 2.54 s at d/dp = 15 and at x = 3.92 m, t = 2.26 s at d/dp = 30
+(``docs/validation.md``).
 
     python examples/breaking.py
 
-``SPHWAVE_EXAMPLES_FAST=1``: the same tank at d/dp = 10 for 2.7 s (snapshots every 0.2 s), 18 s
-of CPU time (2,672 particles; the test suite's mode): the break at x = 4.68 m, t = 2.60 s.
+``SPHWAVE_EXAMPLES_FAST=1``: the same tank at d/dp = 15 for 2.8 s (snapshots every 0.2 s),
+18 s of wall time on an idle 2-core machine (the test suite's mode): the break at x = 4.58 m,
+t = 2.54 s. (At d/dp = 10 the jet, one particle thick, flickers: no 0.05 s of it.)
 """
 
 import math
@@ -35,8 +38,8 @@ with warnings.catch_warnings(record=True) as caught:
     warnings.simplefilter("always", sphwave.BreakingWaveWarning)
     case = sphwave.Case.paper_breaking(
         0.794,
-        dp=0.03 if FAST else 0.015,
-        duration=2.7 if FAST else 3.5,
+        dp=0.02 if FAST else 0.015,
+        duration=2.8 if FAST else 3.5,
         output_interval=0.02,  # breaking is looked for at every sample
         snapshot_interval=0.2 if FAST else 0.1,
     )
