@@ -33,6 +33,7 @@ from scipy.sparse.csgraph import connected_components  # type: ignore[import-unt
 from scipy.spatial import cKDTree  # type: ignore[import-untyped]
 
 from _sphwave import (
+    GRAVITY,
     Case,
     exact_paddle,
     main_body,
@@ -76,8 +77,6 @@ SNAPSHOT_INTERVAL = 0.04
 GAUGE_SPACING = 0.5
 """Gauges every 0.5 d from 1 d to the shoreline (the crest track and the measured height)."""
 
-G = 9.81
-
 
 def x1(ratio: float) -> float:
     """Synolakis' X1 / d: the crest's distance offshore of the shoreline at t = 0."""
@@ -98,7 +97,7 @@ def case(
     shore = flat + COT_BETA * depth
     n = int(math.floor((shore / depth - 1.0) / GAUGE_SPACING - 1e-9))
     gauges = [depth * (1.0 + GAUGE_SPACING * i) for i in range(n + 1)]
-    duration = t_origin(ratio, depth, lead) + t_end * math.sqrt(depth / G)
+    duration = t_origin(ratio, depth, lead) + t_end * math.sqrt(depth / GRAVITY)
     kw: dict[str, object] = dict(
         slope=SLOPE,
         H_over_d=ratio,
@@ -278,7 +277,7 @@ def measure(path: Path) -> dict[str, object]:
     d, dp = float(a["depth"]), float(a["dp"])
     flat, tan_b = float(a["flat_length"]), math.tan(math.radians(float(a["slope"])))
     ratio = float(a["H_over_d"])
-    tau = math.sqrt(d / G)
+    tau = math.sqrt(d / GRAVITY)
     t0, h_meas = measured_origin(ds)
     shore = flat + COT_BETA * d
     t0_theory = t_origin(ratio, d, (shore - x1(ratio) * d) / d)

@@ -76,18 +76,29 @@ class DampingZone:
 def absorber_from_mapping(value: Any) -> DampingZone:
     """A damping zone from itself or from its mapping (``{"type": "damping_zone", ...}``, as a
     case file's ``absorber`` table)."""
-    if isinstance(value, DampingZone):
+    return _from_table(
+        value,
+        DampingZone,
+        "absorber",
+        "damping_zone",
+        f"absorber must be sphwave.DampingZone(length=...) or a table with type = "
+        f"'damping_zone', got {value!r}",
+    )
+
+
+def _from_table(value: Any, cls: Any, parameter: str, kind: str, usage: str) -> Any:
+    """``value`` if it is a ``cls`` already, else ``cls`` built from a case file's table
+    ``{"type": kind, ...}``; ValueError ``usage`` for anything else, and naming
+    ``parameter`` for a table with unknown keys."""
+    if isinstance(value, cls):
         return value
-    if not isinstance(value, Mapping) or value.get("type") != "damping_zone":
-        raise ValueError(
-            f"absorber must be sphwave.DampingZone(length=...) or a table with type = "
-            f"'damping_zone', got {value!r}"
-        )
+    if not isinstance(value, Mapping) or value.get("type") != kind:
+        raise ValueError(usage)
     data = {k: v for k, v in value.items() if k != "type"}
     try:
-        return DampingZone(**data)
+        return cls(**data)
     except TypeError as err:
-        raise ValueError(f"absorber (damping_zone): {err}") from None
+        raise ValueError(f"{parameter} ({kind}): {err}") from None
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -164,17 +175,13 @@ def absorption_from_mapping(value: Any, wave_train: bool = True) -> Awas:
             "Irregular(...)): its target elevation at the paddle comes from the train's linear "
             "piston theory, which the solitary-wave paddle laws do not state"
         )
-    if isinstance(value, Awas):
-        return value
     if isinstance(value, str) and value.lower() == "awas":
         return Awas()
-    if not isinstance(value, Mapping) or value.get("type") != "awas":
-        raise ValueError(
-            f"absorption must be 'awas', sphwave.Awas(...) or a table with type = 'awas' "
-            f"(active absorption at the paddle), got {value!r}"
-        )
-    data = {k: v for k, v in value.items() if k != "type"}
-    try:
-        return Awas(**data)
-    except TypeError as err:
-        raise ValueError(f"absorption (awas): {err}") from None
+    return _from_table(
+        value,
+        Awas,
+        "absorption",
+        "awas",
+        f"absorption must be 'awas', sphwave.Awas(...) or a table with type = 'awas' "
+        f"(active absorption at the paddle), got {value!r}",
+    )

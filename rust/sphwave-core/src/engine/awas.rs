@@ -82,8 +82,8 @@ impl Engine {
         let (lo, hi) = (s.still_level - s.depth, s.still_level + s.depth);
         let (view, grid, dp) = (self.p.view(), &self.grid, self.params.dp);
         let z = with_kernel!(self.params.kernel, self.params.h, |k| {
-            measure::free_surface(k, view, grid, &[x], &[lo], hi, dp)
-        })[0];
+            measure::surface_at(&k, view, grid, x, lo, hi, dp)
+        });
         if !z.is_finite() {
             return Err(self.blow_up(
                 format!("the active absorption's gauge at x = {x:.4} m found no water"),

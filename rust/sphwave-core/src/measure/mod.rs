@@ -4,5 +4,5 @@
 pub mod free_surface;
 pub mod interpolate;
 
-pub use free_surface::free_surface;
+pub use free_surface::{free_surface, surface_at};
 pub use interpolate::{interpolate, Sample};
