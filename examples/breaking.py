@@ -1,9 +1,10 @@
 """A solitary wave breaking on the 1:10 beach: where and when.
 
 The paper's breaking case (``sphwave.Case.paper_breaking(0.794)``): a solitary wave of
-H/d = 0.794 (above McCowan's limit 0.78, so the case warns) made by the piston in d = 0.3 m
-runs over a 2 m flat bed onto a 1:10 beach (the still shoreline at x = 5 m) and plunges. The
-run detects the break itself (``sphwave.measure.breaking``: the first time the free surface
+H/d = 0.794 (above McCowan's limit 0.78, so the case warns) made by the piston in d = 0.3 m,
+with the paper's law (Goring's; the default exact law's wave breaks later, at x = 4.66 m,
+t = 2.86 s at d/dp = 15), runs over a 2 m flat bed onto a 1:10 beach (the still shoreline at
+x = 5 m) and plunges. The run detects the break itself (``sphwave.measure.breaking``: the first time the free surface
 is multivalued, a jet over air thrown shoreward, for 0.05 s running) and keeps it in its
 attributes ``broke``, ``break_x`` and ``break_t``; this prints them against the paper's
 x = 4 m and Grilli et al.'s (1997) slope parameter, breaker type and breaking depth
@@ -38,6 +39,7 @@ with warnings.catch_warnings(record=True) as caught:
     warnings.simplefilter("always", sphwave.BreakingWaveWarning)
     case = sphwave.Case.paper_breaking(
         0.794,
+        paddle="goring",  # the paper's law, against the paper's x = 4 m
         dp=0.02 if FAST else 0.015,
         duration=2.8 if FAST else 3.5,
         output_interval=0.02,  # breaking is looked for at every sample

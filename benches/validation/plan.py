@@ -158,6 +158,7 @@ def plan(
                 warnings.simplefilter("ignore")
                 case = Case.paper_breaking(
                     ratio,
+                    paddle="goring",  # the paper's law, against its x = 4 m
                     dp=dp,
                     gauges=[0.5, 1.0],
                     snapshot_interval=SNAPSHOT_INTERVAL,
@@ -201,7 +202,7 @@ def plan(
     for res in convergence:
         if res == resolution:
             continue
-        case = Case.paper(0.3, dp=0.3 / res, gauges=STUDY_GAUGES, **common)
+        case = Case.paper(0.3, dp=0.3 / res, gauges=STUDY_GAUGES, paddle="goring", **common)
         coarser = res < resolution
         runs.append(Run("hd", f"hd_goring_Hd0.300_dpd{res:g}", case, 1 if coarser else 7))
     runs += propagation_runs(resolution, convergence, duration)
@@ -216,6 +217,7 @@ def plan(
             output_interval=OUTPUT_INTERVAL,
             threads=1,
             duration=SCHEME_DURATION,
+            paddle="goring",
             **options,
         )
         runs.append(Run("scheme", f"scheme_{label}_dpd{SCHEME_RESOLUTION:g}", case, 4))

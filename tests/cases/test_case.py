@@ -199,11 +199,31 @@ def test_solver_parameters_checked():
 
 def test_breaking_height_warns_but_builds():
     with pytest.warns(BreakingWaveWarning, match=r"H/d = 0.9 .*McCowan"):
-        c = Case(H_over_d=0.9)
+        c = Case(H_over_d=0.9, paddle="goring")
     assert c.H_over_d == pytest.approx(0.9)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         Case(H_over_d=0.7)
+
+
+def test_the_paddle_law_is_the_schemes_unless_given():
+    """The default scheme's piston makes the exact wave, the paper's scheme Goring's, a
+    replace() that changes the scheme takes the new one's, and a law given stays. Above the
+    exact wave's H/d the default refuses, naming H_over_d and the first-order laws."""
+    assert Case().paddle == "exact" and Case(scheme="paper").paddle == "goring"
+    assert Case().replace(scheme="paper").paddle == "goring"
+    assert Case(scheme="paper").replace(scheme="low_damping").paddle == "exact"
+    assert Case(paddle="rayleigh").replace(scheme="paper").paddle == "rayleigh"
+    assert Case().motion_spec()["law"] == "table"
+    assert Case(scheme="paper").motion_spec()["law"] == "goring"
+    with pytest.raises(ValueError, match=r"H_over_d = .* 0.9 is outside \[0.001, 0.8\].*goring"):
+        Case(H_over_d=0.9)
+    with pytest.raises(ValueError, match=r"paddle 'exact' needs"):
+        Case(H_over_d=0.9, paddle="exact")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # above McCowan's limit
+        assert Case.paper_breaking(2.0).paddle == "goring"
+        assert Case.paper_breaking(0.794).paddle == "exact"
 
 
 def test_simulate_refuses_bad_input_before_compute(fake_core):

@@ -51,7 +51,7 @@ def test_an_irregular_run_describes_its_sea(fake_core, tmp_path):
 def test_a_solitary_run_keeps_its_attributes(fake_core, tmp_path):
     a = _run(tmp_path, H_over_d=0.3).attrs
     assert "wave_type" not in a and not [k for k in a if k.startswith("train_")]
-    assert (a["wave_height"], a["H_over_d"], a["paddle"]) == (pytest.approx(0.06), 0.3, "goring")
+    assert (a["wave_height"], a["H_over_d"], a["paddle"]) == (pytest.approx(0.06), 0.3, "exact")
     assert sphwave.cases.waves.wave_type(a) == "solitary"
 
 

@@ -110,7 +110,7 @@ def test_wave_case_round_trips_and_the_solitary_case_is_unchanged():
     assert case.paddle_backstroke == pytest.approx(np.sum(np.abs(wave.paddle_components(0.3)[0])))
     solitary = sphwave.Case()
     assert "\nwave = " not in case_toml(solitary) and solitary.paddle_backstroke == 0.0
-    assert solitary.motion_spec()["law"] == "goring"
+    assert solitary.motion_spec()["law"] == "table"  # the exact law's samples
     assert case_hash(solitary) != case_hash(solitary.replace(wave=wave))
     assert case_hash(solitary) == case_hash(sphwave.Case(wave=None))
 

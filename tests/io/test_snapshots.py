@@ -12,7 +12,10 @@ import pytest
 import sphwave
 from sphwave.io.snapshots import index_path, read_index, snapshot_dir
 
-TINY = dict(flat_length=1.0, dp=0.03, duration=0.3, output_interval=0.05, gauges=[0.5])
+TINY = dict(
+    flat_length=1.0, dp=0.03, duration=0.3, output_interval=0.05, gauges=[0.5], paddle="goring"
+)
+"""Goring's piston, whose law the real run's check solves again in pure Python."""
 
 
 def vtk_read(path):

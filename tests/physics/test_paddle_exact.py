@@ -1,6 +1,7 @@
 """The exact piston law (sphwave.physics.paddle_exact): its samples solve Goring's ODE with the
 exact wave, its stroke is the wave's volume over the depth, its start is where the exact eta is
-START_FRACTION H, and the core's interpolation of the samples is exact at the nodes and
+START_FRACTION H (H/d 0.78 too, near the highest wave, where the start's Newton steps jitter at
+the sums' rounding), and the core's interpolation of the samples is exact at the nodes and
 accurate between them."""
 
 from __future__ import annotations
@@ -65,6 +66,23 @@ def test_the_paddle_starts_and_stops_at_start_fraction(law):
     assert p.velocity[0] == pytest.approx(p.velocity[-1], rel=1e-12)
     # lambda against the tail's decay: eta ~ A exp(-kappa s), so kappa lambda = ln(A / eta)
     assert 5.0 < p.tail_rate * p.offset < 9.0
+
+
+@pytest.mark.parametrize("ratio", [0.78, 0.8])
+def test_the_law_is_built_near_the_highest_wave(ratio):
+    """Near the highest wave (H/d 0.78-0.8: the breaking preset's 0.794 is the default law
+    there) the start's Newton steps stop falling at a few ulp (the tail's sums round), where a
+    fixed 1e-15 tolerance never stopped (a RuntimeError at 0.78); the start is still where eta =
+    START_FRACTION H. (The core's interpolation there is within 3e-9 of the stroke, not the
+    1e-9 of H/d <= 0.7: the crest is sharper at the same spacing.)"""
+    h = ratio * D
+    p = paddle_exact.exact_paddle(h, D)
+    edge = solitary_exact.surface_exact(np.array([-p.offset, p.offset]), h, D)
+    assert edge / h == pytest.approx([paddle_exact.START_FRACTION] * 2, rel=1e-11)
+    assert p.velocity[0] == pytest.approx(p.velocity[-1], rel=1e-12)
+    assert p.stroke * D == pytest.approx(
+        p.volume - 2 * paddle_exact.START_FRACTION * h / p.tail_rate, rel=2e-3
+    )
 
 
 def test_the_core_interpolates_the_samples(core, law):

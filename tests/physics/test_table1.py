@@ -69,7 +69,7 @@ def test_paddle_particles_follow_goring(core):
     from sphwave.cases.particles import MOVING
     from sphwave.cases.tank.probe import tank_scenario
 
-    case = sphwave.Case(flat_length=1.0, dp=0.03, gauges=[0.5])
+    case = sphwave.Case(flat_length=1.0, dp=0.03, gauges=[0.5], paddle="goring")
     sc = tank_scenario(case)
     p = sc.particles
     engine = core.Engine(**p.engine_arrays(), **sc.engine_kwargs)

@@ -2,7 +2,7 @@
 (tests/reference/).
 
 Each case is small enough for CI (seconds on 2 cores) and together they reach every option of
-the core: both paddle laws, the Shepard filter and delta-SPH, both kernels, the viscous-stress
+the core: the three paddle laws, the Shepard filter and delta-SPH, both kernels, the viscous-stress
 factor of the walls, the breaking detector, the dam break's probe and the propagation-only
 solitary wave. A change that alters results on purpose regenerates the files with
 ``python tests/reference/generate.py`` in a commit that says so and why; any other change
@@ -56,9 +56,9 @@ def platform_fingerprint() -> dict[str, object]:
     }
 
 
-def _goring(**scheme: Any) -> Any:
-    """The tank with Goring's piston at d/dp = 10: the wave passes three gauges on a 2 m flat
-    (the default scheme, low_damping, or ``scheme``)."""
+def _tank(**options: Any) -> Any:
+    """The tank at d/dp = 10, H/d = 0.3: the wave passes three gauges on a 2 m flat (the
+    default scheme, low_damping, and its paddle law, the exact one, unless ``options``)."""
     return sphwave.Case(
         H_over_d=0.3,
         flat_length=2.0,
@@ -66,8 +66,13 @@ def _goring(**scheme: Any) -> Any:
         duration=1.6,
         output_interval=0.05,
         gauges=[0.5, 1.0, 1.5],
-        **scheme,
+        **options,
     )
+
+
+def _goring(**scheme: Any) -> Any:
+    """The tank with Goring's piston (the default scheme, or ``scheme``)."""
+    return _tank(paddle="goring", **scheme)
 
 
 def _goring_paper() -> Any:
@@ -141,6 +146,7 @@ def _dambreak() -> Any:
 
 
 CASES: dict[str, Callable[[], Any]] = {
+    "tank_exact": _tank,
     "tank_goring": _goring,
     "tank_goring_paper": _goring_paper,
     "tank_rayleigh_delta": _rayleigh_delta,

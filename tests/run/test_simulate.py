@@ -11,9 +11,12 @@ import pytest
 
 import sphwave
 
-SHORT = dict(flat_length=4.0, dp=0.03, duration=4.0, output_interval=0.02, gauges=[1.5, 2.5])
+SHORT = dict(
+    flat_length=4.0, dp=0.03, duration=4.0, output_interval=0.02, gauges=[1.5, 2.5], paddle="goring"
+)
 """The wave runs up the 45 degree beach (shoreline at 4.3 m) and back by t = 4 s; its reflection
-is still on the beach."""
+is still on the beach. Goring's piston, whose law the tests below solve again in pure Python
+(the default, exact law is the regression suite's tank_exact)."""
 
 
 @pytest.fixture(scope="module")
@@ -86,7 +89,13 @@ def test_runup_of_the_wave_on_the_beach(short_run):
 def test_breaking_height_warns_and_runs(core):
     with pytest.warns(sphwave.BreakingWaveWarning):
         ds = sphwave.simulate(
-            H_over_d=0.9, flat_length=1.0, dp=0.03, duration=0.1, gauges=[0.5], progress=False
+            H_over_d=0.9,
+            paddle="goring",
+            flat_length=1.0,
+            dp=0.03,
+            duration=0.1,
+            gauges=[0.5],
+            progress=False,
         )
     assert ds.attrs["status"] == "complete" and ds.sizes["time"] == 3
 

@@ -100,6 +100,15 @@ def _sin(alpha: Array, c: Array, k: Array) -> Array:
     return out
 
 
+def _on_grid(c: Array, n: int, constant: float = 0.0) -> Array:
+    """constant + sum_m c_m cos(2 pi m j / n) at j = 0 ... n - 1 (n > 2 len(c)), by one
+    inverse FFT."""
+    spectrum = np.zeros(n // 2 + 1)
+    spectrum[: c.size] = 0.5 * n * c
+    spectrum[0] = n * (c[0] + constant)
+    return np.fft.irfft(spectrum, n)
+
+
 class _Series:
     """eta(alpha), X(alpha) and q(alpha) = int_0^alpha eta x_alpha of one exact wave, summed
     from its cosine coefficients a_m (units of d)."""
@@ -111,10 +120,11 @@ class _Series:
         self.k = 2.0 * math.pi * np.arange(top) / wave.length
         self.coth = np.ones(top)
         self.coth[1:] = 1.0 / np.tanh(self.k[1:])
-        # eta x_alpha has modes up to 2 (top - 1) < 2 top: sampled exactly on 4 top points
+        # eta x_alpha has modes up to 2 (top - 1) < 2 top: sampled exactly on 4 top points,
+        # where both series are inverse FFTs of their coefficients (direct sums would take
+        # (4 top) x top cosines: 25 s at H/d = 0.794, whose spectrum holds 12,847 modes)
         n = 4 * top
-        grid = np.arange(n) * wave.length / n
-        product = self.eta(grid) * self.x_alpha(grid)
+        product = _on_grid(self.a, n) * _on_grid(self.a * self.k * self.coth, n, 1.0 + self.a[0])
         spec = np.fft.rfft(product) / n
         self.b = 2.0 * spec.real[: 2 * top]
         self.b[0] = spec[0].real
@@ -151,12 +161,16 @@ def start_alpha(series: _Series, height: float, fraction: float = START_FRACTION
     if below.size == 0:
         raise RuntimeError("the exact wave's tail did not fall to START_FRACTION H")
     alpha = float(grid[below[0]])
+    last = math.inf
     for _ in range(50):
         one = np.array([alpha])
         step = float((series.eta(one)[0] - target) / series.eta_slope(one)[0])
+        if abs(step) < 1e-15 * alpha or (abs(step) < 1e-12 * alpha and abs(step) >= last):
+            # converged, or the steps stopped falling at the sums' rounding (a few ulp of
+            # alpha: near the highest wave, H/d 0.78-0.8, they jitter there)
+            return alpha - step if abs(step) < 1e-15 * alpha else alpha
         alpha -= step
-        if abs(step) < 1e-15 * alpha:
-            return alpha
+        last = abs(step)
     raise RuntimeError("Newton's method did not find the exact paddle law's start")
 
 

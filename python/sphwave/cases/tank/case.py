@@ -16,7 +16,6 @@ from ...options import (
     SolverOptions,
     check_keys,
     check_positive,
-    check_range,
     optional_field,
     parameter_names,
     replace_checked,
@@ -26,25 +25,32 @@ from ...physics.beach import BREAKING_LIMIT
 from ...physics.constants import GRAVITY
 from ...physics.solitary import long_wave_speed
 from ..casefile import CaseFile, case_type, load_case
-from ..limits import check_samples, check_settle, check_size
-from ..probes import check_probes
+from ..limits import check_samples, check_settle
 from ..waves import Irregular, Regular, wave_from_mapping
+from . import checks
 from .absorber import Awas, DampingZone, absorber_from_mapping, absorption_from_mapping
-from .geometry import bed_z, estimate_counts, parse_slope
+from .geometry import parse_slope
 
 MIN_PARTICLES_PER_DEPTH = 10
 """Fewest particles across the still-water depth the tank accepts (d/dp)."""
 
-PADDLE_LAWS = paddle.LAWS
+PADDLE_LAWS = checks.LAWS
 """Piston wave-maker laws (:mod:`sphwave.physics.paddle`): Goring (1978), the Rayleigh type of
 Guizien & Barthelemy (2002) and Goring's method with the fully nonlinear wave."""
+
+PADDLE_DEFAULTS = {"low_damping": "exact", "paper": "goring"}
+"""The piston law a case takes when ``paddle`` is not given, by ``scheme``: the exact law with
+the default scheme (its wave is the steady one that the scheme keeps: docs/validation.md), and
+the paper's own, Goring's, with the paper's scheme, so that ``scheme="paper"`` reproduces the
+paper as published."""
 
 
 @case_type("tank")
 @dataclass(frozen=True, kw_only=True)
 class Case(SolverOptions, CaseFile):
-    """A solitary wave made by a piston (Goring or Rayleigh law) in a 2D tank with a flat bed
-    and a plane beach (or a vertical end wall), optionally a damping zone in front of it.
+    """A solitary wave made by a piston (the exact, Goring or Rayleigh law) in a 2D tank with a
+    flat bed and a plane beach (or a vertical end wall), optionally a damping zone in front of
+    it.
 
     Coordinates: x (m) along the tank, x = 0 at the paddle's rest position; z (m) up, z = 0 on
     the flat bed, still water at z = ``depth``. The bed is flat from the back wall (behind the
@@ -60,7 +66,8 @@ class Case(SolverOptions, CaseFile):
     wave_height:
         Target solitary-wave height H (m, default None: H_over_d * depth, > 0). Give this or
         ``H_over_d``; with neither, H/d is 0.3. Above H/d = 0.78 a
-        :class:`BreakingWaveWarning` is issued and the case still runs.
+        :class:`BreakingWaveWarning` is issued and the case still runs (above 0.8 with a
+        first-order ``paddle`` law only).
     H_over_d:
         Relative wave height H/d (dimensionless, default None: 0.3 unless ``wave_height`` is
         given, > 0), an alternative to ``wave_height``.
@@ -74,12 +81,12 @@ class Case(SolverOptions, CaseFile):
     dp:
         Initial particle spacing (m, default 0.02, > 0, at least 10 particles across ``depth``
         and few enough particles for the machine's memory). The default, d/dp = 15 at the
-        default depth, runs the default case (scheme low_damping, leapfrog at CFL 0.3) with
-        9,769 particles in 15.7k steps (236 s of CPU time measured on a loaded machine,
-        2026-12-17) and measures a crest (largest sample) of 0.092 m at x = 1 m, 0.089 m at
-        x = 9 m for H = 0.09 m, and a run-up of 0.200 m (Synolakis' law: 0.188 m). The
-        paper's scheme: 9,165 particles, 35k steps, 265 s of CPU time, crest 0.094 m at 1 m
-        and 0.082 m at 9 m, run-up 0.189 m.
+        default depth, runs the default case (scheme low_damping, leapfrog at CFL 0.3, the
+        exact paddle law) with 10,378 particles in 13.6k steps (90 s of CPU time on 2
+        threads, 143 s of wall at load 10, 2026-12-17) and measures a crest (largest sample)
+        of 0.091 m at x = 1 m, 0.089 m at x = 8 m for H = 0.09 m, and a run-up of 0.196 m
+        (Synolakis' law: 0.188 m). The paper's scheme (and law): 9,165 particles, 35k steps,
+        265 s of CPU time, crest 0.094 m at 1 m and 0.082 m at 9 m, run-up 0.189 m.
     duration:
         Simulated time (s, default 10, > 0).
     gauges:
@@ -98,11 +105,13 @@ class Case(SolverOptions, CaseFile):
         (``run.nc`` -> ``run.ckpt``) and at the end of the run, for ``simulate(restart=...)``
         (see :mod:`sphwave.run.restart`).
     paddle:
-        Piston law (one of :data:`PADDLE_LAWS`): ``"goring"`` (default; Goring 1978, first
-        order), ``"rayleigh"`` (Guizien & Barthelemy 2002: Rayleigh's shape parameter
-        k = sqrt(3H / (4 d^2 (d + H))), which keeps more amplitude at large H/d) or
-        ``"exact"`` (Goring's method with the fully nonlinear solitary wave of Clamond & Dutykh
-        2013: the paddle displaces the exact wave's volume flux; H/d in [0.001, 0.8]).
+        Piston law (default None: the scheme's, :data:`PADDLE_DEFAULTS`: ``"exact"`` with
+        the default scheme, ``"goring"`` with ``scheme="paper"``; one of :data:`PADDLE_LAWS`):
+        ``"exact"`` (Goring's method with the fully nonlinear solitary wave of Clamond &
+        Dutykh 2013: the paddle displaces the exact wave's volume flux; H/d in [0.001, 0.8]),
+        ``"goring"`` (Goring 1978, first order, the paper's) or ``"rayleigh"`` (Guizien &
+        Barthelemy 2002: Rayleigh's shape parameter k = sqrt(3H / (4 d^2 (d + H))), which
+        keeps more amplitude at large H/d). Above H/d = 0.8 give a first-order law.
     probes:
         Points (x, z) (m) where velocity u, w (m/s) and pressure p (Pa) are recorded at every
         output time (variables ``probe_u``, ``probe_w``, ``probe_p`` along a ``probe``
@@ -152,7 +161,7 @@ class Case(SolverOptions, CaseFile):
     output_interval: float = 0.05
     snapshot_interval: float | None = None
     checkpoint_interval: float | None = None
-    paddle: str = "goring"
+    paddle: str = None  # type: ignore[assignment]  # None: the scheme's (PADDLE_DEFAULTS)
     probes: Sequence[tuple[float, float]] | None = optional_field()
     settle: float | None = optional_field()
     wave: Regular | Irregular | None = optional_field()
@@ -209,17 +218,14 @@ class Case(SolverOptions, CaseFile):
             check_snapshot_interval(self.snapshot_interval, interval, self.duration),
         )
         set_("checkpoint_interval", check_checkpoint_interval(self.checkpoint_interval, interval))
-        if self.paddle not in PADDLE_LAWS:
-            raise ValueError(f"paddle must be one of {PADDLE_LAWS}, got {self.paddle!r}")
-        if self.wave is None and self.paddle == "exact":
-            paddle.check(self.paddle, self.height, d)
         self._check_solver()
+        set_("paddle", self._checked_paddle())
         if self.absorption is not None:
             self.absorption.check_tank(self.h, self.flat_length)  # type: ignore[union-attr]
         check_samples(self.duration, interval)
-        self._check_size()
-        set_("gauges", self._checked_gauges())
-        set_("probes", self._checked_probes())
+        checks.size(self)
+        set_("gauges", checks.gauges(self))
+        set_("probes", checks.probes(self))
         set_("settle", check_settle(self.settle))
         if self.wave is None and self.height / d > BREAKING_LIMIT:
             warnings.warn(
@@ -229,54 +235,13 @@ class Case(SolverOptions, CaseFile):
                 stacklevel=4,  # the caller of Case(...), through case_type's check
             )
 
-    def _check_size(self) -> None:
-        """Refuse a tank the machine cannot hold (before building anything, e.g. the default
-        gauges every 1 m along the flat)."""
-        sizes = (
-            f"depth={self.depth!r} m, H_over_d={self.H_over_d!r}, wave_height="
-            f"{self.wave_height!r} m, flat_length={self.flat_length!r} m, slope={self.slope!r} "
-            f"degrees, dp={self.dp!r} m"
-        )
-        check_size(lambda: estimate_counts(self), sizes)
-
-    def _checked_gauges(self) -> tuple[float, ...]:
-        shore = self.shoreline_x
-        if self.gauges is None:
-            return self._default_gauges()
-        if isinstance(self.gauges, (str, bytes)) or not isinstance(self.gauges, Sequence):
-            raise ValueError(f"gauges must be a sequence of x positions in m, got {self.gauges!r}")
-        out = []
-        for i, x in enumerate(self.gauges):
-            try:
-                v = check_range(f"gauges[{i}]", x, 0.0, shore, hi_open=True)
-            except ValueError as err:
-                raise ValueError(
-                    f"{err} (the wet tank: 0 < x < shoreline = flat_length + depth / tan(slope) "
-                    f"= {self.flat_length!r} + {self.depth!r} / tan({self.slope!r} degrees) m)"
-                ) from None
-            out.append(v)
-        if not out:
-            raise ValueError("gauges must hold at least one x position (m)")
-        return tuple(out)
-
-    def _checked_probes(self) -> tuple[tuple[float, float], ...] | None:
-        top, x_end = self.crest_z, self.flat_length + self.crest_z / self.tan_beta
-
-        def inside(x: float, z: float) -> bool:
-            return 0.0 < x < x_end and float(bed_z(self, x)) < z <= top
-
-        region = (
-            f"the tank: 0 < x < {x_end:g} m (the beach's crest) and bed < z <= crest_z = "
-            f"{top:g} m (the bed is z = 0 up to flat_length = {self.flat_length:g} m, then the "
-            f"beach at {float(self.slope):.4g} degrees)"
-        )
-        return check_probes(self.probes, inside, region)
-
-    def _default_gauges(self) -> tuple[float, ...]:
-        """Every 1 m along the flat (x = 1, 2, ... <= flat_length), or mid-flat if shorter."""
-        n = math.floor(self.flat_length + 1e-9)
-        xs = [float(i) for i in range(1, n + 1)]
-        return tuple(xs) if xs else (0.5 * self.flat_length,)
+    def _checked_paddle(self) -> str:
+        """The piston law: the one given, or the scheme's (:data:`PADDLE_DEFAULTS`), which a
+        replace() that changes the scheme then takes anew."""
+        if self.paddle is not None:
+            return checks.paddle_law(self, self.paddle, None)
+        self._set("_from_scheme", (*self._from_scheme, "paddle"))
+        return checks.paddle_law(self, PADDLE_DEFAULTS.get(self.scheme, "exact"), self.scheme)
 
     # -- derived quantities -------------------------------------------------------------------
     @property
@@ -369,7 +334,7 @@ class Case(SolverOptions, CaseFile):
             changes["wave_height"] = None
         elif "H_over_d" not in changes:
             changes["H_over_d"] = None
-        if "gauges" not in changes and self.gauges == self._default_gauges():
+        if "gauges" not in changes and self.gauges == checks.default_gauges(self.flat_length):
             changes["gauges"] = None  # default gauges follow the new geometry
         return replace_checked(self, changes)
 
@@ -390,8 +355,10 @@ class Case(SolverOptions, CaseFile):
         """The paper's breaking cases on a 1:10 beach, d = 0.3 m.
 
         ``H_over_d`` 0.794 (flat 2 m, breaking near x = 4 m) or 2.0 (flat 1 m, above the solitary
-        limit: it breaks at once, with a warning). Gauges default to every 1 m up to the
-        shoreline (x = 1 ... 4 m and 1 ... 3 m). ``overrides`` change any other parameter.
+        limit: it breaks at once, with a warning; no solitary wave exists there, so the paddle
+        takes Goring's first-order law unless ``paddle`` is given). Gauges default to every
+        1 m up to the shoreline (x = 1 ... 4 m and 1 ... 3 m). ``overrides`` change any other
+        parameter.
         """
         flats = {0.794: 2.0, 2.0: 1.0}
         flat = next((f for r, f in flats.items() if math.isclose(H_over_d, r)), None)
@@ -401,6 +368,8 @@ class Case(SolverOptions, CaseFile):
                 f"{H_over_d!r}; use Case(...) with slope='1:10' for others"
             )
         base: dict[str, Any] = dict(depth=0.3, flat_length=flat, slope="1:10", duration=10.0)
+        if flat == 1.0:
+            base["paddle"] = "goring"
         base.update(overrides)
         if "gauges" not in base:  # every 1 m up to the shoreline, over the beach too
             shore = base["flat_length"] + base["depth"] / math.tan(
