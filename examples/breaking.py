@@ -4,9 +4,10 @@ The paper's breaking case (``sphwave.Case.paper_breaking(0.794)``): a solitary w
 H/d = 0.794 (above McCowan's limit 0.78, so the case warns) made by the piston in d = 0.3 m,
 with the paper's law (Goring's; the default exact law's wave breaks later, at x = 4.66 m,
 t = 2.86 s at d/dp = 15), runs over a 2 m flat bed onto a 1:10 beach (the still shoreline at
-x = 5 m) and plunges. The run detects the break itself (``sphwave.measure.breaking``: the first time the free surface
-is multivalued, a jet over air thrown shoreward, for 0.05 s running) and keeps it in its
-attributes ``broke``, ``break_x`` and ``break_t``; this prints them against the paper's
+x = 5 m) and plunges. The run detects the break itself (``sphwave.measure.breaking``: the
+first time the free surface is multivalued, a jet over air thrown shoreward, for 0.05 s
+running) and keeps it in its attributes ``broke``, ``break_x`` and ``break_t``; this prints
+them against the paper's
 x = 4 m and Grilli et al.'s (1997) slope parameter, breaker type and breaking depth
 (``sphwave.physics.beach``), and draws the particles at the snapshot nearest the break
 (``sphwave.plot.snapshot``, ``breaking.png``). d/dp = 20 (dp = 0.015 m), 3.5 s simulated
