@@ -67,14 +67,21 @@ class _Timed:
         return timed
 
 
-def run_one(ratio: int, threads: int, duration: float, warmup: bool = True) -> dict[str, Any]:
-    """One simulate() in this process; returns its measurements."""
+def run_one(
+    ratio: int,
+    threads: int,
+    duration: float,
+    warmup: bool = True,
+    options: dict[str, Any] | None = None,
+) -> dict[str, Any]:
+    """One simulate() in this process (``options``: more parameters of the case); returns its
+    measurements."""
     import types
 
     import xarray  # noqa: F401  (one-time import cost, kept out of the timing)
 
     import sphwave
-    from sphwave import runner
+    from sphwave.run import simulate as runner
 
     depth = 0.3
     dp = depth / ratio
@@ -93,7 +100,7 @@ def run_one(ratio: int, threads: int, duration: float, warmup: bool = True) -> d
     proxy.Engine = engine_factory
     runner._core_module = lambda: proxy  # type: ignore[assignment]
 
-    case = sphwave.Case(depth=depth, dp=dp, duration=duration, threads=threads)
+    case = sphwave.Case(depth=depth, dp=dp, duration=duration, threads=threads, **(options or {}))
     if warmup:
         # one output interval of a coarse tank first: the lazy imports of the run (scipy,
         # dask, ...) are a one-time cost of the process, not of the time loop
