@@ -171,6 +171,35 @@ def test_welch_of_a_jonswap_record():
         assert np.mean(s.density[band]) == pytest.approx(np.mean(target), rel=0.1), (lo, hi)
 
 
+def test_component_amplitudes_of_a_sea_over_its_repeat_period_are_exact():
+    """The sea the paddle makes (sphwave.waves.Irregular's band centres, deterministic
+    amplitudes, random phases) as a linear surface record over one repeat period 2 / df: every
+    component's amplitude comes back to 1e-12; a record half a bin too short leaks (the test
+    of the whole-periods condition), and bad input is refused."""
+    import sphwave
+
+    sea = sphwave.waves.Irregular(hm0=0.04, tp=1.2, seed=7, components=50)
+    f = sea.frequencies()
+    _, _, phases = sea.paddle_components(0.3)
+    elevations, _ = sea.target_components(0.3)
+    dt = 0.02
+    repeat = 2.0 / (f[1] - f[0])
+    n = round(repeat / dt)
+    assert n * dt == pytest.approx(repeat, rel=1e-12)
+    t = 3.7 + np.arange(n) * dt  # any start
+    eta = 0.01 + sum(
+        a * np.cos(2 * np.pi * fi * t + p) for a, fi, p in zip(elevations, f, phases, strict=True)
+    )
+    got = spectrum.component_amplitudes(eta, dt, f)
+    np.testing.assert_allclose(got, elevations, rtol=1e-9, atol=1e-12 * elevations.max())
+    short = spectrum.component_amplitudes(eta[: n - n // (2 * f.size)], dt, f)
+    assert np.max(np.abs(short / elevations - 1)) > 0.01
+    with pytest.raises(ValueError, match="below Nyquist"):
+        spectrum.component_amplitudes(eta, dt, [30.0])
+    with pytest.raises(ValueError, match="eta must be finite"):
+        spectrum.component_amplitudes(np.full(100, np.nan), dt, f)
+
+
 def test_welch_rejects_bad_input():
     with pytest.raises(ValueError, match="segment must be an integer"):
         spectrum.welch(np.zeros(100), 0.1, segment=200)
