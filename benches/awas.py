@@ -10,10 +10,15 @@ Mansard & Funke's (1980) three-gauge analysis at x = 0.45, 0.571, 0.75 m (spacin
 L/4) over consecutive windows of ``WINDOW`` periods (the band 0.5-1.5 f, the first harmonic).
 The wall reflects everything; without absorption the paddle re-reflects it and the incident
 height grows, with it the paddle lets it out. Each run appends one JSON line to
-benches/awas.jsonl and prints it:
+benches/awas.jsonl and prints it. An argument is ``mode[:dp[:gauge_distance[:drift_time]]]``,
+mode ``matched`` (the default gain omega / m1(kd); ``on`` is the same), ``shallow`` (the old
+gain sqrt(g/d)) or ``off``:
 
-    nice -n 10 python benches/awas.py on off            # dp = 0.02 m, 30 periods
-    nice -n 10 python benches/awas.py on:0.01 off:0.01  # dp = 0.01 m
+    nice -n 10 python benches/awas.py matched shallow off   # dp = 0.02 m, 30 periods
+    nice -n 10 python benches/awas.py matched:0.01          # dp = 0.01 m
+    nice -n 10 python benches/awas.py matched:0.02:4:20     # gauge at 4 h, drift time 20 s
+
+Rows before the gain setting (no ``gain`` key) ran the gain sqrt(g/d) as ``awas``.
 """
 
 from __future__ import annotations
@@ -36,7 +41,7 @@ WINDOW = 3
 OUT = Path(__file__).with_name("awas.jsonl")
 
 
-def flume(absorption: str | None, dp: float, periods: int) -> sphwave.Case:
+def flume(absorption: sphwave.Awas | None, dp: float, periods: int) -> sphwave.Case:
     """The tank: 2 L of flat bed ending in a vertical wall, regular waves, gauges near the
     paddle."""
     length = 2.0 * np.pi / wave_number(2.0 * np.pi / PERIOD, DEPTH)
@@ -50,6 +55,7 @@ def flume(absorption: str | None, dp: float, periods: int) -> sphwave.Case:
         output_interval=0.02,
         wave=sphwave.waves.Regular(height=HEIGHT, period=PERIOD),
         absorption=absorption,
+        threads=1,
     )
 
 
@@ -68,7 +74,7 @@ def incident_heights(ds, case: sphwave.Case) -> list[tuple[float, float, float]]
     return out
 
 
-def run(absorption: str | None, dp: float, periods: int = 30) -> dict:
+def run(absorption: sphwave.Awas | None, dp: float, periods: int = 30) -> dict:
     case = flume(absorption, dp, periods)
     start = time.process_time()
     ds = sphwave.simulate(case, output=None, progress=False)
@@ -76,7 +82,8 @@ def run(absorption: str | None, dp: float, periods: int = 30) -> dict:
     rows = incident_heights(ds, case)
     first = rows[1][1]  # 3-6 s: generated, before the wall's reflection is back
     return {
-        "absorption": absorption or "off",
+        "absorption": "awas" if absorption else "off",
+        **({} if absorption is None else absorption.to_mapping()),
         "dp": dp,
         "periods": periods,
         "flat_length": case.flat_length,
@@ -84,6 +91,7 @@ def run(absorption: str | None, dp: float, periods: int = 30) -> dict:
         "incident_H_3_6s": round(first, 5),
         "max_dev_vs_3_6s": round(max(abs(h / first - 1.0) for _, h, _ in rows[1:]), 4),
         "max_dev_vs_target": round(max(abs(h / HEIGHT - 1.0) for _, h, _ in rows[1:]), 4),
+        "target_5pct_met": bool(max(abs(h / HEIGHT - 1.0) for _, h, _ in rows[1:]) <= 0.05),
         "paddle_x_range": [
             round(float(ds["paddle_x"].min()), 4),
             round(float(ds["paddle_x"].max()), 4),
@@ -95,8 +103,15 @@ def run(absorption: str | None, dp: float, periods: int = 30) -> dict:
 
 def main(args: list[str]) -> None:
     for arg in args:
-        mode, _, dp = arg.partition(":")
-        row = run("awas" if mode == "on" else None, float(dp or 0.02))
+        mode, *rest = arg.split(":")
+        dp = float(rest[0]) if rest else 0.02
+        absorption = None
+        if mode != "off":
+            settings = {"gain": "matched" if mode == "on" else mode}
+            for name, value in zip(("gauge_distance", "drift_time"), rest[1:], strict=False):
+                settings[name] = float(value)
+            absorption = sphwave.Awas(**settings)
+        row = run(absorption, dp)
         line = json.dumps(row)
         print(line, flush=True)
         with OUT.open("a") as f:

@@ -47,6 +47,8 @@ def flume(**overrides):
         (dict(gauge_distance=float("nan")), r"gauge_distance must be"),
         (dict(drift_time=0.0), r"drift_time must be in \[0.01, 1e\+06\], got 0.0 \(s\)"),
         (dict(drift_time="10"), r"drift_time must be a number"),
+        (dict(gain="ideal"), r"gain must be one of matched, shallow, got 'ideal'"),
+        (dict(gain=2.0), r"gain must be one of matched, shallow, got 2.0"),
     ],
 )
 def test_awas_rejects_bad_parameters(kwargs, match):
@@ -60,22 +62,27 @@ def test_case_checks_the_absorption_before_any_compute():
     with pytest.raises(ValueError, match=r"absorption must be 'awas', sphwave.Awas"):
         flume(absorption="sponge")
     with pytest.raises(ValueError, match=r"absorption \(awas\): .*unexpected keyword"):
-        flume(absorption={"type": "awas", "gain": 2.0})
+        flume(absorption={"type": "awas", "gains": 2.0})
     with pytest.raises(ValueError, match=r"gauge on the flat bed: 1000.0 h = 50 m"):
         flume(absorption=sphwave.Awas(gauge_distance=1000.0))
     assert sphwave.Awas().gauge_distance == default("awas_gauge_distance") == 2.0
     assert sphwave.Awas().drift_time == default("awas_drift_time") == 10.0
+    assert sphwave.Awas().gain == default("awas_gain") == "matched"
 
 
 def test_absorption_travels_with_its_case_and_gives_the_core_its_settings():
-    case = flume(absorption=sphwave.Awas(gauge_distance=3.0, drift_time=20.0))
+    case = flume(absorption=sphwave.Awas(gain="shallow", gauge_distance=3.0, drift_time=20.0))
     text = case_toml(case)
-    assert 'absorption = {type = "awas", gauge_distance = 3.0, drift_time = 20.0}' in text
+    assert (
+        'absorption = {type = "awas", gain = "shallow", gauge_distance = 3.0, drift_time = 20.0}'
+        in text
+    )
     assert case_from_toml(text) == case
     assert flume() == flume(absorption=sphwave.Awas()) == flume(absorption={"type": "awas"})
     kwargs = tank_scenario(case).engine_kwargs
     assert {k: v for k, v in kwargs.items() if k.startswith("awas")} == {
         "awas": "on",
+        "awas_gain": "shallow",
         "awas_depth": 0.2,
         "awas_still_level": 0.2,
         "awas_gauge_distance": 3.0,
@@ -87,7 +94,8 @@ def test_absorption_travels_with_its_case_and_gives_the_core_its_settings():
     assert "absorption" not in tank_scenario(bare).attrs
     assert case_hash(bare) != case_hash(case)
     assert (
-        tank_scenario(case).attrs["absorption"] == "type=awas, gauge_distance=3.0, drift_time=20.0"
+        tank_scenario(case).attrs["absorption"]
+        == "type=awas, gain=shallow, gauge_distance=3.0, drift_time=20.0"
     )
 
 
@@ -118,6 +126,8 @@ def test_the_core_refuses_a_paddle_that_states_no_target(core):
         core.Engine(*args, np.array([1, 0]), **kw)
     with pytest.raises(ValueError, match=r"unknown awas \"maybe\""):
         core.Engine(*args, kind, **dict(kw, awas="maybe"))
+    with pytest.raises(ValueError, match=r"unknown awas_gain \"ideal\""):
+        core.Engine(*args, kind, **dict(kw, awas_gain="ideal"))
 
 
 def window_heights(ds, case, windows):
@@ -205,4 +215,4 @@ def test_an_irregular_sea_absorbs_with_its_components_target(core):
     sea = sphwave.waves.Irregular(hm0=0.03, tp=1.0, components=20, ramp_periods=0.5)
     ds = sphwave.simulate(flume(wave=sea, duration=0.5), output=None, progress=False)
     assert ds.attrs["status"] == "complete"
-    assert ds.attrs["absorption"] == "type=awas, gauge_distance=2.0, drift_time=10.0"
+    assert ds.attrs["absorption"] == "type=awas, gain=matched, gauge_distance=2.0, drift_time=10.0"

@@ -27,6 +27,15 @@ fn piston(target: bool) -> HarmonicPiston {
 /// The tank [0, LENGTH] x [0, 2 DEPTH]: fluid to DEPTH, a bed and an end wall of LAYERS rows,
 /// the paddle (group 0) LAYERS columns behind x = 0; the paper's scheme, AWAS as `awas` sets.
 fn tank(threads: usize, law: Box<dyn Motion>, awas: impl FnOnce(&mut SolverParams)) -> Engine {
+    try_tank(threads, law, awas).expect("valid test case")
+}
+
+/// [`tank`], or the engine's refusal.
+fn try_tank(
+    threads: usize,
+    law: Box<dyn Motion>,
+    awas: impl FnOnce(&mut SolverParams),
+) -> Result<Engine, sphwave_core::SphError> {
     let margin = (LAYERS as f64 + 5.0) * DP;
     let mut params = SolverParams {
         dp: DP,
@@ -80,7 +89,7 @@ fn tank(threads: usize, law: Box<dyn Motion>, awas: impl FnOnce(&mut SolverParam
             push(LENGTH + off, z, Kind::Fixed);
         }
     }
-    Engine::new(init, params, vec![law]).expect("valid test case")
+    Engine::new(init, params, vec![law])
 }
 
 fn absorbing(threads: usize) -> Engine {
@@ -169,4 +178,40 @@ fn a_paddle_without_a_target_cannot_absorb() {
         err.contains("`awas`") && err.contains("target elevation"),
         "{err}"
     );
+}
+
+/// The gain: after one step (the controller calibrates on its first reading, U_c = 0) the
+/// correction's velocity is -G times the same reading in both runs, so that its ratio is the
+/// ratio of the gains, omega / m1(kd) over sqrt(g/d); "matched" needs a wave number > 0.
+#[test]
+fn the_gain_is_matched_to_the_wave_or_shallow() {
+    use sphwave_core::solver::awas::{matched_gain, GainKind};
+    let two_steps = |gain| {
+        let mut e = tank(1, Box::new(piston(true)), |p| p.awas.gain = gain);
+        e.step().unwrap();
+        assert_eq!(e.awas_correction().map(|c| c.1), Some(0.0));
+        e.step().unwrap();
+        e.awas_correction().expect("on").1
+    };
+    let (matched, shallow) = (two_steps(GainKind::Matched), two_steps(GainKind::Shallow));
+    assert!(matched != 0.0, "{matched}");
+    let w = 2.0 * std::f64::consts::PI / 0.7;
+    let want = matched_gain(w, 9.6, DEPTH) / (9.81 / DEPTH).sqrt();
+    assert!(
+        (matched / shallow / want - 1.0).abs() < 1e-12,
+        "{matched} {shallow} {want}"
+    );
+    assert!(want < 0.97, "{want}");
+    // a target of wave number 0 has no matched gain; the shallow one needs none
+    let flat = || {
+        let w = 2.0 * std::f64::consts::PI / 0.7;
+        let p = HarmonicPiston::new(vec![0.0054], vec![w], vec![0.0], 0.2).unwrap();
+        Box::new(p.with_target(vec![0.005], vec![0.0]).unwrap())
+    };
+    let err = try_tank(1, flat(), |_| {}).unwrap_err().to_string();
+    assert!(
+        err.contains("`awas_gain`") && err.contains("wave number"),
+        "{err}"
+    );
+    assert!(try_tank(1, flat(), |p| p.awas.gain = GainKind::Shallow).is_ok());
 }

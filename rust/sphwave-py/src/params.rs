@@ -6,10 +6,10 @@
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use sphwave_core::params::{
-    parse_awas, specs, Domain, HealthLimits, ParamSpec, Scheme, SolverParams, Value, Viscosity,
-    AWAS_NAMES, SHEPARD_EVERY, THREADS,
+    parse_awas, parse_awas_gain, specs, Domain, HealthLimits, ParamSpec, Scheme, SolverParams,
+    Value, Viscosity, AWAS_NAMES, SHEPARD_EVERY, THREADS,
 };
-use sphwave_core::solver::awas::AwasSettings;
+use sphwave_core::solver::awas::{AwasSettings, GainKind};
 use sphwave_core::solver::damping_zone::DampingZone;
 use sphwave_core::solver::mdbc::BoundaryKind;
 use sphwave_core::{Integrator, KernelKind};
@@ -90,6 +90,7 @@ pub struct Settings<'a> {
     pub damping_x1: Option<f64>,
     pub damping_strength: Option<f64>,
     pub awas: Option<&'a str>,
+    pub awas_gain: Option<&'a str>,
     pub awas_depth: Option<f64>,
     pub awas_still_level: Option<f64>,
     pub awas_gauge_distance: Option<f64>,
@@ -170,6 +171,13 @@ impl Settings<'_> {
             &Viscosity::NAMES,
         )?;
         let on = choice("awas", self.awas, d.awas.on, parse_awas, &AWAS_NAMES)?;
+        let gain = choice(
+            "awas_gain",
+            self.awas_gain,
+            d.awas.gain,
+            parse_awas_gain,
+            &GainKind::NAMES,
+        )?;
         Ok(SolverParams {
             dp,
             h,
@@ -203,6 +211,7 @@ impl Settings<'_> {
             },
             awas: AwasSettings {
                 on,
+                gain,
                 depth: self.awas_depth.unwrap_or(d.awas.depth),
                 still_level: self.awas_still_level.unwrap_or(d.awas.still_level),
                 gauge_distance: self.awas_gauge_distance.unwrap_or(d.awas.gauge_distance),

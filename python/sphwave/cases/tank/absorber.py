@@ -18,7 +18,14 @@ from collections.abc import Mapping
 from dataclasses import asdict, dataclass
 from typing import Any
 
-from ...options import check_positive, check_range, default, setting_range
+from ...options import (
+    check_parameter,
+    check_positive,
+    check_range,
+    default,
+    interval_text,
+    setting_range,
+)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -105,13 +112,21 @@ def _from_table(value: Any, cls: Any, parameter: str, kind: str, usage: str) -> 
 class Awas:
     """Active absorption at the paddle (AWAS), computed by the core (rust ``solver/awas.rs``;
     docs/formulation.md, "Active absorption"): the paddle's velocity corrected by
-    -sqrt(g/d) (eta_measured - eta_target) (Schaffer & Klopman 2000, shallow-water form; as
-    DualSPHysics' AWAS, Altomare et al. 2017), eta_measured read by a gauge that moves with the
+    -G (eta_measured - eta_target) (Schaffer & Klopman 2000; as DualSPHysics' AWAS, Altomare
+    et al. 2017), eta_measured read by a gauge that moves with the
     paddle, eta_target the elevation the wave train's linear piston theory makes there, so
     that waves coming back from the beach or the end wall leave the tank through the paddle
     instead of re-reflecting. Needs a wave train (``Case(wave=...)``): the solitary-wave laws
     state no target elevation. ``Case(absorption="awas")`` takes the defaults.
 
+    gain:
+        The gain G (the core's ``awas_gain``, default ``"matched"``): ``"matched"`` is
+        omega / m1(kd), m1 the piston's height-to-stroke ratio
+        (:func:`sphwave.physics.wavemaker.piston_transfer`), at the wave train's frequency
+        (its component of largest elevation: a regular train's, the component nearest an
+        irregular sea's peak), which absorbs a linear regular wave exactly; ``"shallow"`` is
+        the long-wave limit sqrt(g/d) of DualSPHysics' AWAS (13 % above it at kd = 1.04:
+        a gain a times the matched one re-reflects (1 - a) / (1 + a) of the wave coming back).
     gauge_distance:
         Distance of the gauge in front of the paddle's face, in units of the smoothing length
         h (dimensionless, default 2, the core's ``awas_gauge_distance``, in [0.5, 1000]): 2 h
@@ -126,10 +141,17 @@ class Awas:
         unchanged (a high-pass of cut-off 1 / (2 pi tau)).
     """
 
+    gain: str = default("awas_gain")
     gauge_distance: float = default("awas_gauge_distance")
     drift_time: float = default("awas_drift_time")
 
     def __post_init__(self) -> None:
+        try:
+            check_parameter("awas_gain", self.gain)
+        except ValueError:
+            raise ValueError(
+                f"absorption (awas): gain must be {interval_text('awas_gain')}, got {self.gain!r}"
+            ) from None
         for name, unit in (("gauge_distance", "h"), ("drift_time", "s")):
             lo, hi = setting_range(f"awas_{name}")
             try:
@@ -154,6 +176,7 @@ class Awas:
         bed at z = 0."""
         return {
             "awas": "on",
+            "awas_gain": self.gain,
             "awas_depth": depth,
             "awas_still_level": depth,
             "awas_gauge_distance": self.gauge_distance,

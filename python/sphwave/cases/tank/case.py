@@ -133,7 +133,7 @@ class Case(SolverOptions, CaseFile):
         makers"). With ``slope=90``: a flat tank with an absorbing end.
     absorption:
         Active absorption at the paddle (default None: none): ``"awas"``, or
-        ``sphwave.Awas(gauge_distance=2, drift_time=10)`` for other settings
+        ``sphwave.Awas(gain="matched", gauge_distance=2, drift_time=10)`` for other settings
         (:class:`sphwave.cases.tank.absorber.Awas`), or its table (``{type = "awas"}``); the
         paddle's velocity is corrected from the surface measured in front of it so that waves
         coming back from the beach or the end wall leave the tank (Schaffer & Klopman 2000;

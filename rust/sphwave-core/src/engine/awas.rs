@@ -5,7 +5,7 @@
 //! controller's state advanced at its end.
 
 use super::Engine;
-use crate::error::Result;
+use crate::error::{Result, SphError};
 use crate::kernel::with_kernel;
 use crate::measure;
 use crate::motion::Motion;
@@ -24,13 +24,14 @@ pub(super) struct AwasRun {
     face: f64,
     /// Distance of the gauge in front of the face (m).
     distance: f64,
-    /// sqrt(g / d) (s-1).
+    /// The gain G (s-1): omega / m1(kd) or sqrt(g / d) ([`AwasSettings::gain_for`]).
     gain: f64,
     pub(super) state: AwasState,
 }
 
 /// The absorption of an engine about to be built: None when `awas` is off; refused (naming
-/// `awas`) when no particle moves with group 0 or its law states no target elevation.
+/// `awas`) when no particle moves with group 0 or its law states no target elevation, and
+/// (naming `awas_gain`) when "matched" finds no wave to match.
 pub(super) fn awas_run(
     params: &SolverParams,
     p: &Particles,
@@ -59,11 +60,21 @@ pub(super) fn awas_run(
             "needs moving particles of motion group 0 (the paddle)",
         ));
     }
+    let gain = settings
+        .gain_for(params.gravity, law.target_wave())
+        .ok_or_else(|| {
+            SphError::invalid(
+                "awas_gain",
+                "= \"matched\" needs the paddle law's target wave to have a frequency and a \
+                 wave number > 0 (its component of largest target elevation); \"shallow\" \
+                 takes sqrt(g/d)",
+            )
+        })?;
     Ok(Some(AwasRun {
         settings,
         face: foremost + 0.5 * params.dp,
         distance: settings.gauge_distance * params.h,
-        gain: settings.gain(params.gravity),
+        gain,
         state: AwasState::default(),
     }))
 }

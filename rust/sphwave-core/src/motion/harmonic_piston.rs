@@ -205,6 +205,17 @@ impl Motion for HarmonicPiston {
         }
         Some(r * eta)
     }
+    /// The component of largest |e_i| (the first of equals): a regular train's first
+    /// harmonic, the component nearest an irregular sea's spectral peak.
+    fn target_wave(&self) -> Option<(f64, f64)> {
+        let mut best: Option<(f64, f64, f64)> = None;
+        for (&w, &(e, k)) in self.frequencies.iter().zip(&self.target) {
+            if best.is_none_or(|(b, _, _)| e.abs() > b) {
+                best = Some((e.abs(), w, k));
+            }
+        }
+        best.map(|(_, w, k)| (w, k))
+    }
 }
 
 #[cfg(test)]
@@ -322,6 +333,20 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(err.contains("wave_numbers[1]"), "{err}");
+    }
+
+    #[test]
+    fn the_target_wave_is_the_component_of_largest_elevation() {
+        let w = 2.0 * std::f64::consts::PI / 1.2;
+        assert_eq!(piston().target_wave(), None);
+        let p = piston()
+            .with_target(vec![0.02, 0.001, -0.005], vec![3.0, 9.0, 4.0])
+            .unwrap();
+        assert_eq!(p.target_wave(), Some((w, 3.0)));
+        let p = piston()
+            .with_target(vec![0.001, -0.03, 0.03], vec![3.0, 9.0, 4.0])
+            .unwrap();
+        assert_eq!(p.target_wave(), Some((2.0 * w, 9.0)));
     }
 
     #[test]

@@ -24,6 +24,12 @@ pub trait Motion: Send + Sync + std::fmt::Debug {
     fn target_elevation(&self, _t: f64, _x: f64) -> Option<f64> {
         None
     }
+    /// (omega (rad/s), k (rad/m)) of the target's main component, at which the absorption's
+    /// "matched" gain is taken ([`crate::solver::awas::matched_gain`]); None (the default)
+    /// for a law that states no target.
+    fn target_wave(&self) -> Option<(f64, f64)> {
+        None
+    }
 }
 
 /// A boundary group that never moves (useful for tests and still tanks).

@@ -7,7 +7,7 @@
 use super::spec::{ParamSpec, Range, Value};
 use super::PAPER_DEPTH;
 use crate::error::{Result, SphError};
-use crate::solver::awas::AwasSettings;
+use crate::solver::awas::{AwasSettings, GainKind};
 use crate::solver::damping_zone::DampingZone;
 
 /// Start of the damping zone's ramp.
@@ -68,9 +68,26 @@ pub const AWAS: ParamSpec = ParamSpec {
     choices: Some(&AWAS_NAMES),
     unit: "-",
     doc: "Active absorption at the paddle (motion group 0, whose law must state its target \
-          elevation): its velocity corrected by -sqrt(g/d) (eta_measured - eta_target) \
-          (Schaffer & Klopman 2000; DualSPHysics' AWAS, Altomare et al. 2017).",
+          elevation): its velocity corrected by -G (eta_measured - eta_target) (Schaffer & \
+          Klopman 2000; DualSPHysics' AWAS, Altomare et al. 2017), G set by awas_gain.",
 };
+/// The gain of the absorption's correction.
+pub const AWAS_GAIN: ParamSpec = ParamSpec {
+    name: "awas_gain",
+    default: Value::Text(GainKind::NAMES[0]),
+    range: Range::ANY,
+    choices: Some(&GainKind::NAMES),
+    unit: "-",
+    doc: "Active absorption: the gain G of the correction. matched: omega / m1(kd), m1 the \
+          piston's height-to-stroke ratio, at the paddle law's component of largest target \
+          elevation (exact for a regular train; Schaffer & Klopman 2000); shallow: the \
+          long-wave limit sqrt(g/d) (DualSPHysics' AWAS), 13 % above it at kd = 1.04.",
+};
+/// Parses a name of [`AWAS_GAIN`]'s choices (any case).
+pub fn parse_awas_gain(name: &str) -> Option<GainKind> {
+    GainKind::parse(name)
+}
+
 /// Still-water depth in front of the paddle.
 pub const AWAS_DEPTH: ParamSpec = ParamSpec {
     name: "awas_depth",
@@ -79,7 +96,7 @@ pub const AWAS_DEPTH: ParamSpec = ParamSpec {
     choices: None,
     unit: "m",
     doc: "Active absorption: still-water depth d in front of the paddle, of the gain \
-          sqrt(g/d) (the default is the paper's tank's).",
+          (omega / m1(kd) or sqrt(g/d); the default is the paper's tank's).",
 };
 /// z of the still-water surface.
 pub const AWAS_STILL_LEVEL: ParamSpec = ParamSpec {
@@ -127,6 +144,7 @@ pub fn parse_awas(name: &str) -> Option<bool> {
 pub(super) fn default_awas() -> AwasSettings {
     AwasSettings {
         on: false,
+        gain: GainKind::Matched,
         depth: AWAS_DEPTH.default_f64(),
         still_level: AWAS_STILL_LEVEL.default_f64(),
         gauge_distance: AWAS_GAUGE_DISTANCE.default_f64(),

@@ -1,6 +1,7 @@
 use std::collections::HashMap;
 
 use super::*;
+use crate::solver::awas::GainKind;
 
 #[test]
 fn the_defaults_are_valid() {
@@ -67,6 +68,15 @@ fn the_field_docs_state_the_tables_defaults_units_and_ranges() {
         if field == "awas" {
             // the absorption's five entries in one struct
             assert!(doc.contains("(default: \"off\""), "{doc}");
+            let Value::Text(default_gain) = AWAS_GAIN.default else {
+                panic!("awas_gain is a name")
+            };
+            assert_eq!(SolverParams::default().awas.gain.name(), default_gain);
+            let gain = format!("awas_gain \"{default_gain}\"");
+            assert!(doc.contains(&gain), "`awas`: {gain}: {doc}");
+            for choice in GainKind::NAMES {
+                assert!(doc.contains(&format!("\"{choice}\"")), "`awas`: {choice}");
+            }
             for s in [
                 AWAS_DEPTH,
                 AWAS_STILL_LEVEL,

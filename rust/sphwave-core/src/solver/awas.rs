@@ -1,27 +1,34 @@
 //! Active wave absorption at the piston (AWAS; docs/formulation.md, "Active absorption"):
 //! the paddle's velocity corrected in the time domain from the free surface measured in
-//! front of it, in the shallow-water form of Schaffer & Klopman (2000), J. Waterway Port
-//! Coastal Ocean Eng. 126(2), 88-97, as in DualSPHysics' AWAS (Altomare et al. 2017, Coastal
-//! Eng. 127, 37-54):
+//! front of it, after Schaffer & Klopman (2000), J. Waterway Port Coastal Ocean Eng. 126(2),
+//! 88-97, as in DualSPHysics' AWAS (Altomare et al. 2017, Coastal Eng. 127, 37-54):
 //!
 //! ```text
 //! eta_R   = eta_measured - eta_target             (the wave coming back, m)
-//! U_c     = -sqrt(g / d) (eta_R - m) - X_c / tau   (the correction's velocity, m/s)
+//! U_c     = -G (eta_R - m) - X_c / tau             (the correction's velocity, m/s)
 //! dX_c/dt = U_c,   dm/dt = (eta_R - m) / tau        (its displacement, m; the drift filter, m)
 //! U_p     = U_law(t) + U_c,   X_p = X_law(t) + X_c
 //! ```
 //!
-//! A wave travelling towards the paddle in shallow water carries the velocity
-//! -sqrt(g/d) eta_R: moving with it, the paddle lets it leave the tank instead of
-//! re-reflecting it. eta_target is the elevation the generation law implies at the gauge
-//! (linear theory, [`crate::motion::Motion::target_elevation`]), so that the correction
-//! vanishes when nothing comes back.
+//! The gain G (s-1, [`GainKind`], setting `awas_gain`): a piston moving at U makes, far from
+//! it, a linear wave of elevation eta = (m1(kd) / omega) U in phase with U, m1 the piston's
+//! height-to-stroke ratio ([`piston_transfer`]); moving at -(omega / m1(kd)) eta_R it cancels
+//! the wave eta_R that a still paddle would re-reflect, so that it leaves the tank. "matched"
+//! takes G = omega / m1(kd) at the wave train's frequency ([`matched_gain`]: the paddle law's
+//! component of largest target elevation, [`crate::motion::Motion::target_wave`]), exact for
+//! a regular train; "shallow" the long-wave limit G = sqrt(g/d) (m1 -> kd, omega ->
+//! k sqrt(g d)) of DualSPHysics' AWAS, 13 % above omega / m1 at kd = 1.04. A gain a times
+//! the matched one re-reflects (1 - a) / (1 + a) of the wave coming back.
+//!
+//! eta_target is the elevation the generation law implies at the gauge (linear theory,
+//! [`crate::motion::Motion::target_elevation`]), so that the correction vanishes when
+//! nothing comes back.
 //!
 //! Drift control (DualSPHysics limits the stroke and pulls the paddle back when it wanders):
 //! here two first-order filters of one time constant tau (`awas_drift_time`). m, a running
 //! mean of eta_R, is taken off before the gain, so that a steady offset of the measurement
 //! (the gauge's kernel reading of the surface, a mean set-down) does not make the paddle
-//! walk at sqrt(g/d) times it; m starts at the first reading, so that still water's offset
+//! walk at G times it; m starts at the first reading, so that still water's offset
 //! is calibrated out at once. The leak -X_c / tau pulls the correction's displacement back
 //! to zero. Both act as a high-pass of cut-off 1 / (2 pi tau): at omega tau = 60 (a period
 //! of tau / 10) they change the correction by 1/60 in phase, 1/7000 in amplitude.
@@ -30,12 +37,67 @@
 //! over it (the paddle's displacement stays the exact integral of its velocity). The state
 //! (X_c, U_c, m) is the engine's, and part of its checkpoint.
 
-/// The settings of [`crate::params::SolverParams`]: `awas`, `awas_depth`,
+/// The gain of the correction (setting `awas_gain`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GainKind {
+    /// omega / m1(kd) at the wave train's frequency ([`matched_gain`]).
+    Matched,
+    /// sqrt(g / d), the long-wave limit (DualSPHysics' AWAS).
+    Shallow,
+}
+
+impl GainKind {
+    /// The names of the choices, in the table's order (the default first).
+    pub const NAMES: [&'static str; 2] = ["matched", "shallow"];
+
+    /// The setting's name of this gain.
+    pub fn name(self) -> &'static str {
+        match self {
+            GainKind::Matched => Self::NAMES[0],
+            GainKind::Shallow => Self::NAMES[1],
+        }
+    }
+
+    /// The gain of a name of [`GainKind::NAMES`] (any case).
+    pub fn parse(name: &str) -> Option<GainKind> {
+        match name.to_ascii_lowercase().as_str() {
+            "matched" => Some(GainKind::Matched),
+            "shallow" => Some(GainKind::Shallow),
+            _ => None,
+        }
+    }
+}
+
+/// The piston's height-to-stroke ratio m1(kd) = H/S = 2 (cosh 2kd - 1) / (sinh 2kd + 2kd)
+/// (1) for the dimensionless depth kd > 0 (Biesel & Suquet 1951; Dean & Dalrymple 1991, ch. 6),
+/// written as 2 sinh^2 kd / (sinh kd cosh kd + kd) (no cancellation at small kd) and as
+/// 2 tanh kd / (1 + kd / (sinh kd cosh kd)) past kd = 20 (no overflow). The core's copy of
+/// `sphwave.physics.wavemaker.piston_transfer` (the Python side computes the stroke with
+/// it; the core, which owns the loop, its gain): the two are tested against each other.
+pub fn piston_transfer(kd: f64) -> f64 {
+    if kd <= 20.0 {
+        let (s, c) = (kd.sinh(), kd.cosh());
+        2.0 * s * s / (s * c + kd)
+    } else {
+        2.0 * kd.tanh()
+    }
+}
+
+/// G = omega / m1(kd) (s-1): the velocity over the elevation of the wave a piston makes at
+/// the angular frequency omega (rad/s) and wave number k (rad/m) in depth d (m); it tends to
+/// sqrt(g/d) as kd -> 0 and to omega / 2 in deep water.
+pub fn matched_gain(omega: f64, k: f64, depth: f64) -> f64 {
+    omega / piston_transfer(k * depth)
+}
+
+/// The settings of [`crate::params::SolverParams`]: `awas`, `awas_gain`, `awas_depth`,
 /// `awas_still_level`, `awas_gauge_distance` and `awas_drift_time`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AwasSettings {
     /// Whether the paddle (motion group 0) absorbs.
     pub on: bool,
+    /// The correction's gain.
+    pub gain: GainKind,
     /// Still-water depth d in front of the paddle (m).
     pub depth: f64,
     /// z of the still-water surface (m): the gauge's eta is its reading minus this.
@@ -48,8 +110,21 @@ pub struct AwasSettings {
 
 impl AwasSettings {
     /// The gain sqrt(g / d) (s-1) of the shallow-water correction for gravity `g` (m s-2).
-    pub fn gain(&self, gravity: f64) -> f64 {
+    pub fn shallow_gain(&self, gravity: f64) -> f64 {
         (gravity / self.depth).sqrt()
+    }
+
+    /// The gain G (s-1) for gravity `g` (m s-2) and the wave train's (omega (rad/s), k
+    /// (rad/m)), which "matched" needs (None: no gain).
+    pub fn gain_for(&self, gravity: f64, wave: Option<(f64, f64)>) -> Option<f64> {
+        match self.gain {
+            GainKind::Shallow => Some(self.shallow_gain(gravity)),
+            GainKind::Matched => {
+                let (omega, k) = wave?;
+                let g = matched_gain(omega, k, self.depth);
+                (g.is_finite() && g > 0.0).then_some(g)
+            }
+        }
     }
 }
 
@@ -91,7 +166,7 @@ impl AwasState {
     }
 
     /// Sets U_c for the step about to be taken (and returns it) from the gauge's
-    /// eta_measured and the law's eta_target (m), with the gain sqrt(g/d) (s-1) and tau (s);
+    /// eta_measured and the law's eta_target (m), with the gain G (s-1) and tau (s);
     /// the first call sets m to that reading's eta_R.
     pub fn start_step(&mut self, eta_measured: f64, eta_target: f64, gain: f64, tau: f64) -> f64 {
         let reflected = eta_measured - eta_target;
@@ -118,7 +193,7 @@ impl AwasState {
 }
 
 /// U_c = -gain eta - x_c / tau (m/s): the correction's velocity for the wave eta (m) coming
-/// back (drift filter applied), the correction's displacement x_c (m), the gain sqrt(g/d)
+/// back (drift filter applied), the correction's displacement x_c (m), the gain G
 /// (s-1) and the drift time tau (s). Zero when nothing comes back and nothing has drifted.
 #[inline]
 pub fn correction_velocity(eta: f64, displacement: f64, gain: f64, tau: f64) -> f64 {
@@ -147,7 +222,7 @@ mod tests {
 
     #[test]
     fn a_wave_coming_back_moves_the_paddle_with_it() {
-        // calibrated on still water, then 1 cm more than the target: U_c = -sqrt(g/d) 0.01
+        // calibrated on still water, then 1 cm more than the target: U_c = -G 0.01
         let mut s = AwasState::default();
         s.start_step(0.0, 0.0, GAIN, TAU);
         s.end_step(1e-3, TAU);
@@ -179,6 +254,68 @@ mod tests {
         }
         assert!((s.mean - 0.002).abs() < 1e-4, "{}", s.mean);
         assert!(s.displacement.abs() < 2e-3, "{}", s.displacement);
+    }
+
+    /// m1(kd) written as the textbook's 2 (cosh 2kd - 1) / (sinh 2kd + 2kd).
+    fn m1_textbook(kd: f64) -> f64 {
+        2.0 * ((2.0 * kd).cosh() - 1.0) / ((2.0 * kd).sinh() + 2.0 * kd)
+    }
+
+    #[test]
+    fn the_matched_gain_is_omega_over_the_piston_transfer() {
+        let d = 0.2;
+        for kd in [0.05, 0.3, 0.6, 1.0, 1.6, 3.0, 8.0, 19.9] {
+            let (k, omega) = (kd / d, 5.0 + kd);
+            let want = omega / m1_textbook(kd);
+            let got = matched_gain(omega, k, d);
+            assert!((got / want - 1.0).abs() < 1e-12, "kd {kd}: {got} vs {want}");
+        }
+        // the Python side's piston_transfer at the benches' wave (T = 1 s, d = 0.2 m)
+        let k = 5.182568147220003;
+        assert!((piston_transfer(k * d) - 1.0150561467316694).abs() < 1e-14);
+        let omega = 2.0 * std::f64::consts::PI;
+        assert!((matched_gain(omega, k, d) - 6.18998794048).abs() < 1e-9);
+        // deep water: m1 -> 2, past kd = 20 too (no overflow)
+        assert!((piston_transfer(25.0) - 2.0).abs() < 1e-15);
+        assert!((piston_transfer(400.0) - 2.0).abs() < 1e-15);
+        // long waves: omega = k sqrt(g d) (1 - (kd)^2 / 6) gives the shallow gain sqrt(g/d)
+        let (g, kd) = (9.81, 1e-3);
+        let k = kd / d;
+        let omega = (g * k * kd.tanh()).sqrt();
+        let s = AwasSettings {
+            gain: GainKind::Shallow,
+            depth: d,
+            ..crate::params::SolverParams::default().awas
+        };
+        assert!((matched_gain(omega, k, d) / s.shallow_gain(g) - 1.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn the_settings_pick_their_gain() {
+        let base = AwasSettings {
+            depth: 0.2,
+            ..crate::params::SolverParams::default().awas
+        };
+        let shallow = AwasSettings {
+            gain: GainKind::Shallow,
+            ..base
+        };
+        let matched = AwasSettings {
+            gain: GainKind::Matched,
+            ..base
+        };
+        let wave = Some((2.0 * std::f64::consts::PI, 5.182568147220003));
+        assert_eq!(shallow.gain_for(9.81, None), Some((9.81f64 / 0.2).sqrt()));
+        assert_eq!(shallow.gain_for(9.81, wave), Some((9.81f64 / 0.2).sqrt()));
+        let g = matched.gain_for(9.81, wave).unwrap_or(0.0);
+        assert!((g - 6.18998794048).abs() < 1e-9, "{g}");
+        assert_eq!(matched.gain_for(9.81, None), None);
+        assert_eq!(matched.gain_for(9.81, Some((1.0, 0.0))), None);
+        for kind in [GainKind::Matched, GainKind::Shallow] {
+            assert_eq!(GainKind::parse(kind.name()), Some(kind));
+        }
+        assert_eq!(GainKind::parse("MATCHED"), Some(GainKind::Matched));
+        assert_eq!(GainKind::parse("ideal"), None);
     }
 
     #[test]
