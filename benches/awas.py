@@ -12,11 +12,12 @@ The wall reflects everything; without absorption the paddle re-reflects it and t
 height grows, with it the paddle lets it out. Each run appends one JSON line to
 benches/awas.jsonl and prints it. An argument is ``mode[:dp[:gauge_distance[:drift_time]]]``,
 mode ``matched`` (the default gain omega / m1(kd); ``on`` is the same), ``shallow`` (the old
-gain sqrt(g/d)) or ``off``:
+gain sqrt(g/d)) or ``off``; ``+delay`` after the gain turns the gauge's delay compensation on:
 
     nice -n 10 python benches/awas.py matched shallow off   # dp = 0.02 m, 30 periods
     nice -n 10 python benches/awas.py matched:0.01          # dp = 0.01 m
     nice -n 10 python benches/awas.py matched:0.02:4:20     # gauge at 4 h, drift time 20 s
+    nice -n 10 python benches/awas.py matched+delay:0.01    # the delay compensation on
 
 Rows before the gain setting (no ``gain`` key) ran the gain sqrt(g/d) as ``awas``.
 """
@@ -107,7 +108,11 @@ def main(args: list[str]) -> None:
         dp = float(rest[0]) if rest else 0.02
         absorption = None
         if mode != "off":
-            settings = {"gain": "matched" if mode == "on" else mode}
+            gain, delayed, _ = mode.partition("+delay")
+            settings = {
+                "gain": "matched" if gain == "on" else gain,
+                "delay": "on" if delayed else "off",
+            }
             for name, value in zip(("gauge_distance", "drift_time"), rest[1:], strict=False):
                 settings[name] = float(value)
             absorption = sphwave.Awas(**settings)

@@ -40,9 +40,9 @@ PARAMETERS: dict[str, _Parameter]
 ``c0``, ``rho0``, ``gamma``, ``gravity``, ``alpha``, ``alpha_boundary_factor``, ``viscosity``,
 ``nu``, ``laminar_alpha``, ``delta``, ``cfl``, ``shepard_every``, ``shifting``,
 ``shifting_surface_threshold``, ``kernel``, ``boundary``, ``integrator``, ``damping_x0``,
-``damping_x1``, ``damping_strength`` (the damping zone), ``awas``, ``awas_depth``,
-``awas_still_level``, ``awas_gauge_distance``, ``awas_drift_time`` (the active absorption at the
-paddle), ``threads``, ``dt_floor``, then the
+``damping_x1``, ``damping_strength`` (the damping zone), ``awas``, ``awas_gain``,
+``awas_delay``, ``awas_depth``, ``awas_still_level``, ``awas_gauge_distance``,
+``awas_drift_time`` (the active absorption at the paddle), ``threads``, ``dt_floor``, then the
 health limits
 ``rho_min``, ``rho_max`` (fractions of rho0), ``max_lost_fraction`` and ``dt_floor_fraction``
 (of the nominal step cfl h / c0). Each entry holds ``default`` (float, int or str), ``min`` and
@@ -99,7 +99,9 @@ class Engine:
     max(0, 1 - dt beta f(x)) at the end of every step, f rising quadratically from 0 at x0
     to 1 at x1 and 1 beyond; off while x0 = x1, the default); ``awas`` "off" or "on" the
     active absorption at the paddle (motion group 0, whose law must state its target wave: its
-    velocity corrected by -sqrt(g/d) (eta_measured - eta_target)), ``awas_depth`` d (m),
+    velocity corrected by -G (eta_measured - eta_target)), ``awas_gain`` "matched" (G = omega /
+    m1(kd) at the law's main component) or "shallow" (sqrt(g/d)), ``awas_delay`` "off" or
+    "on" (the reading delayed by the gauge's lead k D), ``awas_depth`` d (m),
     ``awas_still_level`` the still-water z (m), ``awas_gauge_distance`` the gauge's distance in
     front of the paddle's face (in h), ``awas_drift_time`` the drift filters' time constant
     (s); ``scheme`` "low_damping" or
@@ -151,6 +153,8 @@ class Engine:
         damping_strength: float | None = None,
         laminar_alpha: float | None = None,
         awas: str | None = None,
+        awas_gain: str | None = None,
+        awas_delay: str | None = None,
         awas_depth: float | None = None,
         awas_still_level: float | None = None,
         awas_gauge_distance: float | None = None,
@@ -215,7 +219,8 @@ class Engine:
         with the leapfrog integrator it includes the kept rates ``ax``, ``az`` (m/s^2),
         ``drho`` (kg/m^3/s) and ``dt_next`` (s), empty (and 0) otherwise; ``awas`` the active
         absorption's controller (correction displacement (m) and velocity (m/s), drift filter
-        mean (m), calibrated flag), empty when it is off."""
+        mean (m), calibrated flag, and the delay compensation's low-pass (m) with ``awas_delay``
+        on), empty when it is off."""
     def set_state(self, state: dict[str, Any]) -> None:
         """Restore a ``state`` dict into an engine built for the same case."""
     def motion_at(self, group: int, t: float) -> tuple[float, float, float, float]:

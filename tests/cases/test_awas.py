@@ -49,6 +49,7 @@ def flume(**overrides):
         (dict(drift_time="10"), r"drift_time must be a number"),
         (dict(gain="ideal"), r"gain must be one of matched, shallow, got 'ideal'"),
         (dict(gain=2.0), r"gain must be one of matched, shallow, got 2.0"),
+        (dict(delay=True), r"delay must be one of off, on, got True"),
     ],
 )
 def test_awas_rejects_bad_parameters(kwargs, match):
@@ -68,14 +69,17 @@ def test_case_checks_the_absorption_before_any_compute():
     assert sphwave.Awas().gauge_distance == default("awas_gauge_distance") == 2.0
     assert sphwave.Awas().drift_time == default("awas_drift_time") == 10.0
     assert sphwave.Awas().gain == default("awas_gain") == "matched"
+    assert sphwave.Awas().delay == default("awas_delay") == "off"
 
 
 def test_absorption_travels_with_its_case_and_gives_the_core_its_settings():
-    case = flume(absorption=sphwave.Awas(gain="shallow", gauge_distance=3.0, drift_time=20.0))
+    case = flume(
+        absorption=sphwave.Awas(gain="shallow", delay="on", gauge_distance=3.0, drift_time=20.0)
+    )
     text = case_toml(case)
     assert (
-        'absorption = {type = "awas", gain = "shallow", gauge_distance = 3.0, drift_time = 20.0}'
-        in text
+        'absorption = {type = "awas", gain = "shallow", delay = "on", gauge_distance = 3.0, '
+        "drift_time = 20.0}" in text
     )
     assert case_from_toml(text) == case
     assert flume() == flume(absorption=sphwave.Awas()) == flume(absorption={"type": "awas"})
@@ -83,6 +87,7 @@ def test_absorption_travels_with_its_case_and_gives_the_core_its_settings():
     assert {k: v for k, v in kwargs.items() if k.startswith("awas")} == {
         "awas": "on",
         "awas_gain": "shallow",
+        "awas_delay": "on",
         "awas_depth": 0.2,
         "awas_still_level": 0.2,
         "awas_gauge_distance": 3.0,
@@ -95,7 +100,7 @@ def test_absorption_travels_with_its_case_and_gives_the_core_its_settings():
     assert case_hash(bare) != case_hash(case)
     assert (
         tank_scenario(case).attrs["absorption"]
-        == "type=awas, gain=shallow, gauge_distance=3.0, drift_time=20.0"
+        == "type=awas, gain=shallow, delay=on, gauge_distance=3.0, drift_time=20.0"
     )
 
 
@@ -215,4 +220,7 @@ def test_an_irregular_sea_absorbs_with_its_components_target(core):
     sea = sphwave.waves.Irregular(hm0=0.03, tp=1.0, components=20, ramp_periods=0.5)
     ds = sphwave.simulate(flume(wave=sea, duration=0.5), output=None, progress=False)
     assert ds.attrs["status"] == "complete"
-    assert ds.attrs["absorption"] == "type=awas, gain=matched, gauge_distance=2.0, drift_time=10.0"
+    assert (
+        ds.attrs["absorption"]
+        == "type=awas, gain=matched, delay=off, gauge_distance=2.0, drift_time=10.0"
+    )

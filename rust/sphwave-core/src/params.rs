@@ -15,8 +15,9 @@ mod tests;
 use std::sync::LazyLock;
 
 pub use absorption::{
-    awas_refused, parse_awas, parse_awas_gain, AWAS, AWAS_DEPTH, AWAS_DRIFT_TIME, AWAS_GAIN,
-    AWAS_GAUGE_DISTANCE, AWAS_NAMES, AWAS_STILL_LEVEL, DAMPING_STRENGTH, DAMPING_X0, DAMPING_X1,
+    awas_refused, parse_awas, parse_awas_gain, AWAS, AWAS_DELAY, AWAS_DEPTH, AWAS_DRIFT_TIME,
+    AWAS_GAIN, AWAS_GAUGE_DISTANCE, AWAS_NAMES, AWAS_STILL_LEVEL, DAMPING_STRENGTH, DAMPING_X0,
+    DAMPING_X1,
 };
 pub use scheme::{
     Scheme, SchemeSettings, Viscosity, LAMINAR_ALPHA, NU, SCHEME, SHIFTING,
@@ -35,7 +36,7 @@ use crate::solver::Integrator;
 /// The whole table, in a fixed order: the solver's settings (with `coef_h` and `coef_sound`,
 /// from which the caller computes h and c0), then the health limits.
 pub fn specs() -> &'static [ParamSpec] {
-    static TABLE: LazyLock<[ParamSpec; 37]> = LazyLock::new(|| {
+    static TABLE: LazyLock<[ParamSpec; 38]> = LazyLock::new(|| {
         [
             SCHEME,
             COEF_H,
@@ -64,6 +65,7 @@ pub fn specs() -> &'static [ParamSpec] {
             DAMPING_STRENGTH,
             AWAS,
             AWAS_GAIN,
+            AWAS_DELAY,
             AWAS_DEPTH,
             AWAS_STILL_LEVEL,
             AWAS_GAUGE_DISTANCE,
@@ -168,10 +170,11 @@ pub struct SolverParams {
     /// "on": its velocity corrected by -G (eta_measured - eta_target) from the surface
     /// read `awas_gauge_distance` h in front of its face (the face dp/2 in front of its
     /// foremost particle at rest), G by `awas_gain`, "matched" (omega / m1(kd) at the law's
-    /// main component) or "shallow" (sqrt(g/d)), eta from the still-water z
+    /// main component) or "shallow" (sqrt(g/d)), the reading delayed by the gauge's lead
+    /// when `awas_delay` is "on" (or "off"), eta from the still-water z
     /// `awas_still_level` (m, finite), d = `awas_depth` (m, > 0), drift filters of time
     /// constant `awas_drift_time` (s, in [0.01, 1e6]); the gauge distance in [0.5, 1000]
-    /// (default: "off", awas_gain "matched", awas_depth 0.3 m, awas_still_level 0.3 m,
+    /// (default: "off", awas_gain "matched", awas_delay "off", awas_depth 0.3 m, awas_still_level 0.3 m,
     /// awas_gauge_distance 2 1, awas_drift_time 10 s).
     pub awas: AwasSettings,
     /// Box outside which particles are flagged lost; finite, with at most 2e8 cells of size

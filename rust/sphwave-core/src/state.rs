@@ -52,8 +52,8 @@ pub struct EngineState {
     pub drho: Vec<f64>,
     /// The leapfrog's next CFL step (s), from the kept rates; 0 when `acc` is empty.
     pub dt_next: f64,
-    /// The active absorption's controller ([`crate::solver::awas::AwasState::to_array`]:
-    /// X_c (m), U_c (m/s), the drift filter's mean (m), calibrated (0 or 1)); empty when it
-    /// is off.
+    /// The active absorption's controller ([`crate::solver::awas::AwasState::to_vec`]:
+    /// X_c (m), U_c (m/s), the drift filter's mean (m), calibrated (0 or 1), and the delay
+    /// compensation's z (m) when `awas_delay` is on); empty when it is off.
     pub awas: Vec<f64>,
 }

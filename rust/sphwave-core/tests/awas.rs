@@ -158,6 +158,50 @@ fn restart_from_state_is_bit_identical() {
     assert!(err.contains("state.awas"), "{err}");
 }
 
+/// With the delay compensation the controller's state has five numbers (z too), restarts
+/// bit for bit, and z matters; a four-number state is refused.
+#[test]
+fn the_delayed_controller_restarts_bit_identically() {
+    let delayed = |threads| tank(threads, Box::new(piston(true)), |p| p.awas.delay = true);
+    let mut straight = delayed(2);
+    straight.advance(0.1, None).unwrap();
+    straight.advance(0.2, None).unwrap();
+    let mut first = delayed(1);
+    first.advance(0.1, None).unwrap();
+    let saved = first.state();
+    assert_eq!(saved.awas.len(), 5);
+    assert!(saved.awas[4] != 0.0);
+    let mut second = delayed(2);
+    second.set_state(saved.clone()).unwrap();
+    second.advance(0.2, None).unwrap();
+    assert_eq!(second.state(), straight.state());
+    let mut reset = saved.clone();
+    reset.awas[4] = 0.0;
+    let mut fresh = delayed(2);
+    fresh.set_state(reset).unwrap();
+    fresh.advance(0.2, None).unwrap();
+    assert_ne!(fresh.state().pos, straight.state().pos);
+    let mut short = saved.clone();
+    short.awas.pop();
+    let err = delayed(1).set_state(short).unwrap_err().to_string();
+    assert!(
+        err.contains("state.awas") && err.contains("5 finite"),
+        "{err}"
+    );
+    // and it changes the run: undelayed, the paddle moves otherwise
+    let mut plain = absorbing(2);
+    plain.advance(0.1, None).unwrap();
+    plain.advance(0.2, None).unwrap();
+    assert_ne!(plain.awas_correction(), straight.awas_correction());
+    // a target beyond half a wavelength from the gauge cannot be delayed
+    let far = try_tank(1, Box::new(piston(true)), |p| {
+        p.awas.delay = true;
+        p.awas.gauge_distance = 20.0;
+    });
+    let err = far.err().map(|e| e.to_string()).unwrap_or_default();
+    assert!(err.contains("`awas_delay`"), "{err}");
+}
+
 #[test]
 fn a_paddle_without_a_target_cannot_absorb() {
     let law: Box<dyn Motion> = Box::new(piston(false));

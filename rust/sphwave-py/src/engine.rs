@@ -52,7 +52,7 @@ impl PyEngine {
         normal_z = None, wall_distance = None, integrator = None, viscosity = None, nu = None,
         shifting = None, shifting_surface_threshold = None, scheme = None,
         damping_x0 = None, damping_x1 = None, damping_strength = None, laminar_alpha = None,
-        awas = None, awas_gain = None, awas_depth = None, awas_still_level = None, awas_gauge_distance = None,
+        awas = None, awas_gain = None, awas_delay = None, awas_depth = None, awas_still_level = None, awas_gauge_distance = None,
         awas_drift_time = None
     ))]
     #[allow(clippy::too_many_arguments)]
@@ -98,6 +98,7 @@ impl PyEngine {
         laminar_alpha: Option<f64>,
         awas: Option<&str>,
         awas_gain: Option<&str>,
+        awas_delay: Option<&str>,
         awas_depth: Option<f64>,
         awas_still_level: Option<f64>,
         awas_gauge_distance: Option<f64>,
@@ -131,6 +132,7 @@ impl PyEngine {
             damping_strength,
             awas,
             awas_gain,
+            awas_delay,
             awas_depth,
             awas_still_level,
             awas_gauge_distance,

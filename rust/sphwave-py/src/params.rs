@@ -91,6 +91,7 @@ pub struct Settings<'a> {
     pub damping_strength: Option<f64>,
     pub awas: Option<&'a str>,
     pub awas_gain: Option<&'a str>,
+    pub awas_delay: Option<&'a str>,
     pub awas_depth: Option<f64>,
     pub awas_still_level: Option<f64>,
     pub awas_gauge_distance: Option<f64>,
@@ -178,6 +179,13 @@ impl Settings<'_> {
             parse_awas_gain,
             &GainKind::NAMES,
         )?;
+        let delay = choice(
+            "awas_delay",
+            self.awas_delay,
+            d.awas.delay,
+            parse_awas,
+            &AWAS_NAMES,
+        )?;
         Ok(SolverParams {
             dp,
             h,
@@ -212,6 +220,7 @@ impl Settings<'_> {
             awas: AwasSettings {
                 on,
                 gain,
+                delay,
                 depth: self.awas_depth.unwrap_or(d.awas.depth),
                 still_level: self.awas_still_level.unwrap_or(d.awas.still_level),
                 gauge_distance: self.awas_gauge_distance.unwrap_or(d.awas.gauge_distance),

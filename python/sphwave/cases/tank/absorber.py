@@ -127,6 +127,13 @@ class Awas:
         irregular sea's peak), which absorbs a linear regular wave exactly; ``"shallow"`` is
         the long-wave limit sqrt(g/d) of DualSPHysics' AWAS (13 % above it at kd = 1.04:
         a gain a times the matched one re-reflects (1 - a) / (1 + a) of the wave coming back).
+    delay:
+        Delay compensation (the core's ``awas_delay``, default ``"off"``): ``"on"`` delays
+        the reading by the phase k D the wave coming back gains by passing the gauge (D in
+        front of the paddle) before it reaches the paddle, through a first-order all-pass
+        tuned at the train's main component (exact there; 0.52 rad at kd = 1 and d/dp = 10,
+        D = 2 h): with the matched gain a regular wave is then absorbed exactly in linear
+        theory. The all-pass adds one number to the checkpoint's controller state.
     gauge_distance:
         Distance of the gauge in front of the paddle's face, in units of the smoothing length
         h (dimensionless, default 2, the core's ``awas_gauge_distance``, in [0.5, 1000]): 2 h
@@ -142,16 +149,19 @@ class Awas:
     """
 
     gain: str = default("awas_gain")
+    delay: str = default("awas_delay")
     gauge_distance: float = default("awas_gauge_distance")
     drift_time: float = default("awas_drift_time")
 
     def __post_init__(self) -> None:
-        try:
-            check_parameter("awas_gain", self.gain)
-        except ValueError:
-            raise ValueError(
-                f"absorption (awas): gain must be {interval_text('awas_gain')}, got {self.gain!r}"
-            ) from None
+        for name in ("gain", "delay"):
+            try:
+                check_parameter(f"awas_{name}", getattr(self, name))
+            except ValueError:
+                raise ValueError(
+                    f"absorption (awas): {name} must be {interval_text(f'awas_{name}')}, got "
+                    f"{getattr(self, name)!r}"
+                ) from None
         for name, unit in (("gauge_distance", "h"), ("drift_time", "s")):
             lo, hi = setting_range(f"awas_{name}")
             try:
@@ -177,6 +187,7 @@ class Awas:
         return {
             "awas": "on",
             "awas_gain": self.gain,
+            "awas_delay": self.delay,
             "awas_depth": depth,
             "awas_still_level": depth,
             "awas_gauge_distance": self.gauge_distance,

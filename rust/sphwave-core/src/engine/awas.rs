@@ -11,7 +11,7 @@ use crate::measure;
 use crate::motion::Motion;
 use crate::params::{awas_refused, SolverParams};
 use crate::particles::{Kind, Particles};
-use crate::solver::awas::{AwasSettings, AwasState};
+use crate::solver::awas::{allpass_time, AwasSettings, AwasState};
 
 /// The motion group that absorbs.
 pub(super) const PADDLE: usize = 0;
@@ -26,6 +26,8 @@ pub(super) struct AwasRun {
     distance: f64,
     /// The gain G (s-1): omega / m1(kd) or sqrt(g / d) ([`AwasSettings::gain_for`]).
     gain: f64,
+    /// The delay compensation's tau_a (s), None when off.
+    pub(super) allpass: Option<f64>,
     pub(super) state: AwasState,
 }
 
@@ -70,10 +72,29 @@ pub(super) fn awas_run(
                  takes sqrt(g/d)",
             )
         })?;
+    let distance = settings.gauge_distance * params.h;
+    let allpass = if settings.delay {
+        let tuned = law
+            .target_wave()
+            .and_then(|(omega, k)| allpass_time(omega, k, distance));
+        Some(tuned.ok_or_else(|| {
+            SphError::invalid(
+                "awas_delay",
+                format!(
+                    "= \"on\" needs the paddle law's target wave (its component of largest \
+                     target elevation) with 0 < k D < pi, D = awas_gauge_distance h = \
+                     {distance} m"
+                ),
+            )
+        })?)
+    } else {
+        None
+    };
     Ok(Some(AwasRun {
         settings,
         face: foremost + 0.5 * params.dp,
-        distance: settings.gauge_distance * params.h,
+        distance,
+        allpass,
         gain,
         state: AwasState::default(),
     }))
@@ -102,9 +123,10 @@ impl Engine {
             ));
         }
         let target = law.target_elevation(self.time, offset).unwrap_or(0.0);
-        let (gain, tau) = (run.gain, s.drift_time);
+        let (gain, tau, allpass) = (run.gain, s.drift_time, run.allpass);
         if let Some(run) = &mut self.awas {
-            run.state.start_step(z - s.still_level, target, gain, tau);
+            run.state
+                .start_step(z - s.still_level, target, gain, tau, allpass);
         }
         Ok(())
     }
@@ -122,7 +144,7 @@ impl Engine {
     /// Advances the controller's state over the step of `dt` (s) just taken.
     pub(super) fn awas_end_step(&mut self, dt: f64) {
         if let Some(run) = &mut self.awas {
-            run.state.end_step(dt, run.settings.drift_time);
+            run.state.end_step(dt, run.settings.drift_time, run.allpass);
         }
     }
 }

@@ -101,7 +101,7 @@ impl Engine {
             awas: self
                 .awas
                 .as_ref()
-                .map_or_else(Vec::new, |r| r.state.to_array().to_vec()),
+                .map_or_else(Vec::new, |r| r.state.to_vec(r.allpass.is_some())),
         }
     }
 
@@ -148,16 +148,17 @@ impl Engine {
                 format!("must be > 0 with kept rates, got {}", s.dt_next),
             ));
         }
+        let delayed = self.awas.as_ref().is_some_and(|r| r.allpass.is_some());
         let awas = match (&self.awas, s.awas.as_slice()) {
             (None, []) => None,
-            (Some(_), &[x, u, m, c]) if [x, u, m].iter().all(|v| v.is_finite()) => {
-                Some(AwasState::from_array([x, u, m, c]))
+            (Some(_), a) if AwasState::from_values(a, delayed).is_some() => {
+                AwasState::from_values(a, delayed)
             }
             (on, a) => {
-                let (state, need) = if on.is_some() {
-                    ("on", "4 finite values")
-                } else {
-                    ("off", "none")
+                let (state, need) = match (on.is_some(), delayed) {
+                    (true, false) => ("on", "4 finite values"),
+                    (true, true) => ("on, delayed,", "5 finite values"),
+                    (false, _) => ("off", "none"),
                 };
                 return Err(SphError::invalid(
                     "state.awas",

@@ -88,6 +88,18 @@ pub fn parse_awas_gain(name: &str) -> Option<GainKind> {
     GainKind::parse(name)
 }
 
+/// Delay compensation of the absorption's gauge.
+pub const AWAS_DELAY: ParamSpec = ParamSpec {
+    name: "awas_delay",
+    default: Value::Text(AWAS_NAMES[0]),
+    range: Range::ANY,
+    choices: Some(&AWAS_NAMES),
+    unit: "-",
+    doc: "Active absorption: on delays eta_measured - eta_target by the phase k D of the \
+          wave coming back, which passes the gauge (D = awas_gauge_distance h in front of the \
+          paddle) before it reaches the paddle: a first-order all-pass tuned at the paddle \
+          law's main component (omega, k), exact there; off reads it undelayed.",
+};
 /// Still-water depth in front of the paddle.
 pub const AWAS_DEPTH: ParamSpec = ParamSpec {
     name: "awas_depth",
@@ -145,6 +157,7 @@ pub(super) fn default_awas() -> AwasSettings {
     AwasSettings {
         on: false,
         gain: GainKind::Matched,
+        delay: false,
         depth: AWAS_DEPTH.default_f64(),
         still_level: AWAS_STILL_LEVEL.default_f64(),
         gauge_distance: AWAS_GAUGE_DISTANCE.default_f64(),

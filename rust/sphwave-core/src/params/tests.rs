@@ -73,6 +73,11 @@ fn the_field_docs_state_the_tables_defaults_units_and_ranges() {
             };
             assert_eq!(SolverParams::default().awas.gain.name(), default_gain);
             let gain = format!("awas_gain \"{default_gain}\"");
+            assert!(
+                doc.contains("awas_delay \"off\""),
+                "`awas`: awas_delay: {doc}"
+            );
+            assert!(!SolverParams::default().awas.delay);
             assert!(doc.contains(&gain), "`awas`: {gain}: {doc}");
             for choice in GainKind::NAMES {
                 assert!(doc.contains(&format!("\"{choice}\"")), "`awas`: {choice}");

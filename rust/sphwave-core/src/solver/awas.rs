@@ -90,7 +90,7 @@ pub fn matched_gain(omega: f64, k: f64, depth: f64) -> f64 {
     omega / piston_transfer(k * depth)
 }
 
-/// The settings of [`crate::params::SolverParams`]: `awas`, `awas_gain`, `awas_depth`,
+/// The settings of [`crate::params::SolverParams`]: `awas`, `awas_gain`, `awas_delay`, `awas_depth`,
 /// `awas_still_level`, `awas_gauge_distance` and `awas_drift_time`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AwasSettings {
@@ -98,6 +98,8 @@ pub struct AwasSettings {
     pub on: bool,
     /// The correction's gain.
     pub gain: GainKind,
+    /// Whether eta_R is delayed by the gauge's lead k D ([`allpass_time`]).
+    pub delay: bool,
     /// Still-water depth d in front of the paddle (m).
     pub depth: f64,
     /// z of the still-water surface (m): the gauge's eta is its reading minus this.
@@ -139,6 +141,8 @@ pub struct AwasState {
     pub mean: f64,
     /// Whether m has been set from a first reading.
     pub calibrated: bool,
+    /// The delay compensation's low-pass z of eta_R - m (m; 0 without it).
+    pub lag: f64,
     /// eta_R - m read at the start of the current step (m); not state between steps.
     reading: f64,
 }
@@ -161,21 +165,58 @@ impl AwasState {
             velocity: a[1],
             mean: a[2],
             calibrated: a[3] != 0.0,
+            lag: 0.0,
             reading: 0.0,
         }
     }
 
+    /// The checkpoint's numbers: [`AwasState::to_array`]'s, and z when the delay
+    /// compensation is on (`delayed`).
+    pub fn to_vec(self, delayed: bool) -> Vec<f64> {
+        let mut v = self.to_array().to_vec();
+        if delayed {
+            v.push(self.lag);
+        }
+        v
+    }
+
+    /// The state from [`AwasState::to_vec`]'s numbers (4, or 5 when `delayed`, all but the
+    /// flag finite); None otherwise.
+    pub fn from_values(a: &[f64], delayed: bool) -> Option<AwasState> {
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        match (a, delayed) {
+            (&[x, u, m, c], false) if finite(&a[..3]) => Some(Self::from_array([x, u, m, c])),
+            (&[x, u, m, c, z], true) if finite(&a[..3]) && z.is_finite() => Some(AwasState {
+                lag: z,
+                ..Self::from_array([x, u, m, c])
+            }),
+            _ => None,
+        }
+    }
+
     /// Sets U_c for the step about to be taken (and returns it) from the gauge's
-    /// eta_measured and the law's eta_target (m), with the gain G (s-1) and tau (s);
-    /// the first call sets m to that reading's eta_R.
-    pub fn start_step(&mut self, eta_measured: f64, eta_target: f64, gain: f64, tau: f64) -> f64 {
+    /// eta_measured and the law's eta_target (m), with the gain G (s-1), tau (s) and the
+    /// delay compensation's time constant tau_a (s, [`allpass_time`]) if on; the first call
+    /// sets m to that reading's eta_R.
+    pub fn start_step(
+        &mut self,
+        eta_measured: f64,
+        eta_target: f64,
+        gain: f64,
+        tau: f64,
+        allpass: Option<f64>,
+    ) -> f64 {
         let reflected = eta_measured - eta_target;
         if !self.calibrated {
             self.mean = reflected;
             self.calibrated = true;
         }
         self.reading = reflected - self.mean;
-        self.velocity = correction_velocity(self.reading, self.displacement, gain, tau);
+        let signal = match allpass {
+            Some(_) => 2.0 * self.lag - self.reading,
+            None => self.reading,
+        };
+        self.velocity = correction_velocity(signal, self.displacement, gain, tau);
         self.velocity
     }
 
@@ -185,11 +226,26 @@ impl AwasState {
         self.displacement + s * self.velocity
     }
 
-    /// Ends a step of dt (s): X_c += dt U_c, m += dt (eta_R - m) / tau.
-    pub fn end_step(&mut self, dt: f64, tau: f64) {
+    /// Ends a step of dt (s): X_c += dt U_c, m += dt (eta_R - m) / tau, and with the delay
+    /// compensation (tau_a, s) z relaxed exactly towards eta_R - m over dt.
+    pub fn end_step(&mut self, dt: f64, tau: f64, allpass: Option<f64>) {
         self.displacement += dt * self.velocity;
         self.mean += dt / tau * self.reading;
+        if let Some(tau_a) = allpass {
+            self.lag += (self.reading - self.lag) * -(-2.0 * dt / tau_a).exp_m1();
+        }
     }
+}
+
+/// The time constant tau_a = (2 / omega) tan(k D / 2) (s) of the first-order all-pass
+/// (2 z - x, tau_a / 2 dz/dt = x - z) that delays eta_R by the phase k D at omega (rad/s),
+/// D (m) the gauge's distance in front of the paddle, k (rad/m) the wave number: the wave
+/// coming back passes the gauge D / c before it reaches the paddle. None unless
+/// 0 < k D < pi.
+pub fn allpass_time(omega: f64, k: f64, distance: f64) -> Option<f64> {
+    let phase = k * distance;
+    let t = 2.0 / omega * (0.5 * phase).tan();
+    (phase > 0.0 && phase < std::f64::consts::PI && t.is_finite() && t > 0.0).then_some(t)
 }
 
 /// U_c = -gain eta - x_c / tau (m/s): the correction's velocity for the wave eta (m) coming
@@ -213,8 +269,8 @@ mod tests {
         for i in 0..1000 {
             let t = i as f64 * 1e-3;
             let eta = 0.02 * (6.0 * t).cos();
-            assert_eq!(s.start_step(eta, eta, GAIN, TAU), 0.0);
-            s.end_step(1e-3, TAU);
+            assert_eq!(s.start_step(eta, eta, GAIN, TAU, None), 0.0);
+            s.end_step(1e-3, TAU, None);
         }
         assert_eq!(s.to_array(), [0.0, 0.0, 0.0, 1.0]);
         assert_eq!(correction_velocity(0.0, 0.0, GAIN, TAU), 0.0);
@@ -224,14 +280,14 @@ mod tests {
     fn a_wave_coming_back_moves_the_paddle_with_it() {
         // calibrated on still water, then 1 cm more than the target: U_c = -G 0.01
         let mut s = AwasState::default();
-        s.start_step(0.0, 0.0, GAIN, TAU);
-        s.end_step(1e-3, TAU);
-        assert_eq!(s.start_step(0.01, 0.0, GAIN, TAU), -GAIN * 0.01);
-        s.end_step(0.5, TAU);
+        s.start_step(0.0, 0.0, GAIN, TAU, None);
+        s.end_step(1e-3, TAU, None);
+        assert_eq!(s.start_step(0.01, 0.0, GAIN, TAU, None), -GAIN * 0.01);
+        s.end_step(0.5, TAU, None);
         assert_eq!(s.displacement, -GAIN * 0.01 * 0.5);
         assert_eq!(s.displacement_at(0.0), s.displacement);
         // the leak pulls the displacement back, the mean follows the reading
-        let u = s.start_step(0.01, 0.01, GAIN, TAU);
+        let u = s.start_step(0.01, 0.01, GAIN, TAU, None);
         assert!((u - (GAIN * 0.01 * 0.5 / TAU + GAIN * 0.01 * 0.5 / TAU)).abs() < 1e-15);
         assert!(s.mean > 0.0);
     }
@@ -241,16 +297,16 @@ mod tests {
         // still water read 2 mm high from the start: no motion at all
         let mut s = AwasState::default();
         for _ in 0..100 {
-            assert_eq!(s.start_step(0.002, 0.0, GAIN, TAU), 0.0);
-            s.end_step(1e-2, TAU);
+            assert_eq!(s.start_step(0.002, 0.0, GAIN, TAU, None), 0.0);
+            s.end_step(1e-2, TAU, None);
         }
         // an offset that appears later decays with tau and leaves the paddle near rest
         let mut s = AwasState::default();
-        s.start_step(0.0, 0.0, GAIN, TAU);
-        s.end_step(1e-2, TAU);
+        s.start_step(0.0, 0.0, GAIN, TAU, None);
+        s.end_step(1e-2, TAU, None);
         for _ in 0..20_000 {
-            s.start_step(0.002, 0.0, GAIN, TAU);
-            s.end_step(1e-2, TAU);
+            s.start_step(0.002, 0.0, GAIN, TAU, None);
+            s.end_step(1e-2, TAU, None);
         }
         assert!((s.mean - 0.002).abs() < 1e-4, "{}", s.mean);
         assert!(s.displacement.abs() < 2e-3, "{}", s.displacement);
@@ -319,12 +375,56 @@ mod tests {
     }
 
     #[test]
+    fn the_delay_compensation_delays_by_the_gauges_phase() {
+        // x = sin(omega t) through the all-pass: after the transient, sin(omega t - k D)
+        let (omega, k, distance) = (2.0 * std::f64::consts::PI, 5.18, 0.1);
+        let tau_a = allpass_time(omega, k, distance).unwrap_or(f64::NAN);
+        assert!((tau_a - 2.0 / omega * (0.259f64).tan()).abs() < 1e-15);
+        let (dt, mut s) = (1e-4, AwasState::default());
+        s.start_step(0.0, 0.0, 1.0, 1e6, Some(tau_a));
+        s.end_step(dt, 1e6, Some(tau_a));
+        let mut worst: f64 = 0.0;
+        for i in 1..40_000 {
+            let t = i as f64 * dt;
+            // the gain 1 and no drift: U_c = -(2 z - x)
+            let u = s.start_step((omega * t).sin(), 0.0, 1.0, 1e12, Some(tau_a));
+            if t > 1.0 {
+                let want = (omega * t - k * distance).sin();
+                worst = worst.max((-u - want).abs());
+            }
+            s.end_step(dt, 1e12, Some(tau_a));
+        }
+        assert!(worst < 2e-3, "{worst}");
+        // out of range: no phase, or half a wavelength and more
+        assert_eq!(allpass_time(omega, 0.0, distance), None);
+        assert_eq!(allpass_time(omega, 40.0, distance), None);
+        // off, the reading goes straight to the gain and z stays 0
+        let mut s = AwasState::default();
+        s.start_step(0.0, 0.0, GAIN, TAU, None);
+        s.end_step(1e-3, TAU, None);
+        assert_eq!(s.start_step(0.01, 0.0, GAIN, TAU, None), -GAIN * 0.01);
+        assert_eq!(s.lag, 0.0);
+    }
+
+    #[test]
     fn the_state_round_trips_through_its_array() {
         let mut s = AwasState::default();
-        s.start_step(0.003, 0.001, GAIN, TAU);
-        s.end_step(0.01, TAU);
-        s.start_step(0.004, 0.001, GAIN, TAU);
+        s.start_step(0.003, 0.001, GAIN, TAU, None);
+        s.end_step(0.01, TAU, None);
+        s.start_step(0.004, 0.001, GAIN, TAU, None);
         let back = AwasState::from_array(s.to_array());
         assert_eq!(back.to_array(), s.to_array());
+        s.lag = 0.25;
+        for delayed in [false, true] {
+            let v = s.to_vec(delayed);
+            assert_eq!(v.len(), 4 + usize::from(delayed));
+            let back = AwasState::from_values(&v, delayed).unwrap_or_default();
+            assert_eq!(back.to_vec(delayed), v);
+            assert_eq!(AwasState::from_values(&v, !delayed), None);
+        }
+        assert_eq!(
+            AwasState::from_values(&[f64::NAN, 0.0, 0.0, 1.0], false),
+            None
+        );
     }
 }
