@@ -71,10 +71,12 @@ pub const AWAS: ParamSpec = ParamSpec {
           elevation): its velocity corrected by -G (eta_measured - eta_target) (Schaffer & \
           Klopman 2000; DualSPHysics' AWAS, Altomare et al. 2017), G set by awas_gain.",
 };
+/// The default gain (its name is the default of [`AWAS_GAIN`]).
+const DEFAULT_GAIN: GainKind = GainKind::Matched;
 /// The gain of the absorption's correction.
 pub const AWAS_GAIN: ParamSpec = ParamSpec {
     name: "awas_gain",
-    default: Value::Text(GainKind::NAMES[0]),
+    default: Value::Text(DEFAULT_GAIN.name()),
     range: Range::ANY,
     choices: Some(&GainKind::NAMES),
     unit: "-",
@@ -156,8 +158,8 @@ pub fn parse_awas(name: &str) -> Option<bool> {
 pub(super) fn default_awas() -> AwasSettings {
     AwasSettings {
         on: false,
-        gain: GainKind::Matched,
-        delay: false,
+        gain: DEFAULT_GAIN,
+        delay: matches!(AWAS_DELAY.default, Value::Text(t) if parse_awas(t) == Some(true)),
         depth: AWAS_DEPTH.default_f64(),
         still_level: AWAS_STILL_LEVEL.default_f64(),
         gauge_distance: AWAS_GAUGE_DISTANCE.default_f64(),

@@ -20,6 +20,14 @@
 //! k sqrt(g d)) of DualSPHysics' AWAS, 13 % above omega / m1 at kd = 1.04. A gain a times
 //! the matched one re-reflects (1 - a) / (1 + a) of the wave coming back.
 //!
+//! Delay compensation (setting `awas_delay`, off by default): the wave coming back passes
+//! the gauge, D in front of the paddle, D / c before it reaches the paddle, a phase lead k D
+//! (0.52 rad at kd = 1, d/dp = 10, D = 2 h) that makes even the matched gain send back
+//! i e^(-i kD) tan(kD / 2) of it. On, eta_R - m goes through the first-order all-pass
+//! y = 2 z - x, (tau_a / 2) dz/dt = x - z, of unit gain and phase lag 2 atan(omega tau_a / 2),
+//! tuned by [`allpass_time`] to lag k D at the paddle law's main component; z is advanced
+//! exactly over each step and is part of the state.
+//!
 //! eta_target is the elevation the generation law implies at the gauge (linear theory,
 //! [`crate::motion::Motion::target_elevation`]), so that the correction vanishes when
 //! nothing comes back.
@@ -51,7 +59,7 @@ impl GainKind {
     pub const NAMES: [&'static str; 2] = ["matched", "shallow"];
 
     /// The setting's name of this gain.
-    pub fn name(self) -> &'static str {
+    pub const fn name(self) -> &'static str {
         match self {
             GainKind::Matched => Self::NAMES[0],
             GainKind::Shallow => Self::NAMES[1],
