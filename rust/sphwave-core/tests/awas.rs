@@ -27,6 +27,15 @@ fn piston(target: bool) -> HarmonicPiston {
 /// The tank [0, LENGTH] x [0, 2 DEPTH]: fluid to DEPTH, a bed and an end wall of LAYERS rows,
 /// the paddle (group 0) LAYERS columns behind x = 0; the paper's scheme, AWAS as `awas` sets.
 fn tank(threads: usize, law: Box<dyn Motion>, awas: impl FnOnce(&mut SolverParams)) -> Engine {
+    try_tank(threads, law, awas).expect("valid test case")
+}
+
+/// [`tank`], or the engine's refusal.
+fn try_tank(
+    threads: usize,
+    law: Box<dyn Motion>,
+    awas: impl FnOnce(&mut SolverParams),
+) -> Result<Engine, sphwave_core::SphError> {
     let margin = (LAYERS as f64 + 5.0) * DP;
     let mut params = SolverParams {
         dp: DP,
@@ -80,7 +89,7 @@ fn tank(threads: usize, law: Box<dyn Motion>, awas: impl FnOnce(&mut SolverParam
             push(LENGTH + off, z, Kind::Fixed);
         }
     }
-    Engine::new(init, params, vec![law]).expect("valid test case")
+    Engine::new(init, params, vec![law])
 }
 
 fn absorbing(threads: usize) -> Engine {
@@ -149,6 +158,50 @@ fn restart_from_state_is_bit_identical() {
     assert!(err.contains("state.awas"), "{err}");
 }
 
+/// With the delay compensation the controller's state has five numbers (z too), restarts
+/// bit for bit, and z matters; a four-number state is refused.
+#[test]
+fn the_delayed_controller_restarts_bit_identically() {
+    let delayed = |threads| tank(threads, Box::new(piston(true)), |p| p.awas.delay = true);
+    let mut straight = delayed(2);
+    straight.advance(0.1, None).unwrap();
+    straight.advance(0.2, None).unwrap();
+    let mut first = delayed(1);
+    first.advance(0.1, None).unwrap();
+    let saved = first.state();
+    assert_eq!(saved.awas.len(), 5);
+    assert!(saved.awas[4] != 0.0);
+    let mut second = delayed(2);
+    second.set_state(saved.clone()).unwrap();
+    second.advance(0.2, None).unwrap();
+    assert_eq!(second.state(), straight.state());
+    let mut reset = saved.clone();
+    reset.awas[4] = 0.0;
+    let mut fresh = delayed(2);
+    fresh.set_state(reset).unwrap();
+    fresh.advance(0.2, None).unwrap();
+    assert_ne!(fresh.state().pos, straight.state().pos);
+    let mut short = saved.clone();
+    short.awas.pop();
+    let err = delayed(1).set_state(short).unwrap_err().to_string();
+    assert!(
+        err.contains("state.awas") && err.contains("5 finite"),
+        "{err}"
+    );
+    // and it changes the run: undelayed, the paddle moves otherwise
+    let mut plain = absorbing(2);
+    plain.advance(0.1, None).unwrap();
+    plain.advance(0.2, None).unwrap();
+    assert_ne!(plain.awas_correction(), straight.awas_correction());
+    // a target beyond half a wavelength from the gauge cannot be delayed
+    let far = try_tank(1, Box::new(piston(true)), |p| {
+        p.awas.delay = true;
+        p.awas.gauge_distance = 20.0;
+    });
+    let err = far.err().map(|e| e.to_string()).unwrap_or_default();
+    assert!(err.contains("`awas_delay`"), "{err}");
+}
+
 #[test]
 fn a_paddle_without_a_target_cannot_absorb() {
     let law: Box<dyn Motion> = Box::new(piston(false));
@@ -169,4 +222,40 @@ fn a_paddle_without_a_target_cannot_absorb() {
         err.contains("`awas`") && err.contains("target elevation"),
         "{err}"
     );
+}
+
+/// The gain: after one step (the controller calibrates on its first reading, U_c = 0) the
+/// correction's velocity is -G times the same reading in both runs, so that its ratio is the
+/// ratio of the gains, omega / m1(kd) over sqrt(g/d); "matched" needs a wave number > 0.
+#[test]
+fn the_gain_is_matched_to_the_wave_or_shallow() {
+    use sphwave_core::solver::awas::{matched_gain, GainKind};
+    let two_steps = |gain| {
+        let mut e = tank(1, Box::new(piston(true)), |p| p.awas.gain = gain);
+        e.step().unwrap();
+        assert_eq!(e.awas_correction().map(|c| c.1), Some(0.0));
+        e.step().unwrap();
+        e.awas_correction().expect("on").1
+    };
+    let (matched, shallow) = (two_steps(GainKind::Matched), two_steps(GainKind::Shallow));
+    assert!(matched != 0.0, "{matched}");
+    let w = 2.0 * std::f64::consts::PI / 0.7;
+    let want = matched_gain(w, 9.6, DEPTH) / (9.81 / DEPTH).sqrt();
+    assert!(
+        (matched / shallow / want - 1.0).abs() < 1e-12,
+        "{matched} {shallow} {want}"
+    );
+    assert!(want < 0.97, "{want}");
+    // a target of wave number 0 has no matched gain; the shallow one needs none
+    let flat = || {
+        let w = 2.0 * std::f64::consts::PI / 0.7;
+        let p = HarmonicPiston::new(vec![0.0054], vec![w], vec![0.0], 0.2).unwrap();
+        Box::new(p.with_target(vec![0.005], vec![0.0]).unwrap())
+    };
+    let err = try_tank(1, flat(), |_| {}).unwrap_err().to_string();
+    assert!(
+        err.contains("`awas_gain`") && err.contains("wave number"),
+        "{err}"
+    );
+    assert!(try_tank(1, flat(), |p| p.awas.gain = GainKind::Shallow).is_ok());
 }

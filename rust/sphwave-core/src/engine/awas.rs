@@ -5,13 +5,13 @@
 //! controller's state advanced at its end.
 
 use super::Engine;
-use crate::error::Result;
+use crate::error::{Result, SphError};
 use crate::kernel::with_kernel;
 use crate::measure;
 use crate::motion::Motion;
 use crate::params::{awas_refused, SolverParams};
 use crate::particles::{Kind, Particles};
-use crate::solver::awas::{AwasSettings, AwasState};
+use crate::solver::awas::{allpass_time, AwasSettings, AwasState};
 
 /// The motion group that absorbs.
 pub(super) const PADDLE: usize = 0;
@@ -24,13 +24,16 @@ pub(super) struct AwasRun {
     face: f64,
     /// Distance of the gauge in front of the face (m).
     distance: f64,
-    /// sqrt(g / d) (s-1).
+    /// The gain G (s-1): omega / m1(kd) or sqrt(g / d) ([`AwasSettings::gain_for`]).
     gain: f64,
+    /// The delay compensation's tau_a (s), None when off.
+    pub(super) allpass: Option<f64>,
     pub(super) state: AwasState,
 }
 
 /// The absorption of an engine about to be built: None when `awas` is off; refused (naming
-/// `awas`) when no particle moves with group 0 or its law states no target elevation.
+/// `awas`) when no particle moves with group 0 or its law states no target elevation, and
+/// (naming `awas_gain`) when "matched" finds no wave to match.
 pub(super) fn awas_run(
     params: &SolverParams,
     p: &Particles,
@@ -59,11 +62,40 @@ pub(super) fn awas_run(
             "needs moving particles of motion group 0 (the paddle)",
         ));
     }
+    let gain = settings
+        .gain_for(params.gravity, law.target_wave())
+        .ok_or_else(|| {
+            SphError::invalid(
+                "awas_gain",
+                "= \"matched\" needs the paddle law's target wave to have a frequency and a \
+                 wave number > 0 (its component of largest target elevation); \"shallow\" \
+                 takes sqrt(g/d)",
+            )
+        })?;
+    let distance = settings.gauge_distance * params.h;
+    let allpass = if settings.delay {
+        let tuned = law
+            .target_wave()
+            .and_then(|(omega, k)| allpass_time(omega, k, distance));
+        Some(tuned.ok_or_else(|| {
+            SphError::invalid(
+                "awas_delay",
+                format!(
+                    "= \"on\" needs the paddle law's target wave (its component of largest \
+                     target elevation) with 0 < k D < pi, D = awas_gauge_distance h = \
+                     {distance} m"
+                ),
+            )
+        })?)
+    } else {
+        None
+    };
     Ok(Some(AwasRun {
         settings,
         face: foremost + 0.5 * params.dp,
-        distance: settings.gauge_distance * params.h,
-        gain: settings.gain(params.gravity),
+        distance,
+        allpass,
+        gain,
         state: AwasState::default(),
     }))
 }
@@ -91,9 +123,10 @@ impl Engine {
             ));
         }
         let target = law.target_elevation(self.time, offset).unwrap_or(0.0);
-        let (gain, tau) = (run.gain, s.drift_time);
+        let (gain, tau, allpass) = (run.gain, s.drift_time, run.allpass);
         if let Some(run) = &mut self.awas {
-            run.state.start_step(z - s.still_level, target, gain, tau);
+            run.state
+                .start_step(z - s.still_level, target, gain, tau, allpass);
         }
         Ok(())
     }
@@ -111,7 +144,7 @@ impl Engine {
     /// Advances the controller's state over the step of `dt` (s) just taken.
     pub(super) fn awas_end_step(&mut self, dt: f64) {
         if let Some(run) = &mut self.awas {
-            run.state.end_step(dt, run.settings.drift_time);
+            run.state.end_step(dt, run.settings.drift_time, run.allpass);
         }
     }
 }
