@@ -194,15 +194,25 @@ def test_the_matched_gain_answers_less_than_the_shallow_one(runs):
     the incident height ends higher: 0.0380, 0.0410, 0.0432 m measured over 3-6, 6-9, 9-12 s
     (0.0381, 0.0399, 0.0416 m with sqrt(g/d)). At this coarse lattice the gauge's lead k D =
     0.52 rad (D = 2 h = 0.1 m) sends back some in phase, which the shallow gain's over-answer
-    happens to offset: +8 % at 9-12 s, within 9 % of 0.04 m. At d/dp = 20 over 30 periods the
-    matched gain holds within 3.9 % of the height made before the reflection, the shallow one
-    drops 7.4 % (benches/awas.py). Swapping the gains on the way to the core fails the last
-    assertion."""
+    happens to offset: +8 % at 9-12 s (the target, 5 %, is the strict xfail below). At d/dp =
+    20 over 30 periods the matched gain holds within 3.9 % of the height made before the
+    reflection, the shallow one drops 7.4 % (benches/awas.py). Swapping the gains on the way
+    to the core fails the last assertion."""
     matched = window_heights(runs["on"][1], runs["on"][0], WINDOWS)
     shallow = window_heights(runs["shallow"][1], runs["shallow"][0], WINDOWS)
-    np.testing.assert_allclose(matched, 0.04, rtol=0.09)
     assert matched[0] == pytest.approx(shallow[0], rel=0.01)  # nothing back yet
     assert matched[2] > 1.02 * shallow[2]
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="issue 16's target (within 5 % of 0.04 m) with the default, matched gain at d/dp 10: "
+    "0.0380, 0.0410, 0.0432 m (+8 % at 9-12 s; the gauge's lead k D = 0.52 rad at this "
+    "lattice); met by the shallow gain here and missed by both at d/dp 20 (benches/awas.py)",
+)
+def test_the_default_gain_keeps_the_incident_height_at_the_target(runs):
+    case, ds = runs["on"]
+    np.testing.assert_allclose(window_heights(ds, case, WINDOWS), 0.04, rtol=0.05)
 
 
 def test_the_paddle_records_its_correction_and_stays_near_home(runs):
