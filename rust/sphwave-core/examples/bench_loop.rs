@@ -2,7 +2,8 @@
 //! (`perf record`, `perf stat -e cycles:u`) where criterion's adaptive loop is in the way:
 //!
 //! `cargo run --release -p sphwave-core --example bench_loop -- forces 100000 2 50 [scheme]`
-//! (operation: sort | forces | step; particles; threads; iterations; the scheme's tank and
+//! (operation: sort | forces | step | memory (the core's buffers one by one, after the
+//! iterations' steps); particles; threads; iterations; the scheme's tank and
 //! integrator, paper (the default here: cubic spline, h = 1.3 dp, symplectic) or low_damping
 //! (Wendland C2, h = 2.5 dp, leapfrog)).
 
@@ -42,7 +43,7 @@ fn main() {
     for _ in 0..iters {
         match what.as_str() {
             "sort" => e.sort_now(),
-            "step" => e.step().expect("the still tank steps"),
+            "step" | "memory" => e.step().expect("the still tank steps"),
             _ => e.evaluate_rates(),
         }
     }
@@ -51,6 +52,29 @@ fn main() {
         (Some(a), Some(b)) => format!("{:.3} ms", 1e3 * (b - a) / iters as f64),
         _ => "n/a".into(),
     };
+    // FNV-1a over the state's bits in the caller's order: the same run on two builds
+    // gives the same hash only if every bit agrees
+    let mut hash = 0xcbf2_9ce4_8422_2325u64;
+    let mut eat = |x: f64| {
+        for b in x.to_bits().to_le_bytes() {
+            hash = (hash ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
+        }
+    };
+    e.positions().iter().for_each(|p| (eat(p.x), eat(p.y)).1);
+    e.velocities().iter().for_each(|v| (eat(v.x), eat(v.y)).1);
+    e.densities().iter().for_each(|&r| eat(r));
+    eat(e.time());
+    println!("state hash {hash:016x} at t = {:.9e} s", e.time());
+    if what == "memory" {
+        for (name, bytes) in e.memory_breakdown() {
+            if bytes > 0 {
+                println!(
+                    "{name:>14} {:8.2} bytes/particle",
+                    bytes as f64 / tank.count() as f64
+                );
+            }
+        }
+    }
     println!(
         "{what}: {} particles, {threads} thread(s): {:.3} ms wall per call ({:.3} M particles/s), \
          CPU {cpu} per call, {:.1} bytes/particle",

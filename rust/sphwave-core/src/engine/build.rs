@@ -65,7 +65,7 @@ impl Engine {
     /// interface (caller's order), which mDBC needs (`params.boundary`; checked then, ignored
     /// under DBC).
     pub fn with_walls(
-        init: ParticleInit,
+        mut init: ParticleInit,
         walls: WallGeometry,
         params: SolverParams,
         motions: Vec<Box<dyn Motion>>,
@@ -112,7 +112,9 @@ impl Engine {
                 "has no fluid particle (kind 0): nothing to simulate",
             ));
         }
-        let (normal, wall_dist) = checked_walls(walls, &init.kind, &params)?;
+        let (mut normal, mut wall_dist) = checked_walls(walls, &init.kind, &params)?;
+        normal.shrink_to_fit();
+        wall_dist.shrink_to_fit();
         let threads = if params.threads == 0 {
             std::thread::available_parallelism().map_or(1, |t| t.get())
         } else {
@@ -136,6 +138,13 @@ impl Engine {
                 }
             })
             .collect();
+        // the caller's vectors may have grown by pushes: trimmed to n, so that the buffers the
+        // sort swaps them with (same length) hold no more than n either
+        init.pos.shrink_to_fit();
+        init.vel.shrink_to_fit();
+        init.mass.shrink_to_fit();
+        init.kind.shrink_to_fit();
+        init.group.shrink_to_fit();
         let p = Particles {
             origin: init.pos.clone(),
             pos: init.pos,
@@ -155,9 +164,10 @@ impl Engine {
         let mut rates = Rates::default();
         rates.resize(n);
         let n_motions = motions.len();
-        let kick = match params.integrator {
-            Integrator::Symplectic => KickRates::default(),
-            Integrator::Leapfrog => KickRates::with_len(n),
+        // the symplectic predictor's positions; the sort permutes through vel_n
+        let pos_n_len = match params.integrator {
+            Integrator::Symplectic => n,
+            Integrator::Leapfrog => 0,
         };
         let mut engine = Engine {
             tait,
@@ -167,10 +177,8 @@ impl Engine {
             motion_now: vec![(Vec2::zeros(), Vec2::zeros()); n_motions],
             awas,
             rates,
-            kick,
-            p_over_rho2: vec![0.0; n],
-            sound: vec![0.0; n],
-            pos_n: vec![Vec2::zeros(); n],
+            kick: KickRates::default(),
+            pos_n: vec![Vec2::zeros(); pos_n_len],
             vel_n: vec![Vec2::zeros(); n],
             rho_n: vec![0.0; n],
             scratch_u32: vec![0; n],

@@ -50,11 +50,10 @@ pub struct Engine {
     /// The active absorption at the paddle, when on.
     awas: Option<awas::AwasRun>,
     rates: Rates,
-    /// The leapfrog's rates kept from the last step (empty for the symplectic integrator).
+    /// Whether `rates` holds the leapfrog's kept rates, and the step they give.
     kick: KickRates,
-    p_over_rho2: Vec<f64>,
-    sound: Vec<f64>,
-    // state at the start of the step; doubles as the permutation scratch of the sort
+    // state at the start of the step (pos_n: symplectic only, else empty); vel_n and rho_n
+    // double as the permutation scratch of the sort
     pos_n: Vec<Vec2>,
     vel_n: Vec<Vec2>,
     rho_n: Vec<f64>,
@@ -186,36 +185,40 @@ impl Engine {
     /// Bytes held by the engine's per-particle and per-cell buffers (sum of `Vec`
     /// capacities; the thread pool and the motion laws excluded).
     pub fn memory_bytes(&self) -> usize {
+        self.memory_breakdown().iter().map(|(_, b)| b).sum()
+    }
+
+    /// [`Engine::memory_bytes`] buffer by buffer: (name, bytes), empty buffers included.
+    pub fn memory_breakdown(&self) -> Vec<(&'static str, usize)> {
         fn cap<T>(v: &Vec<T>) -> usize {
             v.capacity() * std::mem::size_of::<T>()
         }
         let p = &self.p;
-        cap(&p.pos)
-            + cap(&p.vel)
-            + cap(&p.rho)
-            + cap(&p.mass)
-            + cap(&p.kind)
-            + cap(&p.group)
-            + cap(&p.origin)
-            + cap(&p.id)
-            + cap(&p.lost)
-            + cap(&p.normal)
-            + cap(&p.wall_dist)
-            + cap(&self.mdbc_rho)
-            + cap(&self.mdbc_vel)
-            + self.grid.memory_bytes()
-            + cap(&self.motion_now)
-            + self.rates.memory_bytes()
-            + cap(&self.kick.acc)
-            + cap(&self.kick.drho)
-            + cap(&self.p_over_rho2)
-            + cap(&self.sound)
-            + cap(&self.pos_n)
-            + cap(&self.vel_n)
-            + cap(&self.rho_n)
-            + cap(&self.scratch_u32)
-            + cap(&self.scratch_kind)
-            + cap(&self.scratch_bool)
-            + self.shift.memory_bytes()
+        let mut out = vec![
+            ("pos", cap(&p.pos)),
+            ("vel", cap(&p.vel)),
+            ("rho", cap(&p.rho)),
+            ("mass", cap(&p.mass)),
+            ("kind", cap(&p.kind)),
+            ("group", cap(&p.group)),
+            ("origin", cap(&p.origin)),
+            ("id", cap(&p.id)),
+            ("lost", cap(&p.lost)),
+            ("normal", cap(&p.normal)),
+            ("wall_dist", cap(&p.wall_dist)),
+            ("mdbc_rho", cap(&self.mdbc_rho)),
+            ("mdbc_vel", cap(&self.mdbc_vel)),
+            ("motion_now", cap(&self.motion_now)),
+            ("pos_n", cap(&self.pos_n)),
+            ("vel_n", cap(&self.vel_n)),
+            ("rho_n", cap(&self.rho_n)),
+            ("scratch_u32", cap(&self.scratch_u32)),
+            ("scratch_kind", cap(&self.scratch_kind)),
+            ("scratch_bool", cap(&self.scratch_bool)),
+        ];
+        out.extend(self.grid.memory_breakdown());
+        out.extend(self.rates.memory_breakdown());
+        out.extend(self.shift.memory_breakdown());
+        out
     }
 }

@@ -6,6 +6,7 @@ use super::Engine;
 use crate::error::{Result, SphError};
 use crate::particles::{Kind, Particles};
 use crate::solver::awas::AwasState;
+use crate::solver::Integrator;
 use crate::state::EngineState;
 use crate::Vec2;
 
@@ -71,8 +72,8 @@ impl Engine {
         let (acc, drho, dt_next) = if self.kick.valid {
             // lost particles' entries are stale scratch: written as zeros
             let n = self.n_active();
-            let mut acc = self.kick.acc.clone();
-            let mut drho = self.kick.drho.clone();
+            let mut acc = self.rates.acc.clone();
+            let mut drho = self.rates.drho.clone();
             acc[n..].iter_mut().for_each(|a| *a = Vec2::zeros());
             drho[n..].iter_mut().for_each(|d| *d = 0.0);
             (acc, drho, self.kick.dt_next)
@@ -110,7 +111,7 @@ impl Engine {
     /// The leapfrog's kept rates (`acc`, `drho`, `dt_next`) are restored when present (a
     /// restart then continues bit-identically); without them the next step evaluates them at
     /// the restored state, as a first step does. The symplectic integrator ignores them.
-    pub fn set_state(&mut self, s: EngineState) -> Result<()> {
+    pub fn set_state(&mut self, mut s: EngineState) -> Result<()> {
         let n = self.p.len();
         for (name, len) in [
             ("pos", s.pos.len()),
@@ -212,6 +213,17 @@ impl Engine {
         // the walls' geometry is the case's, not state: carried into the restored order
         let normal = self.reordered(&self.p.normal, &s.id);
         let wall_dist = self.reordered(&self.p.wall_dist, &s.id);
+        // the caller's vectors trimmed to n (the buffers the sort swaps them with hold n)
+        s.pos.shrink_to_fit();
+        s.vel.shrink_to_fit();
+        s.rho.shrink_to_fit();
+        s.mass.shrink_to_fit();
+        s.group.shrink_to_fit();
+        s.origin.shrink_to_fit();
+        s.id.shrink_to_fit();
+        s.lost.shrink_to_fit();
+        s.acc.shrink_to_fit();
+        s.drho.shrink_to_fit();
         self.p = Particles {
             pos: s.pos,
             vel: s.vel,
@@ -234,11 +246,11 @@ impl Engine {
         if let (Some(run), Some(state)) = (&mut self.awas, awas) {
             run.state = state;
         }
-        let keeps = !self.kick.acc.is_empty(); // the leapfrog's buffers exist
+        let keeps = self.params.integrator == Integrator::Leapfrog;
         self.kick.valid = keeps && kept;
         if self.kick.valid {
-            self.kick.acc = s.acc;
-            self.kick.drho = s.drho;
+            self.rates.acc = s.acc;
+            self.rates.drho = s.drho;
             self.kick.dt_next = s.dt_next;
         }
         // rebuild the cell ranges for the restored order; a stable re-sort of a state that

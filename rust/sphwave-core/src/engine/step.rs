@@ -6,8 +6,6 @@
 
 use std::time::Instant;
 
-use rayon::prelude::*;
-
 use super::{Advance, Engine};
 use crate::error::{Result, SphError};
 use crate::kernel::with_kernel;
@@ -19,7 +17,7 @@ use crate::solver::density_diffusion::DensityDiffusion;
 use crate::solver::shifting::{self, ShiftConstants, ShiftState};
 use crate::solver::symplectic::{self, Stage};
 use crate::solver::{
-    compute_rates, mdbc, shepard, timestep, ForceInputs, Integrator, PairConstants,
+    compute_rates, mdbc, shepard, timestep, Eos, ForceInputs, Integrator, PairConstants,
 };
 use crate::Vec2;
 
@@ -49,9 +47,12 @@ impl Engine {
     pub(super) fn sort(&mut self) {
         self.grid.build(&self.p.pos, &self.p.lost);
         let perm = &self.grid.perm;
-        permute(&mut self.p.pos, &mut self.pos_n, perm);
+        // every Vec2 field through vel_n, every f64 one through rho_n: both are free at
+        // every sort (the step writes them after it), unlike pos_n, which only the
+        // symplectic integrator has
+        permute(&mut self.p.pos, &mut self.vel_n, perm);
         permute(&mut self.p.vel, &mut self.vel_n, perm);
-        permute(&mut self.p.origin, &mut self.pos_n, perm);
+        permute(&mut self.p.origin, &mut self.vel_n, perm);
         permute(&mut self.p.rho, &mut self.rho_n, perm);
         permute(&mut self.p.mass, &mut self.rho_n, perm);
         permute(&mut self.p.kind, &mut self.scratch_kind, perm);
@@ -59,13 +60,13 @@ impl Engine {
         permute(&mut self.p.id, &mut self.scratch_u32, perm);
         permute(&mut self.p.lost, &mut self.scratch_bool, perm);
         if !self.p.normal.is_empty() {
-            permute(&mut self.p.normal, &mut self.pos_n, perm);
+            permute(&mut self.p.normal, &mut self.vel_n, perm);
             permute(&mut self.p.wall_dist, &mut self.rho_n, perm);
         }
         if self.kick.valid {
             // the leapfrog's kept rates follow their particles
-            permute(&mut self.kick.acc, &mut self.pos_n, perm);
-            permute(&mut self.kick.drho, &mut self.rho_n, perm);
+            permute(&mut self.rates.acc, &mut self.vel_n, perm);
+            permute(&mut self.rates.drho, &mut self.rho_n, perm);
         }
         let inside = self.grid.n_inside();
         let newly = self.p.lost[inside..].iter().filter(|l| !**l).count();
@@ -77,20 +78,6 @@ impl Engine {
             self.lost_note = Some((self.time, before + newly));
         }
         self.sorted = true;
-    }
-
-    fn update_eos(&mut self) {
-        let n = self.n_active();
-        let tait = self.tait;
-        self.p_over_rho2[..n]
-            .par_iter_mut()
-            .zip(self.sound[..n].par_iter_mut())
-            .zip(self.p.rho[..n].par_iter())
-            .with_min_len(1024)
-            .for_each(|((pr, c), &rho)| {
-                *pr = tait.pressure(rho) / (rho * rho);
-                *c = tait.sound_speed(rho);
-            });
     }
 
     fn pair_constants(&self) -> PairConstants {
@@ -113,7 +100,6 @@ impl Engine {
         if mdbc.is_mdbc() {
             self.mdbc_densities();
         }
-        self.update_eos();
         let n = self.n_active();
         let view = self.p.view();
         let inputs = ForceInputs {
@@ -125,8 +111,8 @@ impl Engine {
             } else {
                 view
             },
-            p_over_rho2: &self.p_over_rho2,
-            sound: &self.sound,
+            // the pass evaluates the Tait law as it packs its records
+            eos: Eos::Tait(self.tait),
             grid: &self.grid,
         };
         let c = self.pair_constants();
@@ -204,7 +190,7 @@ impl Engine {
     /// viscosity's own limit when it is on (solver/timestep.rs).
     pub(super) fn cfl_now(&self, n: usize) -> f64 {
         let p = &self.params;
-        let dt = timestep::cfl_step(&self.rates, &self.p.kind, &self.sound, p.h, p.cfl, n);
+        let dt = timestep::cfl_step(&self.rates, &self.p.kind, p.h, p.cfl, n);
         match p.viscosity {
             Viscosity::Laminar => timestep::laminar_limit(dt, p.h, p.nu),
             Viscosity::Artificial => dt,
@@ -386,13 +372,16 @@ impl Engine {
     /// Diagnostic entry point (benchmarks, profiling): one force evaluation (equation of
     /// state, then continuity + momentum + viscosity in one pass) at the current state, into
     /// the engine's rate buffers; sorts first if particles moved since the last sort. The
-    /// trajectory does not change: a step evaluates its own rates.
+    /// symplectic trajectory does not change (a step evaluates its own rates); the
+    /// leapfrog's kept rates, which share the buffers, are dropped, and its next step
+    /// evaluates them afresh at its state, as after a restore without them.
     pub fn evaluate_rates(&mut self) {
         self.with_pool(|e| {
             if !e.sorted {
                 e.sort();
             }
             e.rates_now();
+            e.kick.valid = false;
         });
     }
 }

@@ -18,7 +18,7 @@ impl Engine {
             self.evaluate_kick();
         }
         let dt_cfl = self.kick.dt_next;
-        let dt = self.checked_step(dt_cfl, &self.kick.acc, t_limit)?;
+        let dt = self.checked_step(dt_cfl, &self.rates.acc, t_limit)?;
         let rho0 = self.params.rho0;
         // kick + drift in place: r^{n+1}, v^{n+1/2}, rho^{n+1/2}; the paddle at t_{n+1}
         self.set_motion(self.time + dt);
@@ -32,8 +32,8 @@ impl Engine {
             };
             let k = Kick {
                 kind: &p.kind,
-                acc: &self.kick.acc,
-                drho: &self.kick.drho,
+                acc: &self.rates.acc,
+                drho: &self.rates.drho,
                 rho0,
             };
             let moving = Prescribed {
@@ -52,8 +52,8 @@ impl Engine {
             let p = &self.p;
             let k = Kick {
                 kind: &p.kind,
-                acc: &self.kick.acc,
-                drho: &self.kick.drho,
+                acc: &self.rates.acc,
+                drho: &self.rates.drho,
                 rho0,
             };
             leapfrog::half_kick(
@@ -76,8 +76,8 @@ impl Engine {
             let p = &mut self.p;
             let k = Kick {
                 kind: &p.kind,
-                acc: &self.kick.acc,
-                drho: &self.kick.drho,
+                acc: &self.rates.acc,
+                drho: &self.rates.drho,
                 rho0,
             };
             leapfrog::half_kick(
@@ -102,8 +102,6 @@ impl Engine {
         self.rates_now();
         let n = self.n_active();
         self.kick.dt_next = self.cfl_now(n);
-        std::mem::swap(&mut self.rates.acc, &mut self.kick.acc);
-        std::mem::swap(&mut self.rates.drho, &mut self.kick.drho);
         self.kick.valid = true;
     }
 }

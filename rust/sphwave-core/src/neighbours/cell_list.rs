@@ -85,10 +85,17 @@ impl CellGrid {
 
     /// Bytes held by the grid's buffers (sum of `Vec` capacities).
     pub fn memory_bytes(&self) -> usize {
-        4 * (self.start.capacity()
-            + self.cell.capacity()
-            + self.counts.capacity()
-            + self.perm.capacity())
+        self.memory_breakdown().iter().map(|(_, b)| b).sum()
+    }
+
+    /// [`CellGrid::memory_bytes`] buffer by buffer: (name, bytes).
+    pub fn memory_breakdown(&self) -> [(&'static str, usize); 4] {
+        [
+            ("grid.start", 4 * self.start.capacity()),
+            ("grid.counts", 4 * self.counts.capacity()),
+            ("grid.cell", 4 * self.cell.capacity()),
+            ("grid.perm", 4 * self.perm.capacity()),
+        ]
     }
 
     /// Number of cells inside the domain (the "outside" cell excluded).

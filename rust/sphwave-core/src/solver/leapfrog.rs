@@ -47,32 +47,17 @@ use crate::motion::Prescribed;
 use crate::particles::{Kind, StateMut};
 use crate::Vec2;
 
-/// The rates of the last force evaluation and the step they give: the state the leapfrog
-/// carries from one step to the next (one `Vec` per field; empty for the symplectic
-/// integrator, which keeps none).
-#[derive(Debug, Clone, Default)]
+/// What the leapfrog carries from one step to the next besides the rates of its last force
+/// pass, which stay in the pass's own buffers ([`super::Rates`]' `acc` and `drho`, in the
+/// particles' sorted order: the next pass overwrites them only once the step no longer
+/// needs them): the step they give and whether they are current.
+#[derive(Debug, Clone, Copy, Default)]
 pub struct KickRates {
-    /// Acceleration F of the last force pass (m s-2), in the particles' sorted order.
-    pub acc: Vec<Vec2>,
-    /// Density rate D of the last force pass (kg m-3 s-1).
-    pub drho: Vec<f64>,
     /// CFL step from those rates (s): the length of the next step before clipping.
     pub dt_next: f64,
-    /// Whether `acc`, `drho` and `dt_next` belong to the current state; false before the
-    /// first step and after a restore without them.
+    /// Whether the kept rates and `dt_next` belong to the current state; false before the
+    /// first step, after a restore without them and under the symplectic integrator.
     pub valid: bool,
-}
-
-impl KickRates {
-    /// Buffers for `n` particles (not yet valid).
-    pub fn with_len(n: usize) -> Self {
-        KickRates {
-            acc: vec![Vec2::zeros(); n],
-            drho: vec![0.0; n],
-            dt_next: 0.0,
-            valid: false,
-        }
-    }
 }
 
 /// What a kick reads besides the state it writes.

@@ -15,5 +15,5 @@ pub mod shifting;
 pub mod symplectic;
 pub mod timestep;
 
-pub use forces::{compute_rates, ForceInputs, PairConstants, Rates};
+pub use forces::{compute_rates, Eos, ForceInputs, PairConstants, Rates};
 pub use integrator::Integrator;

@@ -77,8 +77,21 @@ impl ShiftBuffers {
 
     /// Bytes held.
     pub fn memory_bytes(&self) -> usize {
-        self.divr.capacity() * std::mem::size_of::<f64>()
-            + self.shift.capacity() * std::mem::size_of::<Vec2>()
+        self.memory_breakdown().iter().map(|(_, b)| b).sum()
+    }
+
+    /// [`ShiftBuffers::memory_bytes`] buffer by buffer: (name, bytes).
+    pub fn memory_breakdown(&self) -> [(&'static str, usize); 2] {
+        [
+            (
+                "shift.divr",
+                self.divr.capacity() * std::mem::size_of::<f64>(),
+            ),
+            (
+                "shift.shift",
+                self.shift.capacity() * std::mem::size_of::<Vec2>(),
+            ),
+        ]
     }
 }
 

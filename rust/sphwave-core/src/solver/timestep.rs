@@ -20,7 +20,10 @@ use rayon::prelude::*;
 use crate::particles::Kind;
 use crate::solver::Rates;
 
-fn nan_min(a: f64, b: f64) -> f64 {
+/// The smaller of `a` and `b`, NaN if either is: exact, associative and commutative, so a
+/// reduction by it does not depend on its order.
+#[inline(always)]
+pub(crate) fn nan_min(a: f64, b: f64) -> f64 {
     if a.is_nan() || b.is_nan() {
         f64::NAN
     } else {
@@ -28,14 +31,14 @@ fn nan_min(a: f64, b: f64) -> f64 {
     }
 }
 
-/// The CFL step for the first `n_active` particles (s); NaN if any rate is non-finite.
-pub fn cfl_step(rates: &Rates, kind: &[Kind], sound: &[f64], h: f64, cfl: f64, n: usize) -> f64 {
-    let dt = (0..n)
+/// The CFL step for the first `n` particles (s), the `n` of the force pass that wrote
+/// `rates` (its dt_cv, [`Rates::dt_cv`], is that pass's); NaN if any rate is non-finite.
+pub fn cfl_step(rates: &Rates, kind: &[Kind], h: f64, cfl: f64, n: usize) -> f64 {
+    let dt_f = (0..n)
         .into_par_iter()
         .with_min_len(1024)
         .map(|i| {
             let acc = rates.acc[i].norm();
-            let dt_cv = h / (sound[i] + rates.mu_max[i]);
             let dt_f = if kind[i] == Kind::Fluid {
                 if acc.is_finite() {
                     (h / acc).sqrt()
@@ -45,15 +48,14 @@ pub fn cfl_step(rates: &Rates, kind: &[Kind], sound: &[f64], h: f64, cfl: f64, n
             } else {
                 f64::INFINITY
             };
-            let d = nan_min(dt_f, dt_cv);
             if rates.drho[i].is_finite() {
-                d
+                dt_f
             } else {
                 f64::NAN
             }
         })
         .reduce(|| f64::INFINITY, nan_min);
-    cfl * dt
+    cfl * nan_min(dt_f, rates.dt_cv)
 }
 
 /// `dt` (the CFL step) kept below the viscous diffusion limit 0.125 h^2 / nu of Morris et
@@ -77,11 +79,11 @@ mod tests {
         let mut r = Rates::default();
         r.resize(2);
         r.acc[0] = Vec2::new(0.0, -9.81);
-        r.mu_max[1] = 5.0;
         let kind = [Kind::Fluid, Kind::Fixed];
-        let sound = [30.0, 30.0];
         let h = 0.013;
-        let dt = cfl_step(&r, &kind, &sound, h, 0.2, 2);
+        // sound speeds 30 m/s, mu 0 and 5 m/s: the pass's dt_cv is h / 35
+        r.dt_cv = (h / 30.0f64).min(h / 35.0);
+        let dt = cfl_step(&r, &kind, h, 0.2, 2);
         let expected = 0.2 * (h / 9.81f64).sqrt().min(h / 30.0).min(h / 35.0);
         assert_eq!(dt, expected);
         assert_eq!(laminar_limit(dt, h, 1e-6), dt);
@@ -89,6 +91,9 @@ mod tests {
         assert_eq!(laminar_limit(dt, h, 0.0), dt);
         assert!(laminar_limit(f64::NAN, h, 1.0).is_nan());
         r.acc[0].x = f64::NAN;
-        assert!(cfl_step(&r, &kind, &sound, h, 0.2, 2).is_nan());
+        assert!(cfl_step(&r, &kind, h, 0.2, 2).is_nan());
+        r.acc[0].x = 0.0;
+        r.dt_cv = f64::NAN;
+        assert!(cfl_step(&r, &kind, h, 0.2, 2).is_nan());
     }
 }

@@ -172,7 +172,7 @@ pub(super) unsafe fn rates_chunk<K: Kernel, const X: bool>(
     pass: &Pass<'_, K>,
     first: usize,
     out: RatesMut<'_>,
-) {
+) -> f64 {
     super::gather::rates_chunk::<K, V4, X>(pass, first, out)
 }
 
@@ -185,6 +185,6 @@ pub(super) unsafe fn rates_chunk_avx512<K: Kernel, const X: bool>(
     pass: &Pass<'_, K>,
     first: usize,
     out: RatesMut<'_>,
-) {
+) -> f64 {
     super::gather::rates_chunk::<K, V4, X>(pass, first, out)
 }

@@ -7,15 +7,17 @@ use super::simd::{Centre, Lane4};
 use super::{Pass, RatesMut, BUF, LANES};
 use crate::kernel::Kernel;
 use crate::particles::Kind;
+use crate::solver::timestep::nan_min;
 use crate::Vec2;
 
-/// Rates of particles `first..first + acc.len()`.
+/// Rates of particles `first..first + acc.len()`; returns their viscous time-step limit,
+/// min_i h / (c_i + max_j |mu_ij|) (NaN if any is), in the particles' order.
 #[inline(always)]
 pub(super) fn rates_chunk<K: Kernel, V: Lane4, const X: bool>(
     pass: &Pass<'_, K>,
     first: usize,
-    out: RatesMut<'_>,
-) {
+    mut out: RatesMut<'_>,
+) -> f64 {
     // every field cut to the length of the positions: one bounds check per neighbour index
     // then covers all of its fields (a shorter field panics here, not mid-loop)
     let pass = &Pass {
@@ -27,13 +29,8 @@ pub(super) fn rates_chunk<K: Kernel, V: Lane4, const X: bool>(
     // particles of one cell share their candidate ranges
     let mut cell = u32::MAX;
     let mut ranges = [(0usize, 0usize); 3];
-    for (k, ((a, d), m)) in out
-        .acc
-        .iter_mut()
-        .zip(out.drho.iter_mut())
-        .zip(out.mu_max.iter_mut())
-        .enumerate()
-    {
+    let mut dt_cv = f64::INFINITY;
+    for (k, (a, d)) in out.acc.iter_mut().zip(out.drho.iter_mut()).enumerate() {
         let i = first + k;
         if v.grid.cell[i] != cell {
             cell = v.grid.cell[i];
@@ -42,8 +39,12 @@ pub(super) fn rates_chunk<K: Kernel, V: Lane4, const X: bool>(
         let (ai, di, mi) = particle_rates::<K, V, X>(pass, i, &ranges, support2);
         *a = ai;
         *d = di;
-        *m = mi;
+        if let Some(m) = out.mu_max.as_deref_mut().and_then(|m| m.get_mut(k)) {
+            *m = mi;
+        }
+        dt_cv = nan_min(dt_cv, pass.c.h / (pass.sound::<X>(i) + mi));
     }
+    dt_cv
 }
 
 /// Rates of particle `i`: compacts the indices of its neighbours inside the support (for a
@@ -59,15 +60,18 @@ fn particle_rates<K: Kernel, V: Lane4, const X: bool>(
 ) -> (Vec2, f64, f64) {
     let Pass { c, v, .. } = pass;
     let fluid = v.particles.kind[i] == Kind::Fluid;
-    let (ri, vi) = (v.particles.pos[i], v.particles.vel[i]);
+    // the particle's own fields from its record (the same bits as the arrays; its last
+    // slot, the fluid flag with the laminar viscosity alone, is then not read)
+    let ri = v.particles.pos[i];
+    let [x, z, vx, vz, _, rho, pr, cs] = pass.pack[i].0;
     let own = Own {
-        x: V::splat(ri.x),
-        z: V::splat(ri.y),
-        vx: V::splat(vi.x),
-        vz: V::splat(vi.y),
-        rho: V::splat(v.particles.rho[i]),
-        pr: V::splat(v.p_over_rho2[i]),
-        c: V::splat(v.sound[i]),
+        x: V::splat(x),
+        z: V::splat(z),
+        vx: V::splat(vx),
+        vz: V::splat(vz),
+        rho: V::splat(rho),
+        pr: V::splat(pr),
+        c: V::splat(cs),
     };
     let zero = V::splat(0.0);
     let mut s = Sums {

@@ -65,12 +65,14 @@ fn shear_rates<K: Kernel>(
     let zeros = vec![0.0; m];
     let view = ForceInputs {
         particles: p.view(),
-        p_over_rho2: &zeros,
-        sound: &zeros,
+        eos: Eos::Given {
+            p_over_rho2: &zeros,
+            sound: &zeros,
+        },
         grid: &grid,
     };
     let mut out = Rates::default();
-    out.resize(m);
+    out.resize_with_mu_max(m);
     compute_rates(
         K::new(h),
         PairConstants { gravity: 0.0, ..c },

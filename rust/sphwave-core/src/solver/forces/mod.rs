@@ -43,6 +43,8 @@ mod simd;
 #[cfg(target_arch = "x86_64")]
 mod avx2;
 #[cfg(test)]
+mod eos_tests;
+#[cfg(test)]
 mod laminar_tests;
 #[cfg(test)]
 pub(crate) mod reference;
@@ -54,6 +56,8 @@ use rayon::prelude::*;
 pub use simd::{simd_level, Simd};
 
 use super::density_diffusion::DensityDiffusion;
+use super::timestep::nan_min;
+use crate::eos::Tait;
 use crate::kernel::Kernel;
 use crate::neighbours::CellGrid;
 use crate::particles::{Kind, ParticleView};
@@ -112,16 +116,50 @@ impl PairConstants {
     }
 }
 
-/// What the pass reads: the sorted particles, their equation-of-state values and the grid
-/// they are sorted by.
+/// Where the pass takes each particle's P_i / rho_i^2 (m^5 / (kg s^2)) and sound speed c_i
+/// (m/s) from.
+#[derive(Debug, Clone, Copy)]
+pub enum Eos<'a> {
+    /// The Tait law at the particle's density, evaluated as the pass packs its records (no
+    /// per-particle buffer of its own).
+    Tait(Tait),
+    /// Given per particle (tests, and callers with an equation of state of their own).
+    Given {
+        /// P_i / rho_i^2 (m^5 / (kg s^2)).
+        p_over_rho2: &'a [f64],
+        /// Sound speeds c_i (m/s).
+        sound: &'a [f64],
+    },
+}
+
+impl Eos<'_> {
+    /// (P_i / rho_i^2, c_i) of particle `i` of density `rho`.
+    #[inline(always)]
+    fn at(&self, i: usize, rho: f64) -> (f64, f64) {
+        match self {
+            Eos::Tait(t) => (t.pressure(rho) / (rho * rho), t.sound_speed(rho)),
+            Eos::Given { p_over_rho2, sound } => (p_over_rho2[i], sound[i]),
+        }
+    }
+
+    /// c_i of particle `i` of density `rho`.
+    #[inline(always)]
+    fn sound(&self, i: usize, rho: f64) -> f64 {
+        match self {
+            Eos::Tait(t) => t.sound_speed(rho),
+            Eos::Given { sound, .. } => sound[i],
+        }
+    }
+}
+
+/// What the pass reads: the sorted particles, their equation of state and the grid they are
+/// sorted by.
 #[derive(Debug, Clone, Copy)]
 pub struct ForceInputs<'a> {
     /// The particles.
     pub particles: ParticleView<'a>,
-    /// P_i / rho_i^2 (m^5 / (kg s^2)).
-    pub p_over_rho2: &'a [f64],
-    /// Particle sound speeds c_i (m/s).
-    pub sound: &'a [f64],
+    /// Their P / rho^2 and sound speeds.
+    pub eos: Eos<'a>,
     /// The neighbour grid the particles are sorted by.
     pub grid: &'a CellGrid,
 }
@@ -134,8 +172,13 @@ impl ForceInputs<'_> {
         let m = self.particles.pos.len();
         ForceInputs {
             particles: self.particles.cut(),
-            p_over_rho2: &self.p_over_rho2[..m],
-            sound: &self.sound[..m],
+            eos: match self.eos {
+                Eos::Given { p_over_rho2, sound } => Eos::Given {
+                    p_over_rho2: &p_over_rho2[..m],
+                    sound: &sound[..m],
+                },
+                tait => tait,
+            },
             grid: self.grid,
         }
     }
@@ -143,8 +186,9 @@ impl ForceInputs<'_> {
 
 /// What the pair terms read of a neighbour, packed into one cache line per particle so that
 /// four neighbours load with eight vector loads instead of thirty-two scalar ones: x, z, vx,
-/// vz, then m, rho, P/rho^2, c (copies of the pass's inputs, same bits); with the laminar
-/// viscosity alone, which needs no sound speed, the fluid flag (1 or 0) in place of c.
+/// vz, then m, rho, P/rho^2, c (copies of the pass's inputs, and the equation of state
+/// evaluated into them: the only copy of P/rho^2 and c); with the laminar viscosity alone,
+/// which needs no sound speed in the pair terms, the fluid flag (1 or 0) in place of c.
 #[derive(Debug, Clone, Copy, Default)]
 #[repr(C, align(64))]
 pub struct Packed(pub(super) [f64; 8]);
@@ -157,7 +201,12 @@ pub struct Rates {
     pub acc: Vec<Vec2>,
     /// d rho / dt (kg/m^3/s).
     pub drho: Vec<f64>,
-    /// max_j |h v_ij . r_ij / (r_ij^2 + eta^2)| (m/s), for the time step.
+    /// min_i h / (c_i + max_j |h v_ij . r_ij / (r_ij^2 + eta^2)|) over the active particles
+    /// (s; NaN if any is): the viscous time-step limit before the Courant number
+    /// (solver/timestep.rs), a thread-count independent reduction (the minimum is exact).
+    pub dt_cv: f64,
+    /// max_j |h v_ij . r_ij / (r_ij^2 + eta^2)| (m/s) of each particle, written only when
+    /// the buffer is not empty ([`Rates::resize_with_mu_max`]; the engine needs `dt_cv` only).
     pub mu_max: Vec<f64>,
     /// The inputs packed per particle (refilled by every pass; grows once).
     pack: Vec<Packed>,
@@ -167,25 +216,42 @@ pub struct Rates {
 }
 
 impl Rates {
-    /// Grows the buffers to `n` entries (no allocation once grown).
+    /// Grows the rates to `n` entries (no allocation once grown).
     pub fn resize(&mut self, n: usize) {
         self.acc.resize(n, Vec2::zeros());
         self.drho.resize(n, 0.0);
+    }
+
+    /// [`Rates::resize`], and keep each particle's max_j |mu_ij| in `mu_max` too.
+    pub fn resize_with_mu_max(&mut self, n: usize) {
+        self.resize(n);
         self.mu_max.resize(n, 0.0);
     }
 
     /// Bytes held by the buffers (sum of `Vec` capacities).
     pub fn memory_bytes(&self) -> usize {
+        self.memory_breakdown().iter().map(|(_, b)| b).sum()
+    }
+
+    /// [`Rates::memory_bytes`] buffer by buffer: (name, bytes).
+    pub fn memory_breakdown(&self) -> [(&'static str, usize); 5] {
         fn cap<T>(v: &Vec<T>) -> usize {
             v.capacity() * std::mem::size_of::<T>()
         }
-        cap(&self.acc) + cap(&self.drho) + cap(&self.mu_max) + cap(&self.pack) + cap(&self.fluid)
+        [
+            ("rates.acc", cap(&self.acc)),
+            ("rates.drho", cap(&self.drho)),
+            ("rates.mu_max", cap(&self.mu_max)),
+            ("rates.pack", cap(&self.pack)),
+            ("rates.fluid", cap(&self.fluid)),
+        ]
     }
 }
 
-/// Fills `pack` from `v`, one entry per particle of `v`'s positions, and with the options
-/// (`x`) the fluid flags: in the records' last slot when the sound speed is unused (the
-/// laminar viscosity alone, [`PairConstants::laminar_only`]), else in `fluid`.
+/// Fills `pack` from `v`, one entry per particle of `v`'s positions, with the equation of
+/// state evaluated into it, and with the options (`x`) the fluid flags: in the records' last
+/// slot when the sound speed is unused (the laminar viscosity alone,
+/// [`PairConstants::laminar_only`]), else in `fluid` (which otherwise stays empty).
 fn fill_pack(
     v: &ForceInputs<'_>,
     c: &PairConstants,
@@ -194,23 +260,19 @@ fn fill_pack(
     fluid: &mut Vec<f64>,
 ) {
     let v = v.cut();
-    let p = &v.particles;
+    let (p, eos) = (&v.particles, v.eos);
     let flag_in_pack = x && c.laminar_only();
     pack.resize(p.pos.len(), Packed::default());
-    let last = if flag_in_pack {
-        // the flags first, copied into the records in place of the (unread) sound speeds
-        fill_fluid_flags(fluid, p.kind);
-        &fluid[..]
-    } else {
-        v.sound
-    };
     pack.par_iter_mut()
         .zip(p.pos.par_iter().zip(p.vel.par_iter()))
         .zip(p.mass.par_iter().zip(p.rho.par_iter()))
-        .zip(v.p_over_rho2.par_iter().zip(last.par_iter()))
+        .zip(p.kind.par_iter())
+        .enumerate()
         .with_min_len(4096)
-        .for_each(|(((o, (r, u)), (m, rho)), (pr, l))| {
-            *o = Packed([r.x, r.y, u.x, u.y, *m, *rho, *pr, *l]);
+        .for_each(|(i, (((o, (r, u)), (m, rho)), k))| {
+            let (pr, cs) = eos.at(i, *rho);
+            let last = if flag_in_pack { fluid_flag(*k) } else { cs };
+            *o = Packed([r.x, r.y, u.x, u.y, *m, *rho, pr, last]);
         });
     if x && !flag_in_pack {
         fill_fluid_flags(fluid, p.kind);
@@ -234,7 +296,7 @@ fn fluid_flag(k: Kind) -> f64 {
 }
 
 /// Everything the pass reads: the kernel, the pair constants, the inputs and their packed
-/// copies ([`Packed`]; `fluid` empty without the options).
+/// copies ([`Packed`]; `fluid` empty without the options or with the flags in the records).
 #[derive(Debug, Clone, Copy)]
 struct Pass<'a, K> {
     kernel: K,
@@ -244,11 +306,27 @@ struct Pass<'a, K> {
     fluid: &'a [f64],
 }
 
-/// The rates of a chunk of consecutive particles, which the pass writes.
+impl<K> Pass<'_, K> {
+    /// The sound speed c_i of particle `i`: its record's, unless the record carries the
+    /// fluid flag instead (`X` and the laminar viscosity alone), then the equation of state's
+    /// at the record's density (the same bits as the record would have held).
+    #[inline(always)]
+    fn sound<const X: bool>(&self, i: usize) -> f64 {
+        let o = &self.pack[i].0;
+        if X && self.c.laminar_only() {
+            self.v.eos.sound(i, o[5])
+        } else {
+            o[7]
+        }
+    }
+}
+
+/// The rates of a chunk of consecutive particles, which the pass writes (`mu_max` when
+/// asked for).
 struct RatesMut<'a> {
     acc: &'a mut [Vec2],
     drho: &'a mut [f64],
-    mu_max: &'a mut [f64],
+    mu_max: Option<&'a mut [f64]>,
 }
 
 /// Lanes of the vectorised pair loop (4 doubles: one AVX2 register, two SSE2 ones).
@@ -266,7 +344,8 @@ const CHUNK: usize = 128;
 /// its own partial sums, combined in a fixed order at the end. The summation order depends
 /// only on the particle's own sorted neighbours: bit-identical for any thread count, and
 /// for any instruction set (no fused multiply-add; the AVX2 build is the same arithmetic on
-/// wider registers, picked at run time).
+/// wider registers, picked at run time). Each chunk of particles also reduces its viscous
+/// time-step limit, and the chunks' minima reduce to `out.dt_cv`.
 pub fn compute_rates<K: Kernel>(
     kernel: K,
     c: PairConstants,
@@ -298,13 +377,27 @@ fn compute_rates_with<K: Kernel, const X: bool>(
         pack: &out.pack,
         fluid: &out.fluid,
     };
-    out.acc[..n_active]
+    let chunks = out.acc[..n_active]
         .par_chunks_mut(CHUNK)
-        .zip(out.drho[..n_active].par_chunks_mut(CHUNK))
-        .zip(out.mu_max[..n_active].par_chunks_mut(CHUNK))
-        .enumerate()
-        .for_each(|(k, ((acc, drho), mu_max))| {
-            let out = RatesMut { acc, drho, mu_max };
-            simd::rates_chunk_on::<K, X>(level, &pass, k * CHUNK, out);
-        });
+        .zip(out.drho[..n_active].par_chunks_mut(CHUNK));
+    let run =
+        |k: usize, out: RatesMut<'_>| simd::rates_chunk_on::<K, X>(level, &pass, k * CHUNK, out);
+    out.dt_cv = if out.mu_max.is_empty() {
+        chunks
+            .enumerate()
+            .map(|(k, (acc, drho))| {
+                let mu_max = None;
+                run(k, RatesMut { acc, drho, mu_max })
+            })
+            .reduce(|| f64::INFINITY, nan_min)
+    } else {
+        chunks
+            .zip(out.mu_max[..n_active].par_chunks_mut(CHUNK))
+            .enumerate()
+            .map(|(k, ((acc, drho), mu))| {
+                let mu_max = Some(mu);
+                run(k, RatesMut { acc, drho, mu_max })
+            })
+            .reduce(|| f64::INFINITY, nan_min)
+    };
 }

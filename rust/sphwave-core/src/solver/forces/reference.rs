@@ -5,6 +5,7 @@
 use super::{ForceInputs, PairConstants, Rates};
 use crate::kernel::Kernel;
 use crate::particles::Kind;
+use crate::solver::timestep::nan_min;
 use crate::Vec2;
 
 /// [`super::compute_rates`], one particle and one pair at a time.
@@ -15,12 +16,16 @@ pub fn compute_rates<K: Kernel>(
     n_active: usize,
     out: &mut Rates,
 ) {
+    let mut dt_cv = f64::INFINITY;
     for i in 0..n_active {
         let (a, d, m) = particle_rates(&kernel, &c, &view, i);
         out.acc[i] = a;
         out.drho[i] = d;
         out.mu_max[i] = m;
+        let (_, ci) = view.eos.at(i, view.particles.rho[i]);
+        dt_cv = nan_min(dt_cv, c.h / (ci + m));
     }
+    out.dt_cv = dt_cv;
 }
 
 /// (dv/dt, d rho/dt, max_j |mu_ij|) of particle i: a fluid particle sums over all its
@@ -34,7 +39,8 @@ fn particle_rates<K: Kernel>(
 ) -> (Vec2, f64, f64) {
     let p = &v.particles;
     let fluid = p.kind[i] == Kind::Fluid;
-    let (ri, vi, rhoi, pri, ci) = (p.pos[i], p.vel[i], p.rho[i], v.p_over_rho2[i], v.sound[i]);
+    let (ri, vi, rhoi) = (p.pos[i], p.vel[i], p.rho[i]);
+    let (pri, ci) = v.eos.at(i, rhoi);
     let support2 = kernel.support() * kernel.support();
     let (mut ax, mut az, mut drho, mut ddt) = (0.0, 0.0, 0.0, 0.0);
     let mut mu_max: f64 = 0.0;
@@ -65,19 +71,19 @@ fn particle_rates<K: Kernel>(
                 ax += lam * dvx;
                 az += lam * dvz;
                 if vdotr < 0.0 && !c.laminar_only() {
-                    -alpha * 0.5 * (ci + v.sound[j]) * mu / (0.5 * (rhoi + p.rho[j]))
+                    -alpha * 0.5 * (ci + v.eos.at(j, p.rho[j]).1) * mu / (0.5 * (rhoi + p.rho[j]))
                 } else {
                     0.0
                 }
             } else if vdotr < 0.0 {
-                -alpha * 0.5 * (ci + v.sound[j]) * mu / (0.5 * (rhoi + p.rho[j]))
+                -alpha * 0.5 * (ci + v.eos.at(j, p.rho[j]).1) * mu / (0.5 * (rhoi + p.rho[j]))
             } else {
                 0.0
             };
             if fluid_j && c.diffusion.is_on() {
                 ddt += c.diffusion.pair(rhoi, p.rho[j], dz, f, mj);
             }
-            let s = mj * (pri + v.p_over_rho2[j] + visc) * f;
+            let s = mj * (pri + v.eos.at(j, p.rho[j]).0 + visc) * f;
             ax -= s * dx;
             az -= s * dz;
         }

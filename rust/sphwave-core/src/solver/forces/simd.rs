@@ -152,27 +152,25 @@ impl Lane4 for F4 {
     }
 }
 
-/// Rates of particles `first..first + out.acc.len()` on the instruction set `level` (see
-/// [`rates_chunk`]).
+/// Rates of particles `first..first + out.acc.len()` on the instruction set `level`, and
+/// their viscous time-step limit (see [`rates_chunk`]).
 #[inline(always)]
 pub(super) fn rates_chunk_on<K: Kernel, const X: bool>(
     level: Simd,
     pass: &Pass<'_, K>,
     first: usize,
     out: RatesMut<'_>,
-) {
+) -> f64 {
     #[cfg(target_arch = "x86_64")]
     if level == Simd::Avx512 {
         // SAFETY: the CPU supports AVX-512F/VL (checked at run time by `simd_level`).
-        unsafe { super::avx2::rates_chunk_avx512::<K, X>(pass, first, out) };
-        return;
+        return unsafe { super::avx2::rates_chunk_avx512::<K, X>(pass, first, out) };
     }
     #[cfg(target_arch = "x86_64")]
     if level == Simd::Avx2 {
         // SAFETY: the CPU supports AVX2 (checked at run time by `simd_level`).
-        unsafe { super::avx2::rates_chunk::<K, X>(pass, first, out) };
-        return;
+        return unsafe { super::avx2::rates_chunk::<K, X>(pass, first, out) };
     }
     let _ = level; // one build only off x86-64
-    rates_chunk::<K, F4, X>(pass, first, out);
+    rates_chunk::<K, F4, X>(pass, first, out)
 }

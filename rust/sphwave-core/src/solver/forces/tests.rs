@@ -9,13 +9,13 @@ use crate::params::Domain;
 use crate::particles::{Kind, Particles};
 
 /// Particles sorted by `grid`.
-struct Cluster {
-    p: Particles,
-    grid: CellGrid,
+pub(super) struct Cluster {
+    pub(super) p: Particles,
+    pub(super) grid: CellGrid,
 }
 
 /// A jittered lattice of fluid particles with random velocities and densities, sorted.
-fn cluster(dp: f64, h: f64) -> Cluster {
+pub(super) fn cluster(dp: f64, h: f64) -> Cluster {
     let mut seed = 12345u64;
     let mut rnd = || {
         seed ^= seed << 13;
@@ -68,21 +68,23 @@ fn rates_of<K: Kernel>(c: &Cluster, h: f64, alpha: f64) -> Rates {
     let view = view_of(c, &pr, &cs);
     let consts = PairConstants::plain(h, alpha, 0.0);
     let mut out = Rates::default();
-    out.resize(n);
+    out.resize_with_mu_max(n);
     compute_rates(K::new(h), consts, view, n, &mut out);
     out
 }
 
-fn view_of<'a>(c: &'a Cluster, pr: &'a [f64], cs: &'a [f64]) -> ForceInputs<'a> {
+pub(super) fn view_of<'a>(c: &'a Cluster, pr: &'a [f64], cs: &'a [f64]) -> ForceInputs<'a> {
     ForceInputs {
         particles: c.p.view(),
-        p_over_rho2: pr,
-        sound: cs,
+        eos: Eos::Given {
+            p_over_rho2: pr,
+            sound: cs,
+        },
         grid: &c.grid,
     }
 }
 
-fn eos_of(c: &Cluster) -> (Vec<f64>, Vec<f64>) {
+pub(super) fn eos_of(c: &Cluster) -> (Vec<f64>, Vec<f64>) {
     let tait = Tait::new(1000.0, 7.0, 20.0);
     (
         c.p.rho
@@ -109,8 +111,8 @@ fn vectorised_pass_matches_the_scalar_reference() {
     fn check<K: Kernel>(c: &Cluster, view: ForceInputs<'_>, consts: PairConstants, n: usize) {
         let h = consts.h;
         let (mut fast, mut slow) = (Rates::default(), Rates::default());
-        fast.resize(n);
-        slow.resize(n);
+        fast.resize_with_mu_max(n);
+        slow.resize_with_mu_max(n);
         compute_rates(K::new(h), consts, view, n, &mut fast);
         reference::compute_rates(K::new(h), consts, view, n, &mut slow);
         let a_scale = slow.acc.iter().map(|a| a.norm()).fold(0.0, f64::max);
@@ -163,7 +165,7 @@ fn laminar_alpha_adds_the_artificial_term() {
     let n = c.p.pos.len();
     let run = |consts: PairConstants| {
         let mut out = Rates::default();
-        out.resize(n);
+        out.resize_with_mu_max(n);
         compute_rates(
             WendlandC2::new(h),
             consts,
@@ -199,7 +201,7 @@ fn laminar_alpha_adds_the_artificial_term() {
 }
 
 /// Both options on: boundary pairs with a third of alpha, delta = 0.1.
-fn with_options(h: f64) -> PairConstants {
+pub(super) fn with_options(h: f64) -> PairConstants {
     PairConstants {
         alpha_boundary: 0.03,
         diffusion: DensityDiffusion::new(0.1, h, 20.0, 1000.0, 7.0, 9.81),
@@ -223,8 +225,8 @@ fn density_diffusion_conserves_and_smooths() {
         ..plain
     };
     let (mut a, mut b) = (Rates::default(), Rates::default());
-    a.resize(n);
-    b.resize(n);
+    a.resize_with_mu_max(n);
+    b.resize_with_mu_max(n);
     compute_rates(CubicSpline::new(h), plain, view_of(&c, &pr, &cs), n, &mut a);
     compute_rates(
         CubicSpline::new(h),
@@ -258,8 +260,8 @@ fn buffer_flush_keeps_every_neighbour() {
     let consts = PairConstants::plain(h, 0.1, 0.0);
     let view = view_of(&c, &pr, &cs);
     let (mut fast, mut slow) = (Rates::default(), Rates::default());
-    fast.resize(n);
-    slow.resize(n);
+    fast.resize_with_mu_max(n);
+    slow.resize_with_mu_max(n);
     compute_rates(CubicSpline::new(h), consts, view, n, &mut fast);
     reference::compute_rates(CubicSpline::new(h), consts, view, n, &mut slow);
     let scale = slow.drho.iter().map(|d| d.abs()).fold(0.0, f64::max);
@@ -306,24 +308,27 @@ fn same_bits<const X: bool>(view: &ForceInputs<'_>, consts: PairConstants, n: us
         pack: &scratch.pack,
         fluid: &scratch.fluid,
     };
-    let run = |f: &dyn Fn(RatesMut<'_>)| {
+    let run = |f: &dyn Fn(RatesMut<'_>) -> f64| {
         let (mut a, mut d, mut m) = (vec![Vec2::zeros(); n], vec![0.0; n], vec![0.0; n]);
-        f(RatesMut {
+        let dt = f(RatesMut {
             acc: &mut a,
             drho: &mut d,
-            mu_max: &mut m,
+            mu_max: Some(&mut m),
         });
-        (a, d, m)
+        (a, d, m, dt)
     };
-    let (a1, d1, m1) = run(&|out| rates_chunk::<CubicSpline, F4, X>(&pass, 0, out));
+    let (a1, d1, m1, t1) = run(&|out| rates_chunk::<CubicSpline, F4, X>(&pass, 0, out));
     // SAFETY: AVX2 support checked by the caller.
-    let (a2, d2, m2) = run(&|out| unsafe { avx2::rates_chunk::<_, X>(&pass, 0, out) });
-    let (a3, d3, m3) = if best_simd() == Simd::Avx512 {
+    let (a2, d2, m2, t2) = run(&|out| unsafe { avx2::rates_chunk::<_, X>(&pass, 0, out) });
+    let (a3, d3, m3, t3) = if best_simd() == Simd::Avx512 {
         // SAFETY: AVX-512F/VL support checked.
         run(&|out| unsafe { avx2::rates_chunk_avx512::<_, X>(&pass, 0, out) })
     } else {
-        (a2.clone(), d2.clone(), m2.clone())
+        (a2.clone(), d2.clone(), m2.clone(), t2)
     };
+    assert!(t1.is_finite() && t1 > 0.0);
+    assert_eq!(t1.to_bits(), t2.to_bits());
+    assert_eq!(t1.to_bits(), t3.to_bits());
     for i in 0..n {
         assert_eq!(a1[i].x.to_bits(), a3[i].x.to_bits());
         assert_eq!(a1[i].y.to_bits(), a3[i].y.to_bits());
@@ -451,8 +456,8 @@ fn candidates_past_the_last_range_are_left_out() {
         let view = view_of(&c, &pr, &cs);
         for consts in [PairConstants::plain(h, 0.1, 9.81), with_laminar(h)] {
             let (mut fast, mut slow) = (Rates::default(), Rates::default());
-            fast.resize(n);
-            slow.resize(n);
+            fast.resize_with_mu_max(n);
+            slow.resize_with_mu_max(n);
             compute_rates(CubicSpline::new(h), consts, view, inside, &mut fast);
             reference::compute_rates(CubicSpline::new(h), consts, view, inside, &mut slow);
             let scale = slow.drho.iter().map(|d| d.abs()).fold(0.0, f64::max);
