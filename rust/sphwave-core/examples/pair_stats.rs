@@ -21,7 +21,7 @@ fn counts(pos: &[Vec2], kind: &[Kind], grid: &CellGrid, reach: i64, support: f64
     let (mut cand, mut pairs) = (0u64, 0u64);
     let (ncx, ncz) = (grid.ncx as i64, grid.ncz as i64);
     for i in 0..grid.n_inside() {
-        let c = grid.cell[i] as i64;
+        let c = grid.cell_index(i) as i64;
         let (cx, cz) = (c % ncx, c / ncx);
         let lo = (cx - reach).max(0);
         let hi = (cx + reach).min(ncx - 1);

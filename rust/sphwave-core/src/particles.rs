@@ -45,6 +45,16 @@ pub struct ParticleInit {
     pub group: Vec<u32>,
 }
 
+/// A moving boundary particle's motion group and rest position at t = 0 (m); the prescribed
+/// displacement adds to it.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Rest {
+    /// Motion group (index into the engine's motions).
+    pub group: u32,
+    /// Rest position (m).
+    pub origin: Vec2,
+}
+
 /// The live particle state, kept sorted by cell. `id` maps back to the caller's order.
 #[derive(Debug, Clone, Default)]
 pub struct Particles {
@@ -58,10 +68,12 @@ pub struct Particles {
     pub mass: Vec<f64>,
     /// Kinds.
     pub kind: Vec<Kind>,
-    /// Motion group (meaningful for `Kind::Moving`).
-    pub group: Vec<u32>,
-    /// Rest position of moving particles at t = 0 (m); the prescribed displacement adds to it.
-    pub origin: Vec<Vec2>,
+    /// For a `Kind::Moving` particle, its entry in `moving`; for the others, the motion group
+    /// the caller gave (unused, kept for the checkpoint).
+    pub slot: Vec<u32>,
+    /// Motion group and rest position of each moving particle, in the order they were given
+    /// (the sort does not move this table; `slot` follows the particles).
+    pub moving: Vec<Rest>,
     /// Index of the particle in the caller's order.
     pub id: Vec<u32>,
     /// True once the particle has left the domain; it is then excluded from everything.
@@ -74,6 +86,43 @@ pub struct Particles {
 }
 
 impl Particles {
+    /// `slot` and `moving` for particles of kinds `kind`, motion groups `group` and rest
+    /// positions `origin` (read for moving particles only): each moving particle gets the
+    /// next entry of the table.
+    pub fn moving_table(kind: &[Kind], group: &[u32], origin: &[Vec2]) -> (Vec<u32>, Vec<Rest>) {
+        let mut moving = Vec::new();
+        let slot = kind
+            .iter()
+            .zip(group.iter().zip(origin.iter()))
+            .map(|(&k, (&group, &origin))| {
+                if k == Kind::Moving {
+                    moving.push(Rest { group, origin });
+                    (moving.len() - 1) as u32
+                } else {
+                    group
+                }
+            })
+            .collect();
+        moving.shrink_to_fit();
+        (slot, moving)
+    }
+
+    /// Motion group of particle `k`: its table entry's if it moves, else the caller's value.
+    pub fn group(&self, k: usize) -> u32 {
+        match self.kind[k] {
+            Kind::Moving => self.moving[self.slot[k] as usize].group,
+            _ => self.slot[k],
+        }
+    }
+
+    /// Rest position of particle `k` (m) if it moves; zero for the others (not kept).
+    pub fn origin(&self, k: usize) -> Vec2 {
+        match self.kind[k] {
+            Kind::Moving => self.moving[self.slot[k] as usize].origin,
+            _ => Vec2::zeros(),
+        }
+    }
+
     /// Number of particles, lost ones included.
     pub fn len(&self) -> usize {
         self.pos.len()

@@ -38,7 +38,8 @@ pub struct EngineState {
     pub kind: Vec<u8>,
     /// Motion groups.
     pub group: Vec<u32>,
-    /// Rest positions of moving particles (m).
+    /// Rest positions of moving particles (m); zero for the others (the engine keeps none for
+    /// them, and ignores theirs on restore).
     pub origin: Vec<Vec2>,
     /// Caller's index of each entry.
     pub id: Vec<u32>,

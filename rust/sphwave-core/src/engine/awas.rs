@@ -10,7 +10,7 @@ use crate::kernel::with_kernel;
 use crate::measure;
 use crate::motion::Motion;
 use crate::params::{awas_refused, SolverParams};
-use crate::particles::{Kind, Particles};
+use crate::particles::Particles;
 use crate::solver::awas::{AwasSettings, AwasState};
 
 /// The motion group that absorbs.
@@ -50,9 +50,11 @@ pub(super) fn awas_run(
              laws and tables state none)",
         ));
     }
-    let foremost = (0..p.len())
-        .filter(|&i| p.kind[i] == Kind::Moving && p.group[i] as usize == PADDLE)
-        .map(|i| p.origin[i].x)
+    let foremost = p
+        .moving
+        .iter()
+        .filter(|m| m.group as usize == PADDLE)
+        .map(|m| m.origin.x)
         .fold(f64::NEG_INFINITY, f64::max);
     if foremost == f64::NEG_INFINITY {
         return Err(awas_refused(

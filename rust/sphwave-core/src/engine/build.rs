@@ -144,15 +144,15 @@ impl Engine {
         init.vel.shrink_to_fit();
         init.mass.shrink_to_fit();
         init.kind.shrink_to_fit();
-        init.group.shrink_to_fit();
+        let (slot, moving) = Particles::moving_table(&init.kind, &init.group, &init.pos);
         let p = Particles {
-            origin: init.pos.clone(),
             pos: init.pos,
             vel: init.vel,
             rho,
             mass: init.mass,
             kind: init.kind,
-            group: init.group,
+            slot,
+            moving,
             id: (0..n as u32).collect(),
             lost: vec![false; n],
             normal,

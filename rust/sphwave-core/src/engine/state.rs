@@ -92,8 +92,8 @@ impl Engine {
             rho: self.p.rho.clone(),
             mass: self.p.mass.clone(),
             kind: self.p.kind.iter().map(|&k| k as u8).collect(),
-            group: self.p.group.clone(),
-            origin: self.p.origin.clone(),
+            group: (0..self.p.len()).map(|k| self.p.group(k)).collect(),
+            origin: (0..self.p.len()).map(|k| self.p.origin(k)).collect(),
             id: self.p.id.clone(),
             lost: self.p.lost.clone(),
             acc,
@@ -211,6 +211,7 @@ impl Engine {
             ));
         }
         // the walls' geometry is the case's, not state: carried into the restored order
+        let (slot, moving) = Particles::moving_table(&kind, &s.group, &s.origin);
         let normal = self.reordered(&self.p.normal, &s.id);
         let wall_dist = self.reordered(&self.p.wall_dist, &s.id);
         // the caller's vectors trimmed to n (the buffers the sort swaps them with hold n)
@@ -218,8 +219,6 @@ impl Engine {
         s.vel.shrink_to_fit();
         s.rho.shrink_to_fit();
         s.mass.shrink_to_fit();
-        s.group.shrink_to_fit();
-        s.origin.shrink_to_fit();
         s.id.shrink_to_fit();
         s.lost.shrink_to_fit();
         s.acc.shrink_to_fit();
@@ -230,8 +229,8 @@ impl Engine {
             rho: s.rho,
             mass: s.mass,
             kind,
-            group: s.group,
-            origin: s.origin,
+            slot,
+            moving,
             id: s.id,
             lost: s.lost,
             normal,

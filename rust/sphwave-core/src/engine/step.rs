@@ -32,8 +32,8 @@ impl Engine {
     pub(super) fn place_moving(&mut self) {
         let p = &mut self.p;
         let moving = Prescribed {
-            group: &p.group,
-            origin: &p.origin,
+            slot: &p.slot,
+            moving: &p.moving,
             motion: &self.motion_now,
         };
         for i in 0..p.pos.len() {
@@ -45,18 +45,19 @@ impl Engine {
 
     /// Sorts the particles by cell and flags those that left the domain.
     pub(super) fn sort(&mut self) {
-        self.grid.build(&self.p.pos, &self.p.lost);
+        // the particles' cells in scratch_u32, free until the permutation below
+        self.grid
+            .build_with(&self.p.pos, &self.p.lost, &mut self.scratch_u32);
         let perm = &self.grid.perm;
         // every Vec2 field through vel_n, every f64 one through rho_n: both are free at
         // every sort (the step writes them after it), unlike pos_n, which only the
         // symplectic integrator has
         permute(&mut self.p.pos, &mut self.vel_n, perm);
         permute(&mut self.p.vel, &mut self.vel_n, perm);
-        permute(&mut self.p.origin, &mut self.vel_n, perm);
         permute(&mut self.p.rho, &mut self.rho_n, perm);
         permute(&mut self.p.mass, &mut self.rho_n, perm);
         permute(&mut self.p.kind, &mut self.scratch_kind, perm);
-        permute(&mut self.p.group, &mut self.scratch_u32, perm);
+        permute(&mut self.p.slot, &mut self.scratch_u32, perm);
         permute(&mut self.p.id, &mut self.scratch_u32, perm);
         permute(&mut self.p.lost, &mut self.scratch_bool, perm);
         if !self.p.normal.is_empty() {
@@ -239,8 +240,8 @@ impl Engine {
                 rho: &mut self.rho_n[..n],
             };
             let moving = Prescribed {
-                group: &p.group,
-                origin: &p.origin,
+                slot: &p.slot,
+                moving: &p.moving,
                 motion: &self.motion_now,
             };
             let stage = Stage {
@@ -277,8 +278,8 @@ impl Engine {
                 kind: &p.kind,
             };
             let moving = Prescribed {
-                group: &p.group,
-                origin: &p.origin,
+                slot: &p.slot,
+                moving: &p.moving,
                 motion: &self.motion_now,
             };
             let stage = Stage {

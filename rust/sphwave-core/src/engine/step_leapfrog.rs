@@ -37,8 +37,8 @@ impl Engine {
                 rho0,
             };
             let moving = Prescribed {
-                group: &p.group,
-                origin: &p.origin,
+                slot: &p.slot,
+                moving: &p.moving,
                 motion: &self.motion_now,
             };
             leapfrog::kick_drift(state, &k, moving, dt);

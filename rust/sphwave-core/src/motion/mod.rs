@@ -8,6 +8,7 @@ pub mod guizien_barthelemy;
 pub mod harmonic_piston;
 pub mod tabulated;
 
+use crate::particles::Rest;
 use crate::Vec2;
 
 /// A rigid translation prescribed as a function of time. Implementations must be pure
@@ -43,10 +44,10 @@ impl Motion for Still {
 /// rest position, and the (displacement, velocity) of every group at that time.
 #[derive(Debug, Clone, Copy)]
 pub struct Prescribed<'a> {
-    /// Motion group of each particle (meaningful for `Kind::Moving`).
-    pub group: &'a [u32],
-    /// Rest position of each particle at t = 0 (m).
-    pub origin: &'a [Vec2],
+    /// Entry in `moving` of each particle (meaningful for `Kind::Moving`).
+    pub slot: &'a [u32],
+    /// Motion group and rest position of each moving particle.
+    pub moving: &'a [Rest],
     /// (displacement (m), velocity (m/s)) of each group.
     pub motion: &'a [(Vec2, Vec2)],
 }
@@ -55,7 +56,8 @@ impl Prescribed<'_> {
     /// Position origin_i + displacement(t) (m) and velocity (m/s) of moving particle `i`.
     #[inline]
     pub fn place(&self, i: usize) -> (Vec2, Vec2) {
-        let (d, u) = self.motion[self.group[i] as usize];
-        (self.origin[i] + d, u)
+        let rest = self.moving[self.slot[i] as usize];
+        let (d, u) = self.motion[rest.group as usize];
+        (rest.origin + d, u)
     }
 }

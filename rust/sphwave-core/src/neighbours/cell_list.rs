@@ -45,10 +45,9 @@ pub struct CellGrid {
     /// Cells along z.
     pub ncz: usize,
     /// `start[c]..start[c + 1]` are the particles of cell c, for c in 0..=ncx*ncz (the last
-    /// one holds the particles outside the domain).
+    /// one holds the particles outside the domain). A sorted particle's cell is found from
+    /// these ([`CellGrid::cell_index`], [`CellGrid::cell_after`]): none is stored per particle.
     pub start: Vec<u32>,
-    /// Cell of each particle in sorted order.
-    pub cell: Vec<u32>,
     counts: Vec<u32>,
     /// Sorting permutation: new index k holds old particle `perm[k]`.
     pub perm: Vec<u32>,
@@ -72,7 +71,6 @@ impl CellGrid {
             ncx,
             ncz,
             start: vec![0; ncells + 2],
-            cell: Vec::new(),
             counts: vec![0; ncells + 1],
             perm: Vec::new(),
         }
@@ -89,11 +87,10 @@ impl CellGrid {
     }
 
     /// [`CellGrid::memory_bytes`] buffer by buffer: (name, bytes).
-    pub fn memory_breakdown(&self) -> [(&'static str, usize); 4] {
+    pub fn memory_breakdown(&self) -> [(&'static str, usize); 3] {
         [
             ("grid.start", 4 * self.start.capacity()),
             ("grid.counts", 4 * self.counts.capacity()),
-            ("grid.cell", 4 * self.cell.capacity()),
             ("grid.perm", 4 * self.perm.capacity()),
         ]
     }
@@ -114,23 +111,47 @@ impl CellGrid {
         self.start[self.n_cells()] as usize
     }
 
-    /// Computes each particle's cell (particles flagged in `exclude` go outside) and the
-    /// stable counting-sort permutation into `perm`; fills `start`. Does not move data:
-    /// apply `perm` to every field with [`permute`].
+    /// The cell of sorted particle `i` (`n_cells()` for the particles outside), by bisection
+    /// of the cell starts.
+    pub fn cell_index(&self, i: usize) -> u32 {
+        let cells = &self.start[..=self.n_cells()];
+        (cells.partition_point(|&s| s as usize <= i).max(1) - 1) as u32
+    }
+
+    /// The cell of sorted particle `i`, from the cell `c` of a particle sorted before it (or
+    /// of `i` itself): steps over the empty cells between.
+    #[inline(always)]
+    pub fn cell_after(&self, c: u32, i: usize) -> u32 {
+        let mut c = c as usize;
+        while c < self.n_cells() && self.start[c + 1] as usize <= i {
+            c += 1;
+        }
+        c as u32
+    }
+
+    /// [`CellGrid::build_with`], with a scratch buffer of its own (allocated for the call).
     pub fn build(&mut self, pos: &[Vec2], exclude: &[bool]) {
+        self.build_with(pos, exclude, &mut Vec::new());
+    }
+
+    /// Computes each particle's cell (particles flagged in `exclude` go outside) into
+    /// `cells` (a scratch; it grows to the particle count once) and the stable counting-sort
+    /// permutation into `perm`; fills `start`. Does not move data: apply `perm` to every
+    /// field with [`permute`].
+    pub fn build_with(&mut self, pos: &[Vec2], exclude: &[bool], cells: &mut Vec<u32>) {
         let n = pos.len();
         let outside = self.n_cells() as u32;
-        self.cell.resize(n, 0);
+        cells.resize(n, 0);
         self.perm.resize(n, 0);
         let lat = self.lat;
-        self.cell
+        cells
             .par_iter_mut()
             .zip(pos.par_iter())
             .zip(exclude.par_iter())
             .with_min_len(4096)
             .for_each(|((c, p), &ex)| *c = if ex { outside } else { lat.cell_of(p) });
         self.counts.iter_mut().for_each(|c| *c = 0);
-        for &c in &self.cell {
+        for &c in cells.iter() {
             self.counts[c as usize] += 1;
         }
         let mut acc = 0u32;
@@ -144,16 +165,10 @@ impl CellGrid {
         for (k, s) in self.counts.iter_mut().enumerate() {
             *s = self.start[k];
         }
-        for (i, &c) in self.cell.iter().enumerate() {
+        for (i, &c) in cells.iter().enumerate() {
             let slot = &mut self.counts[c as usize];
             self.perm[*slot as usize] = i as u32;
             *slot += 1;
-        }
-        // cells in sorted order
-        let ncells = self.n_cells();
-        for c in 0..=ncells {
-            let (a, b) = (self.start[c] as usize, self.start[c + 1] as usize);
-            self.cell[a..b].iter_mut().for_each(|v| *v = c as u32);
         }
     }
 
@@ -254,7 +269,7 @@ mod tests {
         permute(&mut sorted, &mut scratch, &grid.perm);
         let mut out = BTreeSet::new();
         for i in 0..grid.n_inside() {
-            for (a, b) in grid.neighbour_ranges(grid.cell[i]) {
+            for (a, b) in grid.neighbour_ranges(grid.cell_index(i)) {
                 for j in a..b {
                     if i != j && (sorted[i] - sorted[j]).norm_squared() < radius * radius {
                         out.insert((grid.perm[i], grid.perm[j]));
@@ -336,5 +351,11 @@ mod tests {
         grid.build(&pos, &[false, false, false, true]);
         assert_eq!(grid.perm, vec![2, 0, 1, 3]);
         assert_eq!(grid.n_inside(), 2);
+        // cells 0 and 15 of 16 (empty ones between), then the outside cell
+        let cells = [0, 15, 16, 16];
+        for (i, &c) in cells.iter().enumerate() {
+            assert_eq!(grid.cell_index(i), c, "particle {i}");
+            assert_eq!(grid.cell_after(0, i), c, "particle {i}");
+        }
     }
 }

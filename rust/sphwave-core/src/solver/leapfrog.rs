@@ -152,8 +152,8 @@ mod tests {
             vec![1000.0, 1000.5],
         );
         let moving = Prescribed {
-            group: &[],
-            origin: &[],
+            slot: &[],
+            moving: &[],
             motion: &[],
         };
         let mut t = 0.0;

@@ -32,29 +32,35 @@ pub fn shepard_filter<K: Kernel>(
     } = v;
     let support2 = kernel.support() * kernel.support();
     out[..n]
-        .par_iter_mut()
+        .par_chunks_mut(CHUNK)
         .enumerate()
-        .with_min_len(256)
-        .for_each(|(i, o)| {
-            if kind[i] != Kind::Fluid {
-                *o = rho[i];
-                return;
-            }
-            let mut num = 0.0;
-            let mut den = 0.0;
-            for (a, b) in grid.neighbour_ranges(grid.cell[i]) {
-                for j in a..b {
-                    let r2 = (pos[i] - pos[j]).norm_squared();
-                    if r2 < support2 {
-                        let w = mass[j] * kernel.w(r2.sqrt());
-                        num += w;
-                        den += w / rho[j];
+        .for_each(|(k, chunk)| {
+            let mut cell = grid.cell_index(k * CHUNK);
+            for (i, o) in (k * CHUNK..).zip(chunk.iter_mut()) {
+                cell = grid.cell_after(cell, i);
+                if kind[i] != Kind::Fluid {
+                    *o = rho[i];
+                    continue;
+                }
+                let mut num = 0.0;
+                let mut den = 0.0;
+                for (a, b) in grid.neighbour_ranges(cell) {
+                    for j in a..b {
+                        let r2 = (pos[i] - pos[j]).norm_squared();
+                        if r2 < support2 {
+                            let w = mass[j] * kernel.w(r2.sqrt());
+                            num += w;
+                            den += w / rho[j];
+                        }
                     }
                 }
+                *o = num / den;
             }
-            *o = num / den;
         });
 }
+
+/// Particles per parallel work item (they share the walk over the cells).
+const CHUNK: usize = 256;
 
 #[cfg(test)]
 mod tests {

@@ -39,6 +39,9 @@ use crate::neighbours::CellGrid;
 use crate::particles::Kind;
 use crate::Vec2;
 
+/// Particles per parallel work item (they share the walk over the cells).
+const CHUNK: usize = 256;
+
 /// Largest shift over dp (DualSPHysics' cap, "recommended").
 pub const MAX_SHIFT_OVER_DP: f64 = 0.1;
 
@@ -127,8 +130,9 @@ pub fn shift_particles<K: Kernel>(
         kind,
     } = s;
     let support2 = kernel.support() * kernel.support();
-    let neighbours = |i: usize, f: &mut dyn FnMut(usize, Vec2, f64)| {
-        for (a, b) in grid.neighbour_ranges(grid.cell[i]) {
+    // particle i of cell c
+    let neighbours = |i: usize, c: u32, f: &mut dyn FnMut(usize, Vec2, f64)| {
+        for (a, b) in grid.neighbour_ranges(c) {
             for j in a..b {
                 let r = pos[i] - pos[j];
                 let r2 = r.norm_squared();
@@ -140,53 +144,62 @@ pub fn shift_particles<K: Kernel>(
     };
     // pass 1: div r and grad C of each fluid particle
     buf.divr[..n]
-        .par_iter_mut()
-        .zip(buf.shift[..n].par_iter_mut())
+        .par_chunks_mut(CHUNK)
+        .zip(buf.shift[..n].par_chunks_mut(CHUNK))
         .enumerate()
-        .with_min_len(256)
-        .for_each(|(i, (d, g))| {
-            let (mut divr, mut grad) = (0.0, Vec2::zeros());
-            if kind[i] == Kind::Fluid {
-                neighbours(i, &mut |_, r, vf| {
-                    divr -= vf * r.norm_squared();
-                    grad += r * vf;
-                });
+        .for_each(|(k, (ds, gs))| {
+            let mut cell = grid.cell_index(k * CHUNK);
+            for (i, (d, g)) in (k * CHUNK..).zip(ds.iter_mut().zip(gs.iter_mut())) {
+                cell = grid.cell_after(cell, i);
+                let (mut divr, mut grad) = (0.0, Vec2::zeros());
+                if kind[i] == Kind::Fluid {
+                    neighbours(i, cell, &mut |_, r, vf| {
+                        divr -= vf * r.norm_squared();
+                        grad += r * vf;
+                    });
+                }
+                *d = divr;
+                *g = grad;
             }
-            *d = divr;
-            *g = grad;
         });
     // pass 2: the shift, tangential at and near the surface
     let (divr, tau) = (&buf.divr, c.threshold);
     let cap = MAX_SHIFT_OVER_DP * c.dp;
+    let shift_one = |i: usize, cell: u32, g: &mut Vec2| {
+        if kind[i] != Kind::Fluid || divr[i] < 0.5 * tau {
+            *g = Vec2::zeros();
+            return;
+        }
+        let mut d = *g * (-c.coef * c.h * vel[i].norm() * c.dt);
+        let mut surface = divr[i] < tau;
+        let mut grad_divr = Vec2::zeros();
+        neighbours(i, cell, &mut |j, r, vf| {
+            if kind[j] == Kind::Fluid {
+                surface |= divr[j] < tau;
+                grad_divr += r * (vf * (divr[j] - divr[i]));
+            }
+        });
+        if surface {
+            let norm = grad_divr.norm();
+            d = if norm > 0.0 {
+                let nrm = grad_divr / norm;
+                d - nrm * d.dot(&nrm)
+            } else {
+                Vec2::zeros()
+            };
+        }
+        let len = d.norm();
+        *g = if len > cap { d * (cap / len) } else { d };
+    };
     buf.shift[..n]
-        .par_iter_mut()
+        .par_chunks_mut(CHUNK)
         .enumerate()
-        .with_min_len(256)
-        .for_each(|(i, g)| {
-            if kind[i] != Kind::Fluid || divr[i] < 0.5 * tau {
-                *g = Vec2::zeros();
-                return;
+        .for_each(|(k, gs)| {
+            let mut cell = grid.cell_index(k * CHUNK);
+            for (i, g) in (k * CHUNK..).zip(gs.iter_mut()) {
+                cell = grid.cell_after(cell, i);
+                shift_one(i, cell, g);
             }
-            let mut d = *g * (-c.coef * c.h * vel[i].norm() * c.dt);
-            let mut surface = divr[i] < tau;
-            let mut grad_divr = Vec2::zeros();
-            neighbours(i, &mut |j, r, vf| {
-                if kind[j] == Kind::Fluid {
-                    surface |= divr[j] < tau;
-                    grad_divr += r * (vf * (divr[j] - divr[i]));
-                }
-            });
-            if surface {
-                let norm = grad_divr.norm();
-                d = if norm > 0.0 {
-                    let nrm = grad_divr / norm;
-                    d - nrm * d.dot(&nrm)
-                } else {
-                    Vec2::zeros()
-                };
-            }
-            let len = d.norm();
-            *g = if len > cap { d * (cap / len) } else { d };
         });
     // pass 3: move
     pos[..n]

@@ -27,13 +27,14 @@ pub(super) fn rates_chunk<K: Kernel, V: Lane4, const X: bool>(
     let (kernel, v) = (&pass.kernel, &pass.v);
     let support2 = kernel.support() * kernel.support();
     // particles of one cell share their candidate ranges
-    let mut cell = u32::MAX;
-    let mut ranges = [(0usize, 0usize); 3];
+    let mut cell = v.grid.cell_index(first);
+    let mut ranges = v.grid.neighbour_ranges(cell);
     let mut dt_cv = f64::INFINITY;
     for (k, (a, d)) in out.acc.iter_mut().zip(out.drho.iter_mut()).enumerate() {
         let i = first + k;
-        if v.grid.cell[i] != cell {
-            cell = v.grid.cell[i];
+        let c = v.grid.cell_after(cell, i);
+        if c != cell {
+            cell = c;
             ranges = v.grid.neighbour_ranges(cell);
         }
         let (ai, di, mi) = particle_rates::<K, V, X>(pass, i, &ranges, support2);

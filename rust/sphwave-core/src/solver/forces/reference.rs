@@ -44,7 +44,7 @@ fn particle_rates<K: Kernel>(
     let support2 = kernel.support() * kernel.support();
     let (mut ax, mut az, mut drho, mut ddt) = (0.0, 0.0, 0.0, 0.0);
     let mut mu_max: f64 = 0.0;
-    for (a, b) in v.grid.neighbour_ranges(v.grid.cell[i]) {
+    for (a, b) in v.grid.neighbour_ranges(v.grid.cell_index(i)) {
         for j in a..b {
             let fluid_j = p.kind[j] == Kind::Fluid;
             let dx = ri.x - p.pos[j].x;
