@@ -22,7 +22,7 @@ use sphwave_core::Integrator;
 fn kernel_label(scheme: Scheme) -> &'static str {
     match scheme {
         Scheme::Paper => "cubic_h1.3",
-        Scheme::LowDamping => "wendland_h2",
+        Scheme::LowDamping => "wendland_h2.5",
     }
 }
 
