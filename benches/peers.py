@@ -75,6 +75,7 @@ SPHWAVE = dict(
     delta=0.0,
     viscosity="artificial",
     nu=1e-6,  # unused with the artificial viscosity
+    laminar_alpha=0.0,  # unused with the artificial viscosity
     shifting=0.0,
     shifting_surface_threshold=1.5,  # unused without shifting
     coef_h=1.3,
