@@ -11,7 +11,7 @@ equal bands, so they repeat after 2 / df); 202 s simulated = 168 Tp in all. At e
 (x = 1, 1.5, 2 m) over the repeat period from t = ``START``:
 
 - each generated component's amplitude, from the record's Fourier coefficient at its own
-  frequency (``sphwave.analysis.waves.spectrum.component_amplitudes``: exact for a linear sea
+  frequency (``sphwave.analysis.waves.crossing.component_amplitudes``: exact for a linear sea
   over a whole repeat period, no window, no leakage, no chi-squared scatter), against the
   target's sqrt(2 S(f_i) df); the spectrum S_i = a_i^2 / (2 df) against the target's per
   component between 0.7 and 1.5 fp (the largest deviation) and over bands 0.1 fp wide;
@@ -35,7 +35,8 @@ from pathlib import Path
 import numpy as np
 
 import sphwave
-from sphwave.analysis.waves.spectrum import component_amplitudes, welch
+from sphwave.analysis.waves.crossing import component_amplitudes
+from sphwave.analysis.waves.spectrum import welch
 from sphwave.physics import spectra
 
 OUT = Path(__file__).with_name("irregular_sea.jsonl")
@@ -93,7 +94,7 @@ def analyse(path: Path) -> list[dict]:
         eta = ds.eta.sel(gauge_x=x).values[first : first + n]
         if eta.size < n:
             raise SystemExit(f"{path} holds {eta.size} samples from {START} s, not {n}")
-        amp = component_amplitudes(eta, dt, f)
+        amp = component_amplitudes(t[first : first + n], eta, f)
         s = amp**2 / (2.0 * df)
         ratio = s[inner] / target_s[inner]
         bands = {}

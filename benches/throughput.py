@@ -242,10 +242,16 @@ def write_markdown(results: list[dict[str, Any]], info: dict[str, Any], path: Pa
             END,
         ]
     )
-    text = path.read_text() if path.exists() else f"# sphwave benchmark results\n\n{BEGIN}\n{END}\n"
-    if BEGIN in text and END in text:
-        head, rest = text.split(BEGIN, 1)
-        _, tail = rest.split(END, 1)
+    replace_block(path, BEGIN, END, block)
+
+
+def replace_block(path: Path, begin: str, end: str, block: str) -> None:
+    """Put ``block`` (which starts with ``begin`` and ends with ``end``) in place of the text
+    between those markers in ``path``, or at its end if it has none."""
+    text = path.read_text() if path.exists() else "# sphwave benchmark results\n"
+    if begin in text and end in text:
+        head, rest = text.split(begin, 1)
+        _, tail = rest.split(end, 1)
         text = head + block + tail
     else:
         text = text.rstrip("\n") + "\n\n" + block + "\n"

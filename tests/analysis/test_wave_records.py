@@ -190,14 +190,15 @@ def test_component_amplitudes_of_a_sea_over_its_repeat_period_are_exact():
     eta = 0.01 + sum(
         a * np.cos(2 * np.pi * fi * t + p) for a, fi, p in zip(elevations, f, phases, strict=True)
     )
-    got = spectrum.component_amplitudes(eta, dt, f)
+    got = crossing.component_amplitudes(t, eta, f)
     np.testing.assert_allclose(got, elevations, rtol=1e-9, atol=1e-12 * elevations.max())
-    short = spectrum.component_amplitudes(eta[: n - n // (2 * f.size)], dt, f)
+    cut = n - n // (2 * f.size)
+    short = crossing.component_amplitudes(t[:cut], eta[:cut], f)
     assert np.max(np.abs(short / elevations - 1)) > 0.01
     with pytest.raises(ValueError, match="below Nyquist"):
-        spectrum.component_amplitudes(eta, dt, [30.0])
+        crossing.component_amplitudes(t, eta, [30.0])
     with pytest.raises(ValueError, match="eta must be finite"):
-        spectrum.component_amplitudes(np.full(100, np.nan), dt, f)
+        crossing.component_amplitudes(t, np.full(n, np.nan), f)
 
 
 def test_welch_rejects_bad_input():

@@ -10,6 +10,12 @@ frequency along the flume (docs/formulation.md, "Measurements").
   discrete Fourier coefficient at omega for a record of whole periods; unbiased by a partial
   last period otherwise), for a progressive wave eta = A cos(omega t - k x) the phase is
   phi = -k x along the flume.
+- The amplitudes of a generated sea's own components (:func:`component_amplitudes`): that fit
+  at each of its frequencies, over a record of a whole number of the sea's repeat periods
+  (2 / df for :class:`sphwave.waves.Irregular`'s band centres), where each component is one
+  Fourier bin with no leakage and no window: a linear sea's amplitudes come back exactly, so
+  what differs is the tank's (generation, damping, nonlinearity), not a spectral estimate's
+  chi-squared scatter.
 """
 
 from __future__ import annotations
@@ -102,3 +108,21 @@ def harmonic(t: Any, eta: Any, frequency: float) -> tuple[Any, Any]:
     if amp.ndim == 0:
         return float(amp), float(phase)
     return amp, phase
+
+
+def component_amplitudes(t: Any, eta: Any, frequencies: Any) -> NDArray[np.float64]:
+    """Amplitudes a_i (m) of the components of frequencies f_i (Hz, below Nyquist) in one
+    record eta (m) at equally spaced times t (s): :func:`harmonic` at each f_i. Exact for a
+    sum of those components when the record holds a whole number of periods of each (e.g. a
+    whole number of repeat periods of the sea): then a_i = (2 / N) |sum_n (eta_n - mean)
+    exp(-2 pi i f_i t_n)| and S(f_i) = a_i^2 / (2 df) is the variance density over a band df
+    around f_i."""
+    t, eta = _check_record(t, eta)
+    f = np.asarray(frequencies, dtype=float)
+    nyquist = 0.5 / float(t[1] - t[0])
+    if eta.ndim != 1 or f.ndim != 1 or not np.all((f > 0.0) & (f < nyquist)):
+        raise ValueError(
+            f"eta must be one record and frequencies a 1-D array in (0, {nyquist:g}) Hz "
+            f"(below Nyquist), got eta of shape {eta.shape} and frequencies {f!r}"
+        )
+    return np.array([harmonic(t, eta, fi)[0] for fi in f])

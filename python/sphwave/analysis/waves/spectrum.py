@@ -6,12 +6,6 @@
   windowed; the one-sided periodograms are averaged (scipy.signal.welch, density scaling, so
   that the integral of S df is the record's variance). ``segment`` equal to the record's length
   gives the single (windowed) periodogram.
-- The amplitudes of known components (:func:`component_amplitudes`): the record's Fourier
-  coefficients at the sea's own frequencies, over a record that holds a whole number of the
-  sea's repeat periods (2 / df for :class:`sphwave.waves.Irregular`'s band centres), where
-  each generated component falls on one bin with no leakage and no window: a linear sea's
-  amplitudes come back exactly, so what differs is the tank's (generation, damping,
-  nonlinearity), not the estimate's chi-squared scatter.
 - Spectral moments m_n = integral of f^n S df (m^2 Hz^n) by the trapezoidal rule,
   Hm0 = 4 sqrt(m0) (:func:`sphwave.physics.spectra.significant_height`), the peak period
   Tp = 1/fp with fp the frequency of the spectrum's maximum (IAHR 1989; Goda 2000, sec. 2.2),
@@ -94,29 +88,3 @@ def welch(eta: Any, dt: float, segment: int) -> Spectrum:
         scaling="density",
     )
     return Spectrum(frequency=f, density=s)
-
-
-def component_amplitudes(eta: Any, dt: float, frequencies: Any) -> NDArray[np.float64]:
-    """Amplitudes a_i (m) of the components of frequencies f_i (Hz) in a record eta (m, 1-D,
-    sampled every ``dt`` s): a_i = (2 / N) |sum_n (eta_n - mean) exp(-2 pi i f_i n dt)|.
-    Exact for a sum of those components when the record (N dt) holds a whole number of
-    periods of each (e.g. a whole number of repeat periods of the sea); then S(f_i) =
-    a_i^2 / (2 df) is the variance density over a band df around f_i."""
-    eta = np.asarray(eta, dtype=float)
-    f = np.asarray(frequencies, dtype=float)
-    if eta.ndim != 1 or eta.size < 8:
-        raise ValueError(f"eta must be a 1-D record of at least 8 samples, got {eta.shape}")
-    if not np.all(np.isfinite(eta)):
-        raise ValueError("eta must be finite (a gauge that lost the surface gives NaN)")
-    if not (np.isfinite(dt) and dt > 0.0):
-        raise ValueError(f"dt must be a finite number > 0 (s), got {dt!r}")
-    if f.ndim != 1 or not np.all((f > 0.0) & (f < 0.5 / dt)):
-        raise ValueError(
-            f"frequencies must be a 1-D array in (0, {0.5 / dt:g}) Hz (below Nyquist), got "
-            f"{f.min() if f.size else f!r} ... {f.max() if f.size else ''}"
-        )
-    t = np.arange(eta.size) * dt
-    centred = eta - eta.mean()
-    return np.array(
-        [2.0 / eta.size * abs(np.dot(centred, np.exp(-2j * np.pi * fi * t))) for fi in f]
-    )

@@ -34,7 +34,7 @@ from .geometry import parse_slope
 MIN_PARTICLES_PER_DEPTH = 10
 """Fewest particles across the still-water depth the tank accepts (d/dp)."""
 
-PADDLE_LAWS = checks.LAWS
+PADDLE_LAWS = paddle.LAWS
 """Piston wave-maker laws (:mod:`sphwave.physics.paddle`): Goring (1978), the Rayleigh type of
 Guizien & Barthelemy (2002) and Goring's method with the fully nonlinear wave."""
 

@@ -15,16 +15,13 @@ from ..limits import check_size
 from ..probes import check_probes
 from .geometry import bed_z, estimate_counts
 
-LAWS = paddle.LAWS
-"""Piston wave-maker laws (:mod:`sphwave.physics.paddle`)."""
-
 
 def paddle_law(case: Any, law: str, scheme_default: str | None) -> str:
-    """``law`` if the case's paddle can make its wave with it: one of :data:`LAWS`, the exact
+    """``law`` if the case's paddle can make its wave with it: one of ``paddle.LAWS``, the exact
     law only for H/d in its range. ``scheme_default`` is the scheme whose default the law is
     (None: the caller gave it), for a message that says how to go past the exact range."""
-    if law not in LAWS:
-        raise ValueError(f"paddle must be one of {LAWS}, got {law!r}")
+    if law not in paddle.LAWS:
+        raise ValueError(f"paddle must be one of {paddle.LAWS}, got {law!r}")
     if case.wave is None and law == "exact":
         ratio = case.height / case.depth
         if scheme_default is not None and not MIN_H_OVER_D <= ratio <= MAX_H_OVER_D:
