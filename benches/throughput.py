@@ -1,11 +1,14 @@
-"""End-to-end throughput of ``sphwave.simulate()`` on the paper's tank (issue 5).
+"""End-to-end throughput of ``sphwave.simulate()`` on the paper's tank (issue 5) and on the
+dam break (issue 14).
 
-For d/dp = 15, 30 and 60 (dp = 0.02, 0.01, 0.005 m at d = 0.3 m) and 1 and 2 threads, each
-run in its own process, this measures: wall time per simulated second, particle-steps per
-second (over the whole run and over the time inside the core's ``Engine.advance``), the
-fraction of wall time spent outside ``advance`` (Python, gauges, output), peak resident
-memory and bytes per particle. Results go to ``benches/throughput.json`` and to the table
-between the throughput markers of ``benches/RESULTS.md``.
+For d/dp = 15, 30 and 60 (dp = 0.02, 0.01, 0.005 m at d = 0.3 m), and for ``sphwave.DamBreak()``
+as built (its default column, dp = 0.02 m, the default scheme; ``--dambreak-duration`` s of
+it, 0 to leave it out), on 1 and 2 threads, each run in its own process, this measures:
+wall time per simulated second, particle-steps per second (over the whole run and over the
+time inside the core's ``Engine.advance``), the fraction of wall time spent outside
+``advance`` (Python, gauges, output), peak resident memory and bytes per particle. Results go
+to ``benches/throughput.json`` and to the table between the throughput markers of
+``benches/RESULTS.md``.
 
 Runs are short on purpose (default 1.0 / 0.5 / 0.15 s of simulated time for d/dp = 15 / 30 /
 60, at the case's default output interval of 0.05 s) so that the whole script takes
@@ -13,6 +16,7 @@ minutes instead of hours; the cost per step hardly depends on the duration. Heav
 (xarray) happen before the timing; the case setup (particle generation) is timed apart.
 
     python benches/throughput.py [--ratios 15 30 60] [--threads 1 2] [--durations 0.5 0.3 0.1]
+        [--dambreak-duration 0.3]
 """
 
 from __future__ import annotations
@@ -67,6 +71,10 @@ class _Timed:
         return timed
 
 
+DAMBREAK = 0
+"""The ``ratio`` that stands for the dam break in :func:`run_one` and the table."""
+
+
 def run_one(
     ratio: int,
     threads: int,
@@ -74,7 +82,8 @@ def run_one(
     warmup: bool = True,
     options: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
-    """One simulate() in this process (``options``: more parameters of the case); returns its
+    """One simulate() in this process, of the paper's tank at d/dp = ``ratio`` or of the dam
+    break (``ratio`` = ``DAMBREAK``) (``options``: more parameters of the case); returns its
     measurements."""
     import types
 
@@ -84,7 +93,6 @@ def run_one(
     from sphwave.run import simulate as runner
 
     depth = 0.3
-    dp = depth / ratio
     clock: dict[str, float] = {}
     real_core = runner._core_module()
     engines: list[Any] = []
@@ -100,7 +108,14 @@ def run_one(
     proxy.Engine = engine_factory
     runner._core_module = lambda: proxy  # type: ignore[assignment]
 
-    case = sphwave.Case(depth=depth, dp=dp, duration=duration, threads=threads, **(options or {}))
+    if ratio == DAMBREAK:
+        case: Any = sphwave.DamBreak(duration=duration, threads=threads, **(options or {}))
+        dp = case.dp
+    else:
+        dp = depth / ratio
+        case = sphwave.Case(
+            depth=depth, dp=dp, duration=duration, threads=threads, **(options or {})
+        )
     if warmup:
         # one output interval of a coarse tank first: the lazy imports of the run (scipy,
         # dask, ...) are a one-time cost of the process, not of the time loop
@@ -205,8 +220,9 @@ def table(results: list[dict[str, Any]]) -> str:
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in results:
+        name = "dam break" if r["d_over_dp"] == DAMBREAK else r["d_over_dp"]
         rows.append(
-            f"| {r['d_over_dp']} | {r['particles']} | {r['threads']} | {r['simulated_s']:.2f} s "
+            f"| {name} | {r['particles']} | {r['threads']} | {r['simulated_s']:.2f} s "
             f"| {r['steps']} | {r['wall_s']:.1f} s | {r['setup_s']:.2f} s "
             f"| {r['wall_per_simulated_s']:.0f} s "
             f"| {r['particle_steps_per_s'] / 1e6:.2f} "
@@ -263,6 +279,12 @@ def main() -> None:
     ap.add_argument("--ratios", type=int, nargs="+", default=[15, 30, 60])
     ap.add_argument("--threads", type=int, nargs="+", default=[1, 2])
     ap.add_argument("--durations", type=float, nargs="+", default=[1.0, 0.5, 0.15])
+    ap.add_argument(
+        "--dambreak-duration",
+        type=float,
+        default=0.3,
+        help="simulated seconds of sphwave.DamBreak() (0: leave it out)",
+    )
     ap.add_argument("--json", type=Path, default=HERE / "throughput.json")
     ap.add_argument("--markdown", type=Path, default=HERE / "RESULTS.md")
     ap.add_argument("--no-warmup", action="store_true", help="time the lazy imports too")
@@ -278,10 +300,14 @@ def main() -> None:
         ap.error("give one duration per ratio")
     info = machine()
     results = []
-    for ratio, duration in zip(args.ratios, args.durations, strict=True):
+    runs = list(zip(args.ratios, args.durations, strict=True))
+    if args.dambreak_duration > 0:
+        runs.append((DAMBREAK, args.dambreak_duration))
+    for ratio, duration in runs:
         for threads in args.threads:
+            what = "the dam break" if ratio == DAMBREAK else f"d/dp = {ratio}"
             print(
-                f"d/dp = {ratio}, {threads} thread(s), {duration} s ...",
+                f"{what}, {threads} thread(s), {duration} s ...",
                 file=sys.stderr,
                 flush=True,
             )
