@@ -142,7 +142,9 @@ def plan(
     File names (stable; the report finds runs by them): ``hd_<law>_Hd<H/d>_dpd<d/dp>`` the
     default scheme's H/d study (and its convergence runs at H/d = 0.3, Goring),
     ``hdp_<law>_Hd..._dpd...`` the paper's scheme, ``breaking_Hd..._dpd...`` and
-    ``breaking_paper_Hd..._dpd...`` the breaking runs, ``laws_<law>_...`` the short tank,
+    ``breaking_paper_Hd..._dpd...`` the breaking runs (Goring's law, the paper's),
+    ``breaking_exact_Hd0.794_dpd...`` the default scheme's with the exact law,
+    ``laws_<law>_...`` the short tank,
     ``scheme_<probe>_dpd15`` the one-setting probes, ``damping_alpha<a>_dpd10`` and
     ``sound_c<c>_dpd10`` the paper scheme's viscosity and sound-speed probes,
     ``prop_Hd..._dpd...`` and ``propp_Hd..._dpd...`` the propagation-only runs (default, paper).
@@ -167,6 +169,16 @@ def plan(
                 )
             prio = (0 if not tag else 2) if ratio < 1 else 6
             runs.append(Run("breaking", name, case, prio))
+    # the default's own law (the exact wave), beside the paper's Goring run
+    case = Case.paper_breaking(
+        0.794,
+        paddle="exact",
+        dp=dp,
+        gauges=[0.5, 1.0],
+        snapshot_interval=SNAPSHOT_INTERVAL,
+        **common,
+    )
+    runs.append(Run("breaking", f"breaking_exact_Hd0.794_dpd{resolution:g}", case, 2))
     for ratio in LAW_RATIOS:  # the two paddle laws, cheaply: a short tank, crest to 2.5 m
         for law in ("goring", "rayleigh"):
             case = Case(

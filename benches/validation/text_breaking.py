@@ -25,7 +25,7 @@ def breaking_lines(dss: dict[str, Any], figures: dict[str, Path], docs: Path) ->
         s0 = beach.grilli_s0(ratio, tan_deg(slope))
         lines += [
             f"### H/d = {ratio:.3f}, flat {a['flat_length']:g} m, 1:10 beach, "
-            f"d/dp = {a['depth'] / a['dp']:.0f} ({name})",
+            f"d/dp = {a['depth'] / a['dp']:.0f}, {a.get('paddle', '?')} paddle ({name})",
             "",
             f"- run status: {a['status']} after {a['simulated_time']:.2f} s simulated, "
             f"{a['wall_time']:.0f} s wall; {a['n_lost']} particles lost "

@@ -229,18 +229,25 @@ def tank_targets(rows: dict[str, Row], res: float, prefix: str) -> list[Target]:
     return out
 
 
-def breaking_target(dss: dict[str, Any], res: float, tag: str) -> Target:
-    """Where and when the H/d = 0.794 wave breaks, against the paper's x = 4 m."""
+def breaking_target(dss: dict[str, Any], res: float, tag: str, beside: bool = False) -> Target:
+    """Where and when the H/d = 0.794 wave breaks, against the paper's x = 4 m (``tag``
+    "_exact" with ``beside``: the default scheme's own paddle law, beside the target, which
+    is for the paper's law)."""
     name = f"breaking{tag}_Hd0.794_dpd{res:g}"
     what = "breaking, H/d = 0.794: detected within 0.5 m of the paper's x = 4 m"
+    if beside:
+        what = (
+            "breaking with the exact paddle law (beside the target: the paper's wave is "
+            "Goring's), H/d = 0.794: detected within 0.5 m of the paper's x = 4 m"
+        )
     if name not in dss:
-        return Target(what, name, "not run", None)
+        return Target(what, name, "not run", None, beside=beside)
     a = dss[name].attrs
     x, t = float(a.get("break_x", math.nan)), float(a.get("break_t", math.nan))
     if not int(a.get("broke", 0)) or not math.isfinite(x):
-        return Target(what, name, "no break detected", False)
+        return Target(what, name, "no break detected", False, beside=beside)
     ok = abs(x - PAPER_BREAK_X) <= TARGETS["break_x"]
-    return Target(what, name, f"x = {x:.2f} m at t = {t:.2f} s", ok)
+    return Target(what, name, f"x = {x:.2f} m at t = {t:.2f} s", ok, beside=beside)
 
 
 def cost_target(rows: dict[str, Row], res: float) -> Target:
@@ -280,6 +287,7 @@ def targets(
         breaking_target(dss, res, tag),
     ]
     if not paper:
+        out.append(breaking_target(dss, res, "_exact", beside=True))
         out.append(cost_target(rows, res))
     return out
 

@@ -56,7 +56,10 @@ def stand_ins(changed=None, ratios=PAPER_RATIOS):
     dss = {
         "breaking_Hd0.794_dpd30": SimpleNamespace(
             attrs={"broke": 1, "break_x": 4.2, "break_t": 3.1}
-        )
+        ),
+        "breaking_exact_Hd0.794_dpd30": SimpleNamespace(
+            attrs={"broke": 1, "break_x": 4.3, "break_t": 3.2}
+        ),
     }
     for name, fields in (changed or {}).items():
         target = rows.get(name) or props.get(name) or dss[name]
@@ -101,8 +104,21 @@ CASES = [
         -0.0201,
     ),
     ("run-up within 5 % of Synolakis' law", "hd_goring_Hd0.400_dpd30", "runup", 1.049, 1.051),
-    ("breaking", "breaking_Hd0.794_dpd30", "break_x", 4.49, 4.51),
+    ("breaking, H/d", "breaking_Hd0.794_dpd30", "break_x", 4.49, 4.51),
 ]
+
+
+def test_the_exact_laws_breaking_is_beside_the_target_and_does_not_decide_it():
+    what = "breaking with the exact paddle law"
+    assert status(what) == "within (beside the target)"
+    far = {"breaking_exact_Hd0.794_dpd30": {"break_x": 4.51}}
+    assert status(what, changed=far) == "outside (beside the target)"
+    assert status("breaking, H/d = 0.794", changed=far) == "**met**"
+    rows, props, dss = stand_ins()
+    del dss["breaking_exact_Hd0.794_dpd30"]
+    found = targets(rows, props, dss, 30.0, resolutions=(15.0, 30.0))
+    row = next(t for t in found if t.what.startswith(what))
+    assert row.measured == "not run" and row.status() == "not measured"
 
 
 @pytest.mark.parametrize(("what", "name", "field", "inside", "outside"), CASES)
@@ -114,8 +130,10 @@ def test_each_target_flips_at_its_threshold(what, name, field, inside, outside):
 def test_every_target_of_the_complete_stand_in_study_is_met_and_cost_is_reported():
     rows, props, dss = stand_ins()
     found = targets(rows, props, dss, 30.0, resolutions=(15.0, 30.0))
-    assert len(found) == 14  # 10 of the issue, 4 beside them (the exact law, the linear run-up)
-    assert sum(t.beside for t in found) == 5  # and Goring's crest at 4 m
+    # 10 of the issue, 5 beside them (the exact law's celerity, crest, decay and breaking;
+    # the linear run-up) and Goring's crest at 4 m
+    assert len(found) == 15
+    assert sum(t.beside for t in found) == 6
     assert all(t.status() == "within (beside the target)" for t in found if t.beside)
     assert {t.what: t.status() for t in found if not t.reported} == {
         t.what: "**met**" for t in found if not t.reported
