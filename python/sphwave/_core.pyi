@@ -12,6 +12,7 @@ __all__ = [
     "SimulationError",
     "goring_motion",
     "goring_stroke",
+    "piston_transfer",
     "rayleigh_motion",
     "table_motion",
     "__build__",
@@ -249,3 +250,8 @@ def table_motion(
 
 def goring_stroke(wave_height: float, depth: float) -> float:
     """Goring piston stroke sqrt(16 H d / 3) (m)."""
+
+def piston_transfer(kd: float) -> float:
+    """The piston's height-to-stroke ratio H/S = 2 (cosh 2kd - 1) / (sinh 2kd + 2kd)
+    (dimensionless) at the dimensionless depth ``kd`` > 0 (Biesel & Suquet 1951): the core's,
+    on which the active absorption's matched gain is built. The caller checks ``kd``."""

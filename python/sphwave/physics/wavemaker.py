@@ -40,19 +40,22 @@ from typing import Any
 
 import numpy as np
 
+from .._core import piston_transfer as _core_transfer
+
+_TRANSFER = np.frompyfunc(_core_transfer, 1, 1)
+
 
 def piston_transfer(kd: Any) -> Any:
     """Height-to-stroke ratio H/S = 2 (cosh 2kd - 1) / (sinh 2kd + 2kd) (dimensionless) of a
     piston wave maker for the dimensionless depth kd (Biesel & Suquet 1951; Dean & Dalrymple
-    1991, ch. 6). Written as 2 sinh^2 kd / (sinh kd cosh kd + kd) (the same ratio, no
-    cancellation at small kd) and as 2 tanh kd / (1 + kd / (sinh kd cosh kd)) past kd = 20
-    (no overflow; 2 to machine precision there)."""
+    1991, ch. 6), elementwise; a float for a scalar. The core's function
+    (``sphwave._core.piston_transfer``, the one its active absorption's matched gain uses): 2
+    sinh^2 kd / (sinh kd cosh kd + kd) (the same ratio, no cancellation at small kd) and 2 tanh
+    kd past kd = 20 (no overflow; 2 to machine precision there)."""
     kd = np.asarray(kd, dtype=float)
     if not np.all(np.isfinite(kd) & (kd > 0.0)):
         raise ValueError(f"kd must be a finite number > 0 (dimensionless), got {kd!r}")
-    small = np.minimum(kd, 20.0)
-    s, c = np.sinh(small), np.cosh(small)
-    ratio = np.where(kd <= 20.0, 2.0 * s * s / (s * c + small), 2.0 * np.tanh(kd))
+    ratio = np.asarray(_TRANSFER(kd), dtype=np.float64)
     return float(ratio) if ratio.ndim == 0 else ratio
 
 

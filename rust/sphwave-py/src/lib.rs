@@ -9,6 +9,7 @@ mod measure;
 mod motion;
 mod params;
 mod particles;
+mod solver;
 mod state;
 
 /// The compiled core of sphwave (Rust). Use the `sphwave` package rather than this module.
@@ -21,6 +22,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(motion::goring_stroke, m)?)?;
     m.add_function(wrap_pyfunction!(motion::rayleigh_motion, m)?)?;
     m.add_function(wrap_pyfunction!(motion::table_motion, m)?)?;
+    m.add_function(wrap_pyfunction!(solver::piston_transfer, m)?)?;
     m.add(
         "SimulationError",
         m.py().get_type::<errors::SimulationError>(),

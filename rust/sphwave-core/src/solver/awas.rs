@@ -79,9 +79,9 @@ impl GainKind {
 /// The piston's height-to-stroke ratio m1(kd) = H/S = 2 (cosh 2kd - 1) / (sinh 2kd + 2kd)
 /// (1) for the dimensionless depth kd > 0 (Biesel & Suquet 1951; Dean & Dalrymple 1991, ch. 6),
 /// written as 2 sinh^2 kd / (sinh kd cosh kd + kd) (no cancellation at small kd) and as
-/// 2 tanh kd / (1 + kd / (sinh kd cosh kd)) past kd = 20 (no overflow). The core's copy of
-/// `sphwave.physics.wavemaker.piston_transfer` (the Python side computes the stroke with
-/// it; the core, which owns the loop, its gain): the two are tested against each other.
+/// 2 tanh kd past kd = 20 (no overflow; kd / (sinh kd cosh kd) < 1e-16 there). The formula's
+/// one home: the Python side computes its strokes with it through the binding
+/// (`sphwave.physics.wavemaker.piston_transfer`), the core its matched gain.
 pub fn piston_transfer(kd: f64) -> f64 {
     if kd <= 20.0 {
         let (s, c) = (kd.sinh(), kd.cosh());
