@@ -69,6 +69,11 @@ PROPAGATION_RATIOS = (0.1, 0.2, 0.3, 0.4, 0.5, 0.6)
 """H/d of the propagation-only study (``prop_Hd<H/d>_dpd<d/dp>``, :class:`sphwave.SolitaryWave`,
 issue 13 section 2)."""
 
+PLACEMENT_RATIOS = (0.1, 0.3, 0.6)
+"""H/d of the placement probe (``propcol_Hd<H/d>_dpd15``): the default scheme's propagation runs
+with the fluid placed by columns (``SolitaryWave(placement="columns")``) at the first d/dp of
+:data:`PROPAGATION_RESOLUTIONS`, beside the lattice's ``prop_`` runs."""
+
 PROPAGATION_PATH = 20.0
 """Depths of travel measured by the propagation-only runs (issue 13: 20 d)."""
 
@@ -147,7 +152,8 @@ def plan(
     ``laws_<law>_...`` the short tank,
     ``scheme_<probe>_dpd15`` the one-setting probes, ``damping_alpha<a>_dpd10`` and
     ``sound_c<c>_dpd10`` the paper scheme's viscosity and sound-speed probes,
-    ``prop_Hd..._dpd...`` and ``propp_Hd..._dpd...`` the propagation-only runs (default, paper).
+    ``prop_Hd..._dpd...`` and ``propp_Hd..._dpd...`` the propagation-only runs (default, paper),
+    ``propcol_Hd..._dpd15`` the default's with the fluid placed by columns.
     """
     runs: list[Run] = []
     extra = {} if duration is None else {"duration": duration}
@@ -258,4 +264,7 @@ def propagation_runs(
     for ratio in PROPAGATION_RATIOS:
         case = propagation_case(ratio, res, **PAPER, **extra)
         runs.append(Run("propagation", f"propp_Hd{ratio:.3f}_dpd{res:g}", case, 4))
+    for ratio in PLACEMENT_RATIOS:  # the fluid placed by columns, beside the lattice's prop_
+        case = propagation_case(ratio, res, placement="columns", **extra)
+        runs.append(Run("propagation", f"propcol_Hd{ratio:.3f}_dpd{res:g}", case, 4))
     return runs

@@ -297,7 +297,10 @@ def compose(
         "gauge; H lost 1 - H(x_last)/H(x1); the mean celerity over the theory's speed c(A) at "
         "the mean measured amplitude times the weakly compressible column c_wc/sqrt(g d) (its own "
         "column before); E(end)/E(0) the energy (kinetic + potential above the still state) "
-        "kept. `prop_` the default scheme, `propp_` the paper's. The amplitude: the crest fit "
+        "kept. `prop_` the default scheme, `propp_` the paper's, `propcol_` the default with "
+        'the fluid placed by columns (`placement="columns"`: each column of width dp holds '
+        "the wave's volume above it, where the lattice's columns hold whole dp). The "
+        "amplitude: the crest fit "
         "A sech^2(w (t - t0)) + b reads the theory's own wave low where its crest is sharper "
         "than sech^2 (the fit's A/H on that wave sampled as the runs are, `fit_bias` in "
         "measurements.py: 0.998 at H/d 0.1, 0.983 at 0.5, 0.975 at 0.6 for the exact wave), "
@@ -305,7 +308,7 @@ def compose(
         "use it.",
         "",
         *(
-            propagation_table([r for p in ("prop", "propp") for r in _props(props, p)])
+            propagation_table([r for p in ("prop", "propp", "propcol") for r in _props(props, p)])
             if props
             else ["Not measured (no propagation runs finished)."]
         ),

@@ -72,6 +72,38 @@ def test_initial_surface_and_excess_volume(ratio: float) -> None:
     assert errors[1] / errors[0] == pytest.approx(1.0, abs=0.25)  # the deficit is O(dp)
 
 
+@pytest.mark.parametrize("ratio", [0.1, 0.6])
+def test_the_columns_placement_holds_the_waves_volume_in_every_column(ratio: float) -> None:
+    """placement="columns": the column at x holds n = round((d + eta)/dp) fluid particles
+    spaced s = (d + eta)/n from s/2 up, of mass rho0 dp s, so that its particles' volume
+    sum m / rho0 is (d + eta) dp exactly (the lattice's misses 0.27-0.35 dp / alpha, above);
+    velocities the theory's at the particles, densities the Tait density of its pressure."""
+    case = sphwave.SolitaryWave(H_over_d=ratio, dp=D / 15, travel=2.0, placement="columns")
+    p = solitary_particles(case)
+    fluid = p.kind == FLUID
+    x, z, m = p.x[fluid], p.z[fluid], p.mass[fluid]
+    cols, inv, count = np.unique(
+        np.floor(x / case.dp).astype(int), return_inverse=True, return_counts=True
+    )
+    level = D + surface_exact((cols + 0.5) * case.dp, case.wave_height, D, case.x0)
+    assert np.array_equal(count, np.maximum(np.rint(level / case.dp), 1))
+    spacing = level / count
+    k = np.rint(z / spacing[inv] - 0.5)
+    assert np.allclose(z, (k + 0.5) * spacing[inv], rtol=0, atol=1e-12)
+    assert np.allclose(m, RHO0 * case.dp * spacing[inv], rtol=1e-15, atol=0)
+    volume = np.bincount(inv, weights=m / RHO0)
+    assert np.allclose(volume, level * case.dp, rtol=1e-13, atol=0)
+    assert np.all(p.mass[~fluid] == RHO0 * case.dp**2)
+    u, w = velocity_exact(x, z, case.wave_height, D, case.x0)
+    assert np.array_equal(p.vx[fluid], u) and np.array_equal(p.vz[fluid], w)
+    pressure = np.maximum(pressure_exact(x, z, case.wave_height, D, RHO0, case.x0), 0.0)
+    assert np.array_equal(p.rho[fluid], tait_density(pressure, case.c0))
+    lattice = solitary_particles(case.replace(placement="lattice"))
+    assert lattice.masses.size == 0  # the lattice keeps rho0 dp^2 (and its bits)
+    with pytest.raises(ValueError, match="placement must be one of"):
+        sphwave.SolitaryWave(placement="staggered")
+
+
 def test_initial_velocity_pressure_and_density() -> None:
     """Fluid particles carry the series' u, w (boundaries are at rest); every particle the Tait
     density of the series' pressure; far from the crest (> 12 / alpha) that is the still

@@ -39,6 +39,8 @@ class Particles:
     wall_distance: Array = field(default_factory=lambda: np.empty(0))
     """Unit wall normal into the fluid (-) and distance to the wall's interface (m) of each
     boundary particle, for mDBC (:meth:`set_walls`); zero for fluid, empty when not set."""
+    masses: Array = field(default_factory=lambda: np.empty(0))
+    """Particle masses (kg per metre of tank width); empty (the default): rho0 dp^2 each."""
 
     @property
     def n_fluid(self) -> int:
@@ -52,7 +54,9 @@ class Particles:
 
     @property
     def mass(self) -> Array:
-        """Particle masses rho0 dp^2 (kg per metre of tank width)."""
+        """Particle masses (kg per metre of tank width): ``masses`` when set, else rho0 dp^2."""
+        if self.masses.size:
+            return self.masses
         return np.full(self.x.size, RHO0 * self.dp**2)
 
     def set_hydrostatic(self, surface_z: float, c0: float) -> None:

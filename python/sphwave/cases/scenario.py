@@ -141,9 +141,12 @@ def fluid_volume_variable() -> Variable:
     return Variable("fluid_volume", ("time",), attrs)
 
 
-def fluid_volume(engine: Any, fluid: np.ndarray, dp: float) -> float:
-    """sum m / rho (m2) over the particles ``fluid`` marks, m = rho0 dp^2 (``dp`` in m)."""
-    return float(np.sum(RHO0 / np.asarray(engine.densities())[fluid])) * dp**2
+def fluid_volume(engine: Any, fluid: np.ndarray, dp: float, masses: Any = None) -> float:
+    """sum m / rho (m2) over the particles ``fluid`` marks, m = rho0 dp^2 (``dp`` in m) or the
+    particles' ``masses`` (kg m-1) when given."""
+    if masses is None:
+        return float(np.sum(RHO0 / np.asarray(engine.densities())[fluid])) * dp**2
+    return float(np.sum(np.asarray(masses)[fluid] / np.asarray(engine.densities())[fluid]))
 
 
 def n_lost_variable() -> Variable:

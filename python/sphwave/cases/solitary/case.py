@@ -51,6 +51,9 @@ solitary wave is unstable (Tanaka 1986, Phys. Fluids 29, 650-655) and short of t
 0.8332 (Williams 1981), whose crest is a 120 degree corner. The steady wave does not break;
 the tank (2 d + H high) holds it."""
 
+PLACEMENTS = ("lattice", "columns")
+"""How :class:`SolitaryWave` places the fluid under the wave (its ``placement``)."""
+
 THEORIES: dict[str, tuple[Callable[..., Any], ...]] = {
     "exact": (
         solitary_exact.surface_exact,
@@ -132,6 +135,13 @@ class SolitaryWave(SolverOptions, CaseFile):
         Points (x, z) (m, default None: none) where velocity u, w (m/s) and pressure p (Pa)
         are recorded (see :class:`~sphwave.Case`), each inside the tank:
         0 < x < tank_length, 0 < z <= 2 depth + H.
+    placement:
+        How the fluid is placed under the wave (one of :data:`PLACEMENTS`, default
+        ``"lattice"``): ``"lattice"`` the dp lattice's points below d + eta(x), whose columns
+        hold whole dp (the surface a staircase: at H/dp = 3 the wave placed is 8 % high, 4 %
+        wide and lacks the 4 % of its volume where eta < dp/2); ``"columns"`` each column of
+        width dp holds n = round((d + eta) / dp) particles spaced (d + eta) / n, of mass
+        rho0 dp (d + eta) / n, so that every column holds the wave's volume above it.
     """
 
     H_over_d: float = 0.3
@@ -146,11 +156,17 @@ class SolitaryWave(SolverOptions, CaseFile):
     snapshot_interval: float | None = field(default=None)
     checkpoint_interval: float | None = field(default=None)
     probes: Sequence[tuple[float, float]] | None = optional_field()
+    placement: str = "lattice"
 
     def __post_init__(self) -> None:
         set_ = self._set
         if self.theory not in THEORIES:
             raise ValueError(f"theory must be one of {tuple(THEORIES)}, got {self.theory!r}")
+        if self.placement not in PLACEMENTS:
+            raise ValueError(
+                f"placement must be one of {PLACEMENTS} (how the fluid is placed under the "
+                f"wave), got {self.placement!r}"
+            )
         top = MAX_H_OVER_D_EXACT if self.theory == "exact" else MAX_H_OVER_D
         ratio = check_range("H_over_d", self.H_over_d, MIN_H_OVER_D, top, lo_open=False)
         set_("H_over_d", ratio)
@@ -280,11 +296,18 @@ def solitary_particles(case: SolitaryWave, wave: bool = True) -> Particles:
         bx += [xs, np.full(zs.size, -off), np.full(zs.size, length + off)]
         bz += [np.full(xs.size, -off), zs, zs]
     columns = lattice(0.0, length, dp)
-    fx, fz = np.meshgrid(columns, lattice(0.0, d + height, dp), indexing="ij")
-    wet = fz < d + surface(columns, height, d, case.x0)[:, None]
     wall_x, wall_z = np.concatenate(bx), np.concatenate(bz)
-    fx, fz = drop_fluid_near_boundary(fx[wet], fz[wet], wall_x, wall_z, dp)
+    level = d + surface(columns, height, d, case.x0)
+    spacing: Any = None
+    if case.placement == "columns" and wave:
+        fx, fz, spacing = column_fluid(columns, level, dp)
+    else:
+        fx, fz = np.meshgrid(columns, lattice(0.0, d + height, dp), indexing="ij")
+        wet = fz < level[:, None]
+        fx, fz = drop_fluid_near_boundary(fx[wet], fz[wet], wall_x, wall_z, dp)
     p = combine([(fx, fz, FLUID, -1), (wall_x, wall_z, FIXED, -1)], dp, case.domain)
+    if spacing is not None:  # else every particle rho0 dp^2 (Particles.mass)
+        p.masses = np.concatenate([RHO0 * dp * spacing, np.full(wall_x.size, RHO0 * dp**2)])
     below = p.z <= d + surface(p.x, height, d, case.x0)
     pressure = np.zeros(p.x.size)
     pressure[below] = pressure_of(p.x[below], p.z[below], height, d, RHO0, case.x0)
@@ -295,3 +318,17 @@ def solitary_particles(case: SolitaryWave, wave: bool = True) -> Particles:
     p.vx[fluid], p.vz[fluid] = u, w
     p.set_walls(p.kind == FIXED, box_walls(length, top))
     return p
+
+
+def column_fluid(columns: Any, level: Any, dp: float) -> tuple[Any, Any, Any]:
+    """Fluid points of the ``"columns"`` placement: in the column at x = ``columns[i]`` (m),
+    n = round(level / dp) points at z = (k + 1/2) level / n, k = 0 .. n-1, for the water
+    level ``level[i]`` = d + eta (m) above the bed; returns x, z and each point's vertical
+    spacing level / n (m), so that the column's particles of mass rho0 dp (level / n) hold
+    its volume level dp exactly."""
+    columns, level = np.asarray(columns, dtype=float), np.asarray(level, dtype=float)
+    count = np.maximum(np.rint(level / dp), 1.0).astype(np.int64)
+    column = np.repeat(np.arange(columns.size), count)
+    k = np.arange(column.size) - np.repeat(np.cumsum(count) - count, count)
+    spacing = level[column] / count[column]
+    return columns[column], (k + 0.5) * spacing, spacing

@@ -16,10 +16,13 @@ from .case import SolitaryWave, solitary_particles
 ENERGY_COMMENT = 'per metre of tank width: {what} (docs/formulation.md, "Measurements")'
 
 
-def kinetic_energy(velocities: Any, fluid: Any, dp: float) -> float:
-    """E_k = sum m |v|^2 / 2 (J m-1) over the ``fluid`` particles, mass m = rho0 dp^2."""
+def kinetic_energy(velocities: Any, fluid: Any, dp: float, masses: Any = None) -> float:
+    """E_k = sum m |v|^2 / 2 (J m-1) over the ``fluid`` particles, mass m = rho0 dp^2 or the
+    particles' ``masses`` (kg m-1) when given."""
     v = np.asarray(velocities)[fluid]
-    return 0.5 * RHO0 * dp**2 * float(np.sum(v * v))
+    if masses is None:
+        return 0.5 * RHO0 * dp**2 * float(np.sum(v * v))
+    return 0.5 * float(np.sum(np.asarray(masses)[fluid] * np.sum(v * v, axis=1)))
 
 
 def potential_energy(eta: Any, dx: float, excess_volume: float) -> float:
@@ -97,14 +100,21 @@ class SolitaryProbe:
         columns = free_surface_elevation(
             engine, self.columns, np.zeros(self.columns.size), self.z_top, case.depth
         )
-        volume = float(np.count_nonzero(fluid)) * case.dp**2 - case.depth * case.tank_length
-        kinetic = kinetic_energy(engine.velocities(), fluid, case.dp)
+        # the "columns" placement's masses differ from column to column; the lattice's are
+        # all rho0 dp^2
+        masses = None if case.placement == "lattice" else np.asarray(engine.masses())
+        if masses is None:
+            water = float(np.count_nonzero(fluid)) * case.dp**2
+        else:
+            water = float(np.sum(masses[fluid])) / RHO0
+        volume = water - case.depth * case.tank_length
+        kinetic = kinetic_energy(engine.velocities(), fluid, case.dp, masses)
         potential = potential_energy(columns, case.dp, volume)
         return {
             "eta": eta,
             "energy_kinetic": kinetic,
             "energy_potential": potential,
-            "fluid_volume": sc.fluid_volume(engine, fluid, case.dp),
+            "fluid_volume": sc.fluid_volume(engine, fluid, case.dp, masses),
             "n_lost": float(engine.n_lost),
         }
 
