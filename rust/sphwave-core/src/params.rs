@@ -6,6 +6,7 @@
 //! exports it as `sphwave._core.PARAMETERS`: no default or range is written anywhere else.
 
 mod absorption;
+mod density_out;
 mod scheme;
 mod settings;
 mod spec;
@@ -19,6 +20,7 @@ pub use absorption::{
     AWAS_GAIN, AWAS_GAUGE_DISTANCE, AWAS_NAMES, AWAS_STILL_LEVEL, DAMPING_STRENGTH, DAMPING_X0,
     DAMPING_X1,
 };
+pub use density_out::{DensityOut, DENSITY_OUT};
 pub use scheme::{
     Scheme, SchemeSettings, Viscosity, LAMINAR_ALPHA, NU, SCHEME, SHIFTING,
     SHIFTING_SURFACE_THRESHOLD, VISCOSITY,
@@ -36,7 +38,7 @@ use crate::solver::Integrator;
 /// The whole table, in a fixed order: the solver's settings (with `coef_h` and `coef_sound`,
 /// from which the caller computes h and c0), then the health limits.
 pub fn specs() -> &'static [ParamSpec] {
-    static TABLE: LazyLock<[ParamSpec; 38]> = LazyLock::new(|| {
+    static TABLE: LazyLock<[ParamSpec; 39]> = LazyLock::new(|| {
         [
             SCHEME,
             COEF_H,
@@ -74,6 +76,7 @@ pub fn specs() -> &'static [ParamSpec] {
             DT_FLOOR,
             RHO_MIN,
             RHO_MAX,
+            DENSITY_OUT,
             MAX_LOST_FRACTION,
             DT_FLOOR_FRACTION,
         ]
@@ -183,6 +186,19 @@ pub struct SolverParams {
     /// Time-step floor, > 0: a CFL step below it stops the run as a blow-up
     /// (default: 1e-9, s).
     pub dt_floor: f64,
+    /// Lowest fluid density, as a fraction of rho0, > 0: below it, under `density_out`
+    /// "remove", the particle is removed at the end of the step (default: 0.8, 1).
+    pub rho_min: f64,
+    /// Highest fluid density, as a fraction of rho0, > 0 and above `rho_min`: above it,
+    /// under `density_out` "remove", the particle is removed at the end of the step
+    /// (default: 1.3, 1).
+    pub rho_max: f64,
+    /// A fluid particle whose density leaves [rho_min, rho_max] rho0: "remove" takes it out
+    /// of the run at the end of the step, as a particle that leaves the domain (counted in
+    /// [`crate::Engine::n_lost`], logged); "stop" leaves it in, for the health check
+    /// ([`crate::Engine::check_health`], whose band then applies) to stop the run
+    /// (default: "remove", -).
+    pub density_out: DensityOut,
     /// Worker threads, an integer in [0, 1024]; 0 means all cores. Results do not depend
     /// on it (default: 0, count).
     pub threads: usize,
@@ -219,6 +235,9 @@ impl Default for SolverParams {
                 z_max: 2.0,
             },
             dt_floor: DT_FLOOR.default_f64(),
+            rho_min: RHO_MIN.default_f64(),
+            rho_max: RHO_MAX.default_f64(),
+            density_out: density_out::DEFAULT_DENSITY_OUT,
             threads: THREADS.default_f64() as usize,
         }
     }
@@ -287,6 +306,7 @@ impl SolverParams {
                 format!("has {cells:.3e} cells of size 2h; at most 2e8 are allowed: shrink it"),
             ));
         }
+        check_band(self.rho_min, self.rho_max)?;
         THREADS.check(self.threads as f64)?;
         Ok(())
     }
@@ -297,14 +317,29 @@ impl SolverParams {
     }
 }
 
+/// The density band [rho_min, rho_max] (fractions of rho0): each in its range, rho_max above
+/// rho_min.
+fn check_band(rho_min: f64, rho_max: f64) -> Result<()> {
+    RHO_MIN.check(rho_min)?;
+    RHO_MAX.check(rho_max)?;
+    if rho_max <= rho_min {
+        return Err(SphError::invalid(
+            "rho_max",
+            format!("must be above rho_min = {rho_min}, got {rho_max}"),
+        ));
+    }
+    Ok(())
+}
+
 /// Limits of the health checks between output intervals ([`crate::Engine::check_health`];
 /// docs/formulation.md, "Health checks").
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HealthLimits {
-    /// Lowest fluid density allowed, as a fraction of rho0, > 0 (default: 0.8, 1).
+    /// Lowest fluid density allowed, as a fraction of rho0, > 0; checked under `density_out`
+    /// "stop" only (default: 0.8, 1).
     pub rho_min: f64,
-    /// Highest fluid density allowed, as a fraction of rho0, > 0 and above `rho_min`
-    /// (default: 1.3, 1).
+    /// Highest fluid density allowed, as a fraction of rho0, > 0 and above `rho_min`;
+    /// checked under `density_out` "stop" only (default: 1.3, 1).
     pub rho_max: f64,
     /// Largest fraction of the fluid particles that may leave the domain, in [0, 1]
     /// (default: 0.05, 1).
@@ -328,17 +363,7 @@ impl Default for HealthLimits {
 impl HealthLimits {
     /// Checks every limit against its allowed range ([`specs`]).
     pub fn validate(&self) -> Result<()> {
-        RHO_MIN.check(self.rho_min)?;
-        RHO_MAX.check(self.rho_max)?;
-        if self.rho_max <= self.rho_min {
-            return Err(SphError::invalid(
-                "rho_max",
-                format!(
-                    "must be above rho_min = {}, got {}",
-                    self.rho_min, self.rho_max
-                ),
-            ));
-        }
+        check_band(self.rho_min, self.rho_max)?;
         MAX_LOST_FRACTION.check(self.max_lost_fraction)?;
         DT_FLOOR_FRACTION.check(self.dt_floor_fraction)
     }

@@ -2,7 +2,7 @@
 
 mod common;
 
-use sphwave_core::params::{Domain, HealthLimits, Scheme};
+use sphwave_core::params::{DensityOut, Domain, HealthLimits, Scheme};
 use sphwave_core::{Engine, GoringPiston, Kind, ParticleInit, SolverParams, Vec2};
 
 fn params(domain: Domain) -> SolverParams {
@@ -225,7 +225,8 @@ fn restart_from_state_is_bit_identical() {
     assert!(other.set_state(straight.state()).is_err());
 }
 
-/// The health check flags a fluid density outside the band with the particle's position.
+/// The health check flags a fluid density outside the band with the particle's position
+/// (under density_out "stop": "remove" would have taken the particle out).
 #[test]
 fn health_check_reports_the_worst_density() {
     let (mut e, init) = common::Box2d {
@@ -237,7 +238,7 @@ fn health_check_reports_the_worst_density() {
         layers: 3,
         c0: 20.0,
     }
-    .build(1);
+    .build_with(1, |p| p.density_out = DensityOut::Stop);
     // the table's limits, but a tighter lost fraction (none is lost here)
     let limits = HealthLimits {
         max_lost_fraction: 0.01,

@@ -5,6 +5,7 @@ use std::sync::Arc;
 
 use super::awas::awas_run;
 use super::boundary::checked_walls;
+use super::density_out;
 use super::Engine;
 use crate::eos::Tait;
 use crate::error::{Result, SphError};
@@ -195,6 +196,10 @@ impl Engine {
             n_lost: 0,
             sorted: false,
             lost_note: None,
+            removal_notes: density_out::RemovalNotes {
+                first: Vec::with_capacity(density_out::NOTED),
+                more: 0,
+            },
             pool: Arc::new(pool),
             params,
         };

@@ -1,12 +1,12 @@
 //! The health checks (docs/formulation.md, "Health checks"): a non-finite state, a fluid
-//! density outside its band, too many particles lost; each failure a [`SphError::BlowUp`]
+//! density outside its band (under `density_out` "stop"), too many particles lost; each failure a [`SphError::BlowUp`]
 //! that names the check, the time, the step and the worst particle.
 
 use rayon::prelude::*;
 
 use super::Engine;
 use crate::error::{Result, SphError};
-use crate::params::HealthLimits;
+use crate::params::{DensityOut, HealthLimits};
 use crate::particles::Kind;
 
 impl Engine {
@@ -36,9 +36,11 @@ impl Engine {
     }
 
     /// Sanity checks between output intervals (docs/formulation.md, "Health checks"): every
-    /// active value finite, every fluid density within `[rho_min, rho_max]` times rho0, and
-    /// at most `max_lost_fraction` of the fluid particles lost (see [`HealthLimits`], whose
-    /// `Default` is the table's). The error names the check, the time, the step and the
+    /// active value finite, every fluid density within `[rho_min, rho_max]` times rho0 (under
+    /// `density_out` "stop" only: under "remove" every step has removed the fluid particles
+    /// outside the band of [`crate::SolverParams`]), and at most `max_lost_fraction` of the
+    /// fluid particles lost, for whatever reason (see [`HealthLimits`], whose `Default` is the
+    /// table's). The error names the check, the time, the step and the
     /// worst particle.
     pub fn check_health(&self, limits: &HealthLimits) -> Result<()> {
         limits.validate()?;
@@ -68,7 +70,8 @@ impl Engine {
                     }
                 },
             );
-        if worst.0 > 0.0 {
+        // under "remove" the step has taken such particles out with the engine's own band
+        if worst.0 > 0.0 && self.params.density_out == DensityOut::Stop {
             let i = worst.1 .0;
             return Err(self.blow_up(
                 format!(
@@ -85,7 +88,7 @@ impl Engine {
             let i = self.p.len() - 1; // lost particles sit at the end
             return Err(self.blow_up(
                 format!(
-                    "{} of {n_fluid} fluid particles ({:.2} %) left the domain, more than the allowed {:.2} %",
+                    "{} of {n_fluid} fluid particles ({:.2} %) left the domain or were removed for their density, more than the allowed {:.2} %",
                     self.n_lost,
                     100.0 * self.n_lost as f64 / n_fluid as f64,
                     100.0 * max_lost_fraction

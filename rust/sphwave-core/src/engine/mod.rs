@@ -6,12 +6,13 @@
 //! corrector, Shepard filter) and its dispatch to `step_leapfrog`, the one-evaluation
 //! kick-drift-kick step; `state` the state in and out (the caller-order getters and
 //! the checkpoint state); `health` the health checks; `measure` the measurements at points;
-//! `boundary` the mDBC boundary densities before each force evaluation; `awas` the active
+//! `density_out` the removal of fluid particles whose density left the band; `boundary` the mDBC boundary densities before each force evaluation; `awas` the active
 //! absorption at the paddle.
 
 mod awas;
 mod boundary;
 mod build;
+mod density_out;
 mod health;
 mod measure;
 mod state;
@@ -76,6 +77,8 @@ pub struct Engine {
     sorted: bool,
     /// (time, count) of particles that left the domain since the last log record.
     lost_note: Option<(f64, usize)>,
+    /// Fluid particles removed for their density since the last log record.
+    removal_notes: density_out::RemovalNotes,
     pool: Arc<rayon::ThreadPool>,
 }
 
@@ -120,7 +123,8 @@ impl Engine {
         self.p.len()
     }
 
-    /// Number of particles that left the domain.
+    /// Number of lost particles: those that left the domain, and the fluid ones removed for
+    /// a density outside the band (`density_out` "remove").
     pub fn n_lost(&self) -> usize {
         self.n_lost
     }
@@ -179,6 +183,9 @@ impl Engine {
                 "t = {t:.4} s: {newly} particle(s) left the domain ({} lost in all)",
                 self.n_lost
             );
+        }
+        if !self.removal_notes.first.is_empty() || self.removal_notes.more > 0 {
+            self.flush_removals();
         }
     }
 

@@ -200,8 +200,9 @@ impl Engine {
 
     /// What every step does last: the damping zone's relaxation of the velocities v^{n+1} at
     /// r^{n+1} if on (both integrators alike), the particle shifting if on, time, counters,
-    /// step range, the active absorption's state if on and the Shepard filter every
-    /// `shepard_every` steps.
+    /// step range, the active absorption's state if on, the Shepard filter every
+    /// `shepard_every` steps and, under `density_out` "remove", the removal of the fluid
+    /// particles whose density left the band.
     pub(super) fn finish_step(&mut self, dt: f64, dt_cfl: f64) {
         let zone = self.params.damping;
         if zone.is_on() {
@@ -221,6 +222,7 @@ impl Engine {
         if every > 0 && self.steps % every == 0 {
             self.shepard();
         }
+        self.remove_density_outliers();
     }
 
     /// One symplectic step (solver/symplectic.rs): two force evaluations.
