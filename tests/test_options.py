@@ -178,3 +178,20 @@ def test_every_bound_of_the_table_is_enforced_by_the_check():
 
 def test_the_core_exports_the_table():
     assert PARAMETERS is _core.PARAMETERS
+
+
+def test_density_out_is_the_cores_choice_and_recorded_only_when_set():
+    """None stands for the core's default ("remove"); a value is checked against the table's
+    choices; unset, it leaves the attributes and the case hash of earlier runs unchanged."""
+    from sphwave.options import case_attributes, case_hash
+
+    assert PARAMETERS["density_out"]["default"] == "remove"
+    assert PARAMETERS["density_out"]["choices"] == ("remove", "stop")
+    assert SolverOptions().density_out is None
+    assert SolverOptions(density_out="stop").density_out == "stop"
+    message = r"density_out must be one of \('remove', 'stop'\), got 'exclude'"
+    with pytest.raises(ValueError, match=message):
+        SolverOptions(density_out="exclude")
+    assert "density_out" not in case_attributes(SolverOptions())
+    assert case_attributes(SolverOptions(density_out="remove"))["density_out"] == "remove"
+    assert case_hash(SolverOptions()) != case_hash(SolverOptions(density_out="stop"))

@@ -45,7 +45,7 @@ PARAMETERS: dict[str, _Parameter]
 ``awas_delay``, ``awas_depth``, ``awas_still_level``, ``awas_gauge_distance``,
 ``awas_drift_time`` (the active absorption at the paddle), ``threads``, ``dt_floor``, then the
 health limits
-``rho_min``, ``rho_max`` (fractions of rho0), ``max_lost_fraction`` and ``dt_floor_fraction``
+``rho_min``, ``rho_max`` (fractions of rho0), ``density_out``, ``max_lost_fraction`` and ``dt_floor_fraction``
 (of the nominal step cfl h / c0). Each entry holds ``default`` (float, int or str), ``min`` and
 ``max`` (float, None when unbounded), ``min_inclusive`` and ``max_inclusive``, ``integer``
 (whole numbers only), ``choices`` (the allowed names, or None for a number), ``unit`` (UDUNITS;
@@ -105,7 +105,10 @@ class Engine:
     "on" (the reading delayed by the gauge's lead k D), ``awas_depth`` d (m),
     ``awas_still_level`` the still-water z (m), ``awas_gauge_distance`` the gauge's distance in
     front of the paddle's face (in h), ``awas_drift_time`` the drift filters' time constant
-    (s); ``scheme`` "low_damping" or
+    (s); ``density_out`` "remove" (a fluid particle whose density leaves [rho_min, rho_max] x
+    rho0, the table's band, is lost at the end of the step, as one that leaves the domain,
+    and logged) or "stop" (it stays, and :meth:`check_health` raises); ``scheme``
+    "low_damping" or
     "paper", whose settings
     (:data:`SCHEMES`) are the defaults of ``kernel``, ``viscosity``, ``delta`` and
     ``shepard_every`` (``h`` is always given). A setting left at None takes the core's
@@ -160,6 +163,7 @@ class Engine:
         awas_still_level: float | None = None,
         awas_gauge_distance: float | None = None,
         awas_drift_time: float | None = None,
+        density_out: str | None = None,
     ) -> Engine: ...
     def advance(self, t_end: float) -> int:
         """Step until simulated time reaches ``t_end`` (s); returns the steps taken."""
@@ -182,7 +186,8 @@ class Engine:
         """Number of particles, lost ones included."""
     @property
     def n_lost(self) -> int:
-        """Number of particles that left the domain."""
+        """Number of lost particles: those that left the domain, and the fluid ones removed
+        for a density outside the band (``density_out`` "remove")."""
     @property
     def threads(self) -> int:
         """Worker threads of the engine."""
@@ -199,7 +204,7 @@ class Engine:
     def kinds(self) -> npt.NDArray[np.uint8]:
         """Kind codes (N,): 0 fluid, 1 fixed boundary, 2 moving boundary."""
     def lost(self) -> npt.NDArray[np.bool_]:
-        """True for particles that have left the domain."""
+        """True for particles that have left the domain or been removed for their density."""
     def interpolate(self, points: npt.ArrayLike) -> dict[str, npt.NDArray[np.float64]]:
         """Fluid fraction, vx, vz (m/s) and pressure (Pa) at points (M, 2) (m)."""
     def free_surface(
@@ -213,8 +218,9 @@ class Engine:
         max_lost_fraction: float | None = None,
     ) -> None:
         """Raise SimulationError on non-finite values, fluid density outside
-        [rho_min, rho_max] x rho0, or more than ``max_lost_fraction`` of the fluid lost; None
-        takes the core's limit (``PARAMETERS``)."""
+        [rho_min, rho_max] x rho0 (under ``density_out`` "stop" only: under "remove" every
+        step has removed such particles), or more than ``max_lost_fraction`` of the fluid
+        lost; None takes the core's limit (``PARAMETERS``)."""
     def state(self) -> dict[str, Any]:
         """The complete dynamic state (scalars and 1-D arrays, internal order) for checkpoints;
         with the leapfrog integrator it includes the kept rates ``ax``, ``az`` (m/s^2),

@@ -160,6 +160,20 @@ def check_keys(names: Iterable[str], valid: Iterable[str], where: str) -> None:
         raise ValueError(f"{'; '.join(unknown)} (valid keys: {', '.join(valid)})")
 
 
+OPTIONAL = "optional"
+"""Metadata key of a case field that is left out of the attributes and the case hash while it is
+None (``probes``): adding such a field leaves every earlier file and hash unchanged."""
+
+
+def optional_field(**kwargs: Any) -> Any:
+    """A dataclass field, default None, recorded only when set (see :data:`OPTIONAL`)."""
+    return field(default=None, metadata={OPTIONAL: True}, **kwargs)
+
+
+def _unset_optional(obj: Any, f: dataclasses.Field[Any]) -> bool:
+    return bool(f.metadata.get(OPTIONAL)) and getattr(obj, f.name) is None
+
+
 @dataclass(frozen=True, kw_only=True)
 class SolverOptions:
     """Numerical parameters of the SPH solver (docs/formulation.md, "Options"), common to all cases.
@@ -289,6 +303,17 @@ class SolverOptions:
         hence the default.
     threads:
         Worker threads of the core (default None: all cores; else an integer in [1, 1024]).
+    density_out:
+        What becomes of a fluid particle whose density leaves the health check's band
+        [rho_min, rho_max] rho0 = [800, 1300] kg/m^3 (default None: the core's, remove; one of
+        remove, stop; docs/formulation.md, "Health checks"). ``"remove"`` takes it out of
+        the run at the end of the step, as a particle that leaves the domain: it counts in
+        ``n_lost`` (and so against ``max_lost_fraction``) and is logged with its time,
+        position and density, as DualSPHysics does (RhopOut). ``"stop"`` leaves it in, and
+        the health check stops the run at the next output time. A single splash particle
+        of a breaking wave at d/dp = 15 left the band at t = 9.42 s in the swash and
+        stopped the breaking run under "stop"; it finishes under "remove". Recorded in the
+        output only when set.
     """
 
     scheme: str = default("scheme")
@@ -309,6 +334,7 @@ class SolverOptions:
     boundary: str = default("boundary")
     integrator: str = None  # type: ignore[assignment]
     threads: int | None = None  # None: the core's 0, all cores
+    density_out: str | None = optional_field()  # None: the core's default (remove)
     _from_scheme: tuple[str, ...] = field(default=(), init=False, repr=False, compare=False)
     """The settings that were left None and took the scheme's value (a replace() that changes
     the scheme gives them the new scheme's)."""
@@ -325,7 +351,8 @@ class SolverOptions:
         if taken:
             self._set("_from_scheme", taken)
         for f in dataclasses.fields(SolverOptions):
-            if f.init and f.name != "threads":  # None here stands for the core's 0
+            # None stands for the core's default: threads' 0 (checked below), density_out's
+            if f.init and f.name != "threads" and not _unset_optional(self, f):
                 value = check_parameter(f.name, getattr(self, f.name), f.metadata.get("note"))
                 self._set(f.name, value)
         most = _spec("threads")["max"]
@@ -425,20 +452,6 @@ def _canonical(value: Any) -> Any:
     if hasattr(value, "to_mapping"):  # a wave description (sphwave.waves)
         return {k: _canonical(v) for k, v in value.to_mapping().items()}
     return value
-
-
-OPTIONAL = "optional"
-"""Metadata key of a case field that is left out of the attributes and the case hash while it is
-None (``probes``): adding such a field leaves every earlier file and hash unchanged."""
-
-
-def optional_field(**kwargs: Any) -> Any:
-    """A dataclass field, default None, recorded only when set (see :data:`OPTIONAL`)."""
-    return field(default=None, metadata={OPTIONAL: True}, **kwargs)
-
-
-def _unset_optional(obj: Any, f: dataclasses.Field[Any]) -> bool:
-    return bool(f.metadata.get(OPTIONAL)) and getattr(obj, f.name) is None
 
 
 def case_attributes(obj: SolverOptions) -> dict[str, Any]:

@@ -302,7 +302,7 @@ def test_rayleigh_law_has_the_longer_stroke():
 
 def test_health_check_raises_simulation_error_with_time_and_place():
     args, kwargs = small_tank()
-    e = make(args, kwargs)
+    e = make(args, dict(kwargs, density_out="stop"))  # "remove" would take the particle out
     e.check_health()
     state = e.state()
     fluid = np.flatnonzero(state["kind"] == 0)[0]
@@ -401,6 +401,7 @@ ENGINE_SETTINGS = [
     "kernel",
     "threads",
     "dt_floor",
+    "density_out",
 ]
 
 
@@ -470,9 +471,10 @@ def test_the_engine_refuses_just_outside_the_tables_range(name):
 
 def test_health_limits_default_to_the_tables():
     """check_health() without arguments applies the table's band: a density just inside it
-    passes, one just outside it fails; a bad limit is refused naming it."""
+    passes, one just outside it fails (under density_out "stop"); a bad limit is refused
+    naming it."""
     args, kwargs = small_tank()
-    e = make(args, kwargs)
+    e = make(args, dict(kwargs, density_out="stop"))
     state = e.state()
     fluid = np.flatnonzero(state["kind"] == 0)[0]
     hi = _core.PARAMETERS["rho_max"]["default"] * 1000.0
@@ -486,6 +488,35 @@ def test_health_limits_default_to_the_tables():
                 e.check_health()
     with pytest.raises(ValueError, match="max_lost_fraction"):
         e.check_health(max_lost_fraction=2.0)
+
+
+def test_density_out_refuses_an_unknown_choice_naming_it_and_the_choices():
+    args, kwargs = small_tank()
+    with pytest.raises(
+        ValueError, match=r'density_out.*unknown density_out "exclude".*\["remove", "stop"\]'
+    ):
+        make(args, dict(kwargs, density_out="exclude"))
+
+
+def test_a_density_outside_the_band_is_removed_at_the_end_of_the_step_by_default():
+    """Under the default "remove" the particle is lost after one step and the health check
+    passes; under "stop" it stays and the health check raises."""
+    args, kwargs = small_tank()
+    for out in (None, "remove", "stop"):
+        e = make(args, kwargs if out is None else dict(kwargs, density_out=out))
+        state = e.state()
+        k = np.flatnonzero(state["kind"] == 0)[-1]
+        state["rho"][k] = 600.0
+        e.set_state(state)
+        e.step()
+        victim = int(state["id"][k])
+        if out == "stop":
+            assert e.n_lost == 0 and not e.lost()[victim]
+            with pytest.raises(_core.SimulationError, match="density"):
+                e.check_health()
+        else:
+            assert e.n_lost == 1 and e.lost()[victim], out
+            e.check_health()
 
 
 RAISING_LOG_FILTER = """

@@ -4,6 +4,8 @@ last checkpoint stay valid. Lost particles are counted, not fatal, up to a fract
 
 from __future__ import annotations
 
+import logging
+import re
 from types import SimpleNamespace
 
 import numpy as np
@@ -52,13 +54,15 @@ def sabotage(monkeypatch, hurt):
 
 
 def test_density_blowup_stops_the_run_and_keeps_file_and_checkpoint(monkeypatch, tmp_path):
+    """Under density_out "stop" (the default "remove" takes the particle out instead)."""
+
     def hurt(state, fluid, domain):
         state["rho"][fluid[len(fluid) // 2]] = 1500.0
 
     sabotage(monkeypatch, hurt)
     out = tmp_path / "run.nc"
     with pytest.raises(core.SimulationError) as info:
-        sphwave.simulate(output=out, checkpoint_interval=0.04, **TINY)
+        sphwave.simulate(output=out, checkpoint_interval=0.04, density_out="stop", **TINY)
     text = str(info.value)
     assert "density" in text and "t = 0.08" in text and "step" in text and "(x, z)" in text
     back = sphwave.open_dataset(out)
@@ -69,9 +73,44 @@ def test_density_blowup_stops_the_run_and_keeps_file_and_checkpoint(monkeypatch,
     assert ckpt.time == pytest.approx(0.04) and ckpt.times.size == 3
     # and it restarts: the healthy engine reproduces the samples the failed run took
     monkeypatch.undo()
-    ds = sphwave.simulate(output=out, restart=tmp_path / "run.ckpt", **TINY)
+    ds = sphwave.simulate(
+        output=out, restart=tmp_path / "run.ckpt", density_out="stop", **TINY
+    )
     assert ds.attrs["status"] == "complete" and ds.sizes["time"] == 7
+    assert ds.attrs["density_out"] == "stop"  # recorded when set
     np.testing.assert_array_equal(ds["eta"].values[:4], back["eta"].values)
+
+
+def test_a_density_outside_the_band_is_removed_logged_and_counted(monkeypatch, caplog):
+    """Under the default density_out "remove" the particle given a density outside the band
+    after the sample at 0.08 s is removed in the next step: the run completes, the removal
+    is logged (time, particle, position, density) and counted in n_lost from the sample at
+    0.10 s on; the file does not record the setting, left at its default."""
+
+    victims = []
+
+    def hurt(state, fluid, domain):
+        if not state["lost"].any():
+            k = fluid[len(fluid) // 2]
+            state["rho"][k] = 600.0
+            victims.append(int(state["id"][k]))
+
+    sabotage(monkeypatch, hurt)
+    caplog.set_level(logging.WARNING)
+    ds = sphwave.simulate(**TINY)
+    assert ds.attrs["status"] == "complete" and ds.attrs["n_lost"] == 1
+    np.testing.assert_array_equal(ds["n_lost"].values, [0, 0, 0, 0, 0, 1, 1])
+    assert "density_out" not in ds.attrs
+    said = [r.getMessage() for r in caplog.records if "removed" in r.getMessage()]
+    assert len(said) == 1, said
+    m = re.search(
+        r"t = (0\.\d+) s: fluid particle #(\d+) at \(x, z\) = \([-\d.]+, [-\d.]+\) m removed: "
+        r"its density ([\d.]+) kg/m\^3 left the band \[800, 1300\] kg/m\^3",
+        said[0],
+    )
+    assert m, said
+    assert 0.08 < float(m[1]) <= 0.10 and int(m[2]) == victims[0] and float(m[3]) < 800.0
+    assert "1 lost in all" in said[0]
 
 
 def test_non_finite_velocity_is_caught(monkeypatch, tmp_path):
@@ -123,5 +162,5 @@ def test_too_many_lost_particles_stop_the_run(monkeypatch):
         state["vz"][leave] = 5.0
 
     sabotage(monkeypatch, hurt)
-    with pytest.raises(core.SimulationError, match=r"left the domain, more than the allowed 5"):
+    with pytest.raises(core.SimulationError, match=r"left the domain or were removed for their density, more than the allowed 5"):
         sphwave.simulate(**TINY)

@@ -68,6 +68,7 @@ def engine_kwargs(
         integrator=case.integrator,
         domain=domain,
         threads=case.threads,
+        density_out=case.density_out,
     )
 
 

@@ -9,9 +9,9 @@ an interrupted run leaves a readable series.
 VTK points are 3D: a particle at (x, z) in the tank is the point (x, 0, z), the convention of
 DualSPHysics' 2D output (view it in ParaView along -Y). Fields, float32 unless noted:
 ``velocity`` (u, 0, w) (m/s), ``pressure`` (Pa), ``density`` (kg/m^3), ``kind`` (uint8: 0 fluid,
-1 fixed boundary, 2 paddle) and ``lost`` (uint8: 1 once the particle has left the domain). The
-particle order is the engine's, the same in every snapshot; the time (s) of each file is in the
-index.
+1 fixed boundary, 2 paddle) and ``lost`` (uint8: 1 once the particle has left the domain or,
+fluid, been removed for a density out of band). The particle order is the engine's, the same in
+every snapshot; the time (s) of each file is in the index.
 """
 
 from __future__ import annotations
@@ -42,7 +42,7 @@ VARIABLES = {
     "w": ("m s-1", "vertical velocity"),
     "pressure": ("Pa", "pressure"),
     "density": ("kg m-3", "density"),
-    "lost": ("1", "particle has left the domain"),
+    "lost": ("1", "particle has left the run: the domain, or a fluid density out of band"),
 }
 """Units and long name of each (time, particle) variable of :func:`read_snapshots`."""
 

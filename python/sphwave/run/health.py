@@ -24,8 +24,10 @@ def dt_floor(engine_kwargs: Mapping[str, Any]) -> float:
 
 def check_health(engine: Any) -> None:
     """Raise SimulationError (from the core) if the state is non-finite, a fluid density is
-    outside [rho_min, rho_max] rho0, or more than ``max_lost_fraction`` of the fluid is lost
-    (the core's limits: 0.8, 1.3 and 0.05 by default)."""
+    outside [rho_min, rho_max] rho0 (under ``density_out="stop"``; under the default "remove"
+    the core has removed such particles at the end of their step), or more than
+    ``max_lost_fraction`` of the fluid is lost (the core's limits: 0.8, 1.3 and 0.05 by
+    default)."""
     engine.check_health()
 
 
