@@ -53,7 +53,7 @@ impl PyEngine {
         shifting = None, shifting_surface_threshold = None, scheme = None,
         damping_x0 = None, damping_x1 = None, damping_strength = None, laminar_alpha = None,
         awas = None, awas_gain = None, awas_delay = None, awas_depth = None, awas_still_level = None, awas_gauge_distance = None,
-        awas_drift_time = None
+        awas_drift_time = None, density_out = None
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -103,6 +103,7 @@ impl PyEngine {
         awas_still_level: Option<f64>,
         awas_gauge_distance: Option<f64>,
         awas_drift_time: Option<f64>,
+        density_out: Option<&str>,
     ) -> PyResult<Self> {
         let init = particles::particle_init(&x, &z, &vx, &vz, &mass, &rho, &kind, group.as_ref())?;
         let walls =
@@ -137,6 +138,7 @@ impl PyEngine {
             awas_still_level,
             awas_gauge_distance,
             awas_drift_time,
+            density_out,
         };
         let params = settings.solver_params(dp, h, c0, domain)?;
         let laws = match motions {
@@ -200,7 +202,8 @@ impl PyEngine {
     fn n_particles(&self) -> usize {
         self.inner.n_particles()
     }
-    /// Number of particles that left the domain.
+    /// Number of lost particles: those that left the domain, and the fluid ones removed for
+    /// a density outside the band (density_out "remove").
     #[getter]
     fn n_lost(&self) -> usize {
         self.inner.n_lost()
@@ -235,7 +238,8 @@ impl PyEngine {
     fn kinds<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<u8>> {
         self.inner.kinds().into_pyarray(py)
     }
-    /// Lost flags (N,) bool: True once a particle has left the domain.
+    /// Lost flags (N,) bool: True once a particle has left the domain or been removed for its
+    /// density.
     fn lost<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<bool>> {
         self.inner.lost().into_pyarray(py)
     }
@@ -283,9 +287,10 @@ impl PyEngine {
     }
 
     /// Raises SimulationError when a value is non-finite, a fluid density leaves
-    /// [rho_min, rho_max] x rho0, or more than `max_lost_fraction` of the fluid has left the
-    /// domain; the message names the check, time, step and worst particle. `None` takes the
-    /// core's limit (`HealthLimits::default()`).
+    /// [rho_min, rho_max] x rho0 (under density_out "stop" only: under "remove" every step
+    /// has removed such particles), or more than `max_lost_fraction` of the fluid is lost;
+    /// the message names the check, time, step and worst particle. `None` takes the core's
+    /// limit (`HealthLimits::default()`).
     #[pyo3(signature = (rho_min = None, rho_max = None, max_lost_fraction = None))]
     fn check_health(
         &self,

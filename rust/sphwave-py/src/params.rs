@@ -6,7 +6,7 @@
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use sphwave_core::params::{
-    parse_awas, parse_awas_gain, specs, Domain, HealthLimits, ParamSpec, Scheme, SolverParams,
+    parse_awas, parse_awas_gain, specs, DensityOut, Domain, HealthLimits, ParamSpec, Scheme, SolverParams,
     Value, Viscosity, AWAS_NAMES, SHEPARD_EVERY, THREADS,
 };
 use sphwave_core::solver::awas::{AwasSettings, GainKind};
@@ -96,6 +96,7 @@ pub struct Settings<'a> {
     pub awas_still_level: Option<f64>,
     pub awas_gauge_distance: Option<f64>,
     pub awas_drift_time: Option<f64>,
+    pub density_out: Option<&'a str>,
 }
 
 /// A whole-number setting in the core's integer type, checked against its range first.
@@ -186,6 +187,13 @@ impl Settings<'_> {
             parse_awas,
             &AWAS_NAMES,
         )?;
+        let density_out = choice(
+            "density_out",
+            self.density_out,
+            d.density_out,
+            DensityOut::parse,
+            &DensityOut::NAMES,
+        )?;
         Ok(SolverParams {
             dp,
             h,
@@ -233,12 +241,16 @@ impl Settings<'_> {
                 z_max: domain.3,
             },
             dt_floor: self.dt_floor.unwrap_or(d.dt_floor),
+            rho_min: d.rho_min,
+            rho_max: d.rho_max,
+            density_out,
             threads: self.threads.map_or(Ok(d.threads), |v| whole(&THREADS, v))?,
         })
     }
 }
 
-/// The health limits: those given over the core's defaults (checked by the core).
+/// The health limits: those given over the core's defaults (checked by the core). The
+/// engine's own band, that of `density_out` "remove", is the core's default.
 pub fn health_limits(
     rho_min: Option<f64>,
     rho_max: Option<f64>,
