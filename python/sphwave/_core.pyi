@@ -45,8 +45,9 @@ PARAMETERS: dict[str, _Parameter]
 ``awas_delay``, ``awas_depth``, ``awas_still_level``, ``awas_gauge_distance``,
 ``awas_drift_time`` (the active absorption at the paddle), ``threads``, ``dt_floor``, then the
 health limits
-``rho_min``, ``rho_max`` (fractions of rho0), ``density_out``, ``max_lost_fraction`` and ``dt_floor_fraction``
-(of the nominal step cfl h / c0). Each entry holds ``default`` (float, int or str), ``min`` and
+``rho_min``, ``rho_max`` (fractions of rho0), ``density_out`` (what becomes of a fluid particle
+outside that band), ``max_lost_fraction`` and ``dt_floor_fraction`` (of the nominal step
+cfl h / c0). Each entry holds ``default`` (float, int or str), ``min`` and
 ``max`` (float, None when unbounded), ``min_inclusive`` and ``max_inclusive``, ``integer``
 (whole numbers only), ``choices`` (the allowed names, or None for a number), ``unit`` (UDUNITS;
 "1" dimensionless, "-" for a name) and ``doc`` (one sentence)."""

@@ -73,9 +73,7 @@ def test_density_blowup_stops_the_run_and_keeps_file_and_checkpoint(monkeypatch,
     assert ckpt.time == pytest.approx(0.04) and ckpt.times.size == 3
     # and it restarts: the healthy engine reproduces the samples the failed run took
     monkeypatch.undo()
-    ds = sphwave.simulate(
-        output=out, restart=tmp_path / "run.ckpt", density_out="stop", **TINY
-    )
+    ds = sphwave.simulate(output=out, restart=tmp_path / "run.ckpt", density_out="stop", **TINY)
     assert ds.attrs["status"] == "complete" and ds.sizes["time"] == 7
     assert ds.attrs["density_out"] == "stop"  # recorded when set
     np.testing.assert_array_equal(ds["eta"].values[:4], back["eta"].values)
@@ -162,5 +160,6 @@ def test_too_many_lost_particles_stop_the_run(monkeypatch):
         state["vz"][leave] = 5.0
 
     sabotage(monkeypatch, hurt)
-    with pytest.raises(core.SimulationError, match=r"left the domain or were removed for their density, more than the allowed 5"):
+    said = r"left the domain or were removed for their density, more than the allowed 5"
+    with pytest.raises(core.SimulationError, match=said):
         sphwave.simulate(**TINY)

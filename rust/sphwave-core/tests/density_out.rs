@@ -58,7 +58,11 @@ fn remove_takes_the_particle_out_and_the_run_goes_on() {
             assert_eq!(e.n_lost(), 1);
             let (rho_all, kinds) = (e.densities(), e.kinds());
             for i in (0..rho_all.len()).filter(|&i| kinds[i] == 0 && i != VICTIM) {
-                assert!((800.0..=1300.0).contains(&rho_all[i]), "#{i}: {}", rho_all[i]);
+                assert!(
+                    (800.0..=1300.0).contains(&rho_all[i]),
+                    "#{i}: {}",
+                    rho_all[i]
+                );
             }
             assert!(e.check_health(&HealthLimits::default()).is_ok());
             // the lost fraction counts it: 1 of 100 fluid particles is over 0.5 %
@@ -122,8 +126,9 @@ fn removal_is_the_same_on_any_thread_count() {
             e.state()
         };
         let one = run(1);
-        assert_eq!(one, run(2), "{integrator:?}");
-        assert_eq!(one, run(3), "{integrator:?}");
+        // (==, not assert_eq: the states' Debug would fill the screen)
+        assert!(one == run(2), "{integrator:?}: 2 threads differ from 1");
+        assert!(one == run(3), "{integrator:?}: 3 threads differ from 1");
     }
 }
 
@@ -141,7 +146,11 @@ fn restart_after_a_removal_is_bit_identical() {
         let mut restarted = column(1, DensityOut::Remove, integrator, 1000.0);
         restarted.set_state(mid).unwrap();
         restarted.advance(0.03, None).unwrap();
-        assert_eq!(straight.state(), restarted.state(), "{integrator:?}");
+        let same = straight.state() == restarted.state();
+        assert!(
+            same,
+            "{integrator:?}: the restarted run differs from the straight one"
+        );
         assert!(restarted.lost()[VICTIM]);
     }
 }

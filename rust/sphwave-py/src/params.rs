@@ -6,8 +6,8 @@
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use sphwave_core::params::{
-    parse_awas, parse_awas_gain, specs, DensityOut, Domain, HealthLimits, ParamSpec, Scheme, SolverParams,
-    Value, Viscosity, AWAS_NAMES, SHEPARD_EVERY, THREADS,
+    parse_awas, parse_awas_gain, specs, DensityOut, Domain, HealthLimits, ParamSpec, Scheme,
+    SolverParams, Value, Viscosity, AWAS_NAMES, SHEPARD_EVERY, THREADS,
 };
 use sphwave_core::solver::awas::{AwasSettings, GainKind};
 use sphwave_core::solver::damping_zone::DampingZone;

@@ -53,10 +53,7 @@ impl Engine {
             return;
         }
         let n = self.n_active();
-        if !(0..n)
-            .into_par_iter()
-            .any(|i| self.density_out_of_band(i))
-        {
+        if !(0..n).into_par_iter().any(|i| self.density_out_of_band(i)) {
             return;
         }
         for i in 0..n {
