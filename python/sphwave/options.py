@@ -310,10 +310,11 @@ class SolverOptions:
         the run at the end of the step, as a particle that leaves the domain: it counts in
         ``n_lost`` (and so against ``max_lost_fraction``) and is logged with its time,
         position and density, as DualSPHysics does (RhopOut). ``"stop"`` leaves it in, and
-        the health check stops the run at the next output time. A single splash particle
-        of a breaking wave at d/dp = 15 left the band at t = 9.42 s in the swash and
-        stopped the breaking run under "stop"; it finishes under "remove". Recorded in the
-        output only when set.
+        the health check stops the run at the next output time. The default scheme's
+        breaking run at d/dp = 15 (H/d = 0.794, the exact paddle law) stops under "stop" at
+        t = 9.42 s on one swash particle on the beach; under "remove" that particle is the
+        run's only removal and the run completes its 10 s with the same break (x = 4.66 m,
+        t = 2.86 s). Recorded in the output only when set.
     """
 
     scheme: str = default("scheme")

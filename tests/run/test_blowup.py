@@ -75,7 +75,8 @@ def test_density_blowup_stops_the_run_and_keeps_file_and_checkpoint(monkeypatch,
     monkeypatch.undo()
     ds = sphwave.simulate(output=out, restart=tmp_path / "run.ckpt", density_out="stop", **TINY)
     assert ds.attrs["status"] == "complete" and ds.sizes["time"] == 7
-    assert ds.attrs["density_out"] == "stop"  # recorded when set
+    assert ds.attrs["density_out"] == "stop"  # recorded when set, with its unit
+    assert ds.attrs["parameter_units"].endswith("; density_out: name")
     np.testing.assert_array_equal(ds["eta"].values[:4], back["eta"].values)
 
 
@@ -98,7 +99,7 @@ def test_a_density_outside_the_band_is_removed_logged_and_counted(monkeypatch, c
     ds = sphwave.simulate(**TINY)
     assert ds.attrs["status"] == "complete" and ds.attrs["n_lost"] == 1
     np.testing.assert_array_equal(ds["n_lost"].values, [0, 0, 0, 0, 0, 1, 1])
-    assert "density_out" not in ds.attrs
+    assert "density_out" not in ds.attrs and "density_out" not in ds.attrs["parameter_units"]
     said = [r.getMessage() for r in caplog.records if "removed" in r.getMessage()]
     assert len(said) == 1, said
     m = re.search(

@@ -177,6 +177,12 @@ def tank_summary(ds: Any) -> list[str]:
     return lines
 
 
+def _optional_units(case: Case) -> str:
+    """The units of the case's optional settings that are set (recorded only then, see
+    :func:`sphwave.options.optional_field`): ``density_out``'s."""
+    return "" if case.density_out is None else "; density_out: name"
+
+
 def tank_scenario(case: Case) -> Scenario:
     """Particles, engine settings and probe for a :class:`Case`."""
     title = (
@@ -203,7 +209,7 @@ def tank_scenario(case: Case) -> Scenario:
         stroke=case.stroke,
         shoreline_x=case.shoreline_x,
         boundary_layers=case.boundary_layers(),
-        parameter_units=PARAMETER_UNITS,
+        parameter_units=PARAMETER_UNITS + _optional_units(case),
     )
     if case.absorber is not None:
         scenario.engine_kwargs.update(case.absorber.engine_kwargs(case.flat_length))
