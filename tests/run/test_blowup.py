@@ -151,7 +151,9 @@ def test_a_lost_particle_is_counted_and_the_run_goes_on(monkeypatch):
     ds = sphwave.simulate(**TINY)
     assert ds.attrs["status"] == "complete" and ds.attrs["n_lost"] == 1
     np.testing.assert_array_equal(ds["n_lost"].values, [0, 0, 0, 0, 0, 1, 1])
-    assert ds["n_lost"].attrs["long_name"] == "number of particles that left the domain"
+    assert ds["n_lost"].attrs["long_name"] == (
+        "number of particles lost: left the domain or removed for their density"
+    )
 
 
 def test_too_many_lost_particles_stop_the_run(monkeypatch):

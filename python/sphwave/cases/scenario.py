@@ -152,7 +152,12 @@ def fluid_volume(engine: Any, fluid: np.ndarray, dp: float, masses: Any = None) 
 
 def n_lost_variable() -> Variable:
     """The count of lost particles, a variable of every probe."""
-    attrs = {"long_name": "number of particles that left the domain", "units": "1"}
+    attrs = {
+        "long_name": "number of particles lost: left the domain or removed for their density",
+        "units": "1",
+        "comment": "a fluid particle whose density leaves [rho_min, rho_max] rho0 is removed "
+        'when density_out = "remove" (the default; docs/formulation.md, "Health checks")',
+    }
     return Variable("n_lost", ("time",), attrs, dtype="i4")
 
 
