@@ -176,6 +176,21 @@ pub(super) unsafe fn rates_chunk<K: Kernel, const X: bool>(
     super::gather::rates_chunk::<K, V4, X>(pass, first, out)
 }
 
+/// [`super::symmetric::row`] compiled for AVX2 (prototype).
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[target_feature(enable = "avx2")]
+pub(super) unsafe fn sym_row<K: Kernel, const X: bool>(
+    pass: &Pass<'_, K>,
+    row: usize,
+    base: usize,
+    acc: &mut [Vec2],
+    drho: &mut [f64],
+) -> f64 {
+    super::symmetric::row::<K, V4, X>(pass, row, base, acc, drho)
+}
+
 /// The same four-lane code compiled with AVX-512VL available (32 vector registers).
 ///
 /// # Safety

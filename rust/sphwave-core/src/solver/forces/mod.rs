@@ -48,6 +48,9 @@ mod eos_tests;
 mod laminar_tests;
 #[cfg(test)]
 pub(crate) mod reference;
+mod symmetric;
+#[cfg(test)]
+mod symmetric_tests;
 #[cfg(test)]
 mod tests;
 
@@ -377,6 +380,10 @@ fn compute_rates_with<K: Kernel, const X: bool>(
         pack: &out.pack,
         fluid: &out.fluid,
     };
+    if symmetric::wanted() {
+        out.dt_cv = symmetric::compute::<K, X>(level, &pass, n_active, &mut out.acc, &mut out.drho);
+        return;
+    }
     let chunks = out.acc[..n_active]
         .par_chunks_mut(CHUNK)
         .zip(out.drho[..n_active].par_chunks_mut(CHUNK));

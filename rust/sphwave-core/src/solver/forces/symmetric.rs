@@ -1,0 +1,507 @@
+//! PROTOTYPE (branch mem14-sym, for a measurement; not the pass): the symmetric pair pass.
+//! Each pair is evaluated once, from the particle sorted first, and its reaction added to
+//! the other particle. Cell rows are at least the support high, so the particles of row z
+//! only write rows z and z + 1: all even rows run in parallel, then all odd rows, each row
+//! serially in sorted order, so that every particle's sums run in an order that does not
+//! depend on the thread count (but differs from the gather pass's: other bits).
+//!
+//! A pair is (A, B) with A a fluid particle: for a fluid particle i, A = i and B = its later
+//! neighbour j (fluid or boundary); for a boundary particle i, A = its later fluid neighbour
+//! j and B = i. A boundary B takes continuity only; boundary-boundary pairs are skipped.
+
+use rayon::prelude::*;
+
+use super::simd::{Centre, Lane4, Simd};
+use super::{Pass, BUF, LANES};
+use crate::kernel::Kernel;
+use crate::lanes::Lanes;
+use crate::particles::Kind;
+use crate::Vec2;
+
+/// One side of a pair, lane-wise; `fl` 1 for fluid, 0 for boundary.
+#[derive(Clone, Copy)]
+pub(super) struct Side<V> {
+    x: V,
+    z: V,
+    vx: V,
+    vz: V,
+    m: V,
+    rho: V,
+    pr: V,
+    c: V,
+    fl: V,
+}
+
+/// Lane-wise rates one side gets from its pairs.
+#[derive(Clone, Copy)]
+pub(super) struct Terms<V> {
+    ax: V,
+    az: V,
+    drho: V,
+    ddt: V,
+}
+
+#[inline(always)]
+fn own<K, V: Lane4, const X: bool>(pass: &Pass<'_, K>, i: usize, fluid: bool) -> Side<V> {
+    let [x, z, vx, vz, m, rho, pr, c] = pass.pack[i].0;
+    let c = if X && pass.c.laminar_only() {
+        pass.v.eos.sound(i, rho)
+    } else {
+        c
+    };
+    Side {
+        x: V::splat(x),
+        z: V::splat(z),
+        vx: V::splat(vx),
+        vz: V::splat(vz),
+        m: V::splat(m),
+        rho: V::splat(rho),
+        pr: V::splat(pr),
+        c: V::splat(c),
+        fl: V::splat(f64::from(u8::from(fluid))),
+    }
+}
+
+#[inline(always)]
+fn gathered<K, V: Lane4, const X: bool>(pass: &Pass<'_, K>, js: &[u32]) -> Side<V> {
+    let [x, z, vx, vz, m, rho, pr, c] = V::gather(pass.pack, js);
+    let (c, fl) = if !X {
+        // the paper's terms tell no fluid from boundary
+        (c, V::splat(0.0))
+    } else if pass.c.laminar_only() {
+        // the record's last slot is the fluid flag: the sound speed from the density
+        let rs = rho.to_array();
+        (V::from_fn(|k| pass.v.eos.sound(js[k] as usize, rs[k])), c)
+    } else {
+        let fluid = &pass.fluid[..pass.pack.len()];
+        (c, V::from_fn(|k| fluid[js[k] as usize]))
+    };
+    Side {
+        x,
+        z,
+        vx,
+        vz,
+        m,
+        rho,
+        pr,
+        c,
+        fl,
+    }
+}
+
+/// The terms of A (fluid) and B, and (c_A + mu, c_B + mu).
+#[inline(always)]
+fn terms<K: Kernel, V: Lane4, const X: bool>(
+    pass: &Pass<'_, K>,
+    a: &Side<V>,
+    b: &Side<V>,
+) -> (Terms<V>, Terms<V>, V, V) {
+    let c = &pass.c;
+    let zero = V::splat(0.0);
+    let h = V::splat(c.h);
+    let dx = a.x - b.x;
+    let dz = a.z - b.z;
+    let r2 = dx * dx + dz * dz;
+    let r = r2.sqrt();
+    let r_c = h.lt_select(r, r, h);
+    let e = r2 + V::splat(c.eta2);
+    let (dvx, dvz) = (a.vx - b.vx, a.vz - b.vz);
+    let vdotr = dvx * dx + dvz * dz;
+    let rsum = a.rho + b.rho;
+    let inv = V::splat(1.0) / (r_c * e * rsum);
+    let f = pass.kernel.grad_factor_lanes(r, e * rsum * inv);
+    let vf = vdotr * f;
+    let hv = h * vdotr;
+    let mu = (hv * (r_c * rsum * inv)).abs();
+    let mut ta = Terms {
+        ax: zero,
+        az: zero,
+        drho: b.m * vf,
+        ddt: zero,
+    };
+    let mut tb = Terms {
+        ax: zero,
+        az: zero,
+        drho: a.m * vf,
+        ddt: zero,
+    };
+    let coef = if X {
+        let d = &c.diffusion;
+        if d.is_on() {
+            let grad = V::splat(d.grad_a) + V::splat(d.grad_b) * rsum;
+            let dynamic = (b.rho - a.rho) - grad * dz;
+            let k = dynamic * f * (V::splat(2.0) * (r_c * e * inv));
+            ta.ddt = b.fl * b.m * k;
+            tb.ddt = a.fl * (zero - a.m * k) * b.fl;
+        }
+        if c.laminar {
+            let nu = V::splat(c.nu_boundary) + b.fl * V::splat(c.nu - c.nu_boundary);
+            let lam = V::splat(4.0) * nu * f * r2 * (r_c * inv);
+            let (la, lb) = (b.m * lam, a.m * lam);
+            ta.ax = la * dvx;
+            ta.az = la * dvz;
+            tb.ax = zero - lb * dvx;
+            tb.az = zero - lb * dvz;
+        }
+        if c.laminar_only() {
+            zero
+        } else {
+            V::splat(-c.alpha_boundary) - b.fl * V::splat(c.alpha - c.alpha_boundary)
+        }
+    } else {
+        V::splat(-c.alpha)
+    };
+    let visc = if X && c.laminar_only() {
+        zero
+    } else {
+        let raw = coef * (a.c + b.c) * hv * (r_c * inv);
+        vdotr.lt_select(zero, raw, zero)
+    };
+    let x = (a.pr + b.pr + visc) * f;
+    let (sa, sb) = (b.m * x, a.m * x);
+    ta.ax = ta.ax - sa * dx;
+    ta.az = ta.az - sa * dz;
+    tb.ax = tb.ax + sb * dx;
+    tb.az = tb.az + sb * dz;
+    (ta, tb, a.c + mu, b.c + mu)
+}
+
+/// The lanes' sum in a fixed order.
+#[inline(always)]
+fn hsum<V: Lane4>(x: V) -> f64 {
+    let x = x.to_array();
+    (x[0] + x[1]) + (x[2] + x[3])
+}
+
+/// Lane-wise max that keeps NaN out (as the gather pass's mu_max).
+#[inline(always)]
+fn vmax<V: Lanes>(a: V, b: V) -> V {
+    a.lt_select(b, b, a)
+}
+
+/// Adds terms `t` of the particles `js` to their rates (momentum only where fluid).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn scatter<V: Lane4>(
+    t: &Terms<V>,
+    js: &[u32],
+    coef: f64,
+    base: usize,
+    acc: &mut [Vec2],
+    drho: &mut [f64],
+) {
+    let (ax, az, dr, dd) = (
+        t.ax.to_array(),
+        t.az.to_array(),
+        t.drho.to_array(),
+        t.ddt.to_array(),
+    );
+    // padding lanes (the particle itself) add exact zeros; boundary particles' momentum is
+    // cleared at the end, their density diffusion is masked in the terms
+    for k in 0..LANES {
+        let l = js[k] as usize - base;
+        acc[l] += Vec2::new(ax[k], az[k]);
+        drho[l] += dr[k] + coef * dd[k];
+    }
+}
+
+/// Rates of the pairs of row `row` (particles `start[row * ncx]..`), added into `acc` and
+/// `drho`, which start at particle `base`; returns max (c + mu) over the row's pairs and its
+/// particles' c.
+#[inline(always)]
+pub(super) fn row<K: Kernel, V: Lane4, const X: bool>(
+    pass: &Pass<'_, K>,
+    row: usize,
+    base: usize,
+    acc: &mut [Vec2],
+    drho: &mut [f64],
+) -> f64 {
+    let g = pass.v.grid;
+    let (ncx, ncz) = (g.ncx, g.ncz);
+    let pos = pass.v.particles.pos;
+    let kind = pass.v.particles.kind;
+    let support2 = pass.kernel.support() * pass.kernel.support();
+    let coef = if X { pass.c.diffusion.coef } else { 0.0 };
+    let mut cm = V::splat(0.0);
+    let mut cmax = 0.0f64;
+    let mut idx = [0u32; BUF];
+    for cx in 0..ncx {
+        let cell = row * ncx + cx;
+        let (a0, b0) = (g.start[cell] as usize, g.start[cell + 1] as usize);
+        let lo = cx.saturating_sub(1);
+        let hi = (cx + 1).min(ncx - 1);
+        let same_end = g.start[row * ncx + hi + 1] as usize;
+        let next = if row + 1 < ncz {
+            let b = (row + 1) * ncx;
+            (g.start[b + lo] as usize, g.start[b + hi + 1] as usize)
+        } else {
+            (0, 0)
+        };
+        for i in a0..b0 {
+            let fluid = kind[i] == Kind::Fluid;
+            let me = own::<K, V, X>(pass, i, fluid);
+            let centre = Centre {
+                i,
+                ri: pos[i],
+                support2,
+            };
+            let zero = V::splat(0.0);
+            let mut s = Terms {
+                ax: zero,
+                az: zero,
+                drho: zero,
+                ddt: zero,
+            };
+            let mut cnt = 0usize;
+            let mut w = Work {
+                s: &mut s,
+                cm: &mut cm,
+                acc: &mut *acc,
+                drho: &mut *drho,
+            };
+            for (ra, rb) in [(i + 1, same_end), next] {
+                let mut j = ra;
+                if rb <= ra {
+                    continue;
+                }
+                let full = ra + (rb - ra) / 4 * 4;
+                if fluid {
+                    while j < full {
+                        if cnt + 2 * LANES > BUF {
+                            flush::<K, V, X>(
+                                pass, i, fluid, &me, &mut idx, &mut cnt, false, &mut w, coef, base,
+                            );
+                        }
+                        let (c, used) = V::compact_quads(&centre, &pos[j..full], j, &mut idx, cnt);
+                        cnt = c;
+                        j += used;
+                    }
+                } else {
+                    while j < full {
+                        if cnt + LANES > BUF {
+                            flush::<K, V, X>(
+                                pass, i, fluid, &me, &mut idx, &mut cnt, false, &mut w, coef, base,
+                            );
+                        }
+                        let Some(quad) = pos[j..].first_chunk::<4>() else {
+                            break;
+                        };
+                        let allow = fluid_bits(kind, j);
+                        cnt = V::compact4::<false>(&centre, quad, j, allow, &mut idx, cnt);
+                        j += 4;
+                    }
+                }
+                if j == rb {
+                    continue;
+                }
+                if let Some(quad) = pos.get(j..).and_then(<[Vec2]>::first_chunk::<4>) {
+                    if cnt + LANES > BUF {
+                        flush::<K, V, X>(
+                            pass, i, fluid, &me, &mut idx, &mut cnt, false, &mut w, coef, base,
+                        );
+                    }
+                    let mut allow = (1u32 << (rb - j)) - 1;
+                    if !fluid {
+                        allow &= fluid_bits(kind, j);
+                    }
+                    cnt = V::compact4::<false>(&centre, quad, j, allow, &mut idx, cnt);
+                    continue;
+                }
+                for (j, pj) in (j..rb).zip(pos[j..rb].iter()) {
+                    if cnt == BUF {
+                        flush::<K, V, X>(
+                            pass, i, fluid, &me, &mut idx, &mut cnt, false, &mut w, coef, base,
+                        );
+                    }
+                    let r2 = (pos[i] - pj).norm_squared();
+                    idx[cnt] = j as u32;
+                    cnt += usize::from(r2 < support2 && (fluid || kind[j] == Kind::Fluid));
+                }
+            }
+            if cnt > 0 {
+                flush::<K, V, X>(
+                    pass, i, fluid, &me, &mut idx, &mut cnt, true, &mut w, coef, base,
+                );
+            }
+            let l = i - base;
+            if fluid {
+                acc[l] += Vec2::new(hsum(s.ax), hsum(s.az) - pass.c.gravity);
+                drho[l] += hsum(s.drho) + coef * hsum(s.ddt);
+            } else {
+                drho[l] += hsum(s.drho);
+            }
+            let ci = me.c.to_array()[0];
+            cmax = if ci.is_nan() || cmax.is_nan() {
+                f64::NAN
+            } else {
+                cmax.max(ci)
+            };
+        }
+    }
+    let cm = cm.to_array();
+    let m = cm.iter().fold(cmax, |a, &b| if b > a { b } else { a });
+    if cmax.is_nan() {
+        f64::NAN
+    } else {
+        m
+    }
+}
+
+/// What a particle's blocks write: its lane sums, the row's max (c + mu) lanes and the
+/// row's rates.
+struct Work<'a, V> {
+    s: &'a mut Terms<V>,
+    cm: &'a mut V,
+    acc: &'a mut [Vec2],
+    drho: &'a mut [f64],
+}
+
+/// Evaluates the whole blocks of four buffered (all, padded with `i`, when `all`) and keeps
+/// the rest at the front.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn flush<K: Kernel, V: Lane4, const X: bool>(
+    pass: &Pass<'_, K>,
+    i: usize,
+    fluid: bool,
+    me: &Side<V>,
+    idx: &mut [u32; BUF],
+    cnt: &mut usize,
+    all: bool,
+    w: &mut Work<'_, V>,
+    coef: f64,
+    base: usize,
+) {
+    let full = if all {
+        let end = cnt.next_multiple_of(LANES);
+        idx[*cnt..end].fill(i as u32);
+        end
+    } else {
+        *cnt / LANES * LANES
+    };
+    for js in idx[..full].chunks_exact(LANES) {
+        let other = gathered::<K, V, X>(pass, js);
+        if fluid {
+            let (ta, tb, ca, cb) = terms::<K, V, X>(pass, me, &other);
+            let s = &mut *w.s;
+            s.ax = s.ax + ta.ax;
+            s.az = s.az + ta.az;
+            s.drho = s.drho + ta.drho;
+            s.ddt = s.ddt + ta.ddt;
+            *w.cm = vmax(vmax(*w.cm, ca), cb);
+            scatter(&tb, js, coef, base, w.acc, w.drho);
+        } else {
+            let (ta, tb, ca, cb) = terms::<K, V, X>(pass, &other, me);
+            w.s.drho = w.s.drho + tb.drho;
+            *w.cm = vmax(vmax(*w.cm, ca), cb);
+            scatter(&ta, js, coef, base, w.acc, w.drho);
+        }
+    }
+    if all {
+        *cnt = 0;
+    } else {
+        idx.copy_within(full..*cnt, 0);
+        *cnt -= full;
+    }
+}
+
+/// Bit k set when particle `j + k` is fluid (k < 4).
+#[inline(always)]
+fn fluid_bits(kind: &[Kind], j: usize) -> u32 {
+    kind.iter()
+        .skip(j)
+        .take(4)
+        .enumerate()
+        .fold(0, |m, (k, &kd)| m | u32::from(kd == Kind::Fluid) << k)
+}
+
+/// The symmetric pass over the first `n_active` particles into `out.acc`, `out.drho` and
+/// `out.dt_cv`.
+pub(super) fn compute<K: Kernel, const X: bool>(
+    level: Simd,
+    pass: &Pass<'_, K>,
+    n_active: usize,
+    acc: &mut [Vec2],
+    drho: &mut [f64],
+) -> f64 {
+    let g = pass.v.grid;
+    let (ncx, ncz) = (g.ncx, g.ncz);
+    acc[..n_active]
+        .par_iter_mut()
+        .for_each(|a| *a = Vec2::zeros());
+    drho[..n_active].par_iter_mut().for_each(|d| *d = 0.0);
+    let first = |row: usize| g.start[(row * ncx).min(ncx * ncz)] as usize;
+    let mut cmax = 0.0f64;
+    for parity in [0usize, 1] {
+        // windows [first(row), first(row + 2)) of the rows of this parity: disjoint
+        let mut windows = Vec::new();
+        let (mut a_rest, mut d_rest) = (&mut acc[..n_active], &mut drho[..n_active]);
+        let mut at = 0usize;
+        let mut row = parity;
+        while row < ncz {
+            let (s, e) = (first(row), first(row + 2));
+            let (_, a) = std::mem::take(&mut a_rest).split_at_mut(s - at);
+            let (_, d) = std::mem::take(&mut d_rest).split_at_mut(s - at);
+            let (wa, ra) = a.split_at_mut(e - s);
+            let (wd, rd) = d.split_at_mut(e - s);
+            windows.push((row, s, wa, wd));
+            a_rest = ra;
+            d_rest = rd;
+            at = e;
+            row += 2;
+        }
+        let m = windows
+            .into_par_iter()
+            .map(|(row, s, wa, wd)| row_on::<K, X>(level, pass, row, s, wa, wd))
+            .reduce(
+                || 0.0,
+                |a, b| {
+                    if a.is_nan() || b.is_nan() {
+                        f64::NAN
+                    } else {
+                        a.max(b)
+                    }
+                },
+            );
+        cmax = if m.is_nan() || cmax.is_nan() {
+            f64::NAN
+        } else {
+            cmax.max(m)
+        };
+    }
+    // boundary particles take continuity only: the reactions added to their momentum cleared
+    let kind = pass.v.particles.kind;
+    acc[..n_active]
+        .par_iter_mut()
+        .zip(kind[..n_active].par_iter())
+        .with_min_len(4096)
+        .for_each(|(a, k)| {
+            if *k != Kind::Fluid {
+                *a = Vec2::zeros();
+            }
+        });
+    pass.c.h / cmax
+}
+
+fn row_on<K: Kernel, const X: bool>(
+    level: Simd,
+    pass: &Pass<'_, K>,
+    row: usize,
+    base: usize,
+    acc: &mut [Vec2],
+    drho: &mut [f64],
+) -> f64 {
+    #[cfg(target_arch = "x86_64")]
+    if level != Simd::Baseline {
+        // SAFETY: the CPU supports AVX2 (checked at run time by `simd_level`).
+        return unsafe { super::avx2::sym_row::<K, X>(pass, row, base, acc, drho) };
+    }
+    let _ = level;
+    self::row::<K, crate::lanes::F4, X>(pass, row, base, acc, drho)
+}
+
+/// Whether the prototype is asked for (`SPHWAVE_SYM=1`, read once).
+pub(super) fn wanted() -> bool {
+    static ON: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *ON.get_or_init(|| std::env::var("SPHWAVE_SYM").is_ok_and(|v| v == "1"))
+}
