@@ -50,12 +50,16 @@ fn eos_in_the_pass_gives_the_same_bits() {
         assert!(dt_cv.is_finite() && dt_cv < h / 20.0, "{dt_cv}");
         assert_eq!(a.dt_cv.to_bits(), dt_cv.to_bits());
         assert_eq!(b.dt_cv.to_bits(), dt_cv.to_bits());
-        // without the per-particle buffer the limit is the same
+        // without the per-particle buffer (the symmetric pass, other summation order) the
+        // limit is the same bit for bit, the rates to round-off
         let mut d = Rates::default();
         d.resize(n);
         compute_rates(WendlandC2::new(h), consts, inner, n, &mut d);
         assert!(d.mu_max.is_empty());
         assert_eq!(d.dt_cv.to_bits(), dt_cv.to_bits());
-        assert_eq!(d.acc, b.acc);
+        let scale = b.acc.iter().map(|a| a.norm()).fold(0.0, f64::max);
+        for i in 0..n {
+            assert!((d.acc[i] - b.acc[i]).norm() <= 1e-12 * scale, "{i}");
+        }
     }
 }

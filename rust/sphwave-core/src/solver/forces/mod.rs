@@ -28,8 +28,11 @@
 //! A boundary particle sums only the continuity equation, over its fluid neighbours
 //! (docs/formulation.md, "Boundary particles"; Crespo et al. 2007). Each particle also
 //! records max_j |mu_ij| for the viscous time-step limit (docs/formulation.md, "Time step").
-//! Every particle sums its own neighbours in sorted order: no atomics, and bit-identical for
-//! any thread count.
+//! The engine's pass is `symmetric`: each pair once, its reaction added to the other
+//! particle, cell rows coloured even / odd so that no two threads write one particle and
+//! every particle's sums run in an order that does not depend on the thread count; the
+//! gather pass (`gather`), where every particle sums its own neighbours in sorted order,
+//! evaluates each pair twice and stays for the callers that ask for each particle's max |mu|.
 //!
 //! Layout: this file is the pass's interface and its split into parallel chunks; `gather`
 //! collects each particle's neighbours into lanes; `pair_terms` holds the pair formulas;
@@ -380,7 +383,9 @@ fn compute_rates_with<K: Kernel, const X: bool>(
         pack: &out.pack,
         fluid: &out.fluid,
     };
-    if symmetric::wanted() {
+    // the symmetric pass (each pair once), unless the caller asks for each particle's
+    // max |mu|, which only the gather pass keeps, or for fewer particles than the grid holds
+    if out.mu_max.is_empty() && n_active == inputs.grid.n_inside() {
         out.dt_cv = symmetric::compute::<K, X>(level, &pass, n_active, &mut out.acc, &mut out.drho);
         return;
     }

@@ -1,6 +1,7 @@
-//! PROTOTYPE (branch mem14-sym, for a measurement; not the pass): the symmetric pair pass.
-//! Each pair is evaluated once, from the particle sorted first, and its reaction added to
-//! the other particle. Cell rows are at least the support high, so the particles of row z
+//! The symmetric pair pass (branch mem14-sym), the engine's force pass: each pair is
+//! evaluated once, from the particle sorted first, and its reaction added to the other
+//! particle (the gather pass of `gather` evaluates it from both sides; it stays for callers
+//! that ask for each particle's max |mu|, the tests). Cell rows are at least the support high, so the particles of row z
 //! only write rows z and z + 1: all even rows run in parallel, then all odd rows, each row
 //! serially in sorted order, so that every particle's sums run in an order that does not
 //! depend on the thread count (but differs from the gather pass's: other bits).
@@ -498,10 +499,4 @@ fn row_on<K: Kernel, const X: bool>(
     }
     let _ = level;
     self::row::<K, crate::lanes::F4, X>(pass, row, base, acc, drho)
-}
-
-/// Whether the prototype is asked for (`SPHWAVE_SYM=1`, read once).
-pub(super) fn wanted() -> bool {
-    static ON: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-    *ON.get_or_init(|| std::env::var("SPHWAVE_SYM").is_ok_and(|v| v == "1"))
 }

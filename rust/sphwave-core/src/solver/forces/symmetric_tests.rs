@@ -25,7 +25,7 @@ fn check<K: Kernel>(h: f64) {
     ] {
         let view = view_of(&c, &pr, &cs);
         let mut a = Rates::default();
-        a.resize(n);
+        a.resize_with_mu_max(n); // the gather pass
         compute_rates(K::new(h), consts, view, n, &mut a);
         let mut pack = Vec::new();
         let mut fluid = Vec::new();
@@ -78,4 +78,135 @@ fn check<K: Kernel>(h: f64) {
 fn symmetric_pass_matches_the_gather_pass() {
     check::<CubicSpline>(0.013);
     check::<WendlandC2>(0.02);
+}
+
+/// The symmetric pass of `consts` over cluster `c` on instruction set `level` in a pool of
+/// `threads` threads: (acc, drho, dt_cv).
+fn sym_on<K: Kernel>(
+    c: &super::tests::Cluster,
+    consts: PairConstants,
+    level: super::simd::Simd,
+    threads: usize,
+) -> (Vec<Vec2>, Vec<f64>, f64) {
+    let (pr, cs) = eos_of(c);
+    let view = view_of(c, &pr, &cs);
+    let n = c.p.pos.len();
+    let x = consts.extended();
+    let (mut pack, mut fluid) = (Vec::new(), Vec::new());
+    fill_pack(&view, &consts, x, &mut pack, &mut fluid);
+    let pass = Pass {
+        kernel: K::new(consts.h),
+        c: consts,
+        v: view.cut(),
+        pack: &pack,
+        fluid: &fluid,
+    };
+    let (mut acc, mut drho) = (vec![Vec2::zeros(); n], vec![0.0; n]);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .expect("a pool");
+    let dt = pool.install(|| {
+        if x {
+            super::symmetric::compute::<K, true>(level, &pass, n, &mut acc, &mut drho)
+        } else {
+            super::symmetric::compute::<K, false>(level, &pass, n, &mut acc, &mut drho)
+        }
+    });
+    (acc, drho, dt)
+}
+
+/// Same bits on the baseline and the AVX2 build, and on 1, 2 and 3 threads.
+#[test]
+fn symmetric_pass_is_the_same_on_every_build_and_thread_count() {
+    use super::simd::Simd;
+    let h = 0.02;
+    let mut c = cluster(0.01, h);
+    for (k, kind) in c.p.kind.iter_mut().enumerate() {
+        if k % 5 == 0 {
+            *kind = Kind::Fixed;
+        }
+    }
+    let avx2 = std::arch::is_x86_feature_detected!("avx2");
+    for consts in [
+        PairConstants::plain(h, 0.1, 9.81),
+        with_options(h),
+        with_laminar(h),
+        with_laminar_and_artificial(h),
+    ] {
+        let (a, d, t) = sym_on::<WendlandC2>(&c, consts, Simd::Baseline, 1);
+        let mut others = vec![
+            sym_on::<WendlandC2>(&c, consts, Simd::Baseline, 2),
+            sym_on::<WendlandC2>(&c, consts, Simd::Baseline, 3),
+        ];
+        if avx2 {
+            others.push(sym_on::<WendlandC2>(&c, consts, Simd::Avx2, 1));
+            others.push(sym_on::<WendlandC2>(&c, consts, Simd::Avx2, 2));
+        }
+        for (a2, d2, t2) in others {
+            assert_eq!(t.to_bits(), t2.to_bits());
+            for i in 0..a.len() {
+                assert_eq!(a[i].x.to_bits(), a2[i].x.to_bits(), "{i}");
+                assert_eq!(a[i].y.to_bits(), a2[i].y.to_bits(), "{i}");
+                assert_eq!(d[i].to_bits(), d2[i].to_bits(), "{i}");
+            }
+        }
+    }
+}
+
+/// Each pair is evaluated once and its reaction is the exact opposite: two fluid particles
+/// of equal mass, no gravity, get accelerations of opposite sign bit for bit (and a
+/// boundary neighbour gets none), whatever the viscous terms.
+#[test]
+fn the_reaction_is_exactly_opposite() {
+    let h = 0.013;
+    let domain = crate::params::Domain {
+        x_min: -0.1,
+        x_max: 0.1,
+        z_min: -0.1,
+        z_max: 0.1,
+    };
+    // across a cell row boundary and within one row
+    for (p1, kind1) in [
+        (Vec2::new(0.007, 0.004), Kind::Fluid),
+        (Vec2::new(0.0, 0.009), Kind::Fluid),
+        (Vec2::new(0.008, 0.003), Kind::Fixed),
+    ] {
+        let pos = vec![Vec2::new(0.0, 0.0), p1];
+        let mut grid = CellGrid::new(&domain, 2.0 * h);
+        grid.build(&pos, &[false, false]);
+        let perm = grid.perm.clone();
+        let vel = [Vec2::new(0.4, -0.1), Vec2::new(-0.3, 0.2)];
+        let kind = [Kind::Fluid, kind1];
+        let p = crate::particles::Particles {
+            pos: perm.iter().map(|&k| pos[k as usize]).collect(),
+            vel: perm.iter().map(|&k| vel[k as usize]).collect(),
+            rho: perm.iter().map(|&k| [1003.0, 998.5][k as usize]).collect(),
+            mass: vec![0.1; 2],
+            kind: perm.iter().map(|&k| kind[k as usize]).collect(),
+            ..Default::default()
+        };
+        let c = super::tests::Cluster { p, grid };
+        for consts in [
+            PairConstants::plain(h, 0.1, 0.0),
+            PairConstants {
+                gravity: 0.0,
+                ..with_options(h)
+            },
+            PairConstants {
+                gravity: 0.0,
+                ..with_laminar_and_artificial(h)
+            },
+        ] {
+            let (a, d, _) = sym_on::<CubicSpline>(&c, consts, simd_level(), 1);
+            assert!(a[0].norm() > 0.0 && d[0] != 0.0);
+            if kind1 == Kind::Fluid {
+                // exactly (== on floats; a zero component may be -0 on one side)
+                assert_eq!(a[0], -a[1]);
+            } else {
+                let b = usize::from(c.p.kind[1] != Kind::Fluid);
+                assert_eq!(a[b], Vec2::zeros());
+            }
+        }
+    }
 }
