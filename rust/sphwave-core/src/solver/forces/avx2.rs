@@ -176,19 +176,18 @@ pub(super) unsafe fn rates_chunk<K: Kernel, const X: bool>(
     super::gather::rates_chunk::<K, V4, X>(pass, first, out)
 }
 
-/// [`super::symmetric::row`] compiled for AVX2 (prototype).
+/// [`super::symmetric::strip`] compiled for AVX2.
 ///
 /// # Safety
-/// The CPU must support AVX2.
+/// The CPU must support AVX2, and the call meet [`super::symmetric::strip`]'s contract.
 #[target_feature(enable = "avx2")]
-pub(super) unsafe fn sym_row<K: Kernel, const X: bool>(
+pub(super) unsafe fn sym_strip<K: Kernel, const X: bool>(
     pass: &Pass<'_, K>,
-    row: usize,
-    base: usize,
-    acc: &mut [Vec2],
-    drho: &mut [f64],
+    x: usize,
+    out: super::symmetric::Out,
 ) -> f64 {
-    super::symmetric::row::<K, V4, X>(pass, row, base, acc, drho)
+    // SAFETY: the caller's contract.
+    unsafe { super::symmetric::strip::<K, V4, X>(pass, x, out) }
 }
 
 /// The same four-lane code compiled with AVX-512VL available (32 vector registers).

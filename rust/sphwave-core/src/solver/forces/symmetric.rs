@@ -1,14 +1,19 @@
-//! The symmetric pair pass (branch mem14-sym), the engine's force pass: each pair is
-//! evaluated once, from the particle sorted first, and its reaction added to the other
-//! particle (the gather pass of `gather` evaluates it from both sides; it stays for callers
-//! that ask for each particle's max |mu|, the tests). Cell rows are at least the support high, so the particles of row z
-//! only write rows z and z + 1: all even rows run in parallel, then all odd rows, each row
-//! serially in sorted order, so that every particle's sums run in an order that does not
-//! depend on the thread count (but differs from the gather pass's: other bits).
+//! The symmetric pair pass, the engine's force pass: each pair is evaluated once, from one
+//! particle's half stencil, and its reaction added to the other particle (the gather pass of
+//! `gather` evaluates it from both sides; it stays for callers that ask for each particle's
+//! max |mu|, the tests). The cell columns (strips, at least the support wide) are coloured
+//! even / odd: a particle of cell (x, z) pairs with the later particles of its own cell and
+//! those of cells (x + 1, z - 1), (x + 1, z), (x, z + 1) and (x + 1, z + 1), so strip x
+//! writes strips x and x + 1 only. All even strips run in parallel, then all odd ones, each
+//! strip serially (its cells upwards, each cell in sorted order), so that every particle's
+//! sums run in an order that does not depend on the thread count (but differs from the
+//! gather pass's: other bits). Strips, not rows: the product's tanks are long and shallow
+//! (a dozen metres by a few supports deep), and two colours of a few rows each left two
+//! threads two or three unequal tasks.
 //!
 //! A pair is (A, B) with A a fluid particle: for a fluid particle i, A = i and B = its later
-//! neighbour j (fluid or boundary); for a boundary particle i, A = its later fluid neighbour
-//! j and B = i. A boundary B takes continuity only; boundary-boundary pairs are skipped.
+//! half-stencil neighbour j (fluid or boundary); for a boundary particle i, A = its
+//! half-stencil fluid neighbour j and B = i. A boundary B takes continuity only; boundary-boundary pairs are skipped.
 
 use rayon::prelude::*;
 
@@ -180,17 +185,41 @@ fn vmax<V: Lanes>(a: V, b: V) -> V {
     a.lt_select(b, b, a)
 }
 
+/// The rates being summed, written through raw pointers by all the strips of one colour at
+/// once: strip x writes only the particles of cell columns x and x + 1 (its own and their
+/// half-stencil neighbours), so two strips of one colour, two or more columns apart, never
+/// write one particle.
+#[derive(Clone, Copy)]
+pub(super) struct Out {
+    acc: *mut Vec2,
+    drho: *mut f64,
+    n: usize,
+}
+
+// SAFETY: the strips that share an `Out` at one time write disjoint particles (see `Out`).
+unsafe impl Send for Out {}
+// SAFETY: as for `Send`.
+unsafe impl Sync for Out {}
+
+impl Out {
+    /// Adds `a` and `d` to the rates of particle `j`.
+    ///
+    /// # Safety
+    /// `j < n`, and no other thread reads or writes particle `j` meanwhile.
+    #[inline(always)]
+    unsafe fn add(&self, j: usize, a: Vec2, d: f64) {
+        debug_assert!(j < self.n);
+        // SAFETY: in bounds and exclusive (the caller's contract).
+        unsafe {
+            *self.acc.add(j) += a;
+            *self.drho.add(j) += d;
+        }
+    }
+}
+
 /// Adds terms `t` of the particles `js` to their rates (momentum only where fluid).
-#[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn scatter<V: Lane4>(
-    t: &Terms<V>,
-    js: &[u32],
-    coef: f64,
-    base: usize,
-    acc: &mut [Vec2],
-    drho: &mut [f64],
-) {
+fn scatter<V: Lane4>(t: &Terms<V>, js: &[u32], coef: f64, out: Out) {
     let (ax, az, dr, dd) = (
         t.ax.to_array(),
         t.az.to_array(),
@@ -200,22 +229,32 @@ fn scatter<V: Lane4>(
     // padding lanes (the particle itself) add exact zeros; boundary particles' momentum is
     // cleared at the end, their density diffusion is masked in the terms
     for k in 0..LANES {
-        let l = js[k] as usize - base;
-        acc[l] += Vec2::new(ax[k], az[k]);
-        drho[l] += dr[k] + coef * dd[k];
+        // SAFETY: js[k] is a half-stencil neighbour of the strip's particle (or the particle
+        // itself): inside the grid, in the strip's columns (see `Out`).
+        unsafe {
+            out.add(
+                js[k] as usize,
+                Vec2::new(ax[k], az[k]),
+                dr[k] + coef * dd[k],
+            )
+        };
     }
 }
 
-/// Rates of the pairs of row `row` (particles `start[row * ncx]..`), added into `acc` and
-/// `drho`, which start at particle `base`; returns max (c + mu) over the row's pairs and its
-/// particles' c.
+/// Rates of the pairs of strip `x` (the particles of cell column x, cell by cell upwards,
+/// each cell in sorted order), added into `out`; returns max (c + mu) over the strip's pairs
+/// and its particles' c. A particle of cell (x, z) pairs with its half stencil: the later
+/// particles of its own cell and those of cells (x + 1, z - 1), (x + 1, z), (x, z + 1) and
+/// (x + 1, z + 1), all in columns x and x + 1.
+///
+/// # Safety
+/// `out` holds every particle of the grid, and no other thread reads or writes the
+/// particles of columns x and x + 1 meanwhile.
 #[inline(always)]
-pub(super) fn row<K: Kernel, V: Lane4, const X: bool>(
+pub(super) unsafe fn strip<K: Kernel, V: Lane4, const X: bool>(
     pass: &Pass<'_, K>,
-    row: usize,
-    base: usize,
-    acc: &mut [Vec2],
-    drho: &mut [f64],
+    x: usize,
+    out: Out,
 ) -> f64 {
     let g = pass.v.grid;
     let (ncx, ncz) = (g.ncx, g.ncz);
@@ -226,15 +265,23 @@ pub(super) fn row<K: Kernel, V: Lane4, const X: bool>(
     let mut cm = V::splat(0.0);
     let mut cmax = 0.0f64;
     let mut idx = [0u32; BUF];
-    for cx in 0..ncx {
-        let cell = row * ncx + cx;
-        let (a0, b0) = (g.start[cell] as usize, g.start[cell + 1] as usize);
-        let lo = cx.saturating_sub(1);
-        let hi = (cx + 1).min(ncx - 1);
-        let same_end = g.start[row * ncx + hi + 1] as usize;
-        let next = if row + 1 < ncz {
-            let b = (row + 1) * ncx;
-            (g.start[b + lo] as usize, g.start[b + hi + 1] as usize)
+    let hi = (x + 1).min(ncx - 1);
+    let cells = |z: usize, a: usize, b: usize| {
+        (
+            g.start[z * ncx + a] as usize,
+            g.start[z * ncx + b + 1] as usize,
+        )
+    };
+    for z in 0..ncz {
+        let (a0, b0) = cells(z, x, x);
+        let (_, same_end) = cells(z, x, hi);
+        let below = if z > 0 && x + 1 < ncx {
+            cells(z - 1, x + 1, x + 1)
+        } else {
+            (0, 0)
+        };
+        let above = if z + 1 < ncz {
+            cells(z + 1, x, hi)
         } else {
             (0, 0)
         };
@@ -257,10 +304,9 @@ pub(super) fn row<K: Kernel, V: Lane4, const X: bool>(
             let mut w = Work {
                 s: &mut s,
                 cm: &mut cm,
-                acc: &mut *acc,
-                drho: &mut *drho,
+                out,
             };
-            for (ra, rb) in [(i + 1, same_end), next] {
+            for (ra, rb) in [below, (i + 1, same_end), above] {
                 let mut j = ra;
                 if rb <= ra {
                     continue;
@@ -270,7 +316,7 @@ pub(super) fn row<K: Kernel, V: Lane4, const X: bool>(
                     while j < full {
                         if cnt + 2 * LANES > BUF {
                             flush::<K, V, X>(
-                                pass, i, fluid, &me, &mut idx, &mut cnt, false, &mut w, coef, base,
+                                pass, i, fluid, &me, &mut idx, &mut cnt, false, &mut w, coef,
                             );
                         }
                         let (c, used) = V::compact_quads(&centre, &pos[j..full], j, &mut idx, cnt);
@@ -281,7 +327,7 @@ pub(super) fn row<K: Kernel, V: Lane4, const X: bool>(
                     while j < full {
                         if cnt + LANES > BUF {
                             flush::<K, V, X>(
-                                pass, i, fluid, &me, &mut idx, &mut cnt, false, &mut w, coef, base,
+                                pass, i, fluid, &me, &mut idx, &mut cnt, false, &mut w, coef,
                             );
                         }
                         let Some(quad) = pos[j..].first_chunk::<4>() else {
@@ -298,7 +344,7 @@ pub(super) fn row<K: Kernel, V: Lane4, const X: bool>(
                 if let Some(quad) = pos.get(j..).and_then(<[Vec2]>::first_chunk::<4>) {
                     if cnt + LANES > BUF {
                         flush::<K, V, X>(
-                            pass, i, fluid, &me, &mut idx, &mut cnt, false, &mut w, coef, base,
+                            pass, i, fluid, &me, &mut idx, &mut cnt, false, &mut w, coef,
                         );
                     }
                     let mut allow = (1u32 << (rb - j)) - 1;
@@ -311,7 +357,7 @@ pub(super) fn row<K: Kernel, V: Lane4, const X: bool>(
                 for (j, pj) in (j..rb).zip(pos[j..rb].iter()) {
                     if cnt == BUF {
                         flush::<K, V, X>(
-                            pass, i, fluid, &me, &mut idx, &mut cnt, false, &mut w, coef, base,
+                            pass, i, fluid, &me, &mut idx, &mut cnt, false, &mut w, coef,
                         );
                     }
                     let r2 = (pos[i] - pj).norm_squared();
@@ -320,17 +366,18 @@ pub(super) fn row<K: Kernel, V: Lane4, const X: bool>(
                 }
             }
             if cnt > 0 {
-                flush::<K, V, X>(
-                    pass, i, fluid, &me, &mut idx, &mut cnt, true, &mut w, coef, base,
-                );
+                flush::<K, V, X>(pass, i, fluid, &me, &mut idx, &mut cnt, true, &mut w, coef);
             }
-            let l = i - base;
-            if fluid {
-                acc[l] += Vec2::new(hsum(s.ax), hsum(s.az) - pass.c.gravity);
-                drho[l] += hsum(s.drho) + coef * hsum(s.ddt);
+            let (a, d) = if fluid {
+                (
+                    Vec2::new(hsum(s.ax), hsum(s.az) - pass.c.gravity),
+                    hsum(s.drho) + coef * hsum(s.ddt),
+                )
             } else {
-                drho[l] += hsum(s.drho);
-            }
+                (Vec2::zeros(), hsum(s.drho))
+            };
+            // SAFETY: i is the strip's own particle (see `Out`).
+            unsafe { out.add(i, a, d) };
             let ci = me.c.to_array()[0];
             cmax = if ci.is_nan() || cmax.is_nan() {
                 f64::NAN
@@ -348,13 +395,12 @@ pub(super) fn row<K: Kernel, V: Lane4, const X: bool>(
     }
 }
 
-/// What a particle's blocks write: its lane sums, the row's max (c + mu) lanes and the
-/// row's rates.
+/// What a particle's blocks write: its lane sums, the strip's max (c + mu) lanes and the
+/// rates.
 struct Work<'a, V> {
     s: &'a mut Terms<V>,
     cm: &'a mut V,
-    acc: &'a mut [Vec2],
-    drho: &'a mut [f64],
+    out: Out,
 }
 
 /// Evaluates the whole blocks of four buffered (all, padded with `i`, when `all`) and keeps
@@ -371,7 +417,6 @@ fn flush<K: Kernel, V: Lane4, const X: bool>(
     all: bool,
     w: &mut Work<'_, V>,
     coef: f64,
-    base: usize,
 ) {
     let full = if all {
         let end = cnt.next_multiple_of(LANES);
@@ -390,12 +435,12 @@ fn flush<K: Kernel, V: Lane4, const X: bool>(
             s.drho = s.drho + ta.drho;
             s.ddt = s.ddt + ta.ddt;
             *w.cm = vmax(vmax(*w.cm, ca), cb);
-            scatter(&tb, js, coef, base, w.acc, w.drho);
+            scatter(&tb, js, coef, w.out);
         } else {
             let (ta, tb, ca, cb) = terms::<K, V, X>(pass, &other, me);
             w.s.drho = w.s.drho + tb.drho;
             *w.cm = vmax(vmax(*w.cm, ca), cb);
-            scatter(&ta, js, coef, base, w.acc, w.drho);
+            scatter(&ta, js, coef, w.out);
         }
     }
     if all {
@@ -416,8 +461,9 @@ fn fluid_bits(kind: &[Kind], j: usize) -> u32 {
         .fold(0, |m, (k, &kd)| m | u32::from(kd == Kind::Fluid) << k)
 }
 
-/// The symmetric pass over the first `n_active` particles into `out.acc`, `out.drho` and
-/// `out.dt_cv`.
+/// The symmetric pass over the first `n_active` particles (all the grid holds) into `acc`
+/// and `drho`; returns the viscous time-step limit. The even cell columns (strips) run in
+/// parallel, then the odd ones, each strip serially.
 pub(super) fn compute<K: Kernel, const X: bool>(
     level: Simd,
     pass: &Pass<'_, K>,
@@ -426,49 +472,35 @@ pub(super) fn compute<K: Kernel, const X: bool>(
     drho: &mut [f64],
 ) -> f64 {
     let g = pass.v.grid;
-    let (ncx, ncz) = (g.ncx, g.ncz);
+    assert!(
+        n_active == g.n_inside() && acc.len() >= n_active && drho.len() >= n_active,
+        "the symmetric pass runs over every particle the grid holds"
+    );
     acc[..n_active]
         .par_iter_mut()
         .for_each(|a| *a = Vec2::zeros());
     drho[..n_active].par_iter_mut().for_each(|d| *d = 0.0);
-    let first = |row: usize| g.start[(row * ncx).min(ncx * ncz)] as usize;
-    let mut cmax = 0.0f64;
-    for parity in [0usize, 1] {
-        // windows [first(row), first(row + 2)) of the rows of this parity: disjoint
-        let mut windows = Vec::new();
-        let (mut a_rest, mut d_rest) = (&mut acc[..n_active], &mut drho[..n_active]);
-        let mut at = 0usize;
-        let mut row = parity;
-        while row < ncz {
-            let (s, e) = (first(row), first(row + 2));
-            let (_, a) = std::mem::take(&mut a_rest).split_at_mut(s - at);
-            let (_, d) = std::mem::take(&mut d_rest).split_at_mut(s - at);
-            let (wa, ra) = a.split_at_mut(e - s);
-            let (wd, rd) = d.split_at_mut(e - s);
-            windows.push((row, s, wa, wd));
-            a_rest = ra;
-            d_rest = rd;
-            at = e;
-            row += 2;
-        }
-        let m = windows
-            .into_par_iter()
-            .map(|(row, s, wa, wd)| row_on::<K, X>(level, pass, row, s, wa, wd))
-            .reduce(
-                || 0.0,
-                |a, b| {
-                    if a.is_nan() || b.is_nan() {
-                        f64::NAN
-                    } else {
-                        a.max(b)
-                    }
-                },
-            );
-        cmax = if m.is_nan() || cmax.is_nan() {
+    let out = Out {
+        acc: acc.as_mut_ptr(),
+        drho: drho.as_mut_ptr(),
+        n: n_active,
+    };
+    let ncx = g.ncx;
+    let nan_max = |a: f64, b: f64| {
+        if a.is_nan() || b.is_nan() {
             f64::NAN
         } else {
-            cmax.max(m)
-        };
+            a.max(b)
+        }
+    };
+    let mut cmax = 0.0f64;
+    for colour in [0usize, 1] {
+        // strips colour, colour + 2, ...: two columns apart, they write disjoint particles
+        let m = (0..(ncx + 1 - colour) / 2)
+            .into_par_iter()
+            .map(|k| strip_on::<K, X>(level, pass, colour + 2 * k, out))
+            .reduce(|| 0.0, nan_max);
+        cmax = nan_max(cmax, m);
     }
     // boundary particles take continuity only: the reactions added to their momentum cleared
     let kind = pass.v.particles.kind;
@@ -484,19 +516,14 @@ pub(super) fn compute<K: Kernel, const X: bool>(
     pass.c.h / cmax
 }
 
-fn row_on<K: Kernel, const X: bool>(
-    level: Simd,
-    pass: &Pass<'_, K>,
-    row: usize,
-    base: usize,
-    acc: &mut [Vec2],
-    drho: &mut [f64],
-) -> f64 {
+fn strip_on<K: Kernel, const X: bool>(level: Simd, pass: &Pass<'_, K>, x: usize, out: Out) -> f64 {
     #[cfg(target_arch = "x86_64")]
     if level != Simd::Baseline {
-        // SAFETY: the CPU supports AVX2 (checked at run time by `simd_level`).
-        return unsafe { super::avx2::sym_row::<K, X>(pass, row, base, acc, drho) };
+        // SAFETY: the CPU supports AVX2 (checked at run time by `simd_level`); `compute`
+        // runs strips two columns apart at once (see `Out`).
+        return unsafe { super::avx2::sym_strip::<K, X>(pass, x, out) };
     }
     let _ = level;
-    self::row::<K, crate::lanes::F4, X>(pass, row, base, acc, drho)
+    // SAFETY: `compute` runs strips two columns apart at once (see `Out`).
+    unsafe { self::strip::<K, crate::lanes::F4, X>(pass, x, out) }
 }

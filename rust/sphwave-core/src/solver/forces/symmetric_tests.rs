@@ -1,21 +1,87 @@
-//! The symmetric pass prototype against the gather pass (branch mem14-sym).
+//! The symmetric pass (strips of cell columns) against the gather pass, on every build and
+//! thread count, on a small square cluster and on a long shallow one (many strips, few
+//! rows, as the product's tanks).
 
 use super::laminar_tests::{with_laminar, with_laminar_and_artificial};
 use super::simd::simd_level;
-use super::tests::{cluster, eos_of, view_of, with_options};
+use super::tests::{cluster, eos_of, view_of, with_options, Cluster};
 use super::*;
 use crate::kernel::{CubicSpline, WendlandC2};
 
-#[allow(clippy::needless_range_loop)]
-fn check<K: Kernel>(h: f64) {
-    let dp = 0.01;
-    let mut c = cluster(dp, h);
+/// A jittered `nx x nz` lattice of spacing `dp` (every `boundary`-th particle a fixed
+/// boundary one), random velocities and densities, sorted on cells of side 2h.
+pub(super) fn lattice(nx: usize, nz: usize, dp: f64, h: f64, boundary: usize) -> Cluster {
+    let mut seed = 987_654_321u64;
+    let mut rnd = || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    let (mut pos, mut vel, mut rho, mut kind) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    for i in 0..nx {
+        for j in 0..nz {
+            pos.push(Vec2::new(
+                (i as f64 + 0.3 * rnd()) * dp,
+                (j as f64 + 0.3 * rnd()) * dp,
+            ));
+            vel.push(Vec2::new(rnd(), rnd()));
+            rho.push(1000.0 + 10.0 * rnd());
+            kind.push(if pos.len() % boundary == 0 {
+                Kind::Fixed
+            } else {
+                Kind::Fluid
+            });
+        }
+    }
+    let n = pos.len();
+    let domain = crate::params::Domain {
+        x_min: -dp,
+        x_max: (nx + 1) as f64 * dp,
+        z_min: -dp,
+        z_max: (nz + 1) as f64 * dp,
+    };
+    let mut grid = CellGrid::new(&domain, 2.0 * h);
+    grid.build(&pos, &vec![false; n]);
+    let perm = grid.perm.clone();
+    let p = crate::particles::Particles {
+        pos: perm.iter().map(|&k| pos[k as usize]).collect(),
+        vel: perm.iter().map(|&k| vel[k as usize]).collect(),
+        rho: perm.iter().map(|&k| rho[k as usize]).collect(),
+        mass: vec![1000.0 * dp * dp; n],
+        kind: perm.iter().map(|&k| kind[k as usize]).collect(),
+        ..Default::default()
+    };
+    Cluster { p, grid }
+}
+
+/// The long shallow cluster of the tests at h: 160 x 6 particles at dp = 0.01 (tens of
+/// strips over two or three rows of cells).
+fn shallow(h: f64) -> Cluster {
+    let c = lattice(160, 6, 0.01, h, 7);
+    assert!(
+        c.grid.ncx >= 10 * c.grid.ncz,
+        "{} x {}",
+        c.grid.ncx,
+        c.grid.ncz
+    );
+    c
+}
+
+/// The square cluster of the tests at h, every seventh particle a boundary one.
+fn square(h: f64) -> Cluster {
+    let mut c = cluster(0.01, h);
     for (k, kind) in c.p.kind.iter_mut().enumerate() {
         if k % 7 == 0 {
             *kind = Kind::Fixed;
         }
     }
-    let (pr, cs) = eos_of(&c);
+    c
+}
+
+#[allow(clippy::needless_range_loop)]
+fn check<K: Kernel>(c: &Cluster, h: f64) {
+    let (pr, cs) = eos_of(c);
     let n = c.p.pos.len();
     for consts in [
         PairConstants::plain(h, 0.1, 9.81),
@@ -23,7 +89,7 @@ fn check<K: Kernel>(h: f64) {
         with_laminar(h),
         with_laminar_and_artificial(h),
     ] {
-        let view = view_of(&c, &pr, &cs);
+        let view = view_of(c, &pr, &cs);
         let mut a = Rates::default();
         a.resize_with_mu_max(n); // the gather pass
         compute_rates(K::new(h), consts, view, n, &mut a);
@@ -76,14 +142,17 @@ fn check<K: Kernel>(h: f64) {
 
 #[test]
 fn symmetric_pass_matches_the_gather_pass() {
-    check::<CubicSpline>(0.013);
-    check::<WendlandC2>(0.02);
+    // the paper's h = 1.3 dp (cubic spline), the default's 2.5 dp (Wendland C2)
+    check::<CubicSpline>(&square(0.013), 0.013);
+    check::<WendlandC2>(&square(0.02), 0.02);
+    check::<CubicSpline>(&shallow(0.013), 0.013);
+    check::<WendlandC2>(&shallow(0.025), 0.025);
 }
 
 /// The symmetric pass of `consts` over cluster `c` on instruction set `level` in a pool of
 /// `threads` threads: (acc, drho, dt_cv).
 fn sym_on<K: Kernel>(
-    c: &super::tests::Cluster,
+    c: &Cluster,
     consts: PairConstants,
     level: super::simd::Simd,
     threads: usize,
@@ -116,17 +185,10 @@ fn sym_on<K: Kernel>(
     (acc, drho, dt)
 }
 
-/// Same bits on the baseline and the AVX2 build, and on 1, 2 and 3 threads.
-#[test]
-fn symmetric_pass_is_the_same_on_every_build_and_thread_count() {
+/// Same bits of `K` at h on `c` on the baseline and the AVX2 build, and on 1, 2 and 3
+/// threads, for every viscosity / diffusion variant.
+fn same_everywhere<K: Kernel>(c: &Cluster, h: f64) {
     use super::simd::Simd;
-    let h = 0.02;
-    let mut c = cluster(0.01, h);
-    for (k, kind) in c.p.kind.iter_mut().enumerate() {
-        if k % 5 == 0 {
-            *kind = Kind::Fixed;
-        }
-    }
     let avx2 = std::arch::is_x86_feature_detected!("avx2");
     for consts in [
         PairConstants::plain(h, 0.1, 9.81),
@@ -134,14 +196,16 @@ fn symmetric_pass_is_the_same_on_every_build_and_thread_count() {
         with_laminar(h),
         with_laminar_and_artificial(h),
     ] {
-        let (a, d, t) = sym_on::<WendlandC2>(&c, consts, Simd::Baseline, 1);
+        let (a, d, t) = sym_on::<K>(c, consts, Simd::Baseline, 1);
+        assert!(t.is_finite() && t > 0.0);
         let mut others = vec![
-            sym_on::<WendlandC2>(&c, consts, Simd::Baseline, 2),
-            sym_on::<WendlandC2>(&c, consts, Simd::Baseline, 3),
+            sym_on::<K>(c, consts, Simd::Baseline, 2),
+            sym_on::<K>(c, consts, Simd::Baseline, 3),
         ];
         if avx2 {
-            others.push(sym_on::<WendlandC2>(&c, consts, Simd::Avx2, 1));
-            others.push(sym_on::<WendlandC2>(&c, consts, Simd::Avx2, 2));
+            others.push(sym_on::<K>(c, consts, Simd::Avx2, 1));
+            others.push(sym_on::<K>(c, consts, Simd::Avx2, 2));
+            others.push(sym_on::<K>(c, consts, Simd::Avx2, 3));
         }
         for (a2, d2, t2) in others {
             assert_eq!(t.to_bits(), t2.to_bits());
@@ -152,6 +216,26 @@ fn symmetric_pass_is_the_same_on_every_build_and_thread_count() {
             }
         }
     }
+}
+
+#[test]
+fn symmetric_pass_is_the_same_on_every_build_and_thread_count() {
+    let mut c = cluster(0.01, 0.02);
+    for (k, kind) in c.p.kind.iter_mut().enumerate() {
+        if k % 5 == 0 {
+            *kind = Kind::Fixed;
+        }
+    }
+    same_everywhere::<WendlandC2>(&c, 0.02);
+    same_everywhere::<CubicSpline>(&square(0.013), 0.013);
+}
+
+/// As above on the long shallow cluster (dozens of strips, so that two and three threads
+/// really split them), at the default's h = 2.5 dp and the paper's 1.3 dp.
+#[test]
+fn on_a_long_shallow_cluster_threads_and_builds_do_not_matter() {
+    same_everywhere::<WendlandC2>(&shallow(0.025), 0.025);
+    same_everywhere::<CubicSpline>(&shallow(0.013), 0.013);
 }
 
 /// Each pair is evaluated once and its reaction is the exact opposite: two fluid particles
@@ -166,16 +250,27 @@ fn the_reaction_is_exactly_opposite() {
         z_min: -0.1,
         z_max: 0.1,
     };
-    // across a cell row boundary and within one row
-    for (p1, kind1) in [
-        (Vec2::new(0.007, 0.004), Kind::Fluid),
-        (Vec2::new(0.0, 0.009), Kind::Fluid),
-        (Vec2::new(0.008, 0.003), Kind::Fixed),
+    // (0, 0) in cell (3, 3) of 7 x 7 (side 0.2 / 7); the other particle in the same cell or
+    // cells (4, 3), (4, 4), (3, 4), (4, 2), (2, 4): every offset of the half stencil, from
+    // either side
+    for (p1, cell1, kind1) in [
+        (Vec2::new(0.007, 0.004), 24, Kind::Fluid),
+        (Vec2::new(0.018, 0.003), 25, Kind::Fluid),
+        (Vec2::new(0.016, 0.016), 32, Kind::Fluid),
+        (Vec2::new(0.0, 0.018), 31, Kind::Fluid),
+        (Vec2::new(0.016, -0.016), 18, Kind::Fluid),
+        (Vec2::new(-0.016, 0.016), 30, Kind::Fluid),
+        (Vec2::new(0.018, 0.003), 25, Kind::Fixed),
+        (Vec2::new(-0.016, 0.016), 30, Kind::Fixed),
     ] {
         let pos = vec![Vec2::new(0.0, 0.0), p1];
         let mut grid = CellGrid::new(&domain, 2.0 * h);
         grid.build(&pos, &[false, false]);
         let perm = grid.perm.clone();
+        let at = |k: u32| perm.iter().position(|&p| p == k).expect("sorted");
+        assert_eq!((grid.ncx, grid.ncz), (7, 7));
+        assert_eq!(grid.cell_index(at(0)), 24);
+        assert_eq!(grid.cell_index(at(1)), cell1);
         let vel = [Vec2::new(0.4, -0.1), Vec2::new(-0.3, 0.2)];
         let kind = [Kind::Fluid, kind1];
         let p = crate::particles::Particles {
