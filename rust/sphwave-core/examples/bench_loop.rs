@@ -5,7 +5,9 @@
 //! (operation: sort | forces | step | memory (the core's buffers one by one, after the
 //! iterations' steps); particles; threads; iterations; the scheme's tank and
 //! integrator, paper (the default here: cubic spline, h = 1.3 dp, symplectic) or low_damping
-//! (Wendland C2, h = 2.5 dp, leapfrog)).
+//! (Wendland C2, h = 2.5 dp, leapfrog); optionally the integrator in place of the scheme's,
+//! symplectic or leapfrog, and h / dp in place of the scheme's, e.g.
+//! `-- step 100000 2 40 low_damping leapfrog 2.0`).
 
 #[path = "../benches/common/mod.rs"]
 mod common;
@@ -33,8 +35,18 @@ fn main() {
         },
         None => sphwave_core::params::Scheme::Paper,
     };
-    let tank = common::StillTank::for_scheme(n, scheme);
-    let mut e = tank.engine(threads);
+    let integrator = match args.get(6).map(String::as_str) {
+        None => scheme.settings().integrator,
+        Some("symplectic") => sphwave_core::solver::Integrator::Symplectic,
+        Some("leapfrog") => sphwave_core::solver::Integrator::Leapfrog,
+        Some(other) => panic!("unknown integrator {other:?}: symplectic or leapfrog"),
+    };
+    let coef_h = args.get(7).map(|s| match s.parse::<f64>() {
+        Ok(h) => h,
+        Err(_) => panic!("h / dp must be a number, got {s:?}"),
+    });
+    let tank = common::StillTank::for_scheme_h(n, scheme, coef_h);
+    let mut e = tank.engine_with(threads, integrator);
     for _ in 0..3 {
         e.step().expect("the still tank steps");
     }

@@ -18,6 +18,8 @@ pub struct StillTank {
     pub nz: usize,
     /// The scheme whose kernel, h / dp, viscosity, filters and integrator the tank runs.
     pub scheme: Scheme,
+    /// h / dp in place of the scheme's (None: the scheme's `coef_h`).
+    pub coef_h: Option<f64>,
 }
 
 impl StillTank {
@@ -29,9 +31,18 @@ impl StillTank {
 
     /// The tank of `scheme` whose total particle count is closest to `n`.
     pub fn for_scheme(n: usize, scheme: Scheme) -> StillTank {
-        let mut best = StillTank { nz: 2, scheme };
+        StillTank::for_scheme_h(n, scheme, None)
+    }
+
+    /// The tank of `scheme` at h = `coef_h` dp (None: the scheme's h) closest to `n`.
+    pub fn for_scheme_h(n: usize, scheme: Scheme, coef_h: Option<f64>) -> StillTank {
+        let mut best = StillTank {
+            nz: 2,
+            scheme,
+            coef_h,
+        };
         for nz in 2..10_000 {
-            let t = StillTank { nz, scheme };
+            let t = StillTank { nz, scheme, coef_h };
             if t.count().abs_diff(n) < best.count().abs_diff(n) {
                 best = t;
             }
@@ -51,9 +62,14 @@ impl StillTank {
         DEPTH / self.nz as f64
     }
 
+    /// h / dp: the override or the scheme's.
+    pub fn coef_h(&self) -> f64 {
+        self.coef_h.unwrap_or(self.scheme.settings().coef_h)
+    }
+
     /// Boundary layers along the bed and walls: the kernel support 2h in spacings.
     pub fn layers(&self) -> usize {
-        (2.0 * self.scheme.settings().coef_h).ceil() as usize
+        (2.0 * self.coef_h()).ceil() as usize
     }
 
     fn wall_rows(&self) -> usize {
@@ -75,7 +91,7 @@ impl StillTank {
         let pad = (self.layers() as f64 + 1.0) * dp;
         SolverParams {
             dp,
-            h: self.scheme.settings().coef_h * dp,
+            h: self.coef_h() * dp,
             c0: 20.0 * (9.81 * DEPTH).sqrt(),
             alpha: 0.02,
             threads,

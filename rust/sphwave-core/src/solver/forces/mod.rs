@@ -29,10 +29,11 @@
 //! (docs/formulation.md, "Boundary particles"; Crespo et al. 2007). Each particle also
 //! records max_j |mu_ij| for the viscous time-step limit (docs/formulation.md, "Time step").
 //! The engine's pass is `symmetric`: each pair once, its reaction added to the other
-//! particle, cell rows coloured even / odd so that no two threads write one particle and
-//! every particle's sums run in an order that does not depend on the thread count; the
-//! gather pass (`gather`), where every particle sums its own neighbours in sorted order,
-//! evaluates each pair twice and stays for the callers that ask for each particle's max |mu|.
+//! particle, strips of cell columns coloured even / odd so that no two threads write one
+//! particle and every particle's sums run in an order that does not depend on the thread
+//! count (`symmetric_pair` holds its pair formulas); the gather pass (`gather`), where
+//! every particle sums its own neighbours in sorted order, evaluates each pair twice and
+//! stays for the callers that ask for each particle's max |mu|.
 //!
 //! Layout: this file is the pass's interface and its split into parallel chunks; `gather`
 //! collects each particle's neighbours into lanes; `pair_terms` holds the pair formulas;
@@ -52,6 +53,7 @@ mod laminar_tests;
 #[cfg(test)]
 pub(crate) mod reference;
 mod symmetric;
+mod symmetric_pair;
 #[cfg(test)]
 mod symmetric_tests;
 #[cfg(test)]
