@@ -1,10 +1,12 @@
 //! Cell-linked list (docs/formulation.md, "Neighbour search"; Monaghan & Lattanzio 1985;
 //! Dominguez et al. 2011 for the sorted layout).
 //!
-//! The domain is cut into square cells of side >= the kernel support 2h, numbered row by row
-//! (x fastest). A stable counting sort puts particles in cell order, so that the particles of
-//! three neighbouring cells of a row form one contiguous range: a particle gathers from three
-//! ranges (rows z-1, z, z+1). Particles outside the domain go to one extra cell at the end and
+//! The domain is cut into square cells of side >= the kernel support 2h, numbered column by
+//! column (z fastest: cell (x, z) is x * ncz + z). A stable counting sort puts particles in
+//! cell order, so that the particles of three neighbouring cells of a column form one
+//! contiguous range: a particle gathers from three ranges (columns x-1, x, x+1), and a strip
+//! of columns is one contiguous range (the symmetric force pass's unit of work). Column by
+//! column, not row by row: the product's tanks are long and shallow. Particles outside the domain go to one extra cell at the end and
 //! are never visited. The sort is a pure function of the positions and the previous order,
 //! so results do not depend on the thread count.
 
@@ -32,7 +34,7 @@ impl Lattice {
         }
         let cx = (((p.x - self.domain.x_min) * self.inv_dx) as usize).min(self.ncx - 1);
         let cz = (((p.y - self.domain.z_min) * self.inv_dz) as usize).min(self.ncz - 1);
-        (cz * self.ncx + cx) as u32
+        (cx * self.ncz + cz) as u32
     }
 }
 
@@ -172,20 +174,20 @@ impl CellGrid {
         }
     }
 
-    /// The three contiguous particle ranges (rows z-1, z, z+1, each three cells wide) that
-    /// hold every particle within one cell of cell `c`. Empty ranges for rows off the grid.
+    /// The three contiguous particle ranges (columns x-1, x, x+1, each three cells tall) that
+    /// hold every particle within one cell of cell `c`. Empty ranges for columns off the grid.
     #[inline]
     pub fn neighbour_ranges(&self, c: u32) -> [(usize, usize); 3] {
         let c = c as usize;
-        let cx = c % self.ncx;
-        let cz = c / self.ncx;
-        let lo = cx.saturating_sub(1);
-        let hi = (cx + 1).min(self.ncx - 1);
+        let cx = c / self.ncz;
+        let cz = c % self.ncz;
+        let lo = cz.saturating_sub(1);
+        let hi = (cz + 1).min(self.ncz - 1);
         let mut out = [(0usize, 0usize); 3];
-        for (k, dz) in [-1i64, 0, 1].iter().enumerate() {
-            let row = cz as i64 + dz;
-            if row >= 0 && (row as usize) < self.ncz {
-                let base = row as usize * self.ncx;
+        for (k, dx) in [-1i64, 0, 1].iter().enumerate() {
+            let col = cx as i64 + dx;
+            if col >= 0 && (col as usize) < self.ncx {
+                let base = col as usize * self.ncz;
                 out[k] = (
                     self.start[base + lo] as usize,
                     self.start[base + hi + 1] as usize,
@@ -210,16 +212,16 @@ impl CellGrid {
         if fx < -1.0 || fz < -1.0 || fx > ncx || fz > ncz {
             return out;
         }
-        let lo = (fx - 1.0).max(0.0) as usize;
-        let hi = (fx + 1.0).min(ncx - 1.0);
+        let lo = (fz - 1.0).max(0.0) as usize;
+        let hi = (fz + 1.0).min(ncz - 1.0);
         if hi < lo as f64 {
             return out;
         }
         let hi = hi as usize;
-        for (k, dz) in [-1.0, 0.0, 1.0].iter().enumerate() {
-            let row = fz + dz;
-            if row >= 0.0 && row < ncz {
-                let base = row as usize * self.ncx;
+        for (k, dx) in [-1.0, 0.0, 1.0].iter().enumerate() {
+            let col = fx + dx;
+            if col >= 0.0 && col < ncx {
+                let base = col as usize * self.ncz;
                 out[k] = (
                     self.start[base + lo] as usize,
                     self.start[base + hi + 1] as usize,

@@ -81,11 +81,12 @@ fn scatter<V: Lane4>(t: &Terms<V>, js: &[u32], coef: f64, out: Out) {
     }
 }
 
-/// Rates of the pairs of strip `x` (the particles of cell column x, cell by cell upwards,
-/// each cell in sorted order), added into `out`; returns max (c + mu) over the strip's pairs
-/// and its particles' c. A particle of cell (x, z) pairs with its half stencil: the later
-/// particles of its own cell and those of cells (x + 1, z - 1), (x + 1, z), (x, z + 1) and
-/// (x + 1, z + 1), all in columns x and x + 1.
+/// Rates of the pairs of strip `x` (the particles of cell column x in sorted order: cell by
+/// cell upwards), added into `out`; returns max (c + mu) over the strip's pairs and its
+/// particles' c. A particle of cell (x, z) pairs with its half stencil: the later particles
+/// of its own cell and those of cell (x, z + 1) (one range of the column-major sort), and
+/// those of cells (x + 1, z - 1), (x + 1, z) and (x + 1, z + 1) (another), all in columns x
+/// and x + 1.
 ///
 /// # Safety
 /// `out` holds every particle of the grid, and no other thread reads or writes the
@@ -105,23 +106,20 @@ pub(super) unsafe fn strip<K: Kernel, V: Lane4, const X: bool>(
     let mut cm = V::splat(0.0);
     let mut cmax = 0.0f64;
     let mut idx = [0u32; BUF];
-    let hi = (x + 1).min(ncx - 1);
-    let cells = |z: usize, a: usize, b: usize| {
+    // cells are numbered column by column (z fastest): (x, z) is x * ncz + z
+    let cells = |x: usize, a: usize, b: usize| {
         (
-            g.start[z * ncx + a] as usize,
-            g.start[z * ncx + b + 1] as usize,
+            g.start[x * ncz + a] as usize,
+            g.start[x * ncz + b + 1] as usize,
         )
     };
     for z in 0..ncz {
-        let (a0, b0) = cells(z, x, x);
-        let (_, same_end) = cells(z, x, hi);
-        let below = if z > 0 && x + 1 < ncx {
-            cells(z - 1, x + 1, x + 1)
-        } else {
-            (0, 0)
-        };
-        let above = if z + 1 < ncz {
-            cells(z + 1, x, hi)
+        let (a0, b0) = cells(x, z, z);
+        // the rest of the own cell and the cell above: one range
+        let (_, up_end) = cells(x, z, (z + 1).min(ncz - 1));
+        // cells (x + 1, z - 1 ..= z + 1): one range
+        let right = if x + 1 < ncx {
+            cells(x + 1, z.saturating_sub(1), (z + 1).min(ncz - 1))
         } else {
             (0, 0)
         };
@@ -146,7 +144,7 @@ pub(super) unsafe fn strip<K: Kernel, V: Lane4, const X: bool>(
                 cm: &mut cm,
                 out,
             };
-            for (ra, rb) in [below, (i + 1, same_end), above] {
+            for (ra, rb) in [(i + 1, up_end), right] {
                 let mut j = ra;
                 if rb <= ra {
                     continue;

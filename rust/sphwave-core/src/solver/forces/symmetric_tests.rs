@@ -250,18 +250,18 @@ fn the_reaction_is_exactly_opposite() {
         z_min: -0.1,
         z_max: 0.1,
     };
-    // (0, 0) in cell (3, 3) of 7 x 7 (side 0.2 / 7); the other particle in the same cell or
-    // cells (4, 3), (4, 4), (3, 4), (4, 2), (2, 4): every offset of the half stencil, from
-    // either side
-    for (p1, cell1, kind1) in [
-        (Vec2::new(0.007, 0.004), 24, Kind::Fluid),
-        (Vec2::new(0.018, 0.003), 25, Kind::Fluid),
-        (Vec2::new(0.016, 0.016), 32, Kind::Fluid),
-        (Vec2::new(0.0, 0.018), 31, Kind::Fluid),
-        (Vec2::new(0.016, -0.016), 18, Kind::Fluid),
-        (Vec2::new(-0.016, 0.016), 30, Kind::Fluid),
-        (Vec2::new(0.018, 0.003), 25, Kind::Fixed),
-        (Vec2::new(-0.016, 0.016), 30, Kind::Fixed),
+    // (0, 0) in cell (3, 3) of 7 x 7 (side 0.2 / 7, numbered x * 7 + z); the other particle
+    // in the same cell or cells (4, 3), (4, 4), (3, 4), (4, 2), (2, 4): every offset of the
+    // half stencil, from either side
+    for (p1, (cx, cz), kind1) in [
+        (Vec2::new(0.007, 0.004), (3, 3), Kind::Fluid),
+        (Vec2::new(0.018, 0.003), (4, 3), Kind::Fluid),
+        (Vec2::new(0.016, 0.016), (4, 4), Kind::Fluid),
+        (Vec2::new(0.0, 0.018), (3, 4), Kind::Fluid),
+        (Vec2::new(0.016, -0.016), (4, 2), Kind::Fluid),
+        (Vec2::new(-0.016, 0.016), (2, 4), Kind::Fluid),
+        (Vec2::new(0.018, 0.003), (4, 3), Kind::Fixed),
+        (Vec2::new(-0.016, 0.016), (2, 4), Kind::Fixed),
     ] {
         let pos = vec![Vec2::new(0.0, 0.0), p1];
         let mut grid = CellGrid::new(&domain, 2.0 * h);
@@ -270,7 +270,7 @@ fn the_reaction_is_exactly_opposite() {
         let at = |k: u32| perm.iter().position(|&p| p == k).expect("sorted");
         assert_eq!((grid.ncx, grid.ncz), (7, 7));
         assert_eq!(grid.cell_index(at(0)), 24);
-        assert_eq!(grid.cell_index(at(1)), cell1);
+        assert_eq!(grid.cell_index(at(1)), cx * 7 + cz);
         let vel = [Vec2::new(0.4, -0.1), Vec2::new(-0.3, 0.2)];
         let kind = [Kind::Fluid, kind1];
         let p = crate::particles::Particles {
@@ -294,12 +294,15 @@ fn the_reaction_is_exactly_opposite() {
             },
         ] {
             let (a, d, _) = sym_on::<CubicSpline>(&c, consts, simd_level(), 1);
-            assert!(a[0].norm() > 0.0 && d[0] != 0.0);
+            // the boundary particle (sorted first or second), if any
+            let b = usize::from(c.p.kind[1] != Kind::Fluid);
+            assert!(d[0] != 0.0 && d[1] != 0.0);
             if kind1 == Kind::Fluid {
+                assert!(a[0].norm() > 0.0);
                 // exactly (== on floats; a zero component may be -0 on one side)
                 assert_eq!(a[0], -a[1]);
             } else {
-                let b = usize::from(c.p.kind[1] != Kind::Fluid);
+                assert!(a[1 - b].norm() > 0.0);
                 assert_eq!(a[b], Vec2::zeros());
             }
         }
