@@ -6,8 +6,8 @@
 //! cell order, so that the particles of three neighbouring cells of a column form one
 //! contiguous range: a particle gathers from three ranges (columns x-1, x, x+1), and a strip
 //! of columns is one contiguous range (the symmetric force pass's unit of work). Column by
-//! column, not row by row: the product's tanks are long and shallow. Particles outside the domain go to one extra cell at the end and
-//! are never visited. The sort is a pure function of the positions and the previous order,
+//! column, not row by row: the product's tanks are long and shallow. Particles outside the
+//! domain go to one extra cell at the end and are never visited. The sort is a pure function of the positions and the previous order,
 //! so results do not depend on the thread count.
 
 use rayon::prelude::*;

@@ -4,8 +4,10 @@
 //! max |mu|, the tests). The cell columns (strips, at least the support wide) are coloured
 //! even / odd: a particle of cell (x, z) pairs with the later particles of its own cell and
 //! those of cells (x + 1, z - 1), (x + 1, z), (x, z + 1) and (x + 1, z + 1), so strip x
-//! writes strips x and x + 1 only. All even strips run in parallel, then all odd ones, each
-//! strip serially (its cells upwards, each cell in sorted order), so that every particle's
+//! writes strips x and x + 1 only. The cells are numbered column by column, so a strip is one
+//! contiguous range of the sorted arrays and a particle's half stencil two ranges (the rest
+//! of its cell with the cell above; the three cells of the next column). All even strips run
+//! in parallel, then all odd ones, each strip serially in sorted order, so that every particle's
 //! sums run in an order that does not depend on the thread count (but differs from the
 //! gather pass's: other bits). Strips, not rows: the product's tanks are long and shallow
 //! (a dozen metres by a few supports deep), and two colours of a few rows each left two
@@ -13,8 +15,8 @@
 //!
 //! A pair is (A, B) with A a fluid particle: for a fluid particle i, A = i and B = its later
 //! half-stencil neighbour j (fluid or boundary); for a boundary particle i, A = its
-//! half-stencil fluid neighbour j and B = i. A boundary B takes continuity only; boundary-boundary pairs are skipped. The pair
-//! formulas are in `symmetric_pair`.
+//! half-stencil fluid neighbour j and B = i. A boundary B takes continuity only;
+//! boundary-boundary pairs are skipped. The pair formulas are in `symmetric_pair`.
 
 use rayon::prelude::*;
 
