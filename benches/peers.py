@@ -83,6 +83,7 @@ SPHWAVE = dict(
     shepard_every=0,
     kernel="wendland",
     boundary="dbc",
+    density_out="stop",  # PySPH removes no particle: a density out of the band stops the run
     scheme="low_damping",  # supplies no setting: every one of its settings is given above
     threads=THREADS,
 )
