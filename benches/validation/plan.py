@@ -78,8 +78,14 @@ PROPAGATION_PATH = 20.0
 """Depths of travel measured by the propagation-only runs (issue 13: 20 d)."""
 
 PROPAGATION_RESOLUTIONS = (15.0, 30.0)
-"""d/dp of the propagation-only study with the default scheme (every H/d); H/d = 0.3 also at
-every ``--convergence`` d/dp above 30 (60 if asked); the paper's scheme at the first only."""
+"""d/dp of the propagation-only study with the default scheme (every H/d); the H/d of
+:data:`FINE_RATIOS` also at every ``--convergence`` d/dp above 30 (60 if asked); the paper's
+scheme at the first only."""
+
+FINE_RATIOS = (0.1, 0.3, 0.6)
+"""H/d of the propagation-only runs at the ``--convergence`` d/dp finer than
+:data:`PROPAGATION_RESOLUTIONS`: the two ends of the range, where the celerity misses its target
+at d/dp = 30, and the middle."""
 
 SNAPSHOT_INTERVAL = 0.1
 """Interval of the particle snapshots of the breaking runs (s), for the breaking figures."""
@@ -249,15 +255,16 @@ def propagation_runs(
     resolution: float, convergence: list[float], duration: float | None = None
 ) -> list[Run]:
     """The propagation-only study: every H/d of :data:`PROPAGATION_RATIOS` at each d/dp of
-    :data:`PROPAGATION_RESOLUTIONS` and at the study's ``resolution`` (default scheme), H/d = 0.3
-    at the finer ``convergence`` d/dp, and every H/d with the paper's scheme at the first d/dp;
-    ``duration`` (s) cuts every run short (a smoke run), else each runs its 20 d of travel."""
+    :data:`PROPAGATION_RESOLUTIONS` and at the study's ``resolution`` (default scheme), the H/d
+    of :data:`FINE_RATIOS` at the finer ``convergence`` d/dp, and every H/d with the paper's
+    scheme at the first d/dp; ``duration`` (s) cuts every run short (a smoke run), else each
+    runs its 20 d of travel."""
     runs = []
     extra = {} if duration is None else {"duration": duration}
     full = sorted({*PROPAGATION_RESOLUTIONS, resolution})
     fine = [r for r in convergence if r > max(full)]
     for k, res in enumerate((*full, *fine)):
-        for ratio in PROPAGATION_RATIOS if res in full else (0.3,):
+        for ratio in PROPAGATION_RATIOS if res in full else FINE_RATIOS:
             case = propagation_case(ratio, res, **extra)
             runs.append(Run("propagation", f"prop_Hd{ratio:.3f}_dpd{res:g}", case, 1 + 2 * k))
     res = PROPAGATION_RESOLUTIONS[0]

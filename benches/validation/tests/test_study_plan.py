@@ -45,7 +45,8 @@ def test_convergence_and_propagation_resolutions():
     assert not any(n.startswith("propp_") and n.endswith("dpd30") for n in runs)
     fine = by_name(convergence=(15.0, 30.0, 60.0))
     assert "hd_goring_Hd0.300_dpd60" in fine and "prop_Hd0.300_dpd60" in fine
-    assert "prop_Hd0.100_dpd60" not in fine
+    assert "prop_Hd0.100_dpd60" in fine and "prop_Hd0.600_dpd60" in fine
+    assert "prop_Hd0.200_dpd60" not in fine
 
 
 def test_propagation_gauges_cover_20_depths_from_ahead_of_the_crest():
