@@ -20,8 +20,9 @@ import warnings
 from pathlib import Path
 
 from _sphwave import open_dataset
-from measurements import measure, measure_propagation
+from measurements import measure
 from plan import plan
+from prop_rows import measure_propagation
 from validate import execute, is_done, sphwave_commit
 
 NAMES = (

@@ -7,7 +7,6 @@ only format and draw these rows.
 
 from __future__ import annotations
 
-import functools
 import math
 import os
 from dataclasses import dataclass
@@ -18,17 +17,14 @@ import numpy as np
 
 from _sphwave import (
     GRAVITY,
-    THEORIES,
     BreakDetector,
     beach,
     conservation,
     crest,
     max_runup,
     open_dataset,
-    propagation,
     solitary,
     tan_deg,
-    theory_celerity,
 )
 
 PAPER_GAUGES = (2.0, 4.0, 6.0, 8.0)
@@ -274,94 +270,3 @@ def damping_rows(rows: dict[str, Row]) -> list[Row]:
     baseline alpha = 0.01 among them), by alpha."""
     probe = [r for r in rows.values() if r.name.startswith("damping_")]
     return sorted(probe, key=lambda r: r.attrs["alpha"])
-
-
-@dataclass
-class PropRow:
-    """The measurements of one propagation-only run (``prop_``/``propp_``, a
-    :class:`sphwave.SolitaryWave` in a flat tank): ``h_first`` H(x1)/H at the first gauge,
-    ``h_lost`` 1 - H(x_last)/H(x1) over the 20 d of travel, ``c_ratio`` the mean celerity over
-    the speed at the mean measured amplitude of the initial state's ``theory`` (Grimshaw's c3
-    or the exact wave's, the run's attribute) times the weakly compressible column's
-    c_wc/sqrt(g d), ``c_compressible`` that factor, ``energy_kept`` E(end)/E(0);
-    ``fit_bias`` the crest fit's A/H on the theory's own wave at the measured amplitude
-    (:func:`fit_bias`) and ``c_ratio_fit`` the celerity over the speed at the fitted amplitude
-    itself, uncorrected (``c_ratio`` takes the amplitude as A / fit_bias)."""
-
-    name: str
-    scheme: str
-    theory: str
-    ratio: float
-    resolution: float
-    h_first: float
-    h_lost: float
-    c_ratio: float
-    c_compressible: float
-    energy_kept: float
-    attrs: dict[str, Any]
-    fit_bias: float = math.nan
-    c_ratio_fit: float = math.nan
-
-
-@functools.lru_cache(maxsize=64)
-def fit_bias(theory: str, ratio: float, depth: float, interval: float) -> float:
-    """A / H of the crest fit (:func:`sphwave.measure.crest.crest_fit`, A sech^2(w (t - t0))
-    + b) applied to the ``theory``'s own wave of H/d = ``ratio`` (a key of
-    :data:`sphwave.cases.solitary.case.THEORIES`) passing 11 gauges 2 d apart, sampled every
-    ``interval`` (s) as a run's records are: the fit's reading of a wave whose amplitude is
-    known. The exact wave's crest is sharper than sech^2, so the fit reads it low: 0.998 at
-    H/d 0.1, 0.983 at 0.5, 0.975 at 0.6 (d = 0.3 m, 0.02 s); the speed at that amplitude is
-    then too low and c / c(A) too high by up to 0.4 %."""
-    surface, celerity = THEORIES[theory][0], THEORIES[theory][3]
-    h = ratio * depth
-    c = float(celerity(h, depth, GRAVITY))
-    xs = 2.0 * depth * np.arange(11)
-    t = np.arange(0.0, (xs[-1] + 12.0 * depth) / c, interval)
-    lead = 6.0 * depth / c  # the crest reaches x = 0 at t = lead
-    amps = []
-    for x in xs:
-        fit = crest.crest_fit(t, np.asarray(surface(x - c * (t - lead), h, depth), dtype=float))
-        amps.append(fit.amplitude if fit else math.nan)
-    return float(np.nanmean(amps)) / h
-
-
-def measure_propagation(name: str, ds: Any) -> PropRow:
-    """The :class:`PropRow` of a propagation-only run's Dataset."""
-    a = ds.attrs
-    d = float(a["depth"])
-    h = float(a.get("wave_height", float(a.get("H_over_d", math.nan)) * d))
-    p = propagation(ds)
-    g = float(a.get("gravity", GRAVITY))
-    c_wc = solitary.long_wave_speed_compressible(d, float(a["c0"]), float(a["gamma"]), g)
-    factor = float(c_wc / math.sqrt(g * d))
-    a_mean = float(np.nanmean(p.height)) if np.isfinite(p.height).any() else math.nan
-    theory = str(a.get("theory", "grimshaw"))  # files written before the option: Grimshaw's
-    bias = math.nan
-    if math.isfinite(a_mean) and a_mean > 0:  # the fit's bias at the wave's own amplitude
-        bias = fit_bias(theory, round(a_mean / d, 3), d, float(a["output_interval"]))
-        bias = fit_bias(theory, round(a_mean / (bias * d), 3), d, float(a["output_interval"]))
-    c_fit = theory_celerity(theory, a_mean, d, g) * factor
-    c_ref = theory_celerity(theory, a_mean / bias, d, g) * factor
-    e0 = float(p.energy[0]) if p.energy.size else math.nan
-    return PropRow(
-        name=name,
-        scheme=str(a.get("scheme", "unknown")),
-        theory=theory,
-        ratio=h / d,
-        resolution=d / float(a["dp"]),
-        h_first=float(p.height[0] / h),
-        h_lost=float(1.0 - p.height[-1] / p.height[0]),
-        c_ratio=float(p.celerity_mean / c_ref),
-        c_compressible=factor,
-        energy_kept=float(p.energy[-1] / e0) if e0 else math.nan,
-        attrs=dict(a),
-        fit_bias=bias,
-        c_ratio_fit=float(p.celerity_mean / c_fit),
-    )
-
-
-def pick_propagation(rows: dict[str, PropRow], prefix: str, res: float) -> list[PropRow]:
-    """The propagation runs ``<prefix>_Hd..._dpd<res>`` (``prop`` default, ``propp`` paper)."""
-    suffix = f"_dpd{res:g}"
-    picked = (r for n, r in rows.items() if n.startswith(f"{prefix}_Hd") and n.endswith(suffix))
-    return sorted(picked, key=lambda r: r.ratio)

@@ -109,8 +109,8 @@ import argparse
 import time
 
 from _sphwave import simulate
-from measurements import measure_propagation
 from plan import propagation_case
+from prop_rows import measure_propagation
 
 
 def run(

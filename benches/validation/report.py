@@ -16,16 +16,9 @@ import numpy as np
 
 import figures as figs
 from _sphwave import DEFAULT_COEF_H, BreakDetector, estimate_counts, tongue_band
-from measurements import (
-    PropRow,
-    Row,
-    load_runs,
-    measure,
-    measure_propagation,
-    pick,
-    pick_propagation,
-)
+from measurements import Row, load_runs, measure, pick
 from plan import COMMAND, FULL_COMMAND, TANK_LAWS, plan
+from prop_rows import PropRow, measure_propagation, pick_propagation
 from text_breaking import breaking_lines
 from text_explain import explanation_lines
 from text_probes import damping_lines, paper_lines, scheme_explanation, scheme_lines
@@ -35,6 +28,7 @@ from text_tables import (
     laws_lines,
     propagation_table,
     run_table,
+    settling_table,
     speed_table,
     table1_lines,
 )
@@ -313,6 +307,7 @@ def compose(
             else ["Not measured (no propagation runs finished)."]
         ),
         "",
+        *(settling_lines([r for p in ("prop", "propcol") for r in _props(props, p)])),
         "## Breaking on the 1:10 beach",
         "",
         f"Detection (`{DETECTOR}`): the free surface of the main body of water is "
@@ -347,3 +342,21 @@ def compose(
         "",
     ]
     return "\n".join(out)
+
+
+def settling_lines(rows: list[PropRow]) -> list[str]:
+    """The settling table of the default scheme's propagation runs, with its explanation."""
+    if not rows:
+        return []
+    return [
+        "Has the wave settled? A wave placed on the particle lattice is a staircase of the "
+        "theory's (its columns hold whole dp): at H/dp of a few it starts wider than a "
+        "solitary wave of its height and reshapes itself along the path, and a hump too wide "
+        "for its height moves faster than c(A) while it does. The crest fit's wave number "
+        "k = w/c over the one the same fit reads on the theory's wave of the measured "
+        "amplitude (1 for a settled wave; k ~ sqrt(A)), at the first and the last gauge, "
+        "and c/c(A) (as in the table above) over each half of the path:",
+        "",
+        *settling_table(rows),
+        "",
+    ]

@@ -6,7 +6,8 @@ from __future__ import annotations
 import math
 
 from _sphwave import GRAVITY, PAPER_RATIOS, solitary
-from measurements import Row, convergence_rows, damping_rows, fit_bias, pick
+from measurements import Row, convergence_rows, damping_rows, pick
+from prop_rows import fit_bias
 
 
 def _trend(values: list[float]) -> str:

@@ -7,7 +7,8 @@ import math
 from typing import Any
 
 from _sphwave import PAPER_RATIOS, crest, solitary, table1
-from measurements import PAPER_GAUGES, PropRow, Row, convergence_rows, pick
+from measurements import PAPER_GAUGES, Row, convergence_rows, pick
+from prop_rows import PropRow
 
 
 def fmt(v: float, spec: str = ".3f") -> str:
@@ -178,5 +179,22 @@ def propagation_table(rows: list[PropRow]) -> list[str]:
             f"{fmt(r.c_ratio_fit, '.4f')} | {fmt(r.c_ratio, '.4f')} | "
             f"{fmt(r.energy_kept, '.4f')} | {a.get('n_particles', '?')} | "
             f"{float(a.get('wall_time', math.nan)):.0f} |"
+        )
+    return lines
+
+
+def settling_table(rows: list[PropRow]) -> list[str]:
+    """Whether each propagation run's wave has settled into a solitary wave: the celerity over
+    the first and the second half of the path, the fitted width at the first and the last
+    gauge against the theory's wave of the same amplitude."""
+    lines = [
+        "| run | c/c(A), first half | c/c(A), second half | k/k(A) at x1 | k/k(A) at x_last |",
+        "|---|---|---|---|---|",
+    ]
+    for r in rows:
+        (c1, c2), (k1, k2) = r.c_ratio_halves, r.width_ends
+        lines.append(
+            f"| {r.name} | {fmt(c1, '.4f')} | {fmt(c2, '.4f')} | {fmt(k1, '.3f')} | "
+            f"{fmt(k2, '.3f')} |"
         )
     return lines

@@ -14,7 +14,8 @@ from dataclasses import dataclass
 from typing import Any
 
 from _sphwave import PAPER_RATIOS
-from measurements import PropRow, Row, pick, pick_propagation
+from measurements import Row, pick
+from prop_rows import PropRow, pick_propagation
 from text_tables import fmt
 
 TARGETS = {
@@ -108,6 +109,7 @@ def propagation_targets(
     where = f"{prefix}_, d/dp = {res:g}"
     loss = [r.h_lost for r in rs]
     cel = [r.c_ratio - 1.0 for r in rs]
+    settled = [r.c_ratio_halves[1] - 1.0 for r in rs]
     out = [
         Target(
             "propagation, H/d 0.1-0.6: crest height lost over 20 d < 1 %",
@@ -121,6 +123,14 @@ def propagation_targets(
             where,
             _worst(rs, cel, n),
             judge(cel, TARGETS["prop_celerity"], n),
+        ),
+        Target(
+            "propagation: the same over the second half of the path only (the wave settled: "
+            "'Has the wave settled?' under the propagation runs)",
+            where,
+            _worst(rs, settled, n),
+            judge(settled, TARGETS["prop_celerity"], n),
+            beside=True,
         ),
     ]
     series = []  # (ratio, [(res, loss error, celerity error)]) for H/d run at 2+ resolutions
@@ -321,4 +331,4 @@ def propagation_target_lines(
     propagation run at ``res`` has finished."""
     if not pick_propagation(props, "prop", res):
         return []
-    return _table(propagation_targets(props, res, "prop", resolutions)[:2], res)
+    return _table(propagation_targets(props, res, "prop", resolutions)[:3], res)

@@ -138,3 +138,44 @@ def test_shape_fit_recovers_an_exact_crest_and_measures_the_target_misfit():
     narrow = crest.shape_fit(*_record(h, 1.1 * k1, c), c, h, d)
     assert narrow.k == pytest.approx(1.1 * k1, rel=1e-6)
     assert narrow.amplitude == pytest.approx(h, rel=1e-6)
+
+
+def _theory_record(ratio, stretch=1.0, depth=0.3, interval=0.02):
+    """The exact wave of H/d = ``ratio`` passing a gauge, its time axis ``stretch``ed (a wider
+    hump of the same height above 1), as a run's record; the theory's celerity."""
+    from _sphwave import GRAVITY, THEORIES
+
+    surface, celerity = THEORIES["exact"][0], THEORIES["exact"][3]
+    h = ratio * depth
+    c = float(celerity(h, depth, GRAVITY))
+    t = np.arange(0.0, 30.0 * depth / c, interval)
+    eta = np.asarray(surface(-c * (t - 15.0 * depth / c) / stretch, h, depth), dtype=float)
+    return t, eta, c
+
+
+@pytest.mark.parametrize("ratio", [0.1, 0.6])
+def test_the_width_ratio_is_one_on_a_settled_wave_and_reads_a_wider_one(ratio):
+    """k/k(A) on the theory's own wave is 1; on the same crest 5 % wider it is 1/1.05, at the
+    fitted amplitude taken over its bias. To 0.5 %: the fit's window takes whole samples, and
+    at H/d 0.6 its k moves by up to 0.4 % with the sampling phase (0.02 % at H/d 0.1)."""
+    from prop_rows import fit_bias, width_ratio
+
+    d, dt = 0.3, 0.02
+    bias = fit_bias("exact", ratio, d, dt)
+    for stretch, expected in ((1.0, 1.0), (1.05, 1.0 / 1.05)):
+        t, eta, c = _theory_record(ratio, stretch)
+        fit = crest.crest_fit(t, eta)
+        assert width_ratio(fit, c, bias, "exact", d, dt) == pytest.approx(expected, abs=0.005)
+
+
+def test_the_halves_read_a_wave_that_slows_down():
+    """A crest 1 % faster over the first half of the gauges than over the second: the halves
+    read 1.01 and 1.00 of the reference (the middle gauge belongs to both)."""
+    from prop_rows import halves
+
+    x = np.arange(11) * 0.6
+    speeds = np.where(np.arange(10) < 5, 2.02, 2.0)  # between gauges i and i + 1
+    t0 = np.concatenate([[0.0], np.cumsum(0.6 / speeds)])
+    p = SimpleNamespace(x=x, t0=t0, height=np.full(11, 0.03))
+    first, second = halves(p, lambda amplitude: 2.0)
+    assert first == pytest.approx(1.01, abs=1e-9) and second == pytest.approx(1.0, abs=1e-9)

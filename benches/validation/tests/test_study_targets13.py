@@ -39,7 +39,11 @@ def tank(law, ratio, res=30.0, prefix="hd", seg=1.004, h4=1.01, decay=0.01, runu
 
 def prop(ratio, res=30.0, prefix="prop", lost=0.005, c=1.002):
     return SimpleNamespace(
-        name=f"{prefix}_Hd{ratio:.3f}_dpd{res:g}", ratio=ratio, h_lost=lost, c_ratio=c
+        name=f"{prefix}_Hd{ratio:.3f}_dpd{res:g}",
+        ratio=ratio,
+        h_lost=lost,
+        c_ratio=c,
+        c_ratio_halves=(c, c),
     )
 
 
@@ -130,10 +134,10 @@ def test_each_target_flips_at_its_threshold(what, name, field, inside, outside):
 def test_every_target_of_the_complete_stand_in_study_is_met_and_cost_is_reported():
     rows, props, dss = stand_ins()
     found = targets(rows, props, dss, 30.0, resolutions=(15.0, 30.0))
-    # 10 of the issue, 5 beside them (the exact law's celerity, crest, decay and breaking;
-    # the linear run-up) and Goring's crest at 4 m
-    assert len(found) == 15
-    assert sum(t.beside for t in found) == 6
+    # 10 of the issue, 6 beside them (the settled wave's celerity; the exact law's celerity,
+    # crest, decay and breaking; the linear run-up) and Goring's crest at 4 m
+    assert len(found) == 16
+    assert sum(t.beside for t in found) == 7
     assert all(t.status() == "within (beside the target)" for t in found if t.beside)
     assert {t.what: t.status() for t in found if not t.reported} == {
         t.what: "**met**" for t in found if not t.reported
@@ -186,6 +190,20 @@ def test_the_lines_beside_the_targets_flip_at_the_same_thresholds(
     assert status(what, changed={name: {field: outside}}) == "outside (beside the target)"
 
 
+def test_the_settled_celerity_is_beside_the_target_and_does_not_decide_it():
+    """The celerity over the second half of the path flips at the celerity's 0.5 %; the
+    target itself reads the whole path's."""
+    what, target = "propagation: the same over the second half", "propagation: celerity"
+    run = "prop_Hd0.100_dpd30"
+    assert status(what) == "within (beside the target)"
+    late = {run: {"c_ratio_halves": (1.0, 1.0051)}}
+    assert status(what, changed=late) == "outside (beside the target)"
+    assert status(target, changed=late) == "**met**"
+    whole = {run: {"c_ratio": 1.0063, "c_ratio_halves": (1.008, 1.0049)}}
+    assert status(what, changed=whole) == "within (beside the target)"
+    assert status(target, changed=whole) == "**missed**"
+
+
 def test_errors_that_grow_with_resolution_miss_the_convergence_target():
     what = "propagation: loss and celerity errors fall"
     assert status(what) == "**met**"
@@ -233,8 +251,9 @@ def test_the_propagation_targets_alone_read_the_runs_at_their_resolution():
     """A d/dp 15 study with propagation runs at 30: their loss and celerity rows at 30 only."""
     _, props, _ = stand_ins()
     lines = propagation_target_lines(props, 30.0, (15.0, 30.0))
-    assert len(lines) == 4 and all("prop_, d/dp = 30" in s for s in lines[2:])
-    assert all(s.endswith("| **met** |") for s in lines[2:])
+    assert len(lines) == 5 and all("prop_, d/dp = 30" in s for s in lines[2:])
+    assert all(s.endswith("| **met** |") for s in lines[2:4])
+    assert lines[4].endswith("| within (beside the target) |")
     props["prop_Hd0.500_dpd30"].h_lost = 0.0101
     lines = propagation_target_lines(props, 30.0, (15.0, 30.0))
     assert lines[2].endswith("| **missed** |") and "H/d = 0.5" in lines[2]
