@@ -136,18 +136,16 @@ def fluid_volume_variable() -> Variable:
         "long_name": "volume of the fluid in the domain per metre of tank width, "
         "sum of m / rho over fluid particles",
         "units": "m2",
-        "comment": "mass is conserved exactly by particles of fixed mass rho0 dp^2 "
-        "(less lost ones); this volume drifts with the mean density error",
+        "comment": "mass is conserved exactly by particles of fixed mass (rho0 dp^2 on the "
+        "lattice; less lost ones); this volume drifts with the mean density error",
     }
     return Variable("fluid_volume", ("time",), attrs)
 
 
-def fluid_volume(engine: Any, fluid: np.ndarray, dp: float, masses: Any = None) -> float:
-    """sum m / rho (m2) over the particles ``fluid`` marks, m = rho0 dp^2 (``dp`` in m) or the
-    particles' ``masses`` (kg m-1) when given."""
-    if masses is None:
-        return float(np.sum(RHO0 / np.asarray(engine.densities())[fluid])) * dp**2
-    return float(np.sum(np.asarray(masses)[fluid] / np.asarray(engine.densities())[fluid]))
+def fluid_volume(engine: Any, fluid: np.ndarray) -> float:
+    """sum m / rho (m2) over the particles ``fluid`` marks, m the engine's masses (kg m-1)."""
+    masses, densities = np.asarray(engine.masses())[fluid], np.asarray(engine.densities())[fluid]
+    return float(np.sum(masses / densities))
 
 
 def n_lost_variable() -> Variable:

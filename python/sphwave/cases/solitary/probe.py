@@ -16,12 +16,9 @@ from .case import SolitaryWave, solitary_particles
 ENERGY_COMMENT = 'per metre of tank width: {what} (docs/formulation.md, "Measurements")'
 
 
-def kinetic_energy(velocities: Any, fluid: Any, dp: float, masses: Any = None) -> float:
-    """E_k = sum m |v|^2 / 2 (J m-1) over the ``fluid`` particles, mass m = rho0 dp^2 or the
-    particles' ``masses`` (kg m-1) when given."""
+def kinetic_energy(velocities: Any, fluid: Any, masses: Any) -> float:
+    """E_k = sum m |v|^2 / 2 (J m-1) over the ``fluid`` particles of ``masses`` m (kg m-1)."""
     v = np.asarray(velocities)[fluid]
-    if masses is None:
-        return 0.5 * RHO0 * dp**2 * float(np.sum(v * v))
     return 0.5 * float(np.sum(np.asarray(masses)[fluid] * np.sum(v * v, axis=1)))
 
 
@@ -75,7 +72,8 @@ class SolitaryProbe:
                     "long_name": "kinetic energy of the fluid",
                     "units": "J m-1",
                     "comment": ENERGY_COMMENT.format(
-                        what="sum m |v|^2 / 2 over the fluid particles in the domain, m = rho0 dp^2"
+                        what="sum m |v|^2 / 2 over the fluid particles in the domain, m the "
+                        "particle's mass (rho0 dp^2 on the lattice)"
                     ),
                 },
             ),
@@ -100,21 +98,15 @@ class SolitaryProbe:
         columns = free_surface_elevation(
             engine, self.columns, np.zeros(self.columns.size), self.z_top, case.depth
         )
-        # the "columns" placement's masses differ from column to column; the lattice's are
-        # all rho0 dp^2
-        masses = None if case.placement == "lattice" else np.asarray(engine.masses())
-        if masses is None:
-            water = float(np.count_nonzero(fluid)) * case.dp**2
-        else:
-            water = float(np.sum(masses[fluid])) / RHO0
-        volume = water - case.depth * case.tank_length
-        kinetic = kinetic_energy(engine.velocities(), fluid, case.dp, masses)
+        masses = np.asarray(engine.masses())  # the "columns" placement's differ by column
+        volume = float(np.sum(masses[fluid])) / RHO0 - case.depth * case.tank_length
+        kinetic = kinetic_energy(engine.velocities(), fluid, masses)
         potential = potential_energy(columns, case.dp, volume)
         return {
             "eta": eta,
             "energy_kinetic": kinetic,
             "energy_potential": potential,
-            "fluid_volume": sc.fluid_volume(engine, fluid, case.dp, masses),
+            "fluid_volume": sc.fluid_volume(engine, fluid),
             "n_lost": float(engine.n_lost),
         }
 

@@ -147,7 +147,7 @@ class TankProbe:
             "paddle_x": dx,
             "paddle_u": u,
             "overhang_x": x_jet,
-            "fluid_volume": fluid_volume(engine, fluid, case.dp),
+            "fluid_volume": fluid_volume(engine, fluid),
             "n_lost": float(engine.n_lost),
         }
 
