@@ -1,10 +1,10 @@
 //! The AVX2 build of the force pass: `V4` holds one `__m256d`. Values of this type exist
-//! only inside [`rates_chunk`], which runs only once AVX2 support has been checked.
+//! only inside [`sym_strip`], which runs only once AVX2 support has been checked.
 use std::arch::x86_64::*;
 use std::ops::{Add, Div, Mul, Sub};
 
 use super::simd::{Centre, Lane4};
-use super::{Packed, Pass, RatesMut, BUF};
+use super::{Packed, Pass, BUF};
 use crate::kernel::Kernel;
 use crate::lanes::Lanes;
 use crate::Vec2;
@@ -163,19 +163,6 @@ const PACK: [([u32; 4], usize); 16] = {
     t
 };
 
-/// [`super::gather::rates_chunk`] compiled for AVX2.
-///
-/// # Safety
-/// The CPU must support AVX2.
-#[target_feature(enable = "avx2")]
-pub(super) unsafe fn rates_chunk<K: Kernel, const X: bool>(
-    pass: &Pass<'_, K>,
-    first: usize,
-    out: RatesMut<'_>,
-) -> f64 {
-    super::gather::rates_chunk::<K, V4, X>(pass, first, out)
-}
-
 /// [`super::symmetric::strip`] compiled for AVX2.
 ///
 /// # Safety
@@ -188,17 +175,4 @@ pub(super) unsafe fn sym_strip<K: Kernel, const X: bool>(
 ) -> f64 {
     // SAFETY: the caller's contract.
     unsafe { super::symmetric::strip::<K, V4, X>(pass, x, out) }
-}
-
-/// The same four-lane code compiled with AVX-512VL available (32 vector registers).
-///
-/// # Safety
-/// The CPU must support AVX-512F and AVX-512VL.
-#[target_feature(enable = "avx2,avx512f,avx512vl")]
-pub(super) unsafe fn rates_chunk_avx512<K: Kernel, const X: bool>(
-    pass: &Pass<'_, K>,
-    first: usize,
-    out: RatesMut<'_>,
-) -> f64 {
-    super::gather::rates_chunk::<K, V4, X>(pass, first, out)
 }

@@ -1,14 +1,13 @@
 //! The equation of state evaluated inside the pass ([`Eos::Tait`]) against the same law
-//! given per particle ([`Eos::Given`], what the engine passed before), and the pass's
-//! viscous time-step limit against its own per-particle mu.
+//! given per particle ([`Eos::Given`], what the engine passed before).
 
 use super::laminar_tests::{with_laminar, with_laminar_and_artificial};
 use super::tests::{cluster, eos_of, view_of, with_options};
 use super::*;
 use crate::kernel::WendlandC2;
 
-/// Same bits for every rate whether the pass evaluates the Tait law itself or is given its
-/// values; and dt_cv is exactly min_i h / (c_i + mu_i) of the pass's own mu, in any order.
+/// Same bits for every rate, and for the viscous time-step limit, whether the pass evaluates
+/// the Tait law itself or is given its values.
 #[test]
 fn eos_in_the_pass_gives_the_same_bits() {
     let (dp, h) = (0.01, 0.013);
@@ -33,33 +32,16 @@ fn eos_in_the_pass_gives_the_same_bits() {
             ..given
         };
         let (mut a, mut b) = (Rates::default(), Rates::default());
-        a.resize_with_mu_max(n);
-        b.resize_with_mu_max(n);
+        a.resize(n);
+        b.resize(n);
         compute_rates(WendlandC2::new(h), consts, given, n, &mut a);
         compute_rates(WendlandC2::new(h), consts, inner, n, &mut b);
         for i in 0..n {
             assert_eq!(a.acc[i].x.to_bits(), b.acc[i].x.to_bits(), "{i}");
             assert_eq!(a.acc[i].y.to_bits(), b.acc[i].y.to_bits(), "{i}");
             assert_eq!(a.drho[i].to_bits(), b.drho[i].to_bits(), "{i}");
-            assert_eq!(a.mu_max[i].to_bits(), b.mu_max[i].to_bits(), "{i}");
         }
-        let dt_cv = (0..n)
-            .rev()
-            .map(|i| h / (cs[i] + a.mu_max[i]))
-            .fold(f64::INFINITY, f64::min);
-        assert!(dt_cv.is_finite() && dt_cv < h / 20.0, "{dt_cv}");
-        assert_eq!(a.dt_cv.to_bits(), dt_cv.to_bits());
-        assert_eq!(b.dt_cv.to_bits(), dt_cv.to_bits());
-        // without the per-particle buffer (the symmetric pass, other summation order) the
-        // limit is the same bit for bit, the rates to round-off
-        let mut d = Rates::default();
-        d.resize(n);
-        compute_rates(WendlandC2::new(h), consts, inner, n, &mut d);
-        assert!(d.mu_max.is_empty());
-        assert_eq!(d.dt_cv.to_bits(), dt_cv.to_bits());
-        let scale = b.acc.iter().map(|a| a.norm()).fold(0.0, f64::max);
-        for i in 0..n {
-            assert!((d.acc[i] - b.acc[i]).norm() <= 1e-12 * scale, "{i}");
-        }
+        assert!(a.dt_cv.is_finite() && a.dt_cv < h / 20.0, "{}", a.dt_cv);
+        assert_eq!(a.dt_cv.to_bits(), b.dt_cv.to_bits());
     }
 }

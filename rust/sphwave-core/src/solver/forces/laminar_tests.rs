@@ -72,7 +72,7 @@ fn shear_rates<K: Kernel>(
         grid: &grid,
     };
     let mut out = Rates::default();
-    out.resize_with_mu_max(m);
+    out.resize(m);
     compute_rates(
         K::new(h),
         PairConstants { gravity: 0.0, ..c },

@@ -1,4 +1,4 @@
-//! The force pass: one gather over neighbours computing continuity, momentum and artificial
+//! The force pass: one pass over the neighbour pairs computing continuity, momentum and
 //! viscosity together. For a fluid particle i, summing over every neighbour j (fluid and
 //! boundary):
 //!
@@ -26,22 +26,18 @@
 //! options off the pass is the paper's.
 //!
 //! A boundary particle sums only the continuity equation, over its fluid neighbours
-//! (docs/formulation.md, "Boundary particles"; Crespo et al. 2007). Each particle also
-//! records max_j |mu_ij| for the viscous time-step limit (docs/formulation.md, "Time step").
-//! The engine's pass is `symmetric`: each pair once, its reaction added to the other
-//! particle, strips of cell columns coloured even / odd so that no two threads write one
-//! particle and every particle's sums run in an order that does not depend on the thread
-//! count (`symmetric_pair` holds its pair formulas); the gather pass (`gather`), where
-//! every particle sums its own neighbours in sorted order, evaluates each pair twice and
-//! stays for the callers that ask for each particle's max |mu|.
+//! (docs/formulation.md, "Boundary particles"; Crespo et al. 2007). The pass also reduces
+//! the viscous time-step limit min_i h / (c_i + max_j |mu_ij|) (docs/formulation.md, "Time
+//! step"). It is symmetric: each pair once, its reaction added to the other particle, strips
+//! of cell columns coloured even / odd so that no two threads write one particle and every
+//! particle's sums run in an order that does not depend on the thread count.
 //!
-//! Layout: this file is the pass's interface and its split into parallel chunks; `gather`
-//! collects each particle's neighbours into lanes; `pair_terms` holds the pair formulas;
-//! `simd` the lanes' instruction sets and their choice at run time (the AVX2 intrinsics in
-//! `avx2`); `reference` the plain scalar form the tests compare against.
+//! Layout: this file is the pass's interface and the packing of its inputs; `symmetric` the
+//! pass (each particle's half stencil compacted into lanes, the strips and their colours);
+//! `symmetric_pair` the pair formulas, their one home; `simd` the lanes' instruction sets
+//! and their choice at run time (the AVX2 intrinsics in `avx2`); `reference` the plain
+//! scalar form the tests compare against.
 
-mod gather;
-mod pair_terms;
 mod simd;
 
 #[cfg(target_arch = "x86_64")]
@@ -64,7 +60,6 @@ use rayon::prelude::*;
 pub use simd::{simd_level, Simd};
 
 use super::density_diffusion::DensityDiffusion;
-use super::timestep::nan_min;
 use crate::eos::Tait;
 use crate::kernel::Kernel;
 use crate::neighbours::CellGrid;
@@ -213,9 +208,6 @@ pub struct Rates {
     /// (s; NaN if any is): the viscous time-step limit before the Courant number
     /// (solver/timestep.rs), a thread-count independent reduction (the minimum is exact).
     pub dt_cv: f64,
-    /// max_j |h v_ij . r_ij / (r_ij^2 + eta^2)| (m/s) of each particle, written only when
-    /// the buffer is not empty ([`Rates::resize_with_mu_max`]; the engine needs `dt_cv` only).
-    pub mu_max: Vec<f64>,
     /// The inputs packed per particle (refilled by every pass; grows once).
     pack: Vec<Packed>,
     /// 1 for a fluid particle, 0 for a boundary one (options only, when the records cannot
@@ -230,26 +222,19 @@ impl Rates {
         self.drho.resize(n, 0.0);
     }
 
-    /// [`Rates::resize`], and keep each particle's max_j |mu_ij| in `mu_max` too.
-    pub fn resize_with_mu_max(&mut self, n: usize) {
-        self.resize(n);
-        self.mu_max.resize(n, 0.0);
-    }
-
     /// Bytes held by the buffers (sum of `Vec` capacities).
     pub fn memory_bytes(&self) -> usize {
         self.memory_breakdown().iter().map(|(_, b)| b).sum()
     }
 
     /// [`Rates::memory_bytes`] buffer by buffer: (name, bytes).
-    pub fn memory_breakdown(&self) -> [(&'static str, usize); 5] {
+    pub fn memory_breakdown(&self) -> [(&'static str, usize); 4] {
         fn cap<T>(v: &Vec<T>) -> usize {
             v.capacity() * std::mem::size_of::<T>()
         }
         [
             ("rates.acc", cap(&self.acc)),
             ("rates.drho", cap(&self.drho)),
-            ("rates.mu_max", cap(&self.mu_max)),
             ("rates.pack", cap(&self.pack)),
             ("rates.fluid", cap(&self.fluid)),
         ]
@@ -314,46 +299,27 @@ struct Pass<'a, K> {
     fluid: &'a [f64],
 }
 
-impl<K> Pass<'_, K> {
-    /// The sound speed c_i of particle `i`: its record's, unless the record carries the
-    /// fluid flag instead (`X` and the laminar viscosity alone), then the equation of state's
-    /// at the record's density (the same bits as the record would have held).
-    #[inline(always)]
-    fn sound<const X: bool>(&self, i: usize) -> f64 {
-        let o = &self.pack[i].0;
-        if X && self.c.laminar_only() {
-            self.v.eos.sound(i, o[5])
-        } else {
-            o[7]
-        }
-    }
-}
-
-/// The rates of a chunk of consecutive particles, which the pass writes (`mu_max` when
-/// asked for).
-struct RatesMut<'a> {
-    acc: &'a mut [Vec2],
-    drho: &'a mut [f64],
-    mu_max: Option<&'a mut [f64]>,
-}
-
 /// Lanes of the vectorised pair loop (4 doubles: one AVX2 register, two SSE2 ones).
 const LANES: usize = 4;
 /// Neighbours buffered per flush of the compaction (a power of two, a multiple of LANES).
 const BUF: usize = 64;
-/// Particles per parallel work item.
-const CHUNK: usize = 128;
 
-/// Runs the fused pass for the first `n_active` particles of `inputs`.
+/// Runs the symmetric pass over the first `n_active` particles of `inputs`, which must be
+/// all the grid holds (`inputs.grid.n_inside()`; the pass adds each pair's reaction to the
+/// other particle, so it cannot stop short of the grid's end): writes their rates into
+/// `out.acc` and `out.drho` (at least `n_active` long) and the viscous time-step limit into
+/// `out.dt_cv`.
 ///
-/// How: each particle first compacts the indices of its neighbours inside the support (a
-/// cheap squared-distance test over the three candidate ranges) into a small stack buffer,
-/// then evaluates the pair terms on that buffer four neighbours at a time, each lane keeping
-/// its own partial sums, combined in a fixed order at the end. The summation order depends
-/// only on the particle's own sorted neighbours: bit-identical for any thread count, and
-/// for any instruction set (no fused multiply-add; the AVX2 build is the same arithmetic on
-/// wider registers, picked at run time). Each chunk of particles also reduces its viscous
-/// time-step limit, and the chunks' minima reduce to `out.dt_cv`.
+/// How: each particle compacts the indices of its half-stencil neighbours inside the support
+/// (a cheap squared-distance test over two candidate ranges) into a small stack buffer, then
+/// evaluates the pair terms on that buffer four neighbours at a time, each lane keeping its
+/// own partial sums, combined in a fixed order at the end. The summation order depends only
+/// on the sorted particles: bit-identical for any thread count, and for any instruction set
+/// (no fused multiply-add; the AVX2 build is the same arithmetic on wider registers, picked
+/// at run time).
+///
+/// # Panics
+/// If `n_active` is not `inputs.grid.n_inside()`, or `out` is shorter.
 pub fn compute_rates<K: Kernel>(
     kernel: K,
     c: PairConstants,
@@ -385,33 +351,5 @@ fn compute_rates_with<K: Kernel, const X: bool>(
         pack: &out.pack,
         fluid: &out.fluid,
     };
-    // the symmetric pass (each pair once), unless the caller asks for each particle's
-    // max |mu|, which only the gather pass keeps, or for fewer particles than the grid holds
-    if out.mu_max.is_empty() && n_active == inputs.grid.n_inside() {
-        out.dt_cv = symmetric::compute::<K, X>(level, &pass, n_active, &mut out.acc, &mut out.drho);
-        return;
-    }
-    let chunks = out.acc[..n_active]
-        .par_chunks_mut(CHUNK)
-        .zip(out.drho[..n_active].par_chunks_mut(CHUNK));
-    let run =
-        |k: usize, out: RatesMut<'_>| simd::rates_chunk_on::<K, X>(level, &pass, k * CHUNK, out);
-    out.dt_cv = if out.mu_max.is_empty() {
-        chunks
-            .enumerate()
-            .map(|(k, (acc, drho))| {
-                let mu_max = None;
-                run(k, RatesMut { acc, drho, mu_max })
-            })
-            .reduce(|| f64::INFINITY, nan_min)
-    } else {
-        chunks
-            .zip(out.mu_max[..n_active].par_chunks_mut(CHUNK))
-            .enumerate()
-            .map(|(k, ((acc, drho), mu))| {
-                let mu_max = Some(mu);
-                run(k, RatesMut { acc, drho, mu_max })
-            })
-            .reduce(|| f64::INFINITY, nan_min)
-    };
+    out.dt_cv = symmetric::compute::<K, X>(level, &pass, n_active, &mut out.acc, &mut out.drho);
 }

@@ -1,6 +1,8 @@
 //! The plain scalar form of the force pass, one pair at a time, the formulas of
 //! docs/formulation.md ("Continuity", "Momentum", "Artificial viscosity", "Density
-//! diffusion"; Lo & Shao 2002 for the laminar viscosity) as written: the reference the vectorised pass is tested against.
+//! diffusion", "Time step"; Lo & Shao 2002 for the laminar viscosity) as written, each
+//! particle summing its own neighbours: the independent reference the symmetric pass (and
+//! its one home of the pair formulas, `symmetric_pair`) is tested against.
 
 use super::{ForceInputs, PairConstants, Rates};
 use crate::kernel::Kernel;
@@ -8,7 +10,8 @@ use crate::particles::Kind;
 use crate::solver::timestep::nan_min;
 use crate::Vec2;
 
-/// [`super::compute_rates`], one particle and one pair at a time.
+/// [`super::compute_rates`] (`out.acc`, `out.drho`, `out.dt_cv`), one particle and one pair
+/// at a time.
 pub fn compute_rates<K: Kernel>(
     kernel: K,
     c: PairConstants,
@@ -21,7 +24,6 @@ pub fn compute_rates<K: Kernel>(
         let (a, d, m) = particle_rates(&kernel, &c, &view, i);
         out.acc[i] = a;
         out.drho[i] = d;
-        out.mu_max[i] = m;
         let (_, ci) = view.eos.at(i, view.particles.rho[i]);
         dt_cv = nan_min(dt_cv, c.h / (ci + m));
     }

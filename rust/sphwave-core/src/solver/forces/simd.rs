@@ -3,9 +3,7 @@
 //! [`F4`] and the AVX2 build of `super::avx2`, and the choice between them at run time. All
 //! builds give the same bits (see [`crate::lanes`]).
 
-use super::gather::rates_chunk;
-use super::{Packed, Pass, RatesMut, BUF};
-use crate::kernel::Kernel;
+use super::{Packed, BUF};
 use crate::lanes::{Lanes, F4};
 use crate::Vec2;
 
@@ -16,7 +14,7 @@ pub enum Simd {
     Baseline,
     /// AVX2.
     Avx2,
-    /// AVX2 code with AVX-512F/VL available (twice the vector registers).
+    /// AVX-512F/VL available too (the pass runs its AVX2 build).
     Avx512,
 }
 
@@ -150,27 +148,4 @@ impl Lane4 for F4 {
     fn to_array(self) -> [f64; 4] {
         self.0
     }
-}
-
-/// Rates of particles `first..first + out.acc.len()` on the instruction set `level`, and
-/// their viscous time-step limit (see [`rates_chunk`]).
-#[inline(always)]
-pub(super) fn rates_chunk_on<K: Kernel, const X: bool>(
-    level: Simd,
-    pass: &Pass<'_, K>,
-    first: usize,
-    out: RatesMut<'_>,
-) -> f64 {
-    #[cfg(target_arch = "x86_64")]
-    if level == Simd::Avx512 {
-        // SAFETY: the CPU supports AVX-512F/VL (checked at run time by `simd_level`).
-        return unsafe { super::avx2::rates_chunk_avx512::<K, X>(pass, first, out) };
-    }
-    #[cfg(target_arch = "x86_64")]
-    if level == Simd::Avx2 {
-        // SAFETY: the CPU supports AVX2 (checked at run time by `simd_level`).
-        return unsafe { super::avx2::rates_chunk::<K, X>(pass, first, out) };
-    }
-    let _ = level; // one build only off x86-64
-    rates_chunk::<K, F4, X>(pass, first, out)
 }

@@ -1,17 +1,15 @@
-//! The symmetric pair pass, the engine's force pass: each pair is evaluated once, from one
-//! particle's half stencil, and its reaction added to the other particle (the gather pass of
-//! `gather` evaluates it from both sides; it stays for callers that ask for each particle's
-//! max |mu|, the tests). The cell columns (strips, at least the support wide) are coloured
-//! even / odd: a particle of cell (x, z) pairs with the later particles of its own cell and
-//! those of cells (x + 1, z - 1), (x + 1, z), (x, z + 1) and (x + 1, z + 1), so strip x
-//! writes strips x and x + 1 only. The cells are numbered column by column, so a strip is one
-//! contiguous range of the sorted arrays and a particle's half stencil two ranges (the rest
-//! of its cell with the cell above; the three cells of the next column). All even strips run
-//! in parallel, then all odd ones, each strip serially in sorted order, so that every particle's
-//! sums run in an order that does not depend on the thread count (but differs from the
-//! gather pass's: other bits). Strips, not rows: the product's tanks are long and shallow
-//! (a dozen metres by a few supports deep), and two colours of a few rows each left two
-//! threads two or three unequal tasks.
+//! The symmetric pair pass, the force pass: each pair is evaluated once, from one particle's
+//! half stencil, and its reaction added to the other particle. The cell columns (strips, at
+//! least the support wide) are coloured even / odd: a particle of cell (x, z) pairs with the
+//! later particles of its own cell and those of cells (x + 1, z - 1), (x + 1, z), (x, z + 1)
+//! and (x + 1, z + 1), so strip x writes strips x and x + 1 only. The cells are numbered
+//! column by column, so a strip is one contiguous range of the sorted arrays and a particle's
+//! half stencil two ranges (the rest of its cell with the cell above; the three cells of the
+//! next column). All even strips run in parallel, then all odd ones, each strip serially in
+//! sorted order, so that every particle's sums run in an order that does not depend on the
+//! thread count. Strips, not rows: the product's tanks are long and shallow (a dozen metres
+//! by a few supports deep), and two colours of a few rows each left two threads two or three
+//! unequal tasks.
 //!
 //! A pair is (A, B) with A a fluid particle: for a fluid particle i, A = i and B = its later
 //! half-stencil neighbour j (fluid or boundary); for a boundary particle i, A = its

@@ -1,5 +1,10 @@
-//! The pair formulas of the symmetric pass (`symmetric`): both sides' terms of one pair,
-//! lane-wise, from the same arithmetic as the gather pass's `pair_terms`.
+//! The pair formulas of the force pass, the only home of its arithmetic: both sides' terms
+//! of one pair, four pairs at a time (one per lane): continuity, momentum with the artificial
+//! viscosity or the laminar one, the viscous time-step term and the density diffusion
+//! summand (docs/formulation.md, "Continuity", "Momentum", "Artificial viscosity", "Density
+//! diffusion", "Time step"; Monaghan 1992; Lo & Shao 2002; Molteni & Colagrossi 2009). The
+//! symmetric pass (`symmetric`) evaluates each pair once and adds side B's terms to the
+//! other particle; `reference` is the independent scalar form the tests compare against.
 
 use super::simd::Lane4;
 use super::Pass;
@@ -81,7 +86,20 @@ pub(super) fn gathered<K, V: Lane4, const X: bool>(pass: &Pass<'_, K>, js: &[u32
     }
 }
 
-/// The terms of A (fluid) and B, and (c_A + mu, c_B + mu).
+/// The terms of A (fluid) and B (fluid or boundary: `b.fl` 1 or 0, read with the options
+/// only), and (c_A + mu, c_B + mu) for the viscous time-step limit.
+///
+/// One division per pair: with r_c = max(r, h), e = r^2 + eta^2 and s = rho_A + rho_B,
+/// inv = 1 / (r_c e s) gives 1/r = e s inv (needed for r >= h only), mu = h v.r / e =
+/// h v.r r_c s inv and Pi = -alpha cbar mu / rhobar = -alpha (c_A + c_B) h v.r r_c inv.
+/// With the options (`X`), alpha is alpha_b for a boundary B, and the density diffusion
+/// summand uses V = 2 m / s = 2 m r_c e inv (fluid pairs only: both sides masked by the
+/// fluid flags); the laminar viscosity (options only) replaces Pi by the Lo & Shao (2002)
+/// term 4 nu_AB m f r^2 / (s e) v_AB, with 1 / (s e) = r_c inv and nu_AB nu_b for a
+/// boundary B, and keeps Pi when the constants carry an artificial coefficient beside it
+/// (`laminar_alpha`). B's terms are A's with the masses swapped and the sign of the
+/// momentum (and the diffusion) flipped: each pair's reaction is exactly opposite. A
+/// boundary B takes only its continuity term (its momentum is cleared by the pass).
 #[inline(always)]
 pub(super) fn terms<K: Kernel, V: Lane4, const X: bool>(
     pass: &Pass<'_, K>,
@@ -165,7 +183,8 @@ pub(super) fn hsum<V: Lane4>(x: V) -> f64 {
     (x[0] + x[1]) + (x[2] + x[3])
 }
 
-/// Lane-wise max that keeps NaN out (as the gather pass's mu_max).
+/// Lane-wise max: `b` where `a < b`, else `a` (a NaN in `b` is left out, as `f64::max` of
+/// the scalar reference leaves it out).
 #[inline(always)]
 pub(super) fn vmax<V: Lanes>(a: V, b: V) -> V {
     a.lt_select(b, b, a)

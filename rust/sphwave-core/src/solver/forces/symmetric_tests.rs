@@ -1,6 +1,6 @@
-//! The symmetric pass (strips of cell columns) against the gather pass, on every build and
-//! thread count, on a small square cluster and on a long shallow one (many strips, few
-//! rows, as the product's tanks).
+//! The symmetric pass (strips of cell columns) against the scalar reference, and the same on
+//! every build and thread count, on a small square cluster and on a long shallow one (many
+//! strips, few rows, as the product's tanks).
 
 use super::laminar_tests::{with_laminar, with_laminar_and_artificial};
 use super::simd::simd_level;
@@ -79,6 +79,8 @@ fn square(h: f64) -> Cluster {
     c
 }
 
+/// The symmetric pass of every viscosity / diffusion variant of `K` at h over `c` against
+/// the scalar reference, to round-off (rates and viscous time-step limit).
 #[allow(clippy::needless_range_loop)]
 fn check<K: Kernel>(c: &Cluster, h: f64) {
     let (pr, cs) = eos_of(c);
@@ -90,28 +92,15 @@ fn check<K: Kernel>(c: &Cluster, h: f64) {
         with_laminar_and_artificial(h),
     ] {
         let view = view_of(c, &pr, &cs);
-        let mut a = Rates::default();
-        a.resize_with_mu_max(n); // the gather pass
-        compute_rates(K::new(h), consts, view, n, &mut a);
-        let mut pack = Vec::new();
-        let mut fluid = Vec::new();
-        let x = consts.extended();
-        fill_pack(&view, &consts, x, &mut pack, &mut fluid);
-        let pass = Pass {
-            kernel: K::new(h),
-            c: consts,
-            v: view.cut(),
-            pack: &pack,
-            fluid: &fluid,
-        };
-        let (mut acc, mut drho) = (vec![Vec2::zeros(); n], vec![0.0; n]);
-        let dt = if x {
-            super::symmetric::compute::<K, true>(simd_level(), &pass, n, &mut acc, &mut drho)
-        } else {
-            super::symmetric::compute::<K, false>(simd_level(), &pass, n, &mut acc, &mut drho)
-        };
+        let (mut a, mut sym) = (Rates::default(), Rates::default());
+        a.resize(n);
+        sym.resize(n);
+        reference::compute_rates(K::new(h), consts, view, n, &mut a);
+        compute_rates(K::new(h), consts, view, n, &mut sym);
+        let (acc, drho, dt) = (&sym.acc, &sym.drho, sym.dt_cv);
         let sa = a.acc.iter().map(|v| v.norm()).fold(0.0, f64::max);
         let sd = a.drho.iter().map(|v| v.abs()).fold(0.0, f64::max);
+        assert!(sa > 0.0 && sd > 0.0);
         for i in 0..n {
             assert!(
                 (acc[i] - a.acc[i]).norm() <= 1e-12 * sa,
@@ -126,7 +115,12 @@ fn check<K: Kernel>(c: &Cluster, h: f64) {
                 a.drho[i]
             );
         }
-        assert_eq!(dt, a.dt_cv, "dt_cv");
+        assert!(a.dt_cv.is_finite() && a.dt_cv > 0.0);
+        assert!(
+            (dt - a.dt_cv).abs() <= 1e-12 * a.dt_cv,
+            "dt_cv {dt} {}",
+            a.dt_cv
+        );
         // with the gravity taken out, the fluid-fluid forces cancel: only the walls push
         let (mut tot, mut scale) = (Vec2::zeros(), 0.0);
         for i in 0..n {
@@ -141,7 +135,7 @@ fn check<K: Kernel>(c: &Cluster, h: f64) {
 }
 
 #[test]
-fn symmetric_pass_matches_the_gather_pass() {
+fn symmetric_pass_matches_the_scalar_reference() {
     // the paper's h = 1.3 dp (cubic spline), the default's 2.5 dp (Wendland C2)
     check::<CubicSpline>(&square(0.013), 0.013);
     check::<WendlandC2>(&square(0.02), 0.02);

@@ -1,10 +1,7 @@
-use super::gather::rates_chunk;
 use super::laminar_tests::{with_laminar, with_laminar_and_artificial};
-use super::simd::best_simd;
 use super::*;
 use crate::eos::Tait;
 use crate::kernel::{CubicSpline, WendlandC2};
-use crate::lanes::F4;
 use crate::params::Domain;
 use crate::particles::{Kind, Particles};
 
@@ -68,7 +65,7 @@ fn rates_of<K: Kernel>(c: &Cluster, h: f64, alpha: f64) -> Rates {
     let view = view_of(c, &pr, &cs);
     let consts = PairConstants::plain(h, alpha, 0.0);
     let mut out = Rates::default();
-    out.resize_with_mu_max(n);
+    out.resize(n);
     compute_rates(K::new(h), consts, view, n, &mut out);
     out
 }
@@ -95,8 +92,9 @@ pub(super) fn eos_of(c: &Cluster) -> (Vec<f64>, Vec<f64>) {
     )
 }
 
-/// The vectorised pass (one division per pair, lane-wise sums) agrees with the plain
-/// scalar formulas to round-off, fluid and boundary particles alike.
+/// The pass (each pair once, one division per pair, lane-wise sums) agrees with the plain
+/// scalar formulas to round-off, fluid and boundary particles alike, and so does its viscous
+/// time-step limit.
 #[test]
 fn vectorised_pass_matches_the_scalar_reference() {
     let (dp, h) = (0.01, 0.013);
@@ -111,14 +109,13 @@ fn vectorised_pass_matches_the_scalar_reference() {
     fn check<K: Kernel>(c: &Cluster, view: ForceInputs<'_>, consts: PairConstants, n: usize) {
         let h = consts.h;
         let (mut fast, mut slow) = (Rates::default(), Rates::default());
-        fast.resize_with_mu_max(n);
-        slow.resize_with_mu_max(n);
+        fast.resize(n);
+        slow.resize(n);
         compute_rates(K::new(h), consts, view, n, &mut fast);
         reference::compute_rates(K::new(h), consts, view, n, &mut slow);
         let a_scale = slow.acc.iter().map(|a| a.norm()).fold(0.0, f64::max);
         let d_scale = slow.drho.iter().map(|d| d.abs()).fold(0.0, f64::max);
-        let m_scale = slow.mu_max.iter().copied().fold(0.0, f64::max);
-        assert!(a_scale > 0.0 && d_scale > 0.0 && m_scale > 0.0);
+        assert!(a_scale > 0.0 && d_scale > 0.0);
         for i in 0..n {
             let what = format!("particle {i} ({:?})", c.p.kind[i]);
             assert!(
@@ -133,13 +130,14 @@ fn vectorised_pass_matches_the_scalar_reference() {
                 fast.drho[i],
                 slow.drho[i]
             );
-            assert!(
-                (fast.mu_max[i] - slow.mu_max[i]).abs() <= 1e-12 * m_scale,
-                "{what}: mu {} vs {}",
-                fast.mu_max[i],
-                slow.mu_max[i]
-            );
         }
+        assert!(slow.dt_cv.is_finite() && slow.dt_cv > 0.0);
+        assert!(
+            (fast.dt_cv - slow.dt_cv).abs() <= 1e-12 * slow.dt_cv,
+            "dt_cv {} vs {}",
+            fast.dt_cv,
+            slow.dt_cv
+        );
     }
     for consts in [
         PairConstants::plain(h, 0.1, 9.81),
@@ -165,7 +163,7 @@ fn laminar_alpha_adds_the_artificial_term() {
     let n = c.p.pos.len();
     let run = |consts: PairConstants| {
         let mut out = Rates::default();
-        out.resize_with_mu_max(n);
+        out.resize(n);
         compute_rates(
             WendlandC2::new(h),
             consts,
@@ -194,9 +192,9 @@ fn laminar_alpha_adds_the_artificial_term() {
             both.acc[i]
         );
         assert_eq!(both.drho[i], laminar.drho[i]);
-        assert_eq!(both.mu_max[i], laminar.mu_max[i]);
         art_max = art_max.max((artificial.acc[i] - inviscid.acc[i]).norm());
     }
+    assert_eq!(both.dt_cv, laminar.dt_cv);
     assert!(art_max > 1e-6 * scale, "{art_max} vs {scale}");
 }
 
@@ -225,8 +223,8 @@ fn density_diffusion_conserves_and_smooths() {
         ..plain
     };
     let (mut a, mut b) = (Rates::default(), Rates::default());
-    a.resize_with_mu_max(n);
-    b.resize_with_mu_max(n);
+    a.resize(n);
+    b.resize(n);
     compute_rates(CubicSpline::new(h), plain, view_of(&c, &pr, &cs), n, &mut a);
     compute_rates(
         CubicSpline::new(h),
@@ -260,84 +258,13 @@ fn buffer_flush_keeps_every_neighbour() {
     let consts = PairConstants::plain(h, 0.1, 0.0);
     let view = view_of(&c, &pr, &cs);
     let (mut fast, mut slow) = (Rates::default(), Rates::default());
-    fast.resize_with_mu_max(n);
-    slow.resize_with_mu_max(n);
+    fast.resize(n);
+    slow.resize(n);
     compute_rates(CubicSpline::new(h), consts, view, n, &mut fast);
     reference::compute_rates(CubicSpline::new(h), consts, view, n, &mut slow);
     let scale = slow.drho.iter().map(|d| d.abs()).fold(0.0, f64::max);
     for i in 0..n {
         assert!((fast.drho[i] - slow.drho[i]).abs() <= 1e-12 * scale);
-    }
-}
-
-/// The AVX2 build and the baseline build give the same bits.
-#[cfg(target_arch = "x86_64")]
-#[test]
-fn instruction_sets_agree_bit_for_bit() {
-    if !std::arch::is_x86_feature_detected!("avx2") {
-        return;
-    }
-    let (dp, h) = (0.01, 0.013);
-    let mut c = cluster(dp, h);
-    c.p.kind[3] = Kind::Fixed;
-    let (pr, cs) = eos_of(&c);
-    let view = view_of(&c, &pr, &cs);
-    let n = c.p.pos.len();
-    for consts in [
-        PairConstants::plain(h, 0.1, 9.81),
-        with_options(h),
-        with_laminar(h),
-        with_laminar_and_artificial(h),
-    ] {
-        if consts.extended() {
-            same_bits::<true>(&view, consts, n);
-        } else {
-            same_bits::<false>(&view, consts, n);
-        }
-    }
-}
-
-#[cfg(target_arch = "x86_64")]
-fn same_bits<const X: bool>(view: &ForceInputs<'_>, consts: PairConstants, n: usize) {
-    let mut scratch = Rates::default();
-    super::fill_pack(view, &consts, X, &mut scratch.pack, &mut scratch.fluid);
-    let pass = Pass {
-        kernel: CubicSpline::new(consts.h),
-        c: consts,
-        v: *view,
-        pack: &scratch.pack,
-        fluid: &scratch.fluid,
-    };
-    let run = |f: &dyn Fn(RatesMut<'_>) -> f64| {
-        let (mut a, mut d, mut m) = (vec![Vec2::zeros(); n], vec![0.0; n], vec![0.0; n]);
-        let dt = f(RatesMut {
-            acc: &mut a,
-            drho: &mut d,
-            mu_max: Some(&mut m),
-        });
-        (a, d, m, dt)
-    };
-    let (a1, d1, m1, t1) = run(&|out| rates_chunk::<CubicSpline, F4, X>(&pass, 0, out));
-    // SAFETY: AVX2 support checked by the caller.
-    let (a2, d2, m2, t2) = run(&|out| unsafe { avx2::rates_chunk::<_, X>(&pass, 0, out) });
-    let (a3, d3, m3, t3) = if best_simd() == Simd::Avx512 {
-        // SAFETY: AVX-512F/VL support checked.
-        run(&|out| unsafe { avx2::rates_chunk_avx512::<_, X>(&pass, 0, out) })
-    } else {
-        (a2.clone(), d2.clone(), m2.clone(), t2)
-    };
-    assert!(t1.is_finite() && t1 > 0.0);
-    assert_eq!(t1.to_bits(), t2.to_bits());
-    assert_eq!(t1.to_bits(), t3.to_bits());
-    for i in 0..n {
-        assert_eq!(a1[i].x.to_bits(), a3[i].x.to_bits());
-        assert_eq!(a1[i].y.to_bits(), a3[i].y.to_bits());
-        assert_eq!(d1[i].to_bits(), d3[i].to_bits());
-        assert_eq!(m1[i].to_bits(), m3[i].to_bits());
-        assert_eq!(a1[i].x.to_bits(), a2[i].x.to_bits());
-        assert_eq!(a1[i].y.to_bits(), a2[i].y.to_bits());
-        assert_eq!(d1[i].to_bits(), d2[i].to_bits());
-        assert_eq!(m1[i].to_bits(), m2[i].to_bits());
     }
 }
 
@@ -423,11 +350,13 @@ fn approaching_pair_compresses_and_repels() {
         visc.acc[left].x < no_visc.acc[left].x,
         "viscosity resists approach"
     );
-    assert!(no_visc.mu_max[0] > 0.0);
+    // the approach shortens the viscous time-step limit below h / c
+    let c = Tait::new(1000.0, 7.0, 20.0).sound_speed(1001.0);
+    assert!(no_visc.dt_cv < h / c, "{} vs {}", no_visc.dt_cv, h / c);
 }
 
 /// Particles sorted after the last range (here excluded ones, in the outside cell, within
-/// the support of the last cell's particles) are never taken for neighbours: the gather
+/// the support of the last cell's particles) are never taken for neighbours: the pass
 /// reads candidates four at a time, past the end of a range, and must mask those off.
 #[test]
 fn candidates_past_the_last_range_are_left_out() {
@@ -456,8 +385,8 @@ fn candidates_past_the_last_range_are_left_out() {
         let view = view_of(&c, &pr, &cs);
         for consts in [PairConstants::plain(h, 0.1, 9.81), with_laminar(h)] {
             let (mut fast, mut slow) = (Rates::default(), Rates::default());
-            fast.resize_with_mu_max(n);
-            slow.resize_with_mu_max(n);
+            fast.resize(n);
+            slow.resize(n);
             compute_rates(CubicSpline::new(h), consts, view, inside, &mut fast);
             reference::compute_rates(CubicSpline::new(h), consts, view, inside, &mut slow);
             let scale = slow.drho.iter().map(|d| d.abs()).fold(0.0, f64::max);
