@@ -4,9 +4,10 @@
 //!
 //! `cargo run --release -p sphwave-core --example pair_stats -- 20000 [scheme]`
 //!
-//! Counts what the gather of the force pass examines: for each particle, the candidates of
-//! its 3x3 cell stencil (cells of side >= 2h), and those inside the support (a boundary
-//! particle keeps its fluid neighbours only). Also the counts a grid of cells of side >= h
+//! Counts what a gather over the full stencil examines (the force pass's form before the
+//! symmetric pair pass, which takes each pair once from a half stencil): for each particle,
+//! the candidates of its 3x3 cell stencil (cells of side >= 2h), and those inside the support
+//! (a boundary particle keeps its fluid neighbours only). Also the counts a grid of cells of side >= h
 //! with a 5x5 stencil would give (same neighbours, fewer candidates).
 
 #[path = "../benches/common/mod.rs"]
