@@ -63,7 +63,7 @@ class Engine:
         self.time += n * self.dt
         self.steps += n
 
-    def check_health(self, **_: Any) -> None:
+    def check_health(self, max_lost_fraction: float | None = None) -> None:
         """Still water is always healthy."""
 
     def positions(self) -> np.ndarray:

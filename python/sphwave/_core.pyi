@@ -44,9 +44,9 @@ PARAMETERS: dict[str, _Parameter]
 ``damping_x1``, ``damping_strength`` (the damping zone), ``awas``, ``awas_gain``,
 ``awas_delay``, ``awas_depth``, ``awas_still_level``, ``awas_gauge_distance``,
 ``awas_drift_time`` (the active absorption at the paddle), ``threads``, ``dt_floor``, then the
-health limits
-``rho_min``, ``rho_max`` (fractions of rho0), ``density_out`` (what becomes of a fluid particle
-outside that band), ``max_lost_fraction`` and ``dt_floor_fraction`` (of the nominal step
+density band ``rho_min``, ``rho_max`` (fractions of rho0; the engine's, of both the removal and
+the health check), ``density_out`` (what becomes of a fluid particle outside that band), and
+the health limits ``max_lost_fraction`` and ``dt_floor_fraction`` (of the nominal step
 cfl h / c0). Each entry holds ``default`` (float, int or str), ``min`` and
 ``max`` (float, None when unbounded), ``min_inclusive`` and ``max_inclusive``, ``integer``
 (whole numbers only), ``choices`` (the allowed names, or None for a number), ``unit`` (UDUNITS;
@@ -106,9 +106,10 @@ class Engine:
     "on" (the reading delayed by the gauge's lead k D), ``awas_depth`` d (m),
     ``awas_still_level`` the still-water z (m), ``awas_gauge_distance`` the gauge's distance in
     front of the paddle's face (in h), ``awas_drift_time`` the drift filters' time constant
-    (s); ``density_out`` "remove" (a fluid particle whose density leaves [rho_min, rho_max] x
-    rho0, the table's band, is lost at the end of the step, as one that leaves the domain,
-    and logged) or "stop" (it stays, and :meth:`check_health` raises); ``scheme``
+    (s); ``rho_min``, ``rho_max`` the density band (fractions of rho0), the engine's only one;
+    ``density_out`` "remove" (a fluid particle whose density leaves [rho_min, rho_max] x
+    rho0 is lost at the end of the step, as one that leaves the domain, and logged) or "stop"
+    (it stays, and :meth:`check_health` raises); ``scheme``
     "low_damping" or
     "paper", whose settings
     (:data:`SCHEMES`) are the defaults of ``kernel``, ``viscosity``, ``delta`` and
@@ -165,6 +166,8 @@ class Engine:
         awas_gauge_distance: float | None = None,
         awas_drift_time: float | None = None,
         density_out: str | None = None,
+        rho_min: float | None = None,
+        rho_max: float | None = None,
     ) -> Engine: ...
     def advance(self, t_end: float) -> int:
         """Step until simulated time reaches ``t_end`` (s); returns the steps taken."""
@@ -212,16 +215,12 @@ class Engine:
         self, xs: npt.ArrayLike, z_min: npt.ArrayLike, z_max: float
     ) -> npt.NDArray[np.float64]:
         """Highest z (m) with fluid fraction >= 0.5 on each line x = xs; NaN where dry."""
-    def check_health(
-        self,
-        rho_min: float | None = None,
-        rho_max: float | None = None,
-        max_lost_fraction: float | None = None,
-    ) -> None:
-        """Raise SimulationError on non-finite values, fluid density outside
-        [rho_min, rho_max] x rho0 (under ``density_out`` "stop" only: under "remove" every
-        step has removed such particles), or more than ``max_lost_fraction`` of the fluid
-        lost; None takes the core's limit (``PARAMETERS``)."""
+    def check_health(self, max_lost_fraction: float | None = None) -> None:
+        """Raise SimulationError on non-finite values, fluid density outside the engine's
+        band [rho_min, rho_max] x rho0 (the settings it was built with; under ``density_out``
+        "stop" only: under "remove" every step has removed such particles), or more than
+        ``max_lost_fraction`` of the fluid lost; None takes the core's limit
+        (``PARAMETERS``)."""
     def state(self) -> dict[str, Any]:
         """The complete dynamic state (scalars and 1-D arrays, internal order) for checkpoints;
         with the leapfrog integrator it includes the kept rates ``ax``, ``az`` (m/s^2),

@@ -401,6 +401,8 @@ ENGINE_SETTINGS = [
     "kernel",
     "threads",
     "dt_floor",
+    "rho_min",
+    "rho_max",
     "density_out",
 ]
 
@@ -408,7 +410,7 @@ ENGINE_SETTINGS = [
 def test_parameters_table_has_the_contracts_shape():
     table = _core.PARAMETERS
     assert list(table)[:3] == ["scheme", "coef_h", "coef_sound"]
-    for name in [*ENGINE_SETTINGS, "dp", "h", "c0", "rho_min", "rho_max", "max_lost_fraction"]:
+    for name in [*ENGINE_SETTINGS, "dp", "h", "c0", "max_lost_fraction"]:
         assert name in table, name
     assert "dt_floor_fraction" in table
     for name, spec in table.items():
@@ -470,9 +472,9 @@ def test_the_engine_refuses_just_outside_the_tables_range(name):
 
 
 def test_health_limits_default_to_the_tables():
-    """check_health() without arguments applies the table's band: a density just inside it
-    passes, one just outside it fails (under density_out "stop"); a bad limit is refused
-    naming it."""
+    """An engine built without a band has the table's, which check_health() applies: a
+    density just inside it passes, one just outside it fails (under density_out "stop"); a
+    bad limit is refused naming it."""
     args, kwargs = small_tank()
     e = make(args, dict(kwargs, density_out="stop"))
     state = e.state()

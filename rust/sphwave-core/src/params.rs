@@ -2,7 +2,8 @@
 //! defaults, ranges and units ([`specs`]), the [`SolverParams`] the engine runs with, each
 //! field documented "(default: ..., unit)" after rapier's `IntegrationParameters`, and the
 //! [`HealthLimits`] of the checks between output intervals (docs/formulation.md, "Health
-//! checks"). `impl Default` and `validate` read the same table, and the Python binding
+//! checks"; the density band of those checks is the engine's, [`SolverParams::rho_min`] and
+//! [`SolverParams::rho_max`]). `impl Default` and `validate` read the same table, and the Python binding
 //! exports it as `sphwave._core.PARAMETERS`: no default or range is written anywhere else.
 
 mod absorption;
@@ -186,17 +187,16 @@ pub struct SolverParams {
     /// Time-step floor, > 0: a CFL step below it stops the run as a blow-up
     /// (default: 1e-9, s).
     pub dt_floor: f64,
-    /// Lowest fluid density, as a fraction of rho0, > 0: below it, under `density_out`
-    /// "remove", the particle is removed at the end of the step (default: 0.8, 1).
+    /// Lowest fluid density, as a fraction of rho0, > 0: below it a fluid particle leaves
+    /// the band, the only one of the engine (see `density_out`) (default: 0.8, 1).
     pub rho_min: f64,
-    /// Highest fluid density, as a fraction of rho0, > 0 and above `rho_min`: above it,
-    /// under `density_out` "remove", the particle is removed at the end of the step
-    /// (default: 1.3, 1).
+    /// Highest fluid density, as a fraction of rho0, > 0 and above `rho_min`: above it a
+    /// fluid particle leaves the band (see `density_out`) (default: 1.3, 1).
     pub rho_max: f64,
     /// A fluid particle whose density leaves [rho_min, rho_max] rho0: "remove" takes it out
     /// of the run at the end of the step, as a particle that leaves the domain (counted in
     /// [`crate::Engine::n_lost`], logged); "stop" leaves it in, for the health check
-    /// ([`crate::Engine::check_health`], whose band then applies) to stop the run
+    /// ([`crate::Engine::check_health`], with this same band) to stop the run
     /// (default: "remove", -).
     pub density_out: DensityOut,
     /// Worker threads, an integer in [0, 1024]; 0 means all cores. Results do not depend
@@ -332,15 +332,10 @@ fn check_band(rho_min: f64, rho_max: f64) -> Result<()> {
 }
 
 /// Limits of the health checks between output intervals ([`crate::Engine::check_health`];
-/// docs/formulation.md, "Health checks").
+/// docs/formulation.md, "Health checks") other than the density band, which is the engine's
+/// own ([`SolverParams::rho_min`], [`SolverParams::rho_max`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HealthLimits {
-    /// Lowest fluid density allowed, as a fraction of rho0, > 0; checked under `density_out`
-    /// "stop" only (default: 0.8, 1).
-    pub rho_min: f64,
-    /// Highest fluid density allowed, as a fraction of rho0, > 0 and above `rho_min`;
-    /// checked under `density_out` "stop" only (default: 1.3, 1).
-    pub rho_max: f64,
     /// Largest fraction of the fluid particles that may leave the domain, in [0, 1]
     /// (default: 0.05, 1).
     pub max_lost_fraction: f64,
@@ -352,8 +347,6 @@ pub struct HealthLimits {
 impl Default for HealthLimits {
     fn default() -> Self {
         HealthLimits {
-            rho_min: RHO_MIN.default_f64(),
-            rho_max: RHO_MAX.default_f64(),
             max_lost_fraction: MAX_LOST_FRACTION.default_f64(),
             dt_floor_fraction: DT_FLOOR_FRACTION.default_f64(),
         }
@@ -363,7 +356,6 @@ impl Default for HealthLimits {
 impl HealthLimits {
     /// Checks every limit against its allowed range ([`specs`]).
     pub fn validate(&self) -> Result<()> {
-        check_band(self.rho_min, self.rho_max)?;
         MAX_LOST_FRACTION.check(self.max_lost_fraction)?;
         DT_FLOOR_FRACTION.check(self.dt_floor_fraction)
     }

@@ -6,7 +6,7 @@
 
 mod common;
 
-use sphwave_core::params::{DensityOut, HealthLimits};
+use sphwave_core::params::{DensityOut, HealthLimits, RHO_MAX, RHO_MIN};
 use sphwave_core::{Engine, Integrator, Kind, SphError, Vec2};
 
 /// The top row's sixth particle of the water column (caller index i nz + j, nz = 10 rows):
@@ -16,6 +16,18 @@ const VICTIM: usize = 5 * 10 + 9;
 /// A still water column 0.1 m x 0.1 m (dp = 0.01 m) whose particle [`VICTIM`] has the
 /// density `rho` (kg/m^3), the rest hydrostatic.
 fn column(threads: usize, out: DensityOut, integrator: Integrator, rho: f64) -> Engine {
+    let band = (RHO_MIN.default_f64(), RHO_MAX.default_f64());
+    column_in_band(threads, out, integrator, rho, band)
+}
+
+/// [`column`] with the engine's density band `band` = (rho_min, rho_max), fractions of rho0.
+fn column_in_band(
+    threads: usize,
+    out: DensityOut,
+    integrator: Integrator,
+    rho: f64,
+    band: (f64, f64),
+) -> Engine {
     let (mut e, init) = common::Box2d {
         length: 0.3,
         height: 0.3,
@@ -28,6 +40,7 @@ fn column(threads: usize, out: DensityOut, integrator: Integrator, rho: f64) -> 
     .build_with(threads, |p| {
         p.density_out = out;
         p.integrator = integrator;
+        (p.rho_min, p.rho_max) = band;
     });
     assert_eq!(init.kind[VICTIM], Kind::Fluid);
     let mut s = e.state();
@@ -111,6 +124,43 @@ fn stop_leaves_it_to_the_health_check() {
                 assert!(text.contains("density") && text.contains("t = "), "{text}");
             }
             other => panic!("expected a blow-up, got {other:?}"),
+        }
+    }
+}
+
+/// The band is the engine's, one for both choices: narrowed in the solver's settings to
+/// [0.95, 1.05] rho0, a density of 1100 kg/m^3 (inside the default band, and alone outside
+/// the narrow one: the column's hydrostatic densities stay below 1003 kg/m^3) is removed at
+/// the end of the first step under "remove", and stops the run at the health check under
+/// "stop", the message naming that band; with the default band it is neither.
+#[test]
+fn a_band_narrowed_in_the_settings_removes_and_stops() {
+    let narrow = (0.95, 1.05);
+    for integrator in BOTH {
+        let mut e = column_in_band(1, DensityOut::Remove, integrator, 1100.0, narrow);
+        e.step().unwrap();
+        assert_eq!(e.n_lost(), 1, "{integrator:?}");
+        assert!(e.lost()[VICTIM]);
+        assert!(e.check_health(&HealthLimits::default()).is_ok());
+
+        let mut e = column_in_band(1, DensityOut::Stop, integrator, 1100.0, narrow);
+        e.step().unwrap();
+        assert_eq!(e.n_lost(), 0);
+        match e.check_health(&HealthLimits::default()) {
+            Err(SphError::BlowUp {
+                reason, particle, ..
+            }) => {
+                assert!(reason.contains("[950, 1050] kg/m^3"), "{reason}");
+                assert_eq!(particle, VICTIM);
+            }
+            other => panic!("{integrator:?}: expected a blow-up, got {other:?}"),
+        }
+
+        for out in [DensityOut::Remove, DensityOut::Stop] {
+            let mut e = column(1, out, integrator, 1100.0);
+            e.step().unwrap();
+            assert_eq!(e.n_lost(), 0, "{out:?}");
+            assert!(e.check_health(&HealthLimits::default()).is_ok(), "{out:?}");
         }
     }
 }

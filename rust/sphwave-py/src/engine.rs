@@ -53,7 +53,7 @@ impl PyEngine {
         shifting = None, shifting_surface_threshold = None, scheme = None,
         damping_x0 = None, damping_x1 = None, damping_strength = None, laminar_alpha = None,
         awas = None, awas_gain = None, awas_delay = None, awas_depth = None, awas_still_level = None, awas_gauge_distance = None,
-        awas_drift_time = None, density_out = None
+        awas_drift_time = None, density_out = None, rho_min = None, rho_max = None
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -104,6 +104,8 @@ impl PyEngine {
         awas_gauge_distance: Option<f64>,
         awas_drift_time: Option<f64>,
         density_out: Option<&str>,
+        rho_min: Option<f64>,
+        rho_max: Option<f64>,
     ) -> PyResult<Self> {
         let init = particles::particle_init(&x, &z, &vx, &vz, &mass, &rho, &kind, group.as_ref())?;
         let walls =
@@ -139,6 +141,8 @@ impl PyEngine {
             awas_gauge_distance,
             awas_drift_time,
             density_out,
+            rho_min,
+            rho_max,
         };
         let params = settings.solver_params(dp, h, c0, domain)?;
         let laws = match motions {
@@ -286,19 +290,14 @@ impl PyEngine {
         self.inner.awas_correction()
     }
 
-    /// Raises SimulationError when a value is non-finite, a fluid density leaves
-    /// [rho_min, rho_max] x rho0 (under density_out "stop" only: under "remove" every step
-    /// has removed such particles), or more than `max_lost_fraction` of the fluid is lost;
-    /// the message names the check, time, step and worst particle. `None` takes the core's
-    /// limit (`HealthLimits::default()`).
-    #[pyo3(signature = (rho_min = None, rho_max = None, max_lost_fraction = None))]
-    fn check_health(
-        &self,
-        rho_min: Option<f64>,
-        rho_max: Option<f64>,
-        max_lost_fraction: Option<f64>,
-    ) -> PyResult<()> {
-        let limits = params::health_limits(rho_min, rho_max, max_lost_fraction);
+    /// Raises SimulationError when a value is non-finite, a fluid density leaves the
+    /// engine's band [rho_min, rho_max] x rho0 (the settings it was built with; under
+    /// density_out "stop" only: under "remove" every step has removed such particles), or
+    /// more than `max_lost_fraction` of the fluid is lost; the message names the check, time,
+    /// step and worst particle. `None` takes the core's limit (`HealthLimits::default()`).
+    #[pyo3(signature = (max_lost_fraction = None))]
+    fn check_health(&self, max_lost_fraction: Option<f64>) -> PyResult<()> {
+        let limits = params::health_limits(max_lost_fraction);
         self.inner.check_health(&limits).map_err(to_py)
     }
 

@@ -97,6 +97,8 @@ pub struct Settings<'a> {
     pub awas_gauge_distance: Option<f64>,
     pub awas_drift_time: Option<f64>,
     pub density_out: Option<&'a str>,
+    pub rho_min: Option<f64>,
+    pub rho_max: Option<f64>,
 }
 
 /// A whole-number setting in the core's integer type, checked against its range first.
@@ -241,8 +243,8 @@ impl Settings<'_> {
                 z_max: domain.3,
             },
             dt_floor: self.dt_floor.unwrap_or(d.dt_floor),
-            rho_min: d.rho_min,
-            rho_max: d.rho_max,
+            rho_min: self.rho_min.unwrap_or(d.rho_min),
+            rho_max: self.rho_max.unwrap_or(d.rho_max),
             density_out,
             threads: self.threads.map_or(Ok(d.threads), |v| whole(&THREADS, v))?,
         })
@@ -250,16 +252,11 @@ impl Settings<'_> {
 }
 
 /// The health limits: those given over the core's defaults (checked by the core). The
-/// engine's own band, that of `density_out` "remove", is the core's default.
-pub fn health_limits(
-    rho_min: Option<f64>,
-    rho_max: Option<f64>,
-    max_lost_fraction: Option<f64>,
-) -> HealthLimits {
+/// density band is not among them: it is the engine's (`rho_min`, `rho_max` of
+/// [`SolverParams`], set when the engine is built).
+pub fn health_limits(max_lost_fraction: Option<f64>) -> HealthLimits {
     let d = HealthLimits::default();
     HealthLimits {
-        rho_min: rho_min.unwrap_or(d.rho_min),
-        rho_max: rho_max.unwrap_or(d.rho_max),
         max_lost_fraction: max_lost_fraction.unwrap_or(d.max_lost_fraction),
         ..d
     }

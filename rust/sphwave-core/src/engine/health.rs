@@ -1,6 +1,7 @@
 //! The health checks (docs/formulation.md, "Health checks"): a non-finite state, a fluid
-//! density outside its band (under `density_out` "stop"), too many particles lost; each failure a [`SphError::BlowUp`]
-//! that names the check, the time, the step and the worst particle.
+//! density outside the engine's band (under `density_out` "stop"), too many particles lost;
+//! each failure a [`SphError::BlowUp`] that names the check, the time, the step and the worst
+//! particle.
 
 use rayon::prelude::*;
 
@@ -36,16 +37,17 @@ impl Engine {
     }
 
     /// Sanity checks between output intervals (docs/formulation.md, "Health checks"): every
-    /// active value finite, every fluid density within `[rho_min, rho_max]` times rho0 (under
+    /// active value finite, every fluid density within the engine's band
+    /// [`crate::SolverParams::rho_min`], [`crate::SolverParams::rho_max`] times rho0 (under
     /// `density_out` "stop" only: under "remove" every step has removed the fluid particles
-    /// outside the band of [`crate::SolverParams`]), and at most `max_lost_fraction` of the
-    /// fluid particles lost, for whatever reason (see [`HealthLimits`], whose `Default` is the
-    /// table's). The error names the check, the time, the step and the
-    /// worst particle.
+    /// outside that same band), and at most `max_lost_fraction` of the fluid particles lost,
+    /// for whatever reason (see [`HealthLimits`], whose `Default` is the table's). The error
+    /// names the check, the time, the step and the worst particle.
     pub fn check_health(&self, limits: &HealthLimits) -> Result<()> {
         limits.validate()?;
-        let (rho_lo, rho_hi, max_lost_fraction) =
-            (limits.rho_min, limits.rho_max, limits.max_lost_fraction);
+        let max_lost_fraction = limits.max_lost_fraction;
+        // the band the steps remove with under "remove": one band, validated with the engine
+        let (rho_lo, rho_hi) = (self.params.rho_min, self.params.rho_max);
         if let Some(i) = self.first_non_finite() {
             return Err(self.blow_up("non-finite or non-positive state".into(), i));
         }
@@ -70,7 +72,7 @@ impl Engine {
                     }
                 },
             );
-        // under "remove" the step has taken such particles out with the engine's own band
+        // under "remove" the step has taken such particles out with this same band
         if worst.0 > 0.0 && self.params.density_out == DensityOut::Stop {
             let i = worst.1 .0;
             return Err(self.blow_up(

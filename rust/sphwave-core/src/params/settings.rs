@@ -189,23 +189,26 @@ pub const DT_FLOOR: ParamSpec = ParamSpec {
     unit: "s",
     doc: "Time step below which the run stops as a blow-up.",
 };
-/// Health check: lowest fluid density over rho0.
+/// The density band's lower end: lowest fluid density over rho0.
 pub const RHO_MIN: ParamSpec = ParamSpec {
     name: "rho_min",
     default: Value::Float(0.8),
     range: Range::POSITIVE,
     choices: None,
     unit: "1",
-    doc: "Health check: lowest fluid density allowed, as a fraction of rho0.",
+    doc: "Lowest fluid density of the band, as a fraction of rho0: a fluid particle below it \
+          is removed (density_out remove) or stops the run at the health check (stop).",
 };
-/// Health check: highest fluid density over rho0.
+/// The density band's upper end: highest fluid density over rho0.
 pub const RHO_MAX: ParamSpec = ParamSpec {
     name: "rho_max",
     default: Value::Float(1.3),
     range: Range::POSITIVE,
     choices: None,
     unit: "1",
-    doc: "Health check: highest fluid density allowed, as a fraction of rho0.",
+    doc: "Highest fluid density of the band, as a fraction of rho0, above rho_min: a fluid \
+          particle above it is removed (density_out remove) or stops the run at the health \
+          check (stop).",
 };
 /// Health check: largest lost fraction of the fluid.
 pub const MAX_LOST_FRACTION: ParamSpec = ParamSpec {

@@ -188,6 +188,10 @@ fn validate_takes_each_bound_and_refuses_just_past_it() {
         "alpha_boundary_factor"
     );
     assert_eq!(refused(|p| p.dt_floor = 0.0), "dt_floor");
+    // the density band, the engine's only one (HealthLimits holds none)
+    assert_eq!(refused(|p| p.rho_min = 0.0), "rho_min");
+    assert_eq!(refused(|p| p.rho_max = 0.7), "rho_max");
+    accepted(|p| (p.rho_min, p.rho_max) = (0.95, 1.05));
     assert_eq!(refused(|p| p.c0 = f64::INFINITY), "c0");
     accepted(|p| p.awas.gauge_distance = 0.5);
     assert_eq!(
@@ -212,8 +216,6 @@ fn health_limits_are_checked() {
             other => panic!("expected a refusal, got {other:?}"),
         }
     };
-    assert_eq!(bad(|l| l.rho_min = 0.0), "rho_min");
-    assert_eq!(bad(|l| l.rho_max = 0.7), "rho_max");
     assert_eq!(bad(|l| l.max_lost_fraction = 1.5), "max_lost_fraction");
     assert_eq!(bad(|l| l.dt_floor_fraction = f64::NAN), "dt_floor_fraction");
 }
