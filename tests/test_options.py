@@ -180,6 +180,26 @@ def test_the_core_exports_the_table():
     assert PARAMETERS is _core.PARAMETERS
 
 
+def test_the_band_is_the_cores_and_recorded_only_when_set():
+    """rho_min, rho_max: None stands for the core's band (stated in the docstring); a value is
+    checked against the table's range, rho_max above rho_min; unset, they leave the attributes
+    and the case hash of earlier runs unchanged."""
+    from sphwave.options import case_attributes, case_hash
+
+    lo, hi = PARAMETERS["rho_min"]["default"], PARAMETERS["rho_max"]["default"]
+    assert f"default None: the core's, {lo:g} and {hi:g}" in _entry("rho_min, rho_max")
+    assert (SolverOptions().rho_min, SolverOptions().rho_max) == (None, None)
+    opts = SolverOptions(rho_min=0.9, rho_max=1.1)
+    assert (opts.rho_min, opts.rho_max) == (0.9, 1.1)
+    with pytest.raises(ValueError, match=r"rho_min must be in \(0, inf\), got -0.5"):
+        SolverOptions(rho_min=-0.5)
+    with pytest.raises(ValueError, match=rf"rho_max must be above rho_min = {lo:g}, got 0.5"):
+        SolverOptions(rho_max=0.5)
+    assert not {"rho_min", "rho_max"} & set(case_attributes(SolverOptions()))
+    assert case_attributes(opts)["rho_max"] == 1.1
+    assert case_hash(SolverOptions()) != case_hash(SolverOptions(rho_max=1.2))
+
+
 def test_density_out_is_the_cores_choice_and_recorded_only_when_set():
     """None stands for the core's default ("remove"); a value is checked against the table's
     choices; unset, it leaves the attributes and the case hash of earlier runs unchanged."""

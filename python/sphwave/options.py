@@ -303,8 +303,13 @@ class SolverOptions:
         hence the default.
     threads:
         Worker threads of the core (default None: all cores; else an integer in [1, 1024]).
+    rho_min, rho_max:
+        The fluid's density band, as fractions of rho0 (dimensionless, default None: the
+        core's, 0.8 and 1.3; each > 0, rho_max above rho_min; docs/formulation.md, "Health
+        checks"). The one band of the run: that of the removal under ``density_out="remove"``
+        and of the health check's stop under ``"stop"``. Recorded in the output only when set.
     density_out:
-        What becomes of a fluid particle whose density leaves the health check's band
+        What becomes of a fluid particle whose density leaves the band
         [rho_min, rho_max] rho0 = [800, 1300] kg/m^3 (default None: the core's, remove; one of
         remove, stop; docs/formulation.md, "Health checks"). ``"remove"`` takes it out of
         the run at the end of the step, as a particle that leaves the domain: it counts in
@@ -335,7 +340,10 @@ class SolverOptions:
     boundary: str = default("boundary")
     integrator: str = None  # type: ignore[assignment]
     threads: int | None = None  # None: the core's 0, all cores
-    density_out: str | None = optional_field()  # None: the core's default (remove)
+    # None: the core's defaults (the table's band; remove)
+    rho_min: float | None = optional_field()
+    rho_max: float | None = optional_field()
+    density_out: str | None = optional_field()
     _from_scheme: tuple[str, ...] = field(default=(), init=False, repr=False, compare=False)
     """The settings that were left None and took the scheme's value (a replace() that changes
     the scheme gives them the new scheme's)."""
@@ -352,10 +360,15 @@ class SolverOptions:
         if taken:
             self._set("_from_scheme", taken)
         for f in dataclasses.fields(SolverOptions):
-            # None stands for the core's default: threads' 0 (checked below), density_out's
+            # None stands for the core's default: threads' 0 (checked below), the band's,
+            # density_out's
             if f.init and f.name != "threads" and not _unset_optional(self, f):
                 value = check_parameter(f.name, getattr(self, f.name), f.metadata.get("note"))
                 self._set(f.name, value)
+        lo = default("rho_min") if self.rho_min is None else self.rho_min
+        hi = default("rho_max") if self.rho_max is None else self.rho_max
+        if not hi > lo:
+            raise ValueError(f"rho_max must be above rho_min = {lo:g}, got {hi:g}")
         most = _spec("threads")["max"]
         if self.threads is not None and not (_is_int(self.threads) and 1 <= self.threads <= most):
             raise ValueError(

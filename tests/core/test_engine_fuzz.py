@@ -50,6 +50,9 @@ KWARGS = st.fixed_dictionaries(
         "kernel": st.one_of(st.sampled_from(["cubic", "wendland"]), st.text(max_size=4), ODD),
         "threads": st.one_of(st.none(), INTS, ODD),
         "dt_floor": FLOATS,
+        "rho_min": FLOATS,  # the band, which check_health applies under density_out "stop"
+        "rho_max": FLOATS,
+        "density_out": st.one_of(st.sampled_from(["remove", "stop"]), ODD),
         "domain": st.one_of(st.tuples(LOW, HIGH, LOW, HIGH), ODD),
         "motions": st.one_of(st.lists(MOTION, max_size=2), ODD),
     },

@@ -68,6 +68,8 @@ def engine_kwargs(
         integrator=case.integrator,
         domain=domain,
         threads=case.threads,
+        rho_min=case.rho_min,
+        rho_max=case.rho_max,
         density_out=case.density_out,
     )
 

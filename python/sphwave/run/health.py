@@ -1,8 +1,9 @@
 """Blow-up detection between output intervals, and Rust panics turned into Python errors
 (docs/formulation.md, "Health checks").
 
-The limits are the core's (``rho_min``, ``rho_max``, ``max_lost_fraction`` and
-``dt_floor_fraction`` of :data:`sphwave.options.PARAMETERS`); this module states none."""
+The limits are the core's (``max_lost_fraction`` and ``dt_floor_fraction`` of
+:data:`sphwave.options.PARAMETERS`), and the density band the engine's own (``rho_min``,
+``rho_max``, set with the engine's other settings from the case's); this module states none."""
 
 from __future__ import annotations
 
@@ -24,9 +25,9 @@ def dt_floor(engine_kwargs: Mapping[str, Any]) -> float:
 
 def check_health(engine: Any) -> None:
     """Raise SimulationError (from the core) if the state is non-finite, a fluid density is
-    outside [rho_min, rho_max] rho0 (under ``density_out="stop"``; under the default "remove"
-    the core has removed such particles at the end of their step), or more than
-    ``max_lost_fraction`` of the fluid is lost (the core's limits: 0.8, 1.3 and 0.05 by
+    outside the engine's band [rho_min, rho_max] rho0 (under ``density_out="stop"``; under the
+    default "remove" the core has removed such particles at the end of their step), or more
+    than ``max_lost_fraction`` of the fluid is lost (the core's limits: 0.8, 1.3 and 0.05 by
     default)."""
     engine.check_health()
 

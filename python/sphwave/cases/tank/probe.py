@@ -179,8 +179,9 @@ def tank_summary(ds: Any) -> list[str]:
 
 def _optional_units(case: Case) -> str:
     """The units of the case's optional settings that are set (recorded only then, see
-    :func:`sphwave.options.optional_field`): ``density_out``'s."""
-    return "" if case.density_out is None else "; density_out: name"
+    :func:`sphwave.options.optional_field`): the band's and ``density_out``'s."""
+    units = {"rho_min": "1", "rho_max": "1", "density_out": "name"}
+    return "".join(f"; {k}: {u}" for k, u in units.items() if getattr(case, k) is not None)
 
 
 def tank_scenario(case: Case) -> Scenario:
