@@ -3,8 +3,9 @@
 //! field documented "(default: ..., unit)" after rapier's `IntegrationParameters`, and the
 //! [`HealthLimits`] of the checks between output intervals (docs/formulation.md, "Health
 //! checks"; the density band of those checks is the engine's, [`SolverParams::rho_min`] and
-//! [`SolverParams::rho_max`]). `impl Default` and `validate` read the same table, and the Python binding
-//! exports it as `sphwave._core.PARAMETERS`: no default or range is written anywhere else.
+//! [`SolverParams::rho_max`]). `impl Default` and `validate` read the same table, and the
+//! Python binding exports it as `sphwave._core.PARAMETERS`: no default or range is written
+//! anywhere else.
 
 mod absorption;
 mod density_out;
