@@ -310,9 +310,9 @@ class SolverOptions:
         and of the health check's stop under ``"stop"``. Recorded in the output only when set.
     density_out:
         What becomes of a fluid particle whose density leaves the band
-        [rho_min, rho_max] rho0 = [800, 1300] kg/m^3 (default None: the core's, remove; one of
-        remove, stop; docs/formulation.md, "Health checks"). ``"remove"`` takes it out of
-        the run at the end of the step, as a particle that leaves the domain: it counts in
+        [rho_min, rho_max] rho0, [800, 1300] kg/m^3 by default (default None: the core's,
+        remove; one of remove, stop; docs/formulation.md, "Health checks"). ``"remove"`` takes
+        it out of the run at the end of the step, as a particle that leaves the domain: it counts in
         ``n_lost`` (and so against ``max_lost_fraction``) and is logged with its time,
         position and density, as DualSPHysics does (RhopOut). ``"stop"`` leaves it in, and
         the health check stops the run at the next output time. The default scheme's
