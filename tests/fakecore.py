@@ -41,6 +41,7 @@ class Engine:
         self._pos = np.column_stack([x, z]).astype(float)
         self._kind = np.asarray(kind, dtype=np.uint8)
         self._rho = np.asarray(rho, dtype=float)
+        self._mass = np.asarray(mass, dtype=float)
         self.dp, self.h, self.c0, self.motions = dp, h, c0, list(motions)
         self.time, self.steps, self.dt = 0.0, 0, 0.0
         self.dt_range = (0.0, 0.0)
@@ -77,6 +78,9 @@ class Engine:
 
     def densities(self) -> np.ndarray:
         return self._rho.copy()
+
+    def masses(self) -> np.ndarray:
+        return self._mass.copy()
 
     def velocities(self) -> np.ndarray:
         return np.zeros_like(self._pos)
