@@ -101,9 +101,13 @@ def cost_lines(dss: dict[str, Any]) -> list[str]:
         f"contended run) it is {work / fastest / 3600:.1f} run-hours, "
         f"{work / fastest / 3600 / 2:.1f} h with 2 jobs, with the d/dp = 60 runs of "
         f"`--convergence 15,30,60`, {100 * fine / work:.0f} % of that work (the default "
-        "`--convergence 15,30` leaves them out). On free "
-        f"cores the study {'fits' if work / fastest / 7200 <= 4 else 'exceeds'} the issue's "
-        "'few hours'; on a machine shared as this one was, it does not.",
+        "`--convergence 15,30` leaves them out). On free cores the study "
+        + (
+            "fits the issue's 'few hours'; on a machine shared as this one was, it does not."
+            if work / fastest / 7200 <= 4
+            else "exceeds the issue's 'few hours', and on a machine shared as this one was, "
+            "more so."
+        ),
     ]
 
 
@@ -349,13 +353,15 @@ def settling_lines(rows: list[PropRow]) -> list[str]:
     if not rows:
         return []
     return [
-        "Has the wave settled? A wave placed on the particle lattice is a staircase of the "
-        "theory's (its columns hold whole dp): at H/dp of a few it starts wider than a "
-        "solitary wave of its height and reshapes itself along the path, and a hump too wide "
-        "for its height moves faster than c(A) while it does. The crest fit's wave number "
-        "k = w/c over the one the same fit reads on the theory's wave of the measured "
-        "amplitude (1 for a settled wave; k ~ sqrt(A)), at the first and the last gauge, "
-        "and c/c(A) (as in the table above) over each half of the path:",
+        "Has the wave settled? The crest fit's wave number k = w/c over the one the same fit "
+        "reads on the theory's wave of the measured amplitude (1 for a solitary wave of that "
+        "height; k ~ sqrt(A)), at the first and the last gauge, and c/c(A) (as in the table "
+        "above) over each half of the path. A wave placed on the lattice is a staircase of "
+        "the theory's (its columns hold whole dp), and the SPH fluid adjusts the placed "
+        "state: where k/k(A) at the first gauge is below 1, the crest starts wider than a "
+        "solitary wave of its height and reshapes itself along the path, and in these runs "
+        "the first half's celerity is then the higher. The celerity target above reads the "
+        "whole path; the line beside it, the second half.",
         "",
         *settling_table(rows),
         "",
