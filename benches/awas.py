@@ -10,14 +10,18 @@ Mansard & Funke's (1980) three-gauge analysis at x = 0.45, 0.571, 0.75 m (spacin
 L/4) over consecutive windows of ``WINDOW`` periods (the band 0.5-1.5 f, the first harmonic).
 The wall reflects everything; without absorption the paddle re-reflects it and the incident
 height grows, with it the paddle lets it out. Each run appends one JSON line to
-benches/awas.jsonl and prints it. An argument is ``mode[:dp[:gauge_distance[:drift_time]]]``,
+benches/awas.jsonl and prints it. An argument is
+``mode[:dp[:gauge_distance[:drift_time[:lengths]]]]``,
 mode ``matched`` (the default gain omega / m1(kd); ``on`` is the same), ``shallow`` (the old
-gain sqrt(g/d)) or ``off``; ``+delay`` after the gain turns the gauge's delay compensation on:
+gain sqrt(g/d)) or ``off``; ``+delay`` after the gain turns the gauge's delay compensation on;
+``lengths`` the flume's length in wavelengths (2 by default): moving the wall by L/8 or L/4
+changes the phase at which what the paddle fails to absorb comes back onto the wave it makes:
 
     nice -n 10 python benches/awas.py matched shallow off   # dp = 0.02 m, 30 periods
     nice -n 10 python benches/awas.py matched:0.01          # dp = 0.01 m
     nice -n 10 python benches/awas.py matched:0.02:4:20     # gauge at 4 h, drift time 20 s
     nice -n 10 python benches/awas.py matched+delay:0.01    # the delay compensation on
+    nice -n 10 python benches/awas.py matched:0.02:2:10:2.25  # the wall L/4 further
 
 Rows before the gain setting (no ``gain`` key) ran the gain sqrt(g/d) as ``awas``.
 """
@@ -42,14 +46,16 @@ WINDOW = 3
 OUT = Path(__file__).with_name("awas.jsonl")
 
 
-def flume(absorption: sphwave.Awas | None, dp: float, periods: int) -> sphwave.Case:
-    """The tank: 2 L of flat bed ending in a vertical wall, regular waves, gauges near the
-    paddle."""
+def flume(
+    absorption: sphwave.Awas | None, dp: float, periods: int, lengths: float = 2.0
+) -> sphwave.Case:
+    """The tank: ``lengths`` L of flat bed ending in a vertical wall, regular waves, gauges
+    near the paddle."""
     length = 2.0 * np.pi / wave_number(2.0 * np.pi / PERIOD, DEPTH)
     return sphwave.Case(
         depth=DEPTH,
         dp=dp,
-        flat_length=round(2.0 * length, 3),
+        flat_length=round(lengths * length, 3),
         slope=90.0,
         duration=periods * PERIOD,
         gauges=list(GAUGES),
@@ -75,8 +81,10 @@ def incident_heights(ds, case: sphwave.Case) -> list[tuple[float, float, float]]
     return out
 
 
-def run(absorption: sphwave.Awas | None, dp: float, periods: int = 30) -> dict:
-    case = flume(absorption, dp, periods)
+def run(
+    absorption: sphwave.Awas | None, dp: float, periods: int = 30, lengths: float = 2.0
+) -> dict:
+    case = flume(absorption, dp, periods, lengths)
     start = time.process_time()
     ds = sphwave.simulate(case, output=None, progress=False)
     cpu = time.process_time() - start
@@ -113,10 +121,10 @@ def main(args: list[str]) -> None:
                 "gain": "matched" if gain == "on" else gain,
                 "delay": "on" if delayed else "off",
             }
-            for name, value in zip(("gauge_distance", "drift_time"), rest[1:], strict=False):
+            for name, value in zip(("gauge_distance", "drift_time"), rest[1:3], strict=False):
                 settings[name] = float(value)
             absorption = sphwave.Awas(**settings)
-        row = run(absorption, dp)
+        row = run(absorption, dp, lengths=float(rest[3]) if len(rest) > 3 else 2.0)
         line = json.dumps(row)
         print(line, flush=True)
         with OUT.open("a") as f:
