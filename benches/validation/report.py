@@ -359,9 +359,10 @@ def settling_lines(rows: list[PropRow]) -> list[str]:
         "above) over each half of the path. A wave placed on the lattice is a staircase of "
         "the theory's (its columns hold whole dp), and the SPH fluid adjusts the placed "
         "state: where k/k(A) at the first gauge is below 1, the crest starts wider than a "
-        "solitary wave of its height and reshapes itself along the path, and in these runs "
-        "the first half's celerity is then the higher. The celerity target above reads the "
-        "whole path; the line beside it, the second half.",
+        "solitary wave of its height and reshapes itself along the path. Whether a "
+        "celerity error sits in the first half, while the wave reshapes, or stays over the "
+        "whole path, the two halves tell. The celerity target above reads the whole path; "
+        "the line beside it, the second half.",
         "",
         *settling_table(rows),
         "",
