@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{fluid_indices, Box2d};
+use common::{fluid_indices, slosh, Box2d};
 use sphwave_core::eos::Tait;
 use sphwave_core::{Engine, Integrator, Kind, ParticleInit, SolverParams, Vec2};
 
@@ -28,25 +28,6 @@ fn build(
     tweak: impl FnOnce(&mut SolverParams),
 ) -> (Engine, ParticleInit) {
     b.build_with(threads, tweak)
-}
-
-/// The first sloshing mode's velocity field (potential flow phi = A cos(k x) cosh(k z),
-/// k = pi / L, the bed at z = 0), scaled to a peak speed `u_max` (m/s): smooth and
-/// divergence-free, so the flow it starts is smooth.
-fn slosh(engine: &mut Engine, length: f64, depth: f64, u_max: f64) {
-    let k = std::f64::consts::PI / length;
-    let scale = u_max / (k * depth).cosh();
-    let mut s = engine.state();
-    for i in 0..s.kind.len() {
-        if s.kind[i] == Kind::Fluid as u8 {
-            let p = s.pos[i];
-            s.vel[i] = Vec2::new(
-                -scale * (k * p.x).sin() * (k * p.y).cosh(),
-                scale * (k * p.x).cos() * (k * p.y).sinh(),
-            );
-        }
-    }
-    engine.set_state(s).expect("same case");
 }
 
 /// RMS distance (m) between the fluid positions of two runs.

@@ -5,9 +5,9 @@
 
 mod common;
 
-use common::Box2d;
+use common::{slosh, Box2d};
 use sphwave_core::params::Scheme;
-use sphwave_core::{Engine, Kind, SolverParams, Vec2};
+use sphwave_core::{Engine, SolverParams};
 
 const LENGTH: f64 = 2.0;
 const DEPTH: f64 = 0.1;
@@ -36,19 +36,7 @@ fn shallow(scheme: Scheme, threads: usize) -> Engine {
             ..SolverParams::for_scheme(scheme)
         };
     });
-    let k = std::f64::consts::PI / LENGTH;
-    let scale = 0.1 / (k * DEPTH).cosh();
-    let mut s = e.state();
-    for i in 0..s.kind.len() {
-        if s.kind[i] == Kind::Fluid as u8 {
-            let p = s.pos[i];
-            s.vel[i] = Vec2::new(
-                -scale * (k * p.x).sin() * (k * p.y).cosh(),
-                scale * (k * p.x).cos() * (k * p.y).sinh(),
-            );
-        }
-    }
-    e.set_state(s).expect("same case");
+    slosh(&mut e, LENGTH, DEPTH, 0.1);
     e
 }
 

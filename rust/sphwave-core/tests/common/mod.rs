@@ -91,3 +91,22 @@ pub fn fluid_indices(init: &ParticleInit) -> Vec<usize> {
         .filter(|&i| init.kind[i] == Kind::Fluid)
         .collect()
 }
+
+/// The first sloshing mode's velocity field (potential flow phi = A cos(k x) cosh(k z),
+/// k = pi / L, the bed at z = 0), scaled to a peak speed `u_max` (m/s): smooth and
+/// divergence-free, so the flow it starts is smooth.
+pub fn slosh(engine: &mut Engine, length: f64, depth: f64, u_max: f64) {
+    let k = std::f64::consts::PI / length;
+    let scale = u_max / (k * depth).cosh();
+    let mut s = engine.state();
+    for i in 0..s.kind.len() {
+        if s.kind[i] == Kind::Fluid as u8 {
+            let p = s.pos[i];
+            s.vel[i] = Vec2::new(
+                -scale * (k * p.x).sin() * (k * p.y).cosh(),
+                scale * (k * p.x).cos() * (k * p.y).sinh(),
+            );
+        }
+    }
+    engine.set_state(s).expect("same case");
+}
