@@ -188,8 +188,8 @@ pub struct SolverParams {
     /// Time-step floor, > 0: a CFL step below it stops the run as a blow-up
     /// (default: 1e-9, s).
     pub dt_floor: f64,
-    /// Lowest fluid density, as a fraction of rho0, > 0: below it a fluid particle leaves
-    /// the band, the only one of the engine (see `density_out`) (default: 0.8, 1).
+    /// Lowest fluid density, as a fraction of rho0, > 0: the lower edge of the engine's one
+    /// density band, of the removal and of the stop alike (see `density_out`) (default: 0.8, 1).
     pub rho_min: f64,
     /// Highest fluid density, as a fraction of rho0, > 0 and above `rho_min`: above it a
     /// fluid particle leaves the band (see `density_out`) (default: 1.3, 1).

@@ -118,7 +118,7 @@ impl Engine {
         };
         let c = self.pair_constants();
         with_kernel!(self.params.kernel, self.params.h, |k| {
-            compute_rates(k, c, inputs, n, &mut self.rates)
+            compute_rates(k, c, inputs, &mut self.rates)
         });
         if mdbc.is_mdbc() {
             mdbc::freeze_boundary_rates(&self.p.kind, &mut self.rates.drho, n);

@@ -47,7 +47,7 @@ impl KernelKind {
 /// that every loop in `$body` is compiled for a concrete kernel.
 ///
 /// ```text
-/// with_kernel!(params.kernel, params.h, |k| compute_rates(k, c, inputs, n, &mut rates))
+/// with_kernel!(params.kernel, params.h, |k| compute_rates(k, c, inputs, &mut rates))
 /// ```
 macro_rules! with_kernel {
     ($kind:expr, $h:expr, |$k:ident| $body:expr) => {

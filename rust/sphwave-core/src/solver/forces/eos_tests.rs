@@ -34,8 +34,8 @@ fn eos_in_the_pass_gives_the_same_bits() {
         let (mut a, mut b) = (Rates::default(), Rates::default());
         a.resize(n);
         b.resize(n);
-        compute_rates(WendlandC2::new(h), consts, given, n, &mut a);
-        compute_rates(WendlandC2::new(h), consts, inner, n, &mut b);
+        compute_rates(WendlandC2::new(h), consts, given, &mut a);
+        compute_rates(WendlandC2::new(h), consts, inner, &mut b);
         for i in 0..n {
             assert_eq!(a.acc[i].x.to_bits(), b.acc[i].x.to_bits(), "{i}");
             assert_eq!(a.acc[i].y.to_bits(), b.acc[i].y.to_bits(), "{i}");

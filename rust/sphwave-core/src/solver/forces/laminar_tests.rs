@@ -77,7 +77,6 @@ fn shear_rates<K: Kernel>(
         K::new(h),
         PairConstants { gravity: 0.0, ..c },
         view,
-        m,
         &mut out,
     );
     (p, out)

@@ -304,11 +304,10 @@ const LANES: usize = 4;
 /// Neighbours buffered per flush of the compaction (a power of two, a multiple of LANES).
 const BUF: usize = 64;
 
-/// Runs the symmetric pass over the first `n_active` particles of `inputs`, which must be
-/// all the grid holds (`inputs.grid.n_inside()`; the pass adds each pair's reaction to the
-/// other particle, so it cannot stop short of the grid's end): writes their rates into
-/// `out.acc` and `out.drho` (at least `n_active` long) and the viscous time-step limit into
-/// `out.dt_cv`.
+/// Runs the symmetric pass over every particle the grid holds (`inputs.grid.n_inside()`, the
+/// first ones of `inputs`; the pass adds each pair's reaction to the other particle, so it
+/// covers the whole grid): writes their rates into `out.acc` and `out.drho` (at least that
+/// long) and the viscous time-step limit into `out.dt_cv`.
 ///
 /// How: each particle compacts the indices of its half-stencil neighbours inside the support
 /// (a cheap squared-distance test over two candidate ranges) into a small stack buffer, then
@@ -319,18 +318,17 @@ const BUF: usize = 64;
 /// at run time).
 ///
 /// # Panics
-/// If `n_active` is not `inputs.grid.n_inside()`, or `out` is shorter.
+/// If `out` is shorter than the grid's particles.
 pub fn compute_rates<K: Kernel>(
     kernel: K,
     c: PairConstants,
     inputs: ForceInputs<'_>,
-    n_active: usize,
     out: &mut Rates,
 ) {
     if c.extended() {
-        compute_rates_with::<K, true>(kernel, c, inputs, n_active, out)
+        compute_rates_with::<K, true>(kernel, c, inputs, out)
     } else {
-        compute_rates_with::<K, false>(kernel, c, inputs, n_active, out)
+        compute_rates_with::<K, false>(kernel, c, inputs, out)
     }
 }
 
@@ -339,9 +337,9 @@ fn compute_rates_with<K: Kernel, const X: bool>(
     kernel: K,
     c: PairConstants,
     inputs: ForceInputs<'_>,
-    n_active: usize,
     out: &mut Rates,
 ) {
+    let n_active = inputs.grid.n_inside();
     let level = simd_level();
     fill_pack(&inputs, &c, X, &mut out.pack, &mut out.fluid);
     let pass = Pass {

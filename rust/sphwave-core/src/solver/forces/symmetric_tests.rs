@@ -96,7 +96,7 @@ fn check<K: Kernel>(c: &Cluster, h: f64) {
         a.resize(n);
         sym.resize(n);
         reference::compute_rates(K::new(h), consts, view, n, &mut a);
-        compute_rates(K::new(h), consts, view, n, &mut sym);
+        compute_rates(K::new(h), consts, view, &mut sym);
         let (acc, drho, dt) = (&sym.acc, &sym.drho, sym.dt_cv);
         let sa = a.acc.iter().map(|v| v.norm()).fold(0.0, f64::max);
         let sd = a.drho.iter().map(|v| v.abs()).fold(0.0, f64::max);

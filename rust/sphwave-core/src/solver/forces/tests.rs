@@ -66,7 +66,7 @@ fn rates_of<K: Kernel>(c: &Cluster, h: f64, alpha: f64) -> Rates {
     let consts = PairConstants::plain(h, alpha, 0.0);
     let mut out = Rates::default();
     out.resize(n);
-    compute_rates(K::new(h), consts, view, n, &mut out);
+    compute_rates(K::new(h), consts, view, &mut out);
     out
 }
 
@@ -111,7 +111,7 @@ fn vectorised_pass_matches_the_scalar_reference() {
         let (mut fast, mut slow) = (Rates::default(), Rates::default());
         fast.resize(n);
         slow.resize(n);
-        compute_rates(K::new(h), consts, view, n, &mut fast);
+        compute_rates(K::new(h), consts, view, &mut fast);
         reference::compute_rates(K::new(h), consts, view, n, &mut slow);
         let a_scale = slow.acc.iter().map(|a| a.norm()).fold(0.0, f64::max);
         let d_scale = slow.drho.iter().map(|d| d.abs()).fold(0.0, f64::max);
@@ -164,13 +164,7 @@ fn laminar_alpha_adds_the_artificial_term() {
     let run = |consts: PairConstants| {
         let mut out = Rates::default();
         out.resize(n);
-        compute_rates(
-            WendlandC2::new(h),
-            consts,
-            view_of(&c, &pr, &cs),
-            n,
-            &mut out,
-        );
+        compute_rates(WendlandC2::new(h), consts, view_of(&c, &pr, &cs), &mut out);
         out
     };
     let both = run(with_laminar_and_artificial(h));
@@ -225,12 +219,11 @@ fn density_diffusion_conserves_and_smooths() {
     let (mut a, mut b) = (Rates::default(), Rates::default());
     a.resize(n);
     b.resize(n);
-    compute_rates(CubicSpline::new(h), plain, view_of(&c, &pr, &cs), n, &mut a);
+    compute_rates(CubicSpline::new(h), plain, view_of(&c, &pr, &cs), &mut a);
     compute_rates(
         CubicSpline::new(h),
         diffusing,
         view_of(&c, &pr, &cs),
-        n,
         &mut b,
     );
     let d: Vec<f64> = (0..n).map(|i| b.drho[i] - a.drho[i]).collect();
@@ -260,7 +253,7 @@ fn buffer_flush_keeps_every_neighbour() {
     let (mut fast, mut slow) = (Rates::default(), Rates::default());
     fast.resize(n);
     slow.resize(n);
-    compute_rates(CubicSpline::new(h), consts, view, n, &mut fast);
+    compute_rates(CubicSpline::new(h), consts, view, &mut fast);
     reference::compute_rates(CubicSpline::new(h), consts, view, n, &mut slow);
     let scale = slow.drho.iter().map(|d| d.abs()).fold(0.0, f64::max);
     for i in 0..n {
@@ -387,7 +380,7 @@ fn candidates_past_the_last_range_are_left_out() {
             let (mut fast, mut slow) = (Rates::default(), Rates::default());
             fast.resize(n);
             slow.resize(n);
-            compute_rates(CubicSpline::new(h), consts, view, inside, &mut fast);
+            compute_rates(CubicSpline::new(h), consts, view, &mut fast);
             reference::compute_rates(CubicSpline::new(h), consts, view, inside, &mut slow);
             let scale = slow.drho.iter().map(|d| d.abs()).fold(0.0, f64::max);
             for i in 0..inside {
