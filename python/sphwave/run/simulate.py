@@ -150,8 +150,8 @@ def simulate(
     sphwave._core.SimulationError
         If the simulation blows up; the file holds every sample up to then, and the exception's
         ``dataset`` attribute the in-memory Dataset. Checked after every output interval:
-        non-finite values, fluid density outside the case's band [``rho_min``, ``rho_max``]
-        rho0 ([0.8, 1.3] by default; under ``density_out="stop"``: under the default
+        non-finite values, fluid density outside [0.8, 1.3] rho0 (the default band; the
+        case's ``rho_min``, ``rho_max``) under ``density_out="stop"`` (under the default
         "remove" the core removes such a particle at the end of its step, logs it and counts
         it lost), more than 5 % of the fluid lost, a time step below 0.001
         of cfl h / c0 (the core's limits, docs/formulation.md, "Health checks"); the last
