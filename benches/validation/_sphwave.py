@@ -35,7 +35,7 @@ from sphwave.measure import crest
 from sphwave.measure.body import main_body, tongue_band
 from sphwave.measure.breaking import BreakDetector
 from sphwave.measure.conservation import conservation
-from sphwave.measure.propagation import propagation
+from sphwave.measure.propagation import height_line, propagation
 from sphwave.measure.runup import max_runup
 from sphwave.physics import beach, solitary
 from sphwave.physics.beach import BREAKING_LIMIT
@@ -63,6 +63,7 @@ __all__ = [
     "crest",
     "estimate_counts",
     "exact_paddle",
+    "height_line",
     "main_body",
     "max_runup",
     "open_dataset",

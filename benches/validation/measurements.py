@@ -21,6 +21,7 @@ from _sphwave import (
     beach,
     conservation,
     crest,
+    height_line,
     max_runup,
     open_dataset,
     solitary,
@@ -207,10 +208,10 @@ def crest_line(heights: dict[float, float]) -> Any:
     along the flat: the gauges nearer the beach see the incident and the reflected wave at once
     (at x = 9.5 m, 0.2 m before the 45 degree beach, the crest fit reads 1.65 H at H/d = 0.1)."""
     pts = [(x, v) for x, v in heights.items() if 2.0 - 1e-9 <= x <= 8.0 + 1e-9]
-    pts = [(x, v) for x, v in pts if math.isfinite(v)]
-    if len(pts) < 2:
+    line = height_line(np.array([p[0] for p in pts]), np.array([p[1] for p in pts]))
+    if line is None:
         return None
-    slope, icept = np.polyfit([p[0] for p in pts], [p[1] for p in pts], 1)
+    slope, icept = line
     return lambda x: icept + slope * x
 
 

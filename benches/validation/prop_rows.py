@@ -23,7 +23,10 @@ from _sphwave import GRAVITY, THEORIES, crest, propagation, solitary, theory_cel
 class PropRow:
     """The measurements of one propagation-only run (``prop_``/``propp_``, a
     :class:`sphwave.SolitaryWave` in a flat tank): ``h_first`` H(x1)/H at the first gauge,
-    ``h_lost`` 1 - H(x_last)/H(x1) over the 20 d of travel, ``c_ratio`` the mean celerity over
+    ``h_lost`` 1 - H(x_last)/H(x1) over the 20 d of travel on the least-squares line through
+    every gauge's crest height (:func:`sphwave.measure.propagation.height_lost`; one gauge's fit
+    scatters by about 1 %), ``h_lost_ends`` the same from the first and last gauges' fits
+    alone (the study's measure before 18 Dec), ``c_ratio`` the mean celerity over
     the speed at the mean measured amplitude of the initial state's ``theory`` (Grimshaw's c3
     or the exact wave's, the run's attribute) times the weakly compressible column's
     c_wc/sqrt(g d), ``c_compressible`` that factor, ``energy_kept`` E(end)/E(0);
@@ -49,6 +52,7 @@ class PropRow:
     c_ratio_fit: float = math.nan
     c_ratio_halves: tuple[float, float] = (math.nan, math.nan)
     width_ends: tuple[float, float] = (math.nan, math.nan)
+    h_lost_ends: float = math.nan
 
 
 @functools.lru_cache(maxsize=256)
@@ -140,7 +144,7 @@ def measure_propagation(name: str, ds: Any) -> PropRow:
         ratio=h / d,
         resolution=d / float(a["dp"]),
         h_first=float(p.height[0] / h),
-        h_lost=float(1.0 - p.height[-1] / p.height[0]),
+        h_lost=p.height_lost,
         c_ratio=float(p.celerity_mean / c_ref),
         c_compressible=factor,
         energy_kept=float(p.energy[-1] / e0) if e0 else math.nan,
@@ -149,6 +153,7 @@ def measure_propagation(name: str, ds: Any) -> PropRow:
         c_ratio_fit=float(p.celerity_mean / c_fit),
         c_ratio_halves=halves(p, lambda amp: theory_celerity(theory, amp / bias, d, g) * factor),
         width_ends=(ends[0], ends[1]),
+        h_lost_ends=float(1.0 - p.height[-1] / p.height[0]),
     )
 
 

@@ -165,16 +165,18 @@ def table1_lines(rows: dict[str, Row], res: float) -> list[str]:
 def propagation_table(rows: list[PropRow]) -> list[str]:
     """The propagation-only runs: crest kept, lost over 20 d, celerity, energy, cost."""
     lines = [
-        "| run | scheme | theory | H/d | d/dp | H(x1)/H | H lost over 20 d | c_wc/sqrt(g d) | "
+        "| run | scheme | theory | H/d | d/dp | H(x1)/H | H lost over 20 d | H lost, end gauges | "
+        "c_wc/sqrt(g d) | "
         "fit's A/H on the theory's wave | c/(c(A_fit) c_wc/sqrt(g d)) | "
         "c/(c(A) c_wc/sqrt(g d)) | E(end)/E(0) | particles | wall (s) |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         a = r.attrs
         lines.append(
             f"| {r.name} | {r.scheme} | {r.theory} | {r.ratio:.1f} | {r.resolution:.0f} | "
             f"{fmt(r.h_first, '.4f')} | {fmt(100 * r.h_lost, '.2f')} % | "
+            f"{fmt(100 * r.h_lost_ends, '.2f')} % | "
             f"{fmt(r.c_compressible, '.4f')} | {fmt(r.fit_bias, '.4f')} | "
             f"{fmt(r.c_ratio_fit, '.4f')} | {fmt(r.c_ratio, '.4f')} | "
             f"{fmt(r.energy_kept, '.4f')} | {a.get('n_particles', '?')} | "

@@ -86,12 +86,23 @@ def judge(errors: Sequence[float], limit: float, expected: int) -> bool | None:
     return True if len(finite) >= expected else None
 
 
-def _worst(rs: Sequence[Any], errors: Sequence[float], n_expected: int) -> str:
-    pairs = [(abs(e), r) for e, r in zip(errors, rs, strict=True) if math.isfinite(e)]
+def _worst(
+    rs: Sequence[Any],
+    errors: Sequence[float],
+    n_expected: int,
+    signs: tuple[str, str] | None = None,
+) -> str:
+    """The largest |error| and its run; ``signs`` name a positive and a negative error (e.g.
+    ("lost", "gained")), said beside the number."""
+    pairs = [(e, r) for e, r in zip(errors, rs, strict=True) if math.isfinite(e)]
     if not pairs:
         return f"no measured runs (0 of {n_expected})"
-    e, r = max(pairs, key=lambda p: p[0])
-    return f"worst {100 * e:.2f} % (H/d = {r.ratio:.1f}; {len(pairs)} of {n_expected} measured)"
+    e, r = max(pairs, key=lambda p: abs(p[0]))
+    word = "" if signs is None else f" {signs[0] if e >= 0 else signs[1]}"
+    return (
+        f"worst {100 * abs(e):.2f} %{word} (H/d = {r.ratio:.1f}; {len(pairs)} of {n_expected} "
+        "measured)"
+    )
 
 
 def _near(ratio: float, values: Sequence[float]) -> bool:
@@ -114,21 +125,21 @@ def propagation_targets(
         Target(
             "propagation, H/d 0.1-0.6: crest height lost over 20 d < 1 %",
             where,
-            _worst(rs, loss, n),
+            _worst(rs, loss, n, ("lost", "gained")),
             judge(loss, TARGETS["prop_loss"], n),
         ),
         Target(
             "propagation: celerity within 0.5 % of c(A) x c_wc/sqrt(g d) (c of the run's theory, "
             "A the fit's amplitude over its bias on that wave)",
             where,
-            _worst(rs, cel, n),
+            _worst(rs, cel, n, ("fast", "slow")),
             judge(cel, TARGETS["prop_celerity"], n),
         ),
         Target(
             "propagation: the same over the second half of the path only (the wave settled: "
             "'Has the wave settled?' under the propagation runs)",
             where,
-            _worst(rs, settled, n),
+            _worst(rs, settled, n, ("fast", "slow")),
             judge(settled, TARGETS["prop_celerity"], n),
             beside=True,
         ),

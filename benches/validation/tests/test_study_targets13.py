@@ -258,3 +258,17 @@ def test_the_propagation_targets_alone_read_the_runs_at_their_resolution():
     lines = propagation_target_lines(props, 30.0, (15.0, 30.0))
     assert lines[2].endswith("| **missed** |") and "H/d = 0.5" in lines[2]
     assert propagation_target_lines(props, 60.0, (15.0, 30.0)) == []
+
+
+def test_the_worst_loss_and_celerity_say_which_way_they_miss():
+    """A crest that grows along the path misses the loss target as much as one that shrinks,
+    and the line says "gained"; a slow wave's celerity says "slow"."""
+    _, props, _ = stand_ins()
+    props["prop_Hd0.100_dpd30"].h_lost = -0.0141
+    props["prop_Hd0.300_dpd30"].c_ratio = 0.993
+    lines = propagation_target_lines(props, 30.0, (15.0, 30.0))
+    assert "worst 1.41 % gained (H/d = 0.1;" in lines[2] and lines[2].endswith("| **missed** |")
+    assert "worst 0.70 % slow (H/d = 0.3;" in lines[3] and lines[3].endswith("| **missed** |")
+    props["prop_Hd0.100_dpd30"].h_lost = 0.0141
+    lines = propagation_target_lines(props, 30.0, (15.0, 30.0))
+    assert "worst 1.41 % lost (H/d = 0.1;" in lines[2]
