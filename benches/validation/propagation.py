@@ -83,6 +83,8 @@ per-gauge readings scatter by about 1 % of H at d/dp 30::
     0.6    30  coef_h=3.0    0.9944          -0.71 %   1.0029       1.0080      49497   452 s
     0.3    30  coef_h=3.0    1.0149          -0.70 %   1.0009       1.0079      57947  1580 s
     0.5    30  coef_h=3.0    1.0025          -0.09 %   1.0020       1.0049      51740   959 s
+    0.1    30  coef_h=3.0    1.0456          -0.57 %   1.0027       1.0094      77435   425 s
+    0.3    30  coef_h=3.0    1.0149          -0.91 %   1.0002       1.0096      57947   327 s
     0.3    15  h2.5 cs=20    0.9941           0.75 %   0.9988       0.9937      16179   334 s
     0.5    15  h2.5 cs=20    0.9950           0.28 %   1.0013       1.0049      14459   294 s
 
@@ -97,9 +99,17 @@ within the gauges' scatter over 20 d at d/dp 30 for H/d 0.1-0.6 (h = 1.7 dp is w
 the error falls from d/dp 15 to 30, and the celerity is within 0.5 % at H/d 0.3 and 0.5
 (0.64 % fast at 0.1, 1.08 % at 0.6). h = 3 dp is within 0.3 % at H/d 0.3-0.6 but the crest
 grows by 0.1-0.7 % and the energy by 0.5-0.8 % over 20 d, for 1.44 times h = 2.5 dp's pairs
-(not chosen: it also sits at the top of coef_h's range). h = 2.5 dp's cost per simulated second
-is about h = 2 dp's (the two H/d 0.5, d/dp 15 rows ran side by side: 5,738 steps in 95 s
-against 7,145 in 91 s; 1.56 times the pairs, a 1.25 times longer step).
+(not chosen: it also sits at the top of coef_h's range). Rerun on 2026-12-18 (the last two
+coef_h=3.0 rows, 2 threads, /work/runs/probe29 and probe30, commit 8def09b/d6d235c; H/d 0.1 is
+new): the celerity is within 0.3 % at H/d 0.1 too (1.0027, against h = 2.5 dp's 1.0064), but on
+the least-squares line through every gauge (the study's measure since 18 Dec) the crest grows
+by 1.46 % (H/d 0.1) and 1.32 % (0.3) over the 20 d, outside the 1 % target (h = 2.5 dp: 1.41 %
+and -0.15 %), and the energy rises by 0.9-1.0 %, in the first 2-3 s (as h = 2.5 dp's, by
+0.4-0.6 %: an adjustment of the placed wave, with E_k falling while the surface's E_p rises,
+then a slow decay), so the wider kernel trades the small wave's speed for its height.
+h = 2.5 dp's cost per simulated second is about h = 2 dp's (the two H/d 0.5, d/dp 15 rows ran
+side by side: 5,738 steps in 95 s against 7,145 in 91 s; 1.56 times the pairs, a 1.25 times
+longer step).
 Shifting (Lind) helps the crest less; its runs ran at a heavier load (their wall is not a cost).
 """
 
