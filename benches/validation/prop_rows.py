@@ -35,7 +35,10 @@ class PropRow:
     itself, uncorrected (``c_ratio`` takes the amplitude as A / fit_bias); ``c_ratio_halves``
     c_ratio over the first and the second half of the gauges (:func:`halves`);
     ``width_ends`` the fitted wave number over the theory's wave's of the same amplitude at the
-    first and the last gauge (:func:`width_ratio`: 1 for a settled solitary wave)."""
+    first and the last gauge (:func:`width_ratio`: 1 for a settled solitary wave);
+    ``energy_peak`` the largest E(t)/E(0) and ``energy_peak_t`` its time (s): the placed
+    wave's energy rises over its first second or two before it decays (the surface's E_p
+    rises, E_k does not), by an excess that halves with dp."""
 
     name: str
     scheme: str
@@ -53,6 +56,8 @@ class PropRow:
     c_ratio_halves: tuple[float, float] = (math.nan, math.nan)
     width_ends: tuple[float, float] = (math.nan, math.nan)
     h_lost_ends: float = math.nan
+    energy_peak: float = math.nan
+    energy_peak_t: float = math.nan
 
 
 @functools.lru_cache(maxsize=256)
@@ -131,6 +136,7 @@ def measure_propagation(name: str, ds: Any) -> PropRow:
     c_fit = theory_celerity(theory, a_mean, d, g) * factor
     c_ref = theory_celerity(theory, a_mean / bias, d, g) * factor
     e0 = float(p.energy[0]) if p.energy.size else math.nan
+    peak = int(np.nanargmax(p.energy)) if np.isfinite(p.energy).any() else -1
     dt = float(a["output_interval"])
     t, eta = ds["time"].values, ds["eta"].values
     ends = tuple(
@@ -154,6 +160,8 @@ def measure_propagation(name: str, ds: Any) -> PropRow:
         c_ratio_halves=halves(p, lambda amp: theory_celerity(theory, amp / bias, d, g) * factor),
         width_ends=(ends[0], ends[1]),
         h_lost_ends=float(1.0 - p.height[-1] / p.height[0]),
+        energy_peak=float(p.energy[peak] / e0) if peak >= 0 and e0 else math.nan,
+        energy_peak_t=float(p.time[peak]) if peak >= 0 else math.nan,
     )
 
 

@@ -298,7 +298,11 @@ def compose(
         "gauges' fits alone; the mean celerity over the theory's speed c(A) at "
         "the mean measured amplitude times the weakly compressible column c_wc/sqrt(g d) (its own "
         "column before); E(end)/E(0) the energy (kinetic + potential above the still state) "
-        "kept. `prop_` the default scheme, `propp_` the paper's, `propcol_` the default with "
+        "kept, and its largest E/E(0) with the time: the placed wave's energy first rises, "
+        "over a second or two, in the surface's E_p rather than in E_k, by an excess that "
+        "falls in proportion to dp (compare the rows of one H/d at d/dp 15, 30, 60): an "
+        "adjustment of the placed particles' surface, not energy the scheme makes. `prop_` "
+        "the default scheme, `propp_` the paper's, `propcol_` the default with "
         'the fluid placed by columns (`placement="columns"`: each column of width dp holds '
         "the wave's volume above it, where the lattice's columns hold whole dp). The "
         "amplitude: the crest fit "

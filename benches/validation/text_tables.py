@@ -168,8 +168,9 @@ def propagation_table(rows: list[PropRow]) -> list[str]:
         "| run | scheme | theory | H/d | d/dp | H(x1)/H | H lost over 20 d | H lost, end gauges | "
         "c_wc/sqrt(g d) | "
         "fit's A/H on the theory's wave | c/(c(A_fit) c_wc/sqrt(g d)) | "
-        "c/(c(A) c_wc/sqrt(g d)) | E(end)/E(0) | particles | wall (s) |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "c/(c(A) c_wc/sqrt(g d)) | E(end)/E(0) | largest E/E(0) (at t, s) | particles | "
+        "wall (s) |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         a = r.attrs
@@ -179,7 +180,8 @@ def propagation_table(rows: list[PropRow]) -> list[str]:
             f"{fmt(100 * r.h_lost_ends, '.2f')} % | "
             f"{fmt(r.c_compressible, '.4f')} | {fmt(r.fit_bias, '.4f')} | "
             f"{fmt(r.c_ratio_fit, '.4f')} | {fmt(r.c_ratio, '.4f')} | "
-            f"{fmt(r.energy_kept, '.4f')} | {a.get('n_particles', '?')} | "
+            f"{fmt(r.energy_kept, '.4f')} | {fmt(r.energy_peak, '.4f')} "
+            f"({fmt(r.energy_peak_t, '.2f')}) | {a.get('n_particles', '?')} | "
             f"{float(a.get('wall_time', math.nan)):.0f} |"
         )
     return lines

@@ -179,3 +179,78 @@ def test_the_halves_read_a_wave_that_slows_down():
     p = SimpleNamespace(x=x, t0=t0, height=np.full(11, 0.03))
     first, second = halves(p, lambda amplitude: 2.0)
     assert first == pytest.approx(1.01, abs=1e-9) and second == pytest.approx(1.0, abs=1e-9)
+
+
+def _propagation_dataset(ratio, loss=0.0, speed=1.0, bump=0.01, depth=0.3, interval=0.02):
+    """A propagation run's file as the study reads it: the exact wave of H/d = ``ratio``
+    passing 11 gauges 2 d apart at ``speed`` times its speed in the compressible fluid,
+    its height falling linearly by ``loss`` over the path, and an energy series that rises
+    by ``bump`` at t = 1 s before it returns to E(0)."""
+    import xarray as xr
+
+    from _sphwave import THEORIES
+
+    surface, celerity = THEORIES["exact"][0], THEORIES["exact"][3]
+    h = ratio * depth
+    c0 = 10.0 * math.sqrt(GRAVITY * depth)
+    factor = solitary.long_wave_speed_compressible(depth, c0, 7.0, GRAVITY) / math.sqrt(
+        GRAVITY * depth
+    )
+    c = speed * float(celerity(h, depth, GRAVITY)) * factor
+    xs = 2.0 * depth * np.arange(11)
+    t = np.arange(0.0, (xs[-1] + 12.0 * depth) / c, interval)
+    lead = 6.0 * depth / c
+    eta = np.empty((t.size, xs.size))
+    for j, x in enumerate(xs):
+        scale = 1.0 - loss * x / xs[-1]  # the same shape, scaled: c is read from the times
+        eta[:, j] = scale * np.asarray(surface(x - c * (t - lead), h, depth), dtype=float)
+    ek = 10.0 * (1.0 + bump * np.exp(-(((t - 1.0) / 0.3) ** 2)))
+    return xr.Dataset(
+        {
+            "eta": (("time", "gauge"), eta),
+            "gauge_x": (("gauge",), xs),
+            "energy_kinetic": (("time",), ek),
+            "energy_potential": (("time",), np.full(t.size, 9.0)),
+        },
+        coords={"time": t},
+        attrs={
+            "depth": depth,
+            "wave_height": h,
+            "gravity": GRAVITY,
+            "c0": c0,
+            "gamma": 7.0,
+            "output_interval": interval,
+            "dp": depth / 30.0,
+            "theory": "exact",
+            "scheme": "low_damping",
+        },
+    )
+
+
+@pytest.mark.parametrize(("ratio", "scatter"), [(0.1, 1e-3), (0.5, 5e-3)])
+def test_a_propagation_run_is_measured_end_to_end(ratio, scatter):
+    """:func:`prop_rows.measure_propagation` on a synthetic run file: the theory's own wave at
+    its own speed reads c/c(A) = 1, nothing lost, settled halves; 0.5 % faster and 2 % lower
+    at the end it reads 1.005 and a 2 % loss on the gauges' line; the energy's peak is the
+    series' bump, at its time. The loss to ``scatter``: the crest fit's window takes whole
+    samples, so its amplitude moves with the sampling phase from gauge to gauge (the line
+    reads -0.38 % on the exact wave at H/d 0.5, 0.02 s)."""
+    from prop_rows import measure_propagation
+
+    exact = measure_propagation("prop_x", _propagation_dataset(ratio))
+    assert exact.c_ratio == pytest.approx(1.0, abs=5e-4)
+    assert exact.h_lost == pytest.approx(0.0, abs=scatter)
+    assert exact.c_ratio_halves == pytest.approx((1.0, 1.0), abs=1e-3)
+    assert exact.energy_peak == pytest.approx(1.0 + 10.0 * 0.01 / 19.0, rel=1e-6)
+    assert exact.energy_peak_t == pytest.approx(1.0, abs=0.011)
+    assert exact.energy_kept == pytest.approx(1.0, abs=1e-6)
+    off = measure_propagation("prop_x", _propagation_dataset(ratio, loss=0.02, speed=1.005))
+    # the crest moves at 1.005 c(H), its mean amplitude is 0.99 H: c(A) is below c(H)
+    from _sphwave import theory_celerity
+
+    slower = theory_celerity("exact", 0.99 * ratio * 0.3, 0.3, GRAVITY) / theory_celerity(
+        "exact", ratio * 0.3, 0.3, GRAVITY
+    )
+    assert off.c_ratio == pytest.approx(1.005 / slower, abs=5e-4)
+    assert off.h_lost == pytest.approx(0.02, abs=scatter)
+    assert off.h_lost_ends == pytest.approx(0.02, abs=2 * scatter)
