@@ -36,9 +36,10 @@ class PropRow:
     c_ratio over the first and the second half of the gauges (:func:`halves`);
     ``width_ends`` the fitted wave number over the theory's wave's of the same amplitude at the
     first and the last gauge (:func:`width_ratio`: 1 for a settled solitary wave);
-    ``energy_peak`` the largest E(t)/E(0) and ``energy_peak_t`` its time (s): the placed
-    wave's energy rises over its first second or two before it decays (the surface's E_p
-    rises, E_k does not), by an excess that halves with dp."""
+    ``c_ratio_lag`` the celerity by the records' time lags (:func:`lag_celerity`, no crest
+    fit) over the same speed; ``energy_peak`` the largest E(t)/E(0) and ``energy_peak_t`` its
+    time (s): the placed wave's energy rises over its first second or two before it decays
+    (the surface's E_p rises, E_k does not), by an excess that halves with dp."""
 
     name: str
     scheme: str
@@ -56,6 +57,7 @@ class PropRow:
     c_ratio_halves: tuple[float, float] = (math.nan, math.nan)
     width_ends: tuple[float, float] = (math.nan, math.nan)
     h_lost_ends: float = math.nan
+    c_ratio_lag: float = math.nan
     energy_peak: float = math.nan
     energy_peak_t: float = math.nan
 
@@ -118,6 +120,46 @@ def halves(p: Any, reference: Any) -> tuple[float, float]:
     return out[0], out[1]
 
 
+def _matched(window: Any, segment: Any) -> float:
+    """The window's correlation with a segment of another record, over the segment's norm:
+    largest, by Cauchy-Schwarz, where the segment is the window shifted and scaled."""
+    norm = float(np.sqrt(np.dot(segment, segment)))
+    return float(np.dot(window, segment)) / norm if norm > 0.0 else 0.0
+
+
+def lag_celerity(t: Any, eta: Any, xs: Any) -> float:
+    """The celerity (m/s) by the records' time lags, independent of the crest fit: the lag of
+    each gauge's record behind the first gauge's at the largest normalised cross-correlation
+    (:func:`_matched`) of the first gauge's crest (its samples above FIT_LEVEL of its maximum,
+    less its datum) with the gauge's record, refined by :func:`crest.peak`'s parabola over
+    integer lags; the least-squares slope of x against lag. NaN where a lag cannot be read."""
+    t, eta, xs = np.asarray(t, float), np.asarray(eta, float), np.asarray(xs, float)
+    dt = float(t[1] - t[0])
+    base = np.nan_to_num(eta - np.nanmedian(eta[: max(5, t.size // 10)], axis=0))
+    a = base[:, 0]
+    i0 = int(np.argmax(a))
+    lo, hi = i0, i0
+    while lo > 0 and a[lo - 1] > crest.FIT_LEVEL * a[i0]:
+        lo -= 1
+    while hi < a.size - 1 and a[hi + 1] > crest.FIT_LEVEL * a[i0]:
+        hi += 1
+    window = a[lo : hi + 1]
+    lags = [0.0]
+    for j in range(1, xs.size):
+        b = base[:, j]
+        guess = int(np.argmax(b)) - i0
+        reach = max(5, (hi - lo) // 4)  # a wide, low crest's largest sample wanders
+        shifts = np.arange(guess - reach, guess + reach + 1)
+        if lo + shifts[0] < 0 or hi + shifts[-1] >= b.size:
+            return math.nan
+        r = np.array([_matched(window, b[lo + s : hi + 1 + s]) for s in shifts])
+        k = int(np.argmax(r))
+        if k in (0, r.size - 1):
+            return math.nan
+        lags.append(crest.peak(shifts * dt, r, k)[1])
+    return crest.celerity_fit(xs, np.array(lags))
+
+
 def measure_propagation(name: str, ds: Any) -> PropRow:
     """The :class:`PropRow` of a propagation-only run's Dataset."""
     a = ds.attrs
@@ -160,6 +202,7 @@ def measure_propagation(name: str, ds: Any) -> PropRow:
         c_ratio_halves=halves(p, lambda amp: theory_celerity(theory, amp / bias, d, g) * factor),
         width_ends=(ends[0], ends[1]),
         h_lost_ends=float(1.0 - p.height[-1] / p.height[0]),
+        c_ratio_lag=float(lag_celerity(t, eta, p.x) / c_ref),
         energy_peak=float(p.energy[peak] / e0) if peak >= 0 and e0 else math.nan,
         energy_peak_t=float(p.time[peak]) if peak >= 0 else math.nan,
     )

@@ -369,7 +369,11 @@ def settling_lines(rows: list[PropRow]) -> list[str]:
         "solitary wave of its height and reshapes itself along the path. Whether a "
         "celerity error sits in the first half, while the wave reshapes, or stays over the "
         "whole path, the two halves tell. The celerity target above reads the whole path; "
-        "the line beside it, the second half.",
+        "the line beside it, the second half. `c/c(A) by the records' lags` measures the "
+        "whole path's celerity without the crest fit: each gauge's lag behind the first at "
+        "the largest cross-correlation of the first gauge's crest with its record "
+        "(`lag_celerity`); where it agrees with the fit's, the fit's crest times are not "
+        "what makes a wave read fast.",
         "",
         *settling_table(rows),
         "",

@@ -192,13 +192,14 @@ def settling_table(rows: list[PropRow]) -> list[str]:
     the first and the second half of the path, the fitted width at the first and the last
     gauge against the theory's wave of the same amplitude."""
     lines = [
-        "| run | c/c(A), first half | c/c(A), second half | k/k(A) at x1 | k/k(A) at x_last |",
-        "|---|---|---|---|---|",
+        "| run | c/c(A), first half | c/c(A), second half | c/c(A) by the records' lags | "
+        "k/k(A) at x1 | k/k(A) at x_last |",
+        "|---|---|---|---|---|---|",
     ]
     for r in rows:
         (c1, c2), (k1, k2) = r.c_ratio_halves, r.width_ends
         lines.append(
-            f"| {r.name} | {fmt(c1, '.4f')} | {fmt(c2, '.4f')} | {fmt(k1, '.3f')} | "
-            f"{fmt(k2, '.3f')} |"
+            f"| {r.name} | {fmt(c1, '.4f')} | {fmt(c2, '.4f')} | {fmt(r.c_ratio_lag, '.4f')} | "
+            f"{fmt(k1, '.3f')} | {fmt(k2, '.3f')} |"
         )
     return lines

@@ -252,5 +252,27 @@ def test_a_propagation_run_is_measured_end_to_end(ratio, scatter):
         "exact", ratio * 0.3, 0.3, GRAVITY
     )
     assert off.c_ratio == pytest.approx(1.005 / slower, abs=5e-4)
+    # the records' lags, without the crest fit, read the same speeds
+    assert exact.c_ratio_lag == pytest.approx(1.0, abs=5e-4)
+    assert off.c_ratio_lag == pytest.approx(1.005 / slower, abs=5e-4)
     assert off.h_lost == pytest.approx(0.02, abs=scatter)
     assert off.h_lost_ends == pytest.approx(0.02, abs=2 * scatter)
+
+
+def test_the_records_lags_read_a_lopsided_crest_that_keeps_its_shape():
+    """:func:`prop_rows.lag_celerity` on records that are one lopsided hump (a sech^2 crest
+    with a shelf behind it, as a placed wave sheds) shifted at 2 m/s and scaled down along the
+    path: the normalised correlation reads 2 m/s (a raw dot product leans towards the larger
+    part of the record and does not)."""
+    from prop_rows import lag_celerity
+
+    t = np.arange(0.0, 12.0, 0.02)
+    xs = 0.6 * np.arange(11)
+
+    def hump(tt):
+        return 1.0 / np.cosh(2.0 * (tt - 2.0)) ** 2 + 0.4 / (1.0 + np.exp(4.0 * (tt - 2.4)))
+
+    eta = np.stack([(1.0 - 0.03 * j) * hump(t - x / 2.0) for j, x in enumerate(xs)], axis=1)
+    eta -= eta[0]  # the datum: the level before the hump (the shelf's tail reaches t = 0)
+    # to 1e-4: the parabola through integer lags reads 2.00007 here; a raw dot product 1.99952
+    assert lag_celerity(t, 0.03 * eta, xs) == pytest.approx(2.0, rel=1e-4)
