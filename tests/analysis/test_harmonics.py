@@ -114,3 +114,32 @@ def test_harmonics_checks_its_records():
         harmonics.harmonics(t, eta, x, SAMPLES * f / 3, D)
     with pytest.raises(ValueError, match="depth must be a finite number > 0"):
         harmonics.harmonics(t, eta, x, f, -1.0)
+
+
+def test_measured_wave_numbers_follow_a_model_whose_waves_travel_at_other_speeds():
+    """A first harmonic 0.9 % shorter in k (a faster wave) and a free second harmonic 4.5 %
+    longer in k, as a coarse SPH run gives at kd 1 (benches/regular_waves.py): at the theory's
+    wave numbers the free amplitude is off by tens of per cent over 5 L; measured, every part
+    comes back within 1e-6 and the wave numbers within 1e-8 (exact records)."""
+    kd, a1 = 1.0, 0.01
+    t, x, _, k, k2, f, a2 = flume(kd, a1, 0.0, 0.0, 0.0)
+    w = 2 * np.pi * f
+    xx, tt = np.meshgrid(x, t, indexing="ij")
+    kf, kfree = 0.991 * k, 1.045 * k2
+    theta = w * tt - kf * xx + 0.4
+    eta = (
+        a1 * np.cos(theta)
+        + 0.02 * a1 * np.cos(w * tt + kf * xx)
+        + a2 * np.cos(2 * theta)
+        + 0.3 * a2 * np.cos(2 * w * tt - kfree * xx + 2.1)
+    )
+    fixed = harmonics.harmonics(t, eta, x, f, D, gravity=G)
+    assert abs(abs(fixed.free) / (0.3 * a2) - 1) > 0.2
+    h = harmonics.harmonics(t, eta, x, f, D, gravity=G, measure_wave_numbers=True)
+    assert h.k_first == pytest.approx(kf, rel=1e-8) and h.k_free == pytest.approx(kfree, rel=1e-8)
+    assert h.incident == pytest.approx(a1 * np.exp(0.4j), abs=1e-6 * a1)
+    assert h.bound == pytest.approx(a2 * np.exp(0.8j), abs=1e-6 * a2)
+    assert h.free == pytest.approx(0.3 * a2 * np.exp(2.1j), abs=1e-6 * a2)
+    assert (fixed.k_first, fixed.k_free) == (fixed.k, fixed.k2)
+    with pytest.raises(ValueError, match=r"search in \(0, 0.5\)"):
+        harmonics.harmonics(t, eta, x, f, D, measure_wave_numbers=True, search=0.6)

@@ -22,7 +22,8 @@ waves. Bound and free harmonics, incident and reflected, are separated this way 
 Andersen, Eldrup & Clavero (2019, J. Mar. Sci. Eng. 7(2), 39; their abstract was read, not
 their equations). The reflected second harmonics and the 2 omega interaction of the incident
 and reflected first harmonics (order |R_1 / A_1| a2) are not in the model: the fit is meant
-for a flume with an absorbing end. Phases refer to x = 0 (the paddle's rest position in a
+for a flume with an absorbing end. The wave numbers are the dispersion relation's, or, with
+``measure_wave_numbers``, the ones that fit best near them (:func:`harmonics`). Phases refer to x = 0 (the paddle's rest position in a
 sphwave tank). Stokes' bound amplitude for the measured first harmonic is
 a2 = (k H^2 / 16) cosh kd (2 + cosh 2kd) / sinh^3 kd, H = 2 |A_1|
 (:func:`sphwave.physics.wavemaker.stokes_second_harmonic`), in phase with the first harmonic
@@ -36,6 +37,7 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy import optimize
 
 from ...physics.constants import GRAVITY
 from ...physics.dispersion import wave_number
@@ -85,8 +87,35 @@ def fit_wave_numbers(
             f"{smallest:.3g} < min_eigenvalue = {min_eigenvalue:g} (spread the gauges over "
             f"more of the beat length 2 pi / |k_i - k_j|)"
         )
+    return _lstsq(b, x, k)
+
+
+def _lstsq(
+    b: NDArray[np.complex128], x: NDArray[np.float64], k: NDArray[np.float64]
+) -> tuple[NDArray[np.complex128], float]:
+    m = np.exp(-1j * np.outer(x, k))
     z, *_ = np.linalg.lstsq(m, b, rcond=None)
     return z, float(np.sqrt(np.mean(np.abs(b - m @ z) ** 2)))
+
+
+def _best_wave_number(
+    b: NDArray[np.complex128], x: NDArray[np.float64], basis: Any, centre: float, search: float
+) -> float:
+    """The wave number kappa in [(1 - search), (1 + search)] centre (rad/m) whose waves
+    ``basis(kappa)`` fit B_p with the least misfit: a scan of 121 values, then Brent's bounded
+    minimisation between the best one's neighbours (variable projection, Golub & Pereyra 1973,
+    SIAM J. Numer. Anal. 10(2), 413-432: the amplitudes solved linearly at each kappa)."""
+    grid = centre * np.linspace(1.0 - search, 1.0 + search, 121)
+    cost = [_lstsq(b, x, np.asarray(basis(kappa)))[1] for kappa in grid]
+    i = int(np.argmin(cost))
+    lo, hi = grid[max(i - 1, 0)], grid[min(i + 1, grid.size - 1)]
+    res = optimize.minimize_scalar(
+        lambda kappa: _lstsq(b, x, np.asarray(basis(kappa)))[1],
+        bounds=(lo, hi),
+        method="bounded",
+        options={"xatol": 1e-10 * centre},
+    )
+    return float(res.x)
 
 
 @dataclass(frozen=True)
@@ -107,9 +136,14 @@ class Harmonics:
     reflected: complex
     """First harmonic towards -x, R_1 (m)."""
     bound: complex
-    """Bound second harmonic A_b (m), wave number 2 k."""
+    """Bound second harmonic A_b (m), wave number 2 k_first."""
     free: complex
-    """Free second harmonic A_f (m), wave number k2."""
+    """Free second harmonic A_f (m), wave number k_free."""
+    k_first: float
+    """Wave number (rad/m) of the first harmonic in the fit (k, or the measured one); the bound
+    harmonic's is 2 k_first."""
+    k_free: float
+    """Wave number (rad/m) of the free second harmonic in the fit (k2, or the measured one)."""
     misfit: tuple[float, float]
     """Rms misfit (m) of the fits at omega and at 2 omega (:func:`fit_wave_numbers`)."""
 
@@ -143,12 +177,24 @@ def harmonics(
     depth: float,
     min_eigenvalue: float = 0.05,
     gravity: float = GRAVITY,
+    measure_wave_numbers: bool = False,
+    search: float = 0.15,
 ) -> Harmonics:
     """The incident and reflected first harmonic and the bound and free second harmonics of a
     regular wave of frequency f (Hz) in depth d (m), from the records eta[p, n] (m) at the
     gauges x_p (m, ``positions``, at least three) at times t (s, 1-D, equally spaced, a whole
     number of periods 1/f for an exact harmonic fit). ``min_eigenvalue``: see
-    :func:`fit_wave_numbers` (both fits must be well posed)."""
+    :func:`fit_wave_numbers` (both fits must be well posed at the theory's wave numbers).
+
+    ``measure_wave_numbers`` (default False: k, 2 k and k2 of the dispersion relation): fit
+    the wave numbers too, the first harmonic's k_first within ``search`` (relative, in
+    (0, 0.5)) of k (the reflected wave at -k_first), then the free one's within ``search`` of
+    k2 with the bound one at 2 k_first, each by the least misfit (variable projection). A
+    model's waves travel at its own speeds: Stokes' third order makes a steep wave faster
+    (k_first < k; 0.8 % at ka = 0.06, kd = 1) and a coarse resolution slows the short free
+    wave (k_free > k2), and at the theory's wave numbers over several beat lengths such a
+    shift moves the fitted amplitudes.
+    """
     t, eta = np.asarray(t, dtype=float), np.asarray(eta, dtype=float)
     x = np.asarray(positions, dtype=float)
     if eta.ndim != 2 or x.shape != (eta.shape[0],) or x.size < 3:
@@ -167,8 +213,19 @@ def harmonics(
     omega = 2.0 * np.pi * frequency
     k = float(wave_number(omega, depth, gravity))
     k2 = float(wave_number(2.0 * omega, depth, gravity))
+    if not (isinstance(measure_wave_numbers, bool) and 0.0 < search < 0.5):
+        raise ValueError(
+            f"measure_wave_numbers must be True or False and search in (0, 0.5), got "
+            f"{measure_wave_numbers!r} and {search!r}"
+        )
     z1, r1 = fit_wave_numbers(first, x, [k, -k], min_eigenvalue)
     z2, r2 = fit_wave_numbers(second, x, [2.0 * k, k2], min_eigenvalue)
+    k_first, k_free = k, k2
+    if measure_wave_numbers:
+        k_first = _best_wave_number(first, x, lambda q: [q, -q], k, search)
+        k_free = _best_wave_number(second, x, lambda q: [2.0 * k_first, q], k2, search)
+        z1, r1 = _lstsq(first, x, np.array([k_first, -k_first]))
+        z2, r2 = _lstsq(second, x, np.array([2.0 * k_first, k_free]))
     return Harmonics(
         frequency=float(frequency),
         depth=float(depth),
@@ -178,6 +235,8 @@ def harmonics(
         reflected=complex(z1[1]),
         bound=complex(z2[0]),
         free=complex(z2[1]),
+        k_first=k_first,
+        k_free=k_free,
         misfit=(r1, r2),
     )
 

@@ -1,0 +1,303 @@
+"""Regular waves from the piston along a flat flume (issue 16, "Targets"): the height two
+wavelengths from the paddle against the target, its change over the next four, the period, the
+profile against Stokes' second order, and the free second harmonic of first- and second-order
+generation (Madsen 1971).
+
+The tank: a flat bed of depth d = 0.2 m ending in a vertical wall behind a damping zone of 1.5 L
+from x = 6.25 L (strength 10 s-1, the default; benches/damping_zone.py: Kr < 1 % from 1.5 L);
+regular waves of steepness H/L = 0.02 at the chosen kd (T from the dispersion relation,
+H = 0.02 L), ramped over 2 periods, first order or Madsen's second order; resolution H/dp.
+The default scheme (leapfrog at CFL 0.3), one thread. Gauges every L/8 from L/4 to 6 L, sampled
+every T/20. At fixed kd, H/L and H/dp the cost does not depend on the depth: d/dp =
+(kd / (2 pi H/L)) H/dp = 7.96 kd H/dp, the flume is (7.75 / kd) 2 pi d long, so the particle
+count (about 7.75 L d / dp^2) and the steps per period (T / dt, dt ~ h / c0 ~ dp / sqrt(g d))
+are fixed; d = 0.2 m is only a choice of units.
+
+The analysis (``analyse``), over a window of whole periods [t0, t0 + 4 T] starting once the
+front of the train (group speed c_g, after the ramp, plus one period) has passed x = 6 L:
+
+- the height at x = 2 L: the mean zero-down-crossing height (``crossing.zero_down_crossing``)
+  and twice the local first-harmonic amplitude (``crossing.harmonic``) there, over H; beside
+  them the incident first harmonic 2 |A_1| / H and the zone's reflection |R_1 / A_1| from the
+  least-squares fit of an incident and a reflected wave through the gauges from L to 6 L
+  (``harmonics.harmonics``);
+- the height change from 2 L to 6 L: (H(6 L) - H(2 L)) / H(2 L) on the least-squares line
+  through the local first-harmonic heights (and through the zero-crossing heights) at the
+  gauges 2 L <= x_p <= 6 L;
+- the period: the mean zero-crossing period at 2 L over T;
+- the profile: the bound (wave number 2 k) and free (k2, the dispersion relation's at 2 omega)
+  second harmonics separated by least squares along the gauges from L/2 (``harmonics``), the bound
+  amplitude against Stokes' a2 (``physics.wavemaker.stokes_second_harmonic``) at the measured
+  first-harmonic height, and the mean crest and trough heights at 2 L against Stokes' H/2 + a2
+  and H/2 - a2; the free second harmonic travels at its own group speed (about 0.34 c at kd 1),
+  so only the gauges its front has passed by t0 (after the ramp) enter that fit.
+
+Commands (each ``run`` writes DIR/kd<kd>_o<order>_r<H/dp>.nc; ``analyse`` appends one JSON line
+per file to benches/regular_waves.jsonl and prints it, and the ratio of the free second
+harmonics of a first- and a second-order run given together):
+
+    OMP_NUM_THREADS=1 nice -n 10 python benches/regular_waves.py run DIR 1.0 1 2
+    OMP_NUM_THREADS=1 nice -n 10 python benches/regular_waves.py run DIR 1.0 2 2
+    python benches/regular_waves.py analyse DIR/kd1.0_o1_r2.nc DIR/kd1.0_o2_r2.nc
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+import sphwave
+from sphwave.analysis.waves.crossing import harmonic, zero_down_crossing
+from sphwave.analysis.waves.harmonics import harmonics
+from sphwave.physics.constants import GRAVITY
+from sphwave.physics.dispersion import wave_number
+from sphwave.physics.wavemaker import (
+    madsen_second_order_stroke,
+    piston_transfer,
+    stokes_second_harmonic,
+)
+
+DEPTH = 0.2
+STEEPNESS = 0.02
+ZONE_START, ZONE_LENGTH = 6.25, 1.5  # wavelengths
+GAUGE_STEP, GAUGE_FIRST, GAUGE_LAST = 1.0 / 8.0, 0.25, 6.0  # wavelengths
+SAMPLES_PER_PERIOD = 20
+RAMP_PERIODS = 2.0
+WINDOW_PERIODS = 4
+OUT = Path(__file__).with_name("regular_waves.jsonl")
+
+
+def design(kd: float) -> dict[str, float]:
+    """k (rad/m), omega (rad/s), T (s), L (m), H (m), c_g (m/s) at kd in DEPTH."""
+    k = kd / DEPTH
+    omega = float(np.sqrt(GRAVITY * k * np.tanh(kd)))
+    cg = 0.5 * omega / k * (1.0 + 2.0 * kd / np.sinh(2.0 * kd))
+    length = 2.0 * np.pi / k
+    return {
+        "k": k,
+        "omega": omega,
+        "T": 2.0 * np.pi / omega,
+        "L": length,
+        "H": STEEPNESS * length,
+        "cg": float(cg),
+    }
+
+
+def window_start(kd: float) -> float:
+    """t0 (s): a whole number of periods once the train's front (c_g, from the end of the ramp)
+    plus one period has passed x = 6 L."""
+    w = design(kd)
+    t0 = RAMP_PERIODS * w["T"] + GAUGE_LAST * w["L"] / w["cg"] + w["T"]
+    return float(np.ceil(t0 / w["T"] - 1e-9) * w["T"])
+
+
+def free_window_start(kd: float) -> float:
+    """t0 (s) of the second harmonics' window: a whole number of periods once the front of the
+    free second harmonic (group speed at 2 omega, from the end of the ramp) plus one period has
+    passed 5 L (the gauges it has not passed are left out of that fit, :func:`free_reach`)."""
+    w = design(kd)
+    t0 = RAMP_PERIODS * w["T"] + 5.0 * w["L"] / free_group_speed(kd) + w["T"]
+    return float(max(np.ceil(t0 / w["T"] - 1e-9) * w["T"], window_start(kd)))
+
+
+def free_group_speed(kd: float) -> float:
+    """c_g (m/s) of the free wave at 2 omega (wave number k2 of the dispersion relation)."""
+    w = design(kd)
+    k2 = wave_number(2.0 * w["omega"], DEPTH)
+    return float(w["omega"] / k2 * (1.0 + 2.0 * k2 * DEPTH / np.sinh(2.0 * k2 * DEPTH)))
+
+
+def free_reach(kd: float, t0: float) -> float:
+    """x (m) the free second harmonic's front had passed at t0 - T (from the end of the ramp)."""
+    w = design(kd)
+    return float(free_group_speed(kd) * (t0 - (RAMP_PERIODS + 1.0) * w["T"]))
+
+
+def gauges(kd: float) -> list[float]:
+    """Gauge positions x (m): every L/8 from L/4 to 6 L."""
+    w = design(kd)
+    n = round((GAUGE_LAST - GAUGE_FIRST) / GAUGE_STEP)
+    return [float((GAUGE_FIRST + i * GAUGE_STEP) * w["L"]) for i in range(n + 1)]
+
+
+def case(kd: float, order: int, h_over_dp: float) -> sphwave.Case:
+    """The flume at kd, generation order 1 or 2, resolution H/dp."""
+    if order not in (1, 2):
+        raise ValueError(f"order must be 1 or 2, got {order!r}")
+    w = design(kd)
+    dt_out = w["T"] / SAMPLES_PER_PERIOD
+    duration = free_window_start(kd) + WINDOW_PERIODS * w["T"]
+    return sphwave.Case(
+        depth=DEPTH,
+        dp=w["H"] / h_over_dp,
+        flat_length=(ZONE_START + ZONE_LENGTH) * w["L"],
+        slope=90.0,
+        duration=duration + 0.5 * dt_out,
+        gauges=gauges(kd),
+        output_interval=dt_out,
+        checkpoint_interval=2 * SAMPLES_PER_PERIOD * dt_out,
+        wave=sphwave.waves.Regular(
+            height=w["H"], period=w["T"], second_order=order == 2, ramp_periods=RAMP_PERIODS
+        ),
+        absorber=sphwave.DampingZone(length=ZONE_LENGTH * w["L"]),
+        threads=1,
+    )
+
+
+def run(directory: str, kd: float, order: int, h_over_dp: float) -> Path:
+    """Run the flume; the gauges' records go to DIR/kd<kd>_o<order>_r<H/dp>.nc."""
+    path = Path(directory) / f"kd{kd:g}_o{order}_r{h_over_dp:g}.nc"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    c = case(kd, order, h_over_dp)
+    est = sphwave.estimate(c)
+    print(est.text(), flush=True)
+    start = time.process_time()
+    sphwave.simulate(c, output=path, progress=False, overwrite=True)
+    print(f"{path}: {time.process_time() - start:.0f} s of CPU", flush=True)
+    return path
+
+
+def madsen_free(kd: float) -> float:
+    """The free second harmonic's amplitude (m) that first-order generation leaves in Madsen's
+    (1971) approximation: the wave Madsen's X2 would make, m1(k2 d) |X2| (the transfer
+    function at 2 omega; X2 cancels it), for the bench's H at kd."""
+    w = design(kd)
+    k2 = wave_number(2.0 * w["omega"], DEPTH)
+    x2 = madsen_second_order_stroke(w["H"], w["k"], DEPTH)
+    return float(piston_transfer(k2 * DEPTH) * abs(x2))
+
+
+def _window(t: np.ndarray, t0: float, period: float) -> np.ndarray:
+    """The samples of [t0, t0 + WINDOW_PERIODS T): whole periods."""
+    return (t >= t0 - 1e-6 * period) & (t < t0 + (WINDOW_PERIODS - 1e-6) * period)
+
+
+def _line_change(x: np.ndarray, heights: np.ndarray, x0: float, x1: float) -> float:
+    """(H(x1) - H(x0)) / H(x0) on the least-squares line through the heights at x0 <= x <= x1."""
+    sel = (x >= x0 - 1e-9) & (x <= x1 + 1e-9)
+    slope, icept = np.polyfit(x[sel], heights[sel], 1)
+    return float(slope * (x1 - x0) / (icept + slope * x0))
+
+
+def _crest_trough(t: np.ndarray, eta: np.ndarray) -> tuple[float, float]:
+    """Mean crest elevation and trough depth (m) of the zero-down-crossing waves of a record,
+    about its mean."""
+    z = eta - eta.mean()
+    starts = zero_down_crossing(t, eta).start
+    crests, troughs = [], []
+    for a, b in zip(starts[:-1], starts[1:], strict=True):
+        seg = z[(t > a) & (t <= b)]
+        crests.append(seg.max())
+        troughs.append(-seg.min())
+    return float(np.mean(crests)), float(np.mean(troughs))
+
+
+def analyse(path: str) -> dict:
+    """The row of one run's file (the module's text)."""
+    ds = sphwave.open_dataset(path)
+    c = sphwave.Case.from_dataset(path)
+    wave = c.wave
+    kd = round(wave_number(2.0 * np.pi / wave.period, c.depth) * c.depth, 9)
+    w = design(kd)
+    L, T, H, d = w["L"], w["T"], wave.height, c.depth
+    t, eta, x = ds["time"].values, ds["eta"].values.T, ds["gauge_x"].values
+    i2 = int(np.argmin(np.abs(x - 2.0 * L)))
+    t0 = window_start(kd)
+    win = _window(t, t0, T)
+    tw, ew = t[win], eta[:, win]
+    amp, _ = harmonic(tw, ew, 1.0 / T)
+    zc = [zero_down_crossing(tw, e) for e in ew]
+    crest, trough = _crest_trough(tw, ew[i2])
+    late = t >= t0 - 1e-6 * T
+    periods = [zero_down_crossing(t[late], e).mean_period for e in eta[:, late]]
+    along = (x >= 2.0 * L - 1e-9) & (x <= 6.0 * L + 1e-9)
+    a2_local = float(stokes_second_harmonic(2.0 * amp[i2], w["k"], d))
+    far = x >= L - 1e-9
+    first = harmonics(tw, ew[far], x[far], 1.0 / T, d)
+    tf = free_window_start(kd)
+    fwin = _window(t, tf, T)
+    reach = free_reach(kd, tf)
+    sel = (x >= 0.5 * L - 1e-9) & (x <= reach)
+    second = harmonics(t[fwin], eta[sel][:, fwin], x[sel], 1.0 / T, d)
+    measured = harmonics(t[fwin], eta[sel][:, fwin], x[sel], 1.0 / T, d, measure_wave_numbers=True)
+    return {
+        "kd": kd,
+        "order": 2 if wave.second_order else 1,
+        "H_over_dp": round(H / c.dp, 6),
+        "d_over_dp": round(d / c.dp, 3),
+        "H": H,
+        "T": T,
+        "L": L,
+        "window_T": [round(t0 / T, 3), round(t0 / T) + WINDOW_PERIODS],
+        "H_zc_2L_over_H": round(zc[i2].mean_height / H, 4),
+        "H_1_2L_over_H": round(2.0 * amp[i2] / H, 4),
+        "H_1_incident_over_H": round(first.height / H, 4),
+        "Kr_first_harmonic": round(abs(first.reflected) / abs(first.incident), 4),
+        "change_2L_6L_first_harmonic": round(_line_change(x, 2.0 * amp, 2 * L, 6 * L), 4),
+        "change_2L_6L_zero_crossing": round(
+            _line_change(x, np.array([z.mean_height for z in zc]), 2 * L, 6 * L), 4
+        ),
+        "T_zc_2L_over_T": round(zc[i2].mean_period / T, 5),
+        "T_zc_2L_record_over_T": round(periods[i2] / T, 5),
+        "T_zc_2L_6L_record_over_T": round(float(np.mean(np.array(periods)[along])) / T, 5),
+        "record_T": [round(t0 / T, 3), round(float(t[-1]) / T, 2)],
+        "crest_2L_m": round(crest, 6),
+        "trough_2L_m": round(trough, 6),
+        "stokes_crest_2L_m": round(amp[i2] + a2_local, 6),
+        "stokes_trough_2L_m": round(amp[i2] - a2_local, 6),
+        "second_window_T": [round(tf / T, 3), round(tf / T) + WINDOW_PERIODS],
+        "second_gauges_m": [round(float(x[sel][0]), 4), round(float(x[sel][-1]), 4)],
+        "H_1_second_window_over_H": round(second.height / H, 4),
+        "bound_m": round(abs(second.bound), 7),
+        "stokes_bound_m": round(second.stokes_bound, 7),
+        "bound_over_stokes": round(second.bound_ratio, 4),
+        "bound_phase_rad": round(second.bound_phase, 3),
+        "free_m": round(abs(second.free), 7),
+        "free_over_stokes_bound": round(abs(second.free) / second.stokes_bound, 4),
+        "madsen_free_first_order_m": round(madsen_free(kd), 7),
+        "misfit_2omega_m": round(second.misfit[1], 7),
+        "measured_k_first_over_k": round(measured.k_first / measured.k, 5),
+        "measured_k_free_over_k2": round(measured.k_free / measured.k2, 5),
+        "measured_bound_over_stokes": round(measured.bound_ratio, 4),
+        "measured_bound_phase_rad": round(measured.bound_phase, 3),
+        "measured_free_m": round(abs(measured.free), 7),
+        "measured_misfit_2omega_m": round(measured.misfit[1], 7),
+        "particles": int(ds.attrs["n_particles"]),
+        "steps": int(ds.attrs["steps"]),
+        "wall_s": round(float(ds.attrs["wall_time"]), 1),
+        "status": str(ds.attrs["status"]),
+    }
+
+
+def main(args: list[str]) -> None:
+    if args[:1] == ["run"] and len(args) == 5:
+        run(args[1], float(args[2]), int(args[3]), float(args[4]))
+    elif args[:1] == ["analyse"] and len(args) > 1:
+        rows = [analyse(p) for p in args[1:]]
+        with OUT.open("a") as f:
+            for row in rows:
+                f.write(json.dumps(row) + "\n")
+                print(json.dumps(row), flush=True)
+        for a in rows:
+            for b in rows:
+                if (a["order"], b["order"]) == (1, 2) and (a["kd"], a["H_over_dp"]) == (
+                    b["kd"],
+                    b["H_over_dp"],
+                ):
+                    ratio = a["free_m"] / b["free_m"]
+                    ratio_m = a["measured_free_m"] / b["measured_free_m"]
+                    print(
+                        f"kd {a['kd']:g}, H/dp {a['H_over_dp']:g}: free second harmonic, "
+                        f"first / second order = {ratio:.2f} (theory's k2), {ratio_m:.2f} "
+                        "(measured wave numbers)"
+                    )
+    else:
+        raise SystemExit(__doc__)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
