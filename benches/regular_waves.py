@@ -36,9 +36,51 @@ Commands (each ``run`` writes DIR/kd<kd>_o<order>_r<H/dp>.nc; ``analyse`` append
 per file to benches/regular_waves.jsonl and prints it, and the ratio of the free second
 harmonics of a first- and a second-order run given together):
 
-    OMP_NUM_THREADS=1 nice -n 10 python benches/regular_waves.py run DIR 1.0 1 2
-    OMP_NUM_THREADS=1 nice -n 10 python benches/regular_waves.py run DIR 1.0 2 2
-    python benches/regular_waves.py analyse DIR/kd1.0_o1_r2.nc DIR/kd1.0_o2_r2.nc
+    nice -n 10 python benches/regular_waves.py run DIR 1.0 1 2     (kd, order, H/dp)
+    nice -n 10 python benches/regular_waves.py run DIR 1.0 2 2
+    python benches/regular_waves.py analyse DIR/kd1_o1_r2.nc DIR/kd1_o2_r2.nc
+
+Measured (18 Dec 2026, main 1824daa's core, one thread each, two runs at once on the loaded
+2-core guest; rows in benches/regular_waves.jsonl) at resolutions far below the issue's
+H/dp >= 8 (kd 0.6 at H/dp 2.1: the tank wants d/dp >= 10, and d/dp = 7.96 kd H/dp):
+
+| kd | H/dp (d/dp) | order | Hzc/H | 2B1/H | dH 2-6L | Tzc/T | bound/a2 | free (m) | free/a2 |
+|---|---|---|---|---|---|---|---|---|---|
+| 1.0 | 2 (15.9) | 1 | 0.947 | 0.949 | -4.9 % | 0.9999 | 1.02 (0.04 rad) | 2.19e-4 | 0.23 |
+| 1.0 | 2 (15.9) | 2 | 0.951 | 0.951 | -4.7 % | 1.0016 | 1.04 (0.05 rad) | 1.67e-4 | 0.18 |
+| 0.6 | 2.1 (10.0) | 1 | 0.906 | 0.888 | -17.5 % | 1.0020 | 0.95 (0.06 rad) | 2.14e-3 | 0.54 |
+| 0.6 | 2.1 (10.0) | 2 | 0.951 | 0.884 | -16.0 % | 1.0013 | 0.91 (0.06 rad) | 4.35e-4 | 0.11 |
+
+(Hzc the zero-crossing height at 2 L, 2B1 the local first-harmonic height there; dH the
+change on the line through the first-harmonic heights; Tzc the zero-crossing period at 2 L
+over the record from t0 to the end, 11 waves at kd 1, 7 at kd 0.6; bound and free from the
+theory's wave numbers, a2 Stokes' at the measured height.) Ratio of the free second harmonics,
+first / second order: **1.31 at kd 1.0** (1.18 with the measured wave numbers), **4.92 at kd
+0.6** (3.74). Madsen's approximation puts the first-order free harmonic at 1.56e-4 m (0.14 a2)
+at kd 1.0, near the zero of his X2 at kd = 1.157, and 3.87e-3 m (0.67 a2) at kd 0.6: at kd 1
+there is little for the second order to remove, and the misfit at 2 omega (1.9-3.9e-4 m) is
+as large as the free harmonics; kd 0.6 is where the issue's factor 5 can be read. Against the
+targets: the height at 2 L misses 3 % (-5 % at kd 1, d/dp 16; -5 to -12 % at d/dp 10), its
+change over 4 L is under 5 % at kd 1 only (-4.7 to -4.9 %; -16 to -18 % at d/dp 10, the
+damping of 10 particles across the depth), the period is the paddle's within 0.2 % at 2 L
+(0.4 % at d/dp 10, averaged over the gauges 2-6 L), the bound harmonic is Stokes' within 4 %
+(kd 1) and 9 % (kd 0.6) in amplitude and 0.06 rad in phase. Crest and trough at 2 L, kd 1,
+first order: 0.01314 and 0.01063 m against Stokes' 0.01290 and 0.01095 m at the measured first
+harmonic. The wave numbers the fit measures: the first harmonic's 0.991 k at kd 1 (0.983 k at
+kd 0.6: Stokes' third order makes the wave faster), the free harmonic's 1.04-1.05 k2 at kd 1
+(0.41 m, 33 dp long: the coarse resolution slows it), 1.00-1.02 k2 at kd 0.6.
+
+Cost: 16,660 particles and 38,505 steps for 22.0 T at kd 1, H/dp 2 (6.4e8 particle-steps, 308 s
+of CPU: 2.1e6 particle-steps per CPU second on one thread); 12,510 particles and 29,480 steps
+at kd 0.6, H/dp 2.1 (165 s). At the issue's H/dp = 8 (``sphwave.estimate`` of this tank, its
+step count 10-12 % short of a run's at H/dp 2): kd 0.6 134,220 particles, 99k-110k steps for
+17 T, 1.3-1.5e10 particle-steps; kd 1.0 215,200 particles, 139k-153k steps for 22 T,
+3.0-3.3e10; kd 1.6 333,560 particles, 189k-208k steps for 26 T, 6.3-6.9e10; at the core's
+4.6e6 particle-steps/s on 2 threads of an idle guest (benches/RESULTS.md, the default scheme)
+about 0.9, 2.0 and 4.2 h per run (2.0, 4.4 and 9.2 h on one thread at this run's rate), twice
+that for the pair of orders. Most of the duration waits for the slow free harmonic (group
+speed 0.34 c at kd 1, 0.27 c at 1.6) to cross 5 L; the first-harmonic targets alone need 15 T
+at kd 1.
 """
 
 from __future__ import annotations
@@ -218,12 +260,6 @@ def analyse(path: str) -> dict:
     a2_local = float(stokes_second_harmonic(2.0 * amp[i2], w["k"], d))
     far = x >= L - 1e-9
     first = harmonics(tw, ew[far], x[far], 1.0 / T, d)
-    tf = free_window_start(kd)
-    fwin = _window(t, tf, T)
-    reach = free_reach(kd, tf)
-    sel = (x >= 0.5 * L - 1e-9) & (x <= reach)
-    second = harmonics(t[fwin], eta[sel][:, fwin], x[sel], 1.0 / T, d)
-    measured = harmonics(t[fwin], eta[sel][:, fwin], x[sel], 1.0 / T, d, measure_wave_numbers=True)
     return {
         "kd": kd,
         "order": 2 if wave.second_order else 1,
@@ -249,9 +285,30 @@ def analyse(path: str) -> dict:
         "trough_2L_m": round(trough, 6),
         "stokes_crest_2L_m": round(amp[i2] + a2_local, 6),
         "stokes_trough_2L_m": round(amp[i2] - a2_local, 6),
+        "particles": int(ds.attrs["n_particles"]),
+        "steps": int(ds.attrs["steps"]),
+        "wall_s": round(float(ds.attrs["wall_time"]), 1),
+        "status": str(ds.attrs["status"]),
+        **_second(t, eta, x, kd, d),
+    }
+
+
+def _second(t: np.ndarray, eta: np.ndarray, x: np.ndarray, kd: float, d: float) -> dict:
+    """The second harmonics' part of a row; empty when the record ends before its window."""
+    w = design(kd)
+    L, T = w["L"], w["T"]
+    tf = free_window_start(kd)
+    fwin = _window(t, tf, T)
+    if fwin.sum() < WINDOW_PERIODS * SAMPLES_PER_PERIOD:
+        return {}
+    sel = (x >= 0.5 * L - 1e-9) & (x <= free_reach(kd, tf))
+    tw, ew = t[fwin], eta[sel][:, fwin]
+    second = harmonics(tw, ew, x[sel], 1.0 / T, d)
+    measured = harmonics(tw, ew, x[sel], 1.0 / T, d, measure_wave_numbers=True)
+    return {
         "second_window_T": [round(tf / T, 3), round(tf / T) + WINDOW_PERIODS],
         "second_gauges_m": [round(float(x[sel][0]), 4), round(float(x[sel][-1]), 4)],
-        "H_1_second_window_over_H": round(second.height / H, 4),
+        "H_1_second_window_over_H": round(second.height / w["H"], 4),
         "bound_m": round(abs(second.bound), 7),
         "stokes_bound_m": round(second.stokes_bound, 7),
         "bound_over_stokes": round(second.bound_ratio, 4),
@@ -266,10 +323,6 @@ def analyse(path: str) -> dict:
         "measured_bound_phase_rad": round(measured.bound_phase, 3),
         "measured_free_m": round(abs(measured.free), 7),
         "measured_misfit_2omega_m": round(measured.misfit[1], 7),
-        "particles": int(ds.attrs["n_particles"]),
-        "steps": int(ds.attrs["steps"]),
-        "wall_s": round(float(ds.attrs["wall_time"]), 1),
-        "status": str(ds.attrs["status"]),
     }
 
 
@@ -284,6 +337,8 @@ def main(args: list[str]) -> None:
                 print(json.dumps(row), flush=True)
         for a in rows:
             for b in rows:
+                if "free_m" not in a or "free_m" not in b:
+                    continue
                 if (a["order"], b["order"]) == (1, 2) and (a["kd"], a["H_over_dp"]) == (
                     b["kd"],
                     b["H_over_dp"],
