@@ -23,9 +23,9 @@ Andersen, Eldrup & Clavero (2019, J. Mar. Sci. Eng. 7(2), 39; their abstract was
 their equations). The reflected second harmonics and the 2 omega interaction of the incident
 and reflected first harmonics (order |R_1 / A_1| a2) are not in the model: the fit is meant
 for a flume with an absorbing end. The wave numbers are the dispersion relation's, or, with
-``measure_wave_numbers``, the ones that fit best near them (:func:`harmonics`). Phases refer to x = 0 (the paddle's rest position in a
-sphwave tank). Stokes' bound amplitude for the measured first harmonic is
-a2 = (k H^2 / 16) cosh kd (2 + cosh 2kd) / sinh^3 kd, H = 2 |A_1|
+``measure_wave_numbers``, the ones that fit best near them (:func:`harmonics`). Phases refer
+to x = 0 (the paddle's rest position in a sphwave tank). Stokes' bound amplitude for the
+measured first harmonic is a2 = (k H^2 / 16) cosh kd (2 + cosh 2kd) / sinh^3 kd, H = 2 |A_1|
 (:func:`sphwave.physics.wavemaker.stokes_second_harmonic`), in phase with the first harmonic
 squared: arg A_b = 2 arg A_1.
 """
