@@ -48,6 +48,7 @@ H/dp >= 8 (kd 0.6 at H/dp 2.1: the tank wants d/dp >= 10, and d/dp = 7.96 kd H/d
 |---|---|---|---|---|---|---|---|---|---|
 | 1.0 | 2 (15.9) | 1 | 0.947 | 0.949 | -4.9 % | 0.9999 | 1.02 (0.04 rad) | 2.19e-4 | 0.23 |
 | 1.0 | 2 (15.9) | 2 | 0.951 | 0.951 | -4.7 % | 1.0016 | 1.04 (0.05 rad) | 1.67e-4 | 0.18 |
+| 1.0 | 3 (23.9) | 1 | 0.965 | 0.966 | -4.7 % | 0.9995 | 1.04 (0.03 rad) | 4.35e-4 | 0.45 |
 | 0.6 | 2.1 (10.0) | 1 | 0.906 | 0.888 | -17.5 % | 1.0020 | 0.95 (0.06 rad) | 2.14e-3 | 0.54 |
 | 0.6 | 2.1 (10.0) | 2 | 0.951 | 0.884 | -16.0 % | 1.0013 | 0.91 (0.06 rad) | 4.35e-4 | 0.11 |
 
@@ -68,11 +69,16 @@ damping of 10 particles across the depth), the period is the paddle's within 0.2
 first order: 0.01314 and 0.01063 m against Stokes' 0.01290 and 0.01095 m at the measured first
 harmonic. The wave numbers the fit measures: the first harmonic's 0.991 k at kd 1 (0.983 k at
 kd 0.6: Stokes' third order makes the wave faster), the free harmonic's 1.04-1.05 k2 at kd 1
-(0.41 m, 33 dp long: the coarse resolution slows it), 1.00-1.02 k2 at kd 0.6.
+(0.41 m, 33 dp long: the coarse resolution slows it), 1.00-1.02 k2 at kd 0.6. At H/dp 3
+(kd 1, first order only: the second-order run was stopped for time) the height at 2 L comes
+to 0.965 H, its change over 4 L stays -4.7 %, the free harmonic travels at k2 (1.003 k2) and is
+4.35e-4 m, 2.8 times Madsen's estimate (the misfit at 2 omega falls to 1.6e-4 m): the H/dp 2
+runs under-read it (2.2e-4 m at 1.04 k2), so their ratio 1.3 says little.
 
 Cost: 16,660 particles and 38,505 steps for 22.0 T at kd 1, H/dp 2 (6.4e8 particle-steps, 308 s
-of CPU: 2.1e6 particle-steps per CPU second on one thread); 12,510 particles and 29,480 steps
-at kd 0.6, H/dp 2.1 (165 s). At the issue's H/dp = 8 (``sphwave.estimate`` of this tank, its
+of CPU: 2.1e6 particle-steps per CPU second on one thread); 34,233 particles and 58,760 steps
+at H/dp 3 (2.0e9, 1,056 s: 1.9e6 per CPU second); 12,510 particles and 29,480 steps at kd 0.6,
+H/dp 2.1 (165 s). At the issue's H/dp = 8 (``sphwave.estimate`` of this tank, its
 step count 10-12 % short of a run's at H/dp 2): kd 0.6 134,220 particles, 99k-110k steps for
 17 T, 1.3-1.5e10 particle-steps; kd 1.0 215,200 particles, 139k-153k steps for 22 T,
 3.0-3.3e10; kd 1.6 333,560 particles, 189k-208k steps for 26 T, 6.3-6.9e10; at the core's
