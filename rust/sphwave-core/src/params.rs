@@ -19,8 +19,8 @@ use std::sync::LazyLock;
 
 pub use absorption::{
     awas_refused, parse_awas, parse_awas_gain, AWAS, AWAS_DELAY, AWAS_DEPTH, AWAS_DRIFT_TIME,
-    AWAS_GAIN, AWAS_GAUGE_DISTANCE, AWAS_NAMES, AWAS_STILL_LEVEL, DAMPING_STRENGTH, DAMPING_X0,
-    DAMPING_X1,
+    AWAS_GAIN, AWAS_GAUGE_DISTANCE, AWAS_MAX_DRIFT, AWAS_NAMES, AWAS_STILL_LEVEL, DAMPING_STRENGTH,
+    DAMPING_X0, DAMPING_X1,
 };
 pub use density_out::{DensityOut, DENSITY_OUT};
 pub use scheme::{
@@ -40,7 +40,7 @@ use crate::solver::Integrator;
 /// The whole table, in a fixed order: the solver's settings (with `coef_h` and `coef_sound`,
 /// from which the caller computes h and c0), then the health limits.
 pub fn specs() -> &'static [ParamSpec] {
-    static TABLE: LazyLock<[ParamSpec; 39]> = LazyLock::new(|| {
+    static TABLE: LazyLock<[ParamSpec; 40]> = LazyLock::new(|| {
         [
             SCHEME,
             COEF_H,
@@ -74,6 +74,7 @@ pub fn specs() -> &'static [ParamSpec] {
             AWAS_STILL_LEVEL,
             AWAS_GAUGE_DISTANCE,
             AWAS_DRIFT_TIME,
+            AWAS_MAX_DRIFT,
             THREADS,
             DT_FLOOR,
             RHO_MIN,
@@ -178,9 +179,10 @@ pub struct SolverParams {
     /// main component) or "shallow" (sqrt(g/d)), the reading delayed by the gauge's lead
     /// when `awas_delay` is "on" (or "off"), eta from the still-water z
     /// `awas_still_level` (m, finite), d = `awas_depth` (m, > 0), drift filters of time
-    /// constant `awas_drift_time` (s, in [0.01, 1e6]); the gauge distance in [0.5, 1000]
+    /// constant `awas_drift_time` (s, in [0.01, 1e6]), the correction's displacement limited
+    /// to `awas_max_drift` (m, in [0, 10], 0: no limit); the gauge distance in [0.5, 1000]
     /// (default: "off", awas_gain "matched", awas_delay "off", awas_depth 0.3 m, awas_still_level 0.3 m,
-    /// awas_gauge_distance 2 1, awas_drift_time 10 s).
+    /// awas_gauge_distance 2 1, awas_drift_time 10 s, awas_max_drift 0.05 m).
     pub awas: AwasSettings,
     /// Box outside which particles are flagged lost; finite, with at most 2e8 cells of size
     /// 2h. Every case sets its own (default: [-1, 11] x [-1, 2], m).

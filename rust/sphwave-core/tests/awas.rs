@@ -259,3 +259,42 @@ fn the_gain_is_matched_to_the_wave_or_shallow() {
     );
     assert!(try_tank(1, flat(), |p| p.awas.gain = GainKind::Shallow).is_ok());
 }
+
+/// The stroke limit (`awas_max_drift`): held to a limit below what the correction reaches
+/// free, |X_c| never passes it and the run restarts bit for bit; at the default (5 cm, far
+/// above this paddle's 5.4 mm stroke) the run is the unlimited one bit for bit.
+#[test]
+fn the_stroke_limit_holds_the_correction() {
+    const LIMIT: f64 = 2e-4;
+    let limited = |max_drift| {
+        tank(1, Box::new(piston(true)), move |p| {
+            p.awas.max_drift = max_drift
+        })
+    };
+    let worst = |max_drift| {
+        let mut e = limited(max_drift);
+        let mut worst = 0.0f64;
+        while e.time() < 0.2 {
+            e.step().unwrap();
+            worst = worst.max(e.awas_correction().expect("on").0.abs());
+        }
+        (worst, e.state())
+    };
+    let (free, free_state) = worst(0.0);
+    let (default, default_state) = worst(SolverParams::default().awas.max_drift);
+    assert!(free > 2.0 * LIMIT, "{free}");
+    assert_eq!((default, &default_state), (free, &free_state));
+    let (held, held_state) = worst(LIMIT);
+    assert!(held <= LIMIT && held > 0.9 * LIMIT, "{held}");
+    assert_ne!(held_state.pos, free_state.pos);
+    // a restart in the middle continues bit for bit (the limit adds no state)
+    let mut first = limited(LIMIT);
+    first.advance(0.1, None).unwrap();
+    let mut second = limited(LIMIT);
+    second.set_state(first.state()).unwrap();
+    let mut straight = limited(LIMIT);
+    straight.advance(0.1, None).unwrap();
+    straight.advance(0.2, None).unwrap();
+    second.advance(0.2, None).unwrap();
+    assert_eq!(second.state(), straight.state());
+}

@@ -96,6 +96,7 @@ pub struct Settings<'a> {
     pub awas_still_level: Option<f64>,
     pub awas_gauge_distance: Option<f64>,
     pub awas_drift_time: Option<f64>,
+    pub awas_max_drift: Option<f64>,
     pub density_out: Option<&'a str>,
     pub rho_min: Option<f64>,
     pub rho_max: Option<f64>,
@@ -235,6 +236,7 @@ impl Settings<'_> {
                 still_level: self.awas_still_level.unwrap_or(d.awas.still_level),
                 gauge_distance: self.awas_gauge_distance.unwrap_or(d.awas.gauge_distance),
                 drift_time: self.awas_drift_time.unwrap_or(d.awas.drift_time),
+                max_drift: self.awas_max_drift.unwrap_or(d.awas.max_drift),
             },
             domain: Domain {
                 x_min: domain.0,

@@ -1,7 +1,8 @@
 //! The engine's active absorption ([`crate::solver::awas`]; docs/formulation.md, "Active
 //! absorption"): the paddle (motion group 0) checked at construction, its surface read at
 //! the start of every step (the particles then sorted: a deterministic reduction, the same
-//! for any thread count), the correction added to its law's motion over the step, and the
+//! for any thread count), the correction's velocity bounded by the stroke limit (smoothly
+//! there, capped once the step's length is known), the correction added to its law's motion over the step, and the
 //! controller's state advanced at its end.
 
 use super::Engine;
@@ -129,8 +130,19 @@ impl Engine {
         if let Some(run) = &mut self.awas {
             run.state
                 .start_step(z - s.still_level, target, gain, tau, allpass);
+            run.state.limit(s.max_drift);
         }
         Ok(())
+    }
+
+    /// Caps the correction's velocity for the step of `dt` (s) about to be taken, so that
+    /// |X_c| ends it within `awas_max_drift` ([`crate::solver::awas::cap_to_limit`]; the smooth
+    /// limit of [`Engine::awas_start_step`] keeps it from acting but for steps of
+    /// dt |U_c| > awas_max_drift / 2.25). Called once dt is known, before the paddle is placed.
+    pub(super) fn awas_cap(&mut self, dt: f64) {
+        if let Some(run) = &mut self.awas {
+            run.state.cap(run.settings.max_drift, dt);
+        }
     }
 
     /// Adds the correction at time `t` (s) within the step to the paddle's (displacement,

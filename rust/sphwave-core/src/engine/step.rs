@@ -231,6 +231,7 @@ impl Engine {
         self.rates_now();
         let dt_cfl = self.cfl_now(n);
         let dt = self.checked_step(dt_cfl, &self.rates.acc, t_limit)?;
+        self.awas_cap(dt);
         // predictor: the half-step state is written into the spare buffers, which then swap
         // with the live ones, so that pos_n / vel_n / rho_n hold state n without a copy
         self.set_motion(self.time + 0.5 * dt);

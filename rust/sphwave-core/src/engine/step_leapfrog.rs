@@ -19,6 +19,7 @@ impl Engine {
         }
         let dt_cfl = self.kick.dt_next;
         let dt = self.checked_step(dt_cfl, &self.rates.acc, t_limit)?;
+        self.awas_cap(dt);
         let rho0 = self.params.rho0;
         // kick + drift in place: r^{n+1}, v^{n+1/2}, rho^{n+1/2}; the paddle at t_{n+1}
         self.set_motion(self.time + dt);

@@ -145,6 +145,19 @@ pub const AWAS_DRIFT_TIME: ParamSpec = ParamSpec {
           displacement (a high-pass of cut-off 1 / (2 pi tau)): several wave periods.",
 };
 
+/// The stroke limit of the absorption's correction.
+pub const AWAS_MAX_DRIFT: ParamSpec = ParamSpec {
+    name: "awas_max_drift",
+    default: Value::Float(0.05),
+    range: Range::closed(0.0, 10.0),
+    choices: None,
+    unit: "m",
+    doc: "Active absorption: the limit L of the correction's displacement |X_c| (the paddle \
+          leaves its law by at most L): from L / 2 on, its velocity away from home falls \
+          smoothly to 0 at L (DualSPHysics' AWAS limits the stroke too); 0 is no limit. The \
+          tank leaves L more room behind the paddle.",
+};
+
 /// Parses a name of [`AWAS_NAMES`] (any case): false for off, true for on.
 pub fn parse_awas(name: &str) -> Option<bool> {
     match name.to_ascii_lowercase().as_str() {
@@ -164,6 +177,7 @@ pub(super) fn default_awas() -> AwasSettings {
         still_level: AWAS_STILL_LEVEL.default_f64(),
         gauge_distance: AWAS_GAUGE_DISTANCE.default_f64(),
         drift_time: AWAS_DRIFT_TIME.default_f64(),
+        max_drift: AWAS_MAX_DRIFT.default_f64(),
     }
 }
 
@@ -172,7 +186,8 @@ pub(super) fn check_awas(awas: &AwasSettings) -> Result<()> {
     AWAS_DEPTH.check(awas.depth)?;
     AWAS_STILL_LEVEL.check(awas.still_level)?;
     AWAS_GAUGE_DISTANCE.check(awas.gauge_distance)?;
-    AWAS_DRIFT_TIME.check(awas.drift_time)
+    AWAS_DRIFT_TIME.check(awas.drift_time)?;
+    AWAS_MAX_DRIFT.check(awas.max_drift)
 }
 
 /// The error of an engine asked to absorb with a paddle that cannot (`why`).

@@ -87,11 +87,12 @@ fn the_field_docs_state_the_tables_defaults_units_and_ranges() {
                 AWAS_STILL_LEVEL,
                 AWAS_GAUGE_DISTANCE,
                 AWAS_DRIFT_TIME,
+                AWAS_MAX_DRIFT,
             ] {
                 let stated = format!("{} {} {}", s.name, short(s.default_f64()), s.unit);
                 assert!(doc.contains(&stated), "`awas`: \"{stated}\": {doc}");
             }
-            for s in [AWAS_GAUGE_DISTANCE, AWAS_DRIFT_TIME] {
+            for s in [AWAS_GAUGE_DISTANCE, AWAS_DRIFT_TIME, AWAS_MAX_DRIFT] {
                 assert!(doc.contains(&s.range.interval()), "{}: {doc}", s.name);
             }
             continue;
@@ -200,6 +201,11 @@ fn validate_takes_each_bound_and_refuses_just_past_it() {
     );
     assert_eq!(refused(|p| p.awas.depth = 0.0), "awas_depth");
     assert_eq!(refused(|p| p.awas.drift_time = 0.0), "awas_drift_time");
+    accepted(|p| p.awas.max_drift = 0.0);
+    accepted(|p| p.awas.max_drift = 10.0);
+    assert_eq!(refused(|p| p.awas.max_drift = -1e-3), "awas_max_drift");
+    assert_eq!(refused(|p| p.awas.max_drift = 10.5), "awas_max_drift");
+    assert_eq!(refused(|p| p.awas.max_drift = f64::NAN), "awas_max_drift");
     assert_eq!(
         refused(|p| p.awas.still_level = f64::NAN),
         "awas_still_level"

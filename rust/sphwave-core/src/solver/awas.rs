@@ -41,9 +41,18 @@
 //! to zero. Both act as a high-pass of cut-off 1 / (2 pi tau): at omega tau = 60 (a period
 //! of tau / 10) they change the correction by 1/60 in phase, 1/7000 in amplitude.
 //!
+//! Stroke limit ([`limit`], setting `awas_max_drift`): the filters bound the walk only
+//! softly (a slow eta_R near 1 / tau moves X_c by up to G tau / 2 times it), so U_c is also
+//! brought smoothly to 0 as |X_c| nears the limit L, from L / 2 on, and capped once the step
+//! is known so that |X_c| never passes L; below L / 2 nothing changes.
+//!
 //! The update is explicit: U_c is computed from the state at the start of a step and held
 //! over it (the paddle's displacement stays the exact integral of its velocity). The state
 //! (X_c, U_c, m) is the engine's, and part of its checkpoint.
+
+mod limit;
+
+pub use limit::{cap_to_limit, limited_velocity, LIMIT_ONSET};
 
 /// The gain of the correction (setting `awas_gain`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -99,7 +108,7 @@ pub fn matched_gain(omega: f64, k: f64, depth: f64) -> f64 {
 }
 
 /// The settings of [`crate::params::SolverParams`]: `awas`, `awas_gain`, `awas_delay`, `awas_depth`,
-/// `awas_still_level`, `awas_gauge_distance` and `awas_drift_time`.
+/// `awas_still_level`, `awas_gauge_distance`, `awas_drift_time` and `awas_max_drift`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AwasSettings {
     /// Whether the paddle (motion group 0) absorbs.
@@ -116,6 +125,8 @@ pub struct AwasSettings {
     pub gauge_distance: f64,
     /// Time constant tau of the drift filters (s).
     pub drift_time: f64,
+    /// The limit L of |X_c| (m; 0: none): [`limited_velocity`], [`cap_to_limit`].
+    pub max_drift: f64,
 }
 
 impl AwasSettings {
@@ -226,6 +237,18 @@ impl AwasState {
         };
         self.velocity = correction_velocity(signal, self.displacement, gain, tau);
         self.velocity
+    }
+
+    /// Bounds the U_c just set for the stroke limit `limit` (m, 0: none;
+    /// [`limited_velocity`]); unchanged while |X_c| <= limit / 2.
+    pub fn limit(&mut self, limit: f64) {
+        self.velocity = limited_velocity(self.velocity, self.displacement, limit);
+    }
+
+    /// Caps U_c so that the step of `dt` (s) about to be taken ends with |X_c| at most
+    /// `limit` (m, 0: none; [`cap_to_limit`]).
+    pub fn cap(&mut self, limit: f64, dt: f64) {
+        self.velocity = cap_to_limit(self.velocity, self.displacement, limit, dt);
     }
 
     /// The correction's displacement s (s) into the step (m): X_c + s U_c.
