@@ -47,6 +47,9 @@ def flume(**overrides):
         (dict(gauge_distance=float("nan")), r"gauge_distance must be"),
         (dict(drift_time=0.0), r"drift_time must be in \[0.01, 1e\+06\], got 0.0 \(s\)"),
         (dict(drift_time="10"), r"drift_time must be a number"),
+        (dict(max_drift=-0.01), r"max_drift must be in \[0, 10\], got -0.01 \(m\)"),
+        (dict(max_drift=10.5), r"max_drift must be in \[0, 10\], got 10.5 \(m\)"),
+        (dict(max_drift=None), r"max_drift must be a number"),
         (dict(gain="ideal"), r"gain must be one of matched, shallow, got 'ideal'"),
         (dict(gain=2.0), r"gain must be one of matched, shallow, got 2.0"),
         (dict(delay=True), r"delay must be one of off, on, got True"),
@@ -68,18 +71,21 @@ def test_case_checks_the_absorption_before_any_compute():
         flume(absorption=sphwave.Awas(gauge_distance=1000.0))
     assert sphwave.Awas().gauge_distance == default("awas_gauge_distance") == 2.0
     assert sphwave.Awas().drift_time == default("awas_drift_time") == 10.0
+    assert sphwave.Awas().max_drift == default("awas_max_drift") == 0.05
     assert sphwave.Awas().gain == default("awas_gain") == "matched"
     assert sphwave.Awas().delay == default("awas_delay") == "off"
 
 
 def test_absorption_travels_with_its_case_and_gives_the_core_its_settings():
     case = flume(
-        absorption=sphwave.Awas(gain="shallow", delay="on", gauge_distance=3.0, drift_time=20.0)
+        absorption=sphwave.Awas(
+            gain="shallow", delay="on", gauge_distance=3.0, drift_time=20.0, max_drift=0.03
+        )
     )
     text = case_toml(case)
     assert (
         'absorption = {type = "awas", gain = "shallow", delay = "on", gauge_distance = 3.0, '
-        "drift_time = 20.0}" in text
+        "drift_time = 20.0, max_drift = 0.03}" in text
     )
     assert case_from_toml(text) == case
     assert flume() == flume(absorption=sphwave.Awas()) == flume(absorption={"type": "awas"})
@@ -92,6 +98,7 @@ def test_absorption_travels_with_its_case_and_gives_the_core_its_settings():
         "awas_still_level": 0.2,
         "awas_gauge_distance": 3.0,
         "awas_drift_time": 20.0,
+        "awas_max_drift": 0.03,
     }
     # without it nothing changes: no setting for the core, the same hash and attributes
     bare = flume(absorption=None)
@@ -100,7 +107,8 @@ def test_absorption_travels_with_its_case_and_gives_the_core_its_settings():
     assert case_hash(bare) != case_hash(case)
     assert (
         tank_scenario(case).attrs["absorption"]
-        == "type=awas, gain=shallow, delay=on, gauge_distance=3.0, drift_time=20.0"
+        == "type=awas, gain=shallow, delay=on, gauge_distance=3.0, drift_time=20.0, "
+        "max_drift=0.03"
     )
 
 
@@ -265,5 +273,6 @@ def test_an_irregular_sea_absorbs_with_its_components_target(core):
     assert ds.attrs["status"] == "complete"
     assert (
         ds.attrs["absorption"]
-        == "type=awas, gain=matched, delay=off, gauge_distance=2.0, drift_time=10.0"
+        == "type=awas, gain=matched, delay=off, gauge_distance=2.0, drift_time=10.0, "
+        "max_drift=0.05"
     )

@@ -205,3 +205,33 @@ def test_any_tank_is_well_formed(slope, depth, per_depth, flat):
     assert abs(p.n_fluid * case.dp**2 - tank_wet_area(case)) <= case.dp * case.shoreline_x
     xmin, xmax, zmin, zmax = p.domain
     assert xmin < p.x.min() and p.x.max() < xmax and zmin < p.z.min() and p.z.max() < zmax
+
+
+@pytest.mark.parametrize("max_drift", [0.05, 0.031, 0.0])
+def test_the_back_wall_makes_room_for_the_absorptions_stroke_limit(max_drift):
+    """With active absorption the back wall stands the stroke limit (whole dp) further back
+    than for the law's backstroke alone, so that the paddle's correction never takes its back
+    layers into the wall's; without absorption (or with no limit) the tank is unchanged,
+    particle for particle. Dropping the room in back_wall_x fails the first assertion."""
+    from sphwave import Awas, waves
+
+    dp = 0.02
+    train = dict(
+        depth=0.2, dp=dp, flat_length=1.0, slope=90.0, wave=waves.Regular(height=0.04, period=1.0)
+    )
+    bare = Case(**train)
+    awas = Case(**train, absorption=Awas(max_drift=max_drift))
+    moved = back_wall_x(bare) - back_wall_x(awas)
+    assert moved == pytest.approx(math.ceil(max_drift / dp - 1e-9) * dp, abs=1e-12)
+    # the law's backstroke (whole dp) and one dp stay behind the paddle's back layer as before
+    layers, backstroke = bare.boundary_layers(), bare.paddle_backstroke
+    room = -(layers + 1) * dp - back_wall_x(bare)
+    assert room == pytest.approx(math.ceil(backstroke / dp - 1e-9) * dp, abs=1e-12)
+    # the water and the paddle are the same particles; the wall and the bed under it move
+    p, q = tank_particles(bare), tank_particles(awas)
+    for kind in (FLUID, MOVING):
+        np.testing.assert_array_equal(p.x[p.kind == kind], q.x[q.kind == kind])
+        np.testing.assert_array_equal(p.z[p.kind == kind], q.z[q.kind == kind])
+    assert (q.kind == FIXED).sum() >= (p.kind == FIXED).sum()
+    # the solitary-wave tank has no law's backstroke, and takes no absorption
+    assert back_wall_x(Case(dp=0.03)) == -(Case(dp=0.03).boundary_layers() + 1) * 0.03

@@ -146,12 +146,19 @@ class Awas:
         taken off and the correction's displacement leaks back to zero over tau, so that the
         paddle does not wander; several wave periods, so that the waves are corrected
         unchanged (a high-pass of cut-off 1 / (2 pi tau)).
+    max_drift:
+        Stroke limit of the correction (m, default 0.05, the core's ``awas_max_drift``, in
+        [0, 10]; 0 is no limit): the paddle leaves its law by at most this much, its
+        correction's velocity away from home falling smoothly to 0 from half of it on (the
+        filters alone let a slow reading walk the paddle back by several cm). The tank's back
+        wall stands that much further back (rounded up to whole dp).
     """
 
     gain: str = default("awas_gain")
     delay: str = default("awas_delay")
     gauge_distance: float = default("awas_gauge_distance")
     drift_time: float = default("awas_drift_time")
+    max_drift: float = default("awas_max_drift")
 
     def __post_init__(self) -> None:
         for name in ("gain", "delay"):
@@ -162,7 +169,7 @@ class Awas:
                     f"absorption (awas): {name} must be {interval_text(f'awas_{name}')}, got "
                     f"{getattr(self, name)!r}"
                 ) from None
-        for name, unit in (("gauge_distance", "h"), ("drift_time", "s")):
+        for name, unit in (("gauge_distance", "h"), ("drift_time", "s"), ("max_drift", "m")):
             lo, hi = setting_range(f"awas_{name}")
             try:
                 value = check_range(name, getattr(self, name), lo, hi, lo_open=False)
@@ -192,6 +199,7 @@ class Awas:
             "awas_still_level": depth,
             "awas_gauge_distance": self.gauge_distance,
             "awas_drift_time": self.drift_time,
+            "awas_max_drift": self.max_drift,
         }
 
     def to_mapping(self) -> dict[str, Any]:

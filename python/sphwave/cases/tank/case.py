@@ -314,6 +314,13 @@ class Case(SolverOptions, CaseFile):
         amplitudes = self.wave.paddle_components(self.depth)[0]
         return float(sum(abs(a) for a in amplitudes))
 
+    @property
+    def paddle_drift_room(self) -> float:
+        """How much further back the active absorption can take the paddle (m): its stroke
+        limit ``max_drift``, 0 without absorption."""
+        absorption = self.absorption
+        return 0.0 if absorption is None else absorption.max_drift  # type: ignore[union-attr]
+
     def motion_spec(self) -> dict[str, Any]:
         """The core's motion spec of the paddle: the solitary wave's law, or the wave train's
         ramped sum of sinusoids."""

@@ -56,6 +56,8 @@ class Case(Protocol):
     def tan_beta(self) -> float: ...
     @property
     def paddle_backstroke(self) -> float: ...
+    @property
+    def paddle_drift_room(self) -> float: ...
     def boundary_layers(self) -> int: ...
 
 
@@ -83,8 +85,12 @@ PADDLE_GROUP = 0
 
 def back_wall_x(case: Case) -> float:
     """x of the back wall's inner surface (m): one dp behind the paddle's back layer, and as far
-    again as the paddle can move back (a wave train's; whole dp, 0 for the solitary wave)."""
+    again as the paddle can move back: its law's backstroke (a wave train's; whole dp, 0 for
+    the solitary wave) and, with active absorption, the correction's stroke limit (whole dp)."""
     back = math.ceil(case.paddle_backstroke / case.dp - 1e-9) * case.dp
+    room = case.paddle_drift_room
+    if room > 0.0:
+        back += math.ceil(room / case.dp - 1e-9) * case.dp
     return -(case.boundary_layers() + 1) * case.dp - back
 
 

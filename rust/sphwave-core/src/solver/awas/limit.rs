@@ -45,7 +45,7 @@ pub fn limited_velocity(velocity: f64, displacement: f64, limit: f64) -> f64 {
 #[inline]
 pub fn cap_to_limit(velocity: f64, displacement: f64, limit: f64, dt: f64) -> f64 {
     // from X_c = 0 either way is away from it
-    if limit <= 0.0 || velocity * displacement < 0.0 || !(dt > 0.0) {
+    if limit <= 0.0 || velocity * displacement < 0.0 || dt.is_nan() || dt <= 0.0 {
         return velocity;
     }
     let room = (limit - displacement.abs()).max(0.0);
