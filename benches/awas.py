@@ -11,17 +11,19 @@ L/4) over consecutive windows of ``WINDOW`` periods (the band 0.5-1.5 f, the fir
 The wall reflects everything; without absorption the paddle re-reflects it and the incident
 height grows, with it the paddle lets it out. Each run appends one JSON line to
 benches/awas.jsonl and prints it. An argument is
-``mode[:dp[:gauge_distance[:drift_time[:lengths]]]]``,
+``mode[:dp[:gauge_distance[:drift_time[:lengths[:max_drift]]]]]``,
 mode ``matched`` (the default gain omega / m1(kd); ``on`` is the same), ``shallow`` (the old
 gain sqrt(g/d)) or ``off``; ``+delay`` after the gain turns the gauge's delay compensation on;
 ``lengths`` the flume's length in wavelengths (2 by default): moving the wall by L/8 or L/4
-changes the phase at which what the paddle fails to absorb comes back onto the wave it makes:
+changes the phase at which what the paddle fails to absorb comes back onto the wave it makes;
+``max_drift`` the stroke limit of the correction (m; the core's default otherwise):
 
     nice -n 10 python benches/awas.py matched shallow off   # dp = 0.02 m, 30 periods
     nice -n 10 python benches/awas.py matched:0.01          # dp = 0.01 m
     nice -n 10 python benches/awas.py matched:0.02:4:20     # gauge at 4 h, drift time 20 s
     nice -n 10 python benches/awas.py matched+delay:0.01    # the delay compensation on
     nice -n 10 python benches/awas.py matched:0.02:2:10:2.25  # the wall L/4 further
+    nice -n 10 python benches/awas.py matched:0.02:2:10:2:0.05  # stroke limit 5 cm
 
 Rows before the gain setting (no ``gain`` key) ran the gain sqrt(g/d) as ``awas``.
 """
@@ -123,6 +125,8 @@ def main(args: list[str]) -> None:
             }
             for name, value in zip(("gauge_distance", "drift_time"), rest[1:3], strict=False):
                 settings[name] = float(value)
+            if len(rest) > 4:
+                settings["max_drift"] = float(rest[4])
             absorption = sphwave.Awas(**settings)
         row = run(absorption, dp, lengths=float(rest[3]) if len(rest) > 3 else 2.0)
         line = json.dumps(row)

@@ -71,7 +71,7 @@ def test_case_checks_the_absorption_before_any_compute():
         flume(absorption=sphwave.Awas(gauge_distance=1000.0))
     assert sphwave.Awas().gauge_distance == default("awas_gauge_distance") == 2.0
     assert sphwave.Awas().drift_time == default("awas_drift_time") == 10.0
-    assert sphwave.Awas().max_drift == default("awas_max_drift") == 0.05
+    assert sphwave.Awas().max_drift == default("awas_max_drift") == 0.1
     assert sphwave.Awas().gain == default("awas_gain") == "matched"
     assert sphwave.Awas().delay == default("awas_delay") == "off"
 
@@ -182,9 +182,10 @@ def test_without_absorption_the_incident_height_grows(runs):
     the incident height in front of the paddle (Mansard & Funke at x = 0.45, 0.571, 0.75 m)
     over 3-6 s (generated, nothing back yet), 6-9 s and 9-12 s (the wall's reflection back and
     through the paddle): off, 0.0376, 0.0542, 0.0627 m (x 1.67); with the old gain sqrt(g/d)
-    ("shallow") 0.0381, 0.0398, 0.0421 m. The same wave before the reflection, then the paddle
-    without absorption re-reflects it and the height grows. Dropping the settings on the way
-    to the core (probe.py) fails the last assertion."""
+    ("shallow") 0.0381, 0.0399, 0.0414 m (its correction reaches 5.5 cm, past half the
+    stroke limit: 0.0421 m at 9-12 s without the limit). The same wave before the
+    reflection, then the paddle without absorption re-reflects it and the height grows.
+    Dropping the settings on the way to the core (probe.py) fails the last assertion."""
     case, ds = runs["shallow"]
     heights = window_heights(ds, case, WINDOWS)
     off_case, off = runs["off"]
@@ -194,12 +195,13 @@ def test_without_absorption_the_incident_height_grows(runs):
 
 
 @pytest.mark.xfail(
-    strict=True,
+    strict=False,
     reason="issue 16's target (within 5 % of 0.04 m over each window) with the shallow gain "
-    "at d/dp 10 (H/dp = 2): 0.0381, 0.0398, 0.0421 m (+5.4 % at 9-12 s) with the symmetric "
-    "pair pass; the gather pass, the same pairs summed in another order, gave 0.0381, "
-    "0.0399, 0.0416 m (+4.1 %): at this lattice the last window moves by 1.3 % with "
-    "round-off, and 4.7 % less than H is made before any reflection",
+    "at d/dp 10 (H/dp = 2) sits at its edge: with the stroke limit (awas_max_drift 0.1 m, "
+    "the correction reaching 5.5 cm) 0.0381, 0.0399, 0.0414 m, met by 0.25 % at 3-6 s; "
+    "without it 0.0381, 0.0398, 0.0421 m (+5.4 % at 9-12 s) with the symmetric pair pass, "
+    "0.0416 m (+4.1 %) with the gather pass: at this lattice the last window moves by 1.3 % "
+    "with round-off, and 4.7 % less than H is made before any reflection",
 )
 def test_the_shallow_gain_keeps_the_incident_height_at_the_target(runs):
     case, ds = runs["shallow"]
@@ -207,15 +209,15 @@ def test_the_shallow_gain_keeps_the_incident_height_at_the_target(runs):
 
 
 def test_the_matched_gain_answers_less_than_the_shallow_one(runs):
-    """The default gain omega / m1(kd) = 6.19 s-1 at kd = 1.04, 12 % under sqrt(g/d) = 7.00
-    s-1: the paddle answers the wave coming back less, sends back less of it in antiphase, and
-    the incident height ends higher: 0.0380, 0.0410, 0.0432 m measured over 3-6, 6-9, 9-12 s
-    (0.0381, 0.0398, 0.0421 m with sqrt(g/d)). At this coarse lattice the gauge's lead k D =
-    0.52 rad (D = 2 h = 0.1 m) sends back some in phase, which the shallow gain's over-answer
-    happens to offset: +8 % at 9-12 s (the target, 5 %, is the strict xfail below). At d/dp =
-    20 over 30 periods the matched gain holds within 3.9 % of the height made before the
-    reflection, the shallow one drops 7.4 % (benches/awas.py). Swapping the gains on the way
-    to the core fails the last assertion."""
+    """The default gain omega / m1(kd) = 6.19 s-1 at kd = 1.04, 12 % under sqrt(g/d) = 7.00 s-1: the
+    paddle answers the wave coming back less, sends back less of it in antiphase, and the
+    incident height ends higher: 0.0380, 0.0410, 0.0433 m measured over 3-6, 6-9, 9-12 s
+    (0.0381, 0.0399, 0.0414 m with sqrt(g/d), whose correction passes half the stroke limit). At
+    this coarse lattice the gauge's lead k D = 0.52 rad (D = 2 h = 0.1 m) sends back some in
+    phase, which the shallow gain's over-answer happens to offset: +8 % at 9-12 s (the target, 5
+    %, is the strict xfail below). At d/dp = 20 over 30 periods the matched gain holds within
+    3.9 % of the height made before the reflection, the shallow one drops 7.4 %
+    (benches/awas.py). Swapping the gains on the way to the core fails the last assertion."""
     matched = window_heights(runs["on"][1], runs["on"][0], WINDOWS)
     shallow = window_heights(runs["shallow"][1], runs["shallow"][0], WINDOWS)
     assert matched[0] == pytest.approx(shallow[0], rel=0.01)  # nothing back yet
@@ -225,8 +227,8 @@ def test_the_matched_gain_answers_less_than_the_shallow_one(runs):
 @pytest.mark.xfail(
     strict=True,
     reason="issue 16's target (within 5 % of 0.04 m) with the default, matched gain at d/dp 10: "
-    "0.0380, 0.0410, 0.0432 m (+8 % at 9-12 s; the gauge's lead k D = 0.52 rad at this "
-    "lattice); missed by the shallow gain here too (+5.4 %) and by both at d/dp 20 "
+    "0.0380, 0.0410, 0.0433 m (+8 % at 9-12 s; the gauge's lead k D = 0.52 rad at this "
+    "lattice); met by the shallow gain only at its edge and missed by both at d/dp 20 "
     "(benches/awas.py)",
 )
 def test_the_default_gain_keeps_the_incident_height_at_the_target(runs):
@@ -238,8 +240,9 @@ def test_the_paddle_records_its_correction_and_stays_near_home(runs):
     """The output's paddle_x is the law's stroke plus the correction (X_c, the core's
     awas_correction). The paddle walks back while the drift filters (drift_time 10 s) learn the
     mean of eta_measured - eta_target (the standing wave's second-order set-up at the gauge,
-    which the linear target leaves out, and the gauge's offset): 5.2 cm at most by 12 s
-    measured (2.6 times the stroke amplitude), the bound 7 cm. Absorption dropped on the way to
+    which the linear target leaves out, and the gauge's offset): 5.0 cm at most by 12 s
+    measured (2.5 times the stroke amplitude; under half the stroke limit, 0.1 m, so the
+    limit does not act), the bound 7 cm. Absorption dropped on the way to
     the core (probe.py), the correction is 0 and the first assertion fails."""
     case, ds = runs["on"]
     spec = case.motion_spec()
@@ -274,5 +277,5 @@ def test_an_irregular_sea_absorbs_with_its_components_target(core):
     assert (
         ds.attrs["absorption"]
         == "type=awas, gain=matched, delay=off, gauge_distance=2.0, drift_time=10.0, "
-        "max_drift=0.05"
+        "max_drift=0.1"
     )

@@ -182,7 +182,7 @@ pub struct SolverParams {
     /// constant `awas_drift_time` (s, in [0.01, 1e6]), the correction's displacement limited
     /// to `awas_max_drift` (m, in [0, 10], 0: no limit); the gauge distance in [0.5, 1000]
     /// (default: "off", awas_gain "matched", awas_delay "off", awas_depth 0.3 m, awas_still_level 0.3 m,
-    /// awas_gauge_distance 2 1, awas_drift_time 10 s, awas_max_drift 0.05 m).
+    /// awas_gauge_distance 2 1, awas_drift_time 10 s, awas_max_drift 0.1 m).
     pub awas: AwasSettings,
     /// Box outside which particles are flagged lost; finite, with at most 2e8 cells of size
     /// 2h. Every case sets its own (default: [-1, 11] x [-1, 2], m).

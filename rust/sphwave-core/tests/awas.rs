@@ -261,7 +261,7 @@ fn the_gain_is_matched_to_the_wave_or_shallow() {
 }
 
 /// The stroke limit (`awas_max_drift`): held to a limit below what the correction reaches
-/// free, |X_c| never passes it and the run restarts bit for bit; at the default (5 cm, far
+/// free, |X_c| never passes it and the run restarts bit for bit; at the default (10 cm, far
 /// above this paddle's 5.4 mm stroke) the run is the unlimited one bit for bit.
 #[test]
 fn the_stroke_limit_holds_the_correction() {

@@ -147,7 +147,7 @@ class Awas:
         paddle does not wander; several wave periods, so that the waves are corrected
         unchanged (a high-pass of cut-off 1 / (2 pi tau)).
     max_drift:
-        Stroke limit of the correction (m, default 0.05, the core's ``awas_max_drift``, in
+        Stroke limit of the correction (m, default 0.1, the core's ``awas_max_drift``, in
         [0, 10]; 0 is no limit): the paddle leaves its law by at most this much, its
         correction's velocity away from home falling smoothly to 0 from half of it on (the
         filters alone let a slow reading walk the paddle back by several cm). The tank's back

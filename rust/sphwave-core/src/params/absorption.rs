@@ -148,7 +148,7 @@ pub const AWAS_DRIFT_TIME: ParamSpec = ParamSpec {
 /// The stroke limit of the absorption's correction.
 pub const AWAS_MAX_DRIFT: ParamSpec = ParamSpec {
     name: "awas_max_drift",
-    default: Value::Float(0.05),
+    default: Value::Float(0.1),
     range: Range::closed(0.0, 10.0),
     choices: None,
     unit: "m",
