@@ -141,6 +141,8 @@ def test_the_core_refuses_a_paddle_that_states_no_target(core):
         core.Engine(*args, kind, **dict(kw, awas="maybe"))
     with pytest.raises(ValueError, match=r"unknown awas_gain \"ideal\""):
         core.Engine(*args, kind, **dict(kw, awas_gain="ideal"))
+    with pytest.raises(ValueError, match=r"`awas_max_drift`: must be a finite number in \[0, 10\]"):
+        core.Engine(*args, kind, **dict(kw, awas_max_drift=-1.0))
 
 
 def window_heights(ds, case, windows):
