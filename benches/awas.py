@@ -13,7 +13,9 @@ height grows, with it the paddle lets it out. Each run appends one JSON line to
 benches/awas.jsonl and prints it. An argument is
 ``mode[:dp[:gauge_distance[:drift_time[:lengths]]]]``,
 mode ``matched`` (the default gain omega / m1(kd); ``on`` is the same), ``shallow`` (the old
-gain sqrt(g/d)) or ``off``; ``+delay`` after the gain turns the gauge's delay compensation on;
+gain sqrt(g/d)) or ``off``; ``+delay`` after the gain turns the gauge's delay compensation on,
+``+full`` the target with the piston's near field (``awas_target = "full"``; rows before the
+setting, without a ``target`` key, ran the progressive target);
 ``lengths`` the flume's length in wavelengths (2 by default): moving the wall by L/8 or L/4
 changes the phase at which what the paddle fails to absorb comes back onto the wave it makes:
 
@@ -22,6 +24,7 @@ changes the phase at which what the paddle fails to absorb comes back onto the w
     nice -n 10 python benches/awas.py matched:0.02:4:20     # gauge at 4 h, drift time 20 s
     nice -n 10 python benches/awas.py matched+delay:0.01    # the delay compensation on
     nice -n 10 python benches/awas.py matched:0.02:2:10:2.25  # the wall L/4 further
+    nice -n 10 python benches/awas.py matched+delay+full:0.01  # the near field in the target
 
 Rows before the gain setting (no ``gain`` key) ran the gain sqrt(g/d) as ``awas``.
 """
@@ -116,10 +119,14 @@ def main(args: list[str]) -> None:
         dp = float(rest[0]) if rest else 0.02
         absorption = None
         if mode != "off":
-            gain, delayed, _ = mode.partition("+delay")
+            gain, *flags = mode.split("+")
+            unknown = set(flags) - {"delay", "full"}
+            if unknown:
+                raise SystemExit(f"unknown flag(s) {sorted(unknown)} in {arg!r}: +delay, +full")
             settings = {
                 "gain": "matched" if gain == "on" else gain,
-                "delay": "on" if delayed else "off",
+                "delay": "on" if "delay" in flags else "off",
+                "target": "full" if "full" in flags else "progressive",
             }
             for name, value in zip(("gauge_distance", "drift_time"), rest[1:3], strict=False):
                 settings[name] = float(value)

@@ -43,11 +43,11 @@ PARAMETERS: dict[str, _Parameter]
 ``shifting_surface_threshold``, ``kernel``, ``boundary``, ``integrator``, ``damping_x0``,
 ``damping_x1``, ``damping_strength`` (the damping zone), ``awas``, ``awas_gain``,
 ``awas_delay``, ``awas_depth``, ``awas_still_level``, ``awas_gauge_distance``,
-``awas_drift_time`` (the active absorption at the paddle), ``threads``, ``dt_floor``, then the
-density band ``rho_min``, ``rho_max`` (fractions of rho0; the engine's, of both the removal and
-the health check), ``density_out`` (what becomes of a fluid particle outside that band), and
-the health limits ``max_lost_fraction`` and ``dt_floor_fraction`` (of the nominal step
-cfl h / c0). Each entry holds ``default`` (float, int or str), ``min`` and
+``awas_drift_time``, ``awas_target`` (the active absorption at the paddle), ``threads``,
+``dt_floor``, then the density band ``rho_min``, ``rho_max`` (fractions of rho0; the engine's,
+of both the removal and the health check), ``density_out`` (what becomes of a fluid particle
+outside that band), and the health limits ``max_lost_fraction`` and ``dt_floor_fraction``
+(of the nominal step cfl h / c0). Each entry holds ``default`` (float, int or str), ``min`` and
 ``max`` (float, None when unbounded), ``min_inclusive`` and ``max_inclusive``, ``integer``
 (whole numbers only), ``choices`` (the allowed names, or None for a number), ``unit`` (UDUNITS;
 "1" dimensionless, "-" for a name) and ``doc`` (one sentence)."""
@@ -106,7 +106,8 @@ class Engine:
     "on" (the reading delayed by the gauge's lead k D), ``awas_depth`` d (m),
     ``awas_still_level`` the still-water z (m), ``awas_gauge_distance`` the gauge's distance in
     front of the paddle's face (in h), ``awas_drift_time`` the drift filters' time constant
-    (s); ``rho_min``, ``rho_max`` the density band (fractions of rho0), the engine's only one;
+    (s), ``awas_target`` "progressive" or "full" (eta_target with the piston's near field);
+    ``rho_min``, ``rho_max`` the density band (fractions of rho0), the engine's only one;
     ``density_out`` "remove" (a fluid particle whose density leaves [rho_min, rho_max] x
     rho0 is lost at the end of the step, as one that leaves the domain, and logged) or "stop"
     (it stays, and :meth:`check_health` raises); ``scheme``
@@ -165,6 +166,7 @@ class Engine:
         awas_still_level: float | None = None,
         awas_gauge_distance: float | None = None,
         awas_drift_time: float | None = None,
+        awas_target: str | None = None,
         density_out: str | None = None,
         rho_min: float | None = None,
         rho_max: float | None = None,

@@ -50,6 +50,7 @@ def flume(**overrides):
         (dict(gain="ideal"), r"gain must be one of matched, shallow, got 'ideal'"),
         (dict(gain=2.0), r"gain must be one of matched, shallow, got 2.0"),
         (dict(delay=True), r"delay must be one of off, on, got True"),
+        (dict(target="near"), r"target must be one of progressive, full, got 'near'"),
     ],
 )
 def test_awas_rejects_bad_parameters(kwargs, match):
@@ -70,16 +71,19 @@ def test_case_checks_the_absorption_before_any_compute():
     assert sphwave.Awas().drift_time == default("awas_drift_time") == 10.0
     assert sphwave.Awas().gain == default("awas_gain") == "matched"
     assert sphwave.Awas().delay == default("awas_delay") == "off"
+    assert sphwave.Awas().target == default("awas_target") == "progressive"
 
 
 def test_absorption_travels_with_its_case_and_gives_the_core_its_settings():
     case = flume(
-        absorption=sphwave.Awas(gain="shallow", delay="on", gauge_distance=3.0, drift_time=20.0)
+        absorption=sphwave.Awas(
+            gain="shallow", delay="on", gauge_distance=3.0, drift_time=20.0, target="full"
+        )
     )
     text = case_toml(case)
     assert (
         'absorption = {type = "awas", gain = "shallow", delay = "on", gauge_distance = 3.0, '
-        "drift_time = 20.0}" in text
+        'drift_time = 20.0, target = "full"}' in text
     )
     assert case_from_toml(text) == case
     assert flume() == flume(absorption=sphwave.Awas()) == flume(absorption={"type": "awas"})
@@ -92,6 +96,7 @@ def test_absorption_travels_with_its_case_and_gives_the_core_its_settings():
         "awas_still_level": 0.2,
         "awas_gauge_distance": 3.0,
         "awas_drift_time": 20.0,
+        "awas_target": "full",
     }
     # without it nothing changes: no setting for the core, the same hash and attributes
     bare = flume(absorption=None)
@@ -100,7 +105,7 @@ def test_absorption_travels_with_its_case_and_gives_the_core_its_settings():
     assert case_hash(bare) != case_hash(case)
     assert (
         tank_scenario(case).attrs["absorption"]
-        == "type=awas, gain=shallow, delay=on, gauge_distance=3.0, drift_time=20.0"
+        == "type=awas, gain=shallow, delay=on, gauge_distance=3.0, drift_time=20.0, target=full"
     )
 
 
@@ -265,5 +270,6 @@ def test_an_irregular_sea_absorbs_with_its_components_target(core):
     assert ds.attrs["status"] == "complete"
     assert (
         ds.attrs["absorption"]
-        == "type=awas, gain=matched, delay=off, gauge_distance=2.0, drift_time=10.0"
+        == "type=awas, gain=matched, delay=off, gauge_distance=2.0, drift_time=10.0, "
+        "target=progressive"
     )

@@ -18,9 +18,9 @@ mod tests;
 use std::sync::LazyLock;
 
 pub use absorption::{
-    awas_refused, parse_awas, parse_awas_gain, AWAS, AWAS_DELAY, AWAS_DEPTH, AWAS_DRIFT_TIME,
-    AWAS_GAIN, AWAS_GAUGE_DISTANCE, AWAS_NAMES, AWAS_STILL_LEVEL, DAMPING_STRENGTH, DAMPING_X0,
-    DAMPING_X1,
+    awas_refused, parse_awas, parse_awas_gain, parse_awas_target, AWAS, AWAS_DELAY, AWAS_DEPTH,
+    AWAS_DRIFT_TIME, AWAS_GAIN, AWAS_GAUGE_DISTANCE, AWAS_NAMES, AWAS_STILL_LEVEL, AWAS_TARGET,
+    AWAS_TARGET_NAMES, DAMPING_STRENGTH, DAMPING_X0, DAMPING_X1,
 };
 pub use density_out::{DensityOut, DENSITY_OUT};
 pub use scheme::{
@@ -40,7 +40,7 @@ use crate::solver::Integrator;
 /// The whole table, in a fixed order: the solver's settings (with `coef_h` and `coef_sound`,
 /// from which the caller computes h and c0), then the health limits.
 pub fn specs() -> &'static [ParamSpec] {
-    static TABLE: LazyLock<[ParamSpec; 39]> = LazyLock::new(|| {
+    static TABLE: LazyLock<[ParamSpec; 40]> = LazyLock::new(|| {
         [
             SCHEME,
             COEF_H,
@@ -74,6 +74,7 @@ pub fn specs() -> &'static [ParamSpec] {
             AWAS_STILL_LEVEL,
             AWAS_GAUGE_DISTANCE,
             AWAS_DRIFT_TIME,
+            AWAS_TARGET,
             THREADS,
             DT_FLOOR,
             RHO_MIN,
@@ -178,9 +179,11 @@ pub struct SolverParams {
     /// main component) or "shallow" (sqrt(g/d)), the reading delayed by the gauge's lead
     /// when `awas_delay` is "on" (or "off"), eta from the still-water z
     /// `awas_still_level` (m, finite), d = `awas_depth` (m, > 0), drift filters of time
-    /// constant `awas_drift_time` (s, in [0.01, 1e6]); the gauge distance in [0.5, 1000]
+    /// constant `awas_drift_time` (s, in [0.01, 1e6]); the gauge distance in [0.5, 1000];
+    /// eta_target the law's progressive wave, with its near field when `awas_target` is "full"
+    /// (or "progressive")
     /// (default: "off", awas_gain "matched", awas_delay "off", awas_depth 0.3 m, awas_still_level 0.3 m,
-    /// awas_gauge_distance 2 1, awas_drift_time 10 s).
+    /// awas_gauge_distance 2 1, awas_drift_time 10 s, awas_target "progressive").
     pub awas: AwasSettings,
     /// Box outside which particles are flagged lost; finite, with at most 2e8 cells of size
     /// 2h. Every case sets its own (default: [-1, 11] x [-1, 2], m).

@@ -117,6 +117,37 @@ fn the_correction_moves_the_paddle_off_its_law() {
 }
 
 #[test]
+fn the_full_target_adds_the_law_near_field_at_the_gauge() {
+    // one step each (the first reading calibrates m: U_c = 0, both runs alike), then the
+    // second reading differs by the near field at t_1: U_c(full) - U_c(progressive) = G eta_n
+    use sphwave_core::motion::near_field::near_field_gain;
+    use sphwave_core::solver::awas::matched_gain;
+    let mut runs: Vec<Engine> = [false, true]
+        .into_iter()
+        .map(|full| tank(1, Box::new(piston(true)), |p| p.awas.near_field = full))
+        .collect();
+    for e in &mut runs {
+        e.step().unwrap();
+        assert_eq!(e.awas_correction(), Some((0.0, 0.0)));
+    }
+    let t1 = runs[0].time();
+    assert_eq!(t1, runs[1].time());
+    for e in &mut runs {
+        e.step().unwrap();
+    }
+    let w = 2.0 * std::f64::consts::PI / 0.7;
+    let distance = 2.0 * 1.3 * DP; // awas_gauge_distance h
+    let near = piston(true)
+        .near_field(&|omega| near_field_gain(omega, DEPTH, 9.81, distance))
+        .unwrap();
+    let eta = near.position(t1);
+    assert!(eta > 0.0, "{eta}");
+    let du = runs[1].awas_correction().unwrap().1 - runs[0].awas_correction().unwrap().1;
+    let want = matched_gain(w, 9.6, DEPTH) * eta;
+    assert!((du - want).abs() < 1e-6 * want, "{du} vs {want}");
+}
+
+#[test]
 fn bit_identical_on_one_and_two_threads() {
     let run = |threads| {
         let mut e = absorbing(threads);

@@ -53,7 +53,7 @@ impl PyEngine {
         shifting = None, shifting_surface_threshold = None, scheme = None,
         damping_x0 = None, damping_x1 = None, damping_strength = None, laminar_alpha = None,
         awas = None, awas_gain = None, awas_delay = None, awas_depth = None, awas_still_level = None, awas_gauge_distance = None,
-        awas_drift_time = None, density_out = None, rho_min = None, rho_max = None
+        awas_drift_time = None, awas_target = None, density_out = None, rho_min = None, rho_max = None
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -103,6 +103,7 @@ impl PyEngine {
         awas_still_level: Option<f64>,
         awas_gauge_distance: Option<f64>,
         awas_drift_time: Option<f64>,
+        awas_target: Option<&str>,
         density_out: Option<&str>,
         rho_min: Option<f64>,
         rho_max: Option<f64>,
@@ -140,6 +141,7 @@ impl PyEngine {
             awas_still_level,
             awas_gauge_distance,
             awas_drift_time,
+            awas_target,
             density_out,
             rho_min,
             rho_max,

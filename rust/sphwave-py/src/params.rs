@@ -6,8 +6,9 @@
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use sphwave_core::params::{
-    parse_awas, parse_awas_gain, specs, DensityOut, Domain, HealthLimits, ParamSpec, Scheme,
-    SolverParams, Value, Viscosity, AWAS_NAMES, SHEPARD_EVERY, THREADS,
+    parse_awas, parse_awas_gain, parse_awas_target, specs, DensityOut, Domain, HealthLimits,
+    ParamSpec, Scheme, SolverParams, Value, Viscosity, AWAS_NAMES, AWAS_TARGET_NAMES,
+    SHEPARD_EVERY, THREADS,
 };
 use sphwave_core::solver::awas::{AwasSettings, GainKind};
 use sphwave_core::solver::damping_zone::DampingZone;
@@ -96,6 +97,7 @@ pub struct Settings<'a> {
     pub awas_still_level: Option<f64>,
     pub awas_gauge_distance: Option<f64>,
     pub awas_drift_time: Option<f64>,
+    pub awas_target: Option<&'a str>,
     pub density_out: Option<&'a str>,
     pub rho_min: Option<f64>,
     pub rho_max: Option<f64>,
@@ -189,6 +191,13 @@ impl Settings<'_> {
             parse_awas,
             &AWAS_NAMES,
         )?;
+        let near_field = choice(
+            "awas_target",
+            self.awas_target,
+            d.awas.near_field,
+            parse_awas_target,
+            &AWAS_TARGET_NAMES,
+        )?;
         let density_out = choice(
             "density_out",
             self.density_out,
@@ -235,6 +244,7 @@ impl Settings<'_> {
                 still_level: self.awas_still_level.unwrap_or(d.awas.still_level),
                 gauge_distance: self.awas_gauge_distance.unwrap_or(d.awas.gauge_distance),
                 drift_time: self.awas_drift_time.unwrap_or(d.awas.drift_time),
+                near_field,
             },
             domain: Domain {
                 x_min: domain.0,

@@ -146,15 +146,21 @@ class Awas:
         taken off and the correction's displacement leaks back to zero over tau, so that the
         paddle does not wander; several wave periods, so that the waves are corrected
         unchanged (a high-pass of cut-off 1 / (2 pi tau)).
+    target:
+        What eta_target includes (the core's ``awas_target``, default ``"progressive"``):
+        ``"progressive"`` the train's progressive wave of linear theory; ``"full"`` adds the
+        piston's near field, its evanescent modes (Havelock 1929), in phase with the law's
+        stroke and decaying as exp(-k_n D) from the face (rust ``motion/near_field.rs``).
     """
 
     gain: str = default("awas_gain")
     delay: str = default("awas_delay")
     gauge_distance: float = default("awas_gauge_distance")
     drift_time: float = default("awas_drift_time")
+    target: str = default("awas_target")
 
     def __post_init__(self) -> None:
-        for name in ("gain", "delay"):
+        for name in ("gain", "delay", "target"):
             try:
                 check_parameter(f"awas_{name}", getattr(self, name))
             except ValueError:
@@ -192,6 +198,7 @@ class Awas:
             "awas_still_level": depth,
             "awas_gauge_distance": self.gauge_distance,
             "awas_drift_time": self.drift_time,
+            "awas_target": self.target,
         }
 
     def to_mapping(self) -> dict[str, Any]:

@@ -8,6 +8,8 @@ use super::Engine;
 use crate::error::{Result, SphError};
 use crate::kernel::with_kernel;
 use crate::measure;
+use crate::motion::harmonic_piston::HarmonicPiston;
+use crate::motion::near_field::near_field_gain;
 use crate::motion::Motion;
 use crate::params::{awas_refused, SolverParams};
 use crate::particles::Particles;
@@ -28,6 +30,8 @@ pub(super) struct AwasRun {
     gain: f64,
     /// The delay compensation's tau_a (s), None when off.
     pub(super) allpass: Option<f64>,
+    /// The law's near field at the gauge (`awas_target = "full"`), None when off.
+    near_field: Option<HarmonicPiston>,
     pub(super) state: AwasState,
 }
 
@@ -92,8 +96,21 @@ pub(super) fn awas_run(
     } else {
         None
     };
+    let near_field = if settings.near_field {
+        let gain = |omega: f64| near_field_gain(omega, settings.depth, params.gravity, distance);
+        Some(law.near_field(&gain).ok_or_else(|| {
+            SphError::invalid(
+                "awas_target",
+                "= \"full\" needs the paddle law's near field: a \"harmonic\" motion with a \
+                 target, and gravity > 0",
+            )
+        })?)
+    } else {
+        None
+    };
     Ok(Some(AwasRun {
         settings,
+        near_field,
         face: foremost + 0.5 * params.dp,
         distance,
         allpass,
@@ -124,7 +141,11 @@ impl Engine {
                 0,
             ));
         }
-        let target = law.target_elevation(self.time, offset).unwrap_or(0.0);
+        let mut target = law.target_elevation(self.time, offset).unwrap_or(0.0);
+        if let Some(near) = &run.near_field {
+            // decays from the face where the paddle is: at the gauge's distance D from it
+            target += near.position(self.time);
+        }
         let (gain, tau, allpass) = (run.gain, s.drift_time, run.allpass);
         if let Some(run) = &mut self.awas {
             run.state

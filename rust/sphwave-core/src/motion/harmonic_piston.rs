@@ -18,7 +18,9 @@
 //! (rad/m) per component, the progressive wave of linear theory
 //! eta_T(t, x) = r(t) sum_i e_i cos(omega_i t + phi_i - k_i x), in phase with the stroke's
 //! velocity at the face (x = 0); the caller computes e_i = (H/S)(k_i d) a_i from the transfer
-//! function (and the bound harmonic of Madsen's second-order term).
+//! function (and the bound harmonic of Madsen's second-order term). Its near field, the
+//! evanescent modes in phase with the displacement ([`super::near_field`]), is
+//! [`Motion::near_field`]: the stroke with each a_i scaled by the modes' sum at the gauge.
 
 use super::Motion;
 use crate::error::{Result, SphError};
@@ -216,6 +218,26 @@ impl Motion for HarmonicPiston {
         }
         best.map(|(_, w, k)| (w, k))
     }
+    /// r(t) sum_i a_i gain(omega_i) sin(omega_i t + phi_i): the same ramp, frequencies and
+    /// phases, no target; None when the law states none or a scaled amplitude is not finite.
+    fn near_field(&self, gain: &dyn Fn(f64) -> f64) -> Option<HarmonicPiston> {
+        if self.target.is_empty() {
+            return None;
+        }
+        let amplitudes = self
+            .amplitudes
+            .iter()
+            .zip(&self.frequencies)
+            .map(|(&a, &w)| a * gain(w))
+            .collect();
+        HarmonicPiston::new(
+            amplitudes,
+            self.frequencies.clone(),
+            self.phases.clone(),
+            self.ramp,
+        )
+        .ok()
+    }
 }
 
 #[cfg(test)]
@@ -347,6 +369,35 @@ mod tests {
             .with_target(vec![0.001, -0.03, 0.03], vec![3.0, 9.0, 4.0])
             .unwrap();
         assert_eq!(p.target_wave(), Some((2.0 * w, 9.0)));
+    }
+
+    #[test]
+    fn the_near_field_is_the_stroke_scaled_per_frequency() {
+        assert!(piston().near_field(&|_| 1.0).is_none());
+        let p = piston()
+            .with_target(vec![0.02, 0.001, -0.005], vec![3.0, 9.0, 4.0])
+            .unwrap();
+        let w = 2.0 * std::f64::consts::PI / 1.2;
+        // a gain of the frequency alone: 0.1 at w, 0.02 at 2w, 0.05 at 1.37w
+        let gain = |omega: f64| {
+            if omega == w {
+                0.1
+            } else if omega == 2.0 * w {
+                0.02
+            } else {
+                0.05
+            }
+        };
+        let near = p.near_field(&gain).unwrap();
+        assert_eq!(near.target_elevation(3.0, 0.0), None);
+        for t in [0.0, 0.7, 1.2, 3.3, 7.3] {
+            let (r, _) = p.ramp_at(t);
+            let want = r
+                * (0.1 * 0.03 * (w * t + 0.3).sin() + 0.02 * 0.004 * (2.0 * w * t + 0.6).sin()
+                    - 0.05 * 0.01 * (1.37 * w * t - 2.0).sin());
+            assert!((near.position(t) - want).abs() < 1e-16, "t {t}");
+        }
+        assert!(p.near_field(&|_| f64::NAN).is_none());
     }
 
     #[test]

@@ -6,6 +6,7 @@
 pub mod goring;
 pub mod guizien_barthelemy;
 pub mod harmonic_piston;
+pub mod near_field;
 pub mod tabulated;
 
 use crate::particles::Rest;
@@ -29,6 +30,13 @@ pub trait Motion: Send + Sync + std::fmt::Debug {
     /// "matched" gain is taken ([`crate::solver::awas::matched_gain`]); None (the default)
     /// for a law that states no target.
     fn target_wave(&self) -> Option<(f64, f64)> {
+        None
+    }
+    /// The law's displacement with each component's amplitude times `gain(omega_i)`
+    /// (omega_i in rad/s): the surface of the piston's near field in front of it, by linear
+    /// theory, for `gain` = [`near_field::near_field_gain`] at the gauge (active absorption's
+    /// `awas_target = "full"`). None (the default) for a law that states no target.
+    fn near_field(&self, _gain: &dyn Fn(f64) -> f64) -> Option<harmonic_piston::HarmonicPiston> {
         None
     }
 }

@@ -145,6 +145,32 @@ pub const AWAS_DRIFT_TIME: ParamSpec = ParamSpec {
           displacement (a high-pass of cut-off 1 / (2 pi tau)): several wave periods.",
 };
 
+/// The names of the choices of [`AWAS_TARGET`]: the progressive wave alone, or with the
+/// piston's near field (its evanescent modes).
+pub const AWAS_TARGET_NAMES: [&str; 2] = ["progressive", "full"];
+
+/// What the absorption's eta_target includes.
+pub const AWAS_TARGET: ParamSpec = ParamSpec {
+    name: "awas_target",
+    default: Value::Text(AWAS_TARGET_NAMES[0]),
+    range: Range::ANY,
+    choices: Some(&AWAS_TARGET_NAMES),
+    unit: "-",
+    doc: "Active absorption: eta_target at the gauge. progressive: the paddle law's \
+          progressive wave of linear theory; full: with the piston's near field, its \
+          evanescent modes (Havelock 1929), in phase with the law's displacement and decaying \
+          as exp(-k_n D) (motion::near_field).",
+};
+
+/// Parses a name of [`AWAS_TARGET_NAMES`] (any case): false for progressive, true for full.
+pub fn parse_awas_target(name: &str) -> Option<bool> {
+    match name.to_ascii_lowercase().as_str() {
+        "progressive" => Some(false),
+        "full" => Some(true),
+        _ => None,
+    }
+}
+
 /// Parses a name of [`AWAS_NAMES`] (any case): false for off, true for on.
 pub fn parse_awas(name: &str) -> Option<bool> {
     match name.to_ascii_lowercase().as_str() {
@@ -164,6 +190,7 @@ pub(super) fn default_awas() -> AwasSettings {
         still_level: AWAS_STILL_LEVEL.default_f64(),
         gauge_distance: AWAS_GAUGE_DISTANCE.default_f64(),
         drift_time: AWAS_DRIFT_TIME.default_f64(),
+        near_field: matches!(AWAS_TARGET.default, Value::Text(t) if parse_awas_target(t) == Some(true)),
     }
 }
 

@@ -116,6 +116,9 @@ pub struct AwasSettings {
     pub gauge_distance: f64,
     /// Time constant tau of the drift filters (s).
     pub drift_time: f64,
+    /// Whether eta_target includes the piston's near field (`awas_target = "full"`,
+    /// [`crate::motion::near_field`]).
+    pub near_field: bool,
 }
 
 impl AwasSettings {
