@@ -59,3 +59,24 @@ def test_a_state_without_the_controller_is_refused(legs, core):
     state["awas"] = np.zeros(0)
     with pytest.raises(ValueError, match=r"state.awas.*active absorption is on"):
         engine.set_state(state)
+
+
+@pytest.fixture(scope="module")
+def legs_full(tmp_path_factory):
+    d = tmp_path_factory.mktemp("restart_awas_full")
+    case = d / "case.toml"
+    case.write_text(TOML.replace('{type = "awas"}', '{type = "awas", target = "full"}'))
+    sphwave.simulate(case, output=d / "straight.nc", duration=2 * T, progress=False)
+    sphwave.simulate(case, output=d / "first.nc", duration=T, progress=False)
+    return d, case
+
+
+def test_restart_with_the_near_field_in_the_target_is_bit_identical(legs, legs_full):
+    # the near field is a function of time alone: no state; the runs differ from the
+    # progressive target's
+    d, case = legs_full
+    continue_in_new_process(case, d / "first.ckpt", 2 * T, d / "second.nc", timeout=600)
+    assert_same_variables(d / "straight.nc", d / "second.nc")
+    assert_same_state(d / "straight.ckpt", d / "second.ckpt")
+    a, b = sphwave.open_dataset(legs[0] / "straight.nc"), sphwave.open_dataset(d / "straight.nc")
+    assert not np.array_equal(a["paddle_x"].values, b["paddle_x"].values)
