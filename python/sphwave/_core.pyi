@@ -12,6 +12,7 @@ __all__ = [
     "SimulationError",
     "goring_motion",
     "goring_stroke",
+    "piston_near_field",
     "piston_transfer",
     "rayleigh_motion",
     "table_motion",
@@ -258,6 +259,12 @@ def table_motion(
 
 def goring_stroke(wave_height: float, depth: float) -> float:
     """Goring piston stroke sqrt(16 H d / 3) (m)."""
+
+def piston_near_field(omega: float, depth: float, gravity: float, x: float) -> float:
+    """The piston's near field sum_n m_n exp(-k_n x) (dimensionless), its evanescent modes'
+    surface elevation at ``x`` (m) > 0 in front of the face per unit of its displacement, at
+    ``omega`` (rad/s) in ``depth`` (m) under ``gravity`` (m s-2): the core's, which the active
+    absorption's full target uses. The caller checks the arguments."""
 
 def piston_transfer(kd: float) -> float:
     """The piston's height-to-stroke ratio H/S = 2 (cosh 2kd - 1) / (sinh 2kd + 2kd)

@@ -135,3 +135,32 @@ def test_spectra_reject_bad_input():
         spectra.pierson_moskowitz(1.0, 0.1, float("nan"))
     with pytest.raises(ValueError, match="gamma must be in"):
         spectra.jonswap(1.0, 0.1, 1.0, gamma=0.5)
+
+
+def test_piston_near_field_is_the_sum_of_the_evanescent_modes():
+    # an independent sum: k_n d by scipy's brentq in ((n - 1/2) pi, n pi), 400 modes; the
+    # benches' wave, T = 1 s in d = 0.2 m, at the AWAS gauge 2 h = 0.1, 0.05, 0.025 m
+    from scipy.optimize import brentq
+
+    omega, d, g = 2.0 * math.pi, 0.2, 9.81
+    nu = omega**2 * d / g
+    roots = [
+        brentq(lambda y: y * math.tan(y) + nu, (n - 0.5) * math.pi + 1e-12, n * math.pi)
+        for n in range(1, 401)
+    ]
+    m = [4.0 * math.sin(y) ** 2 / (2.0 * y + math.sin(2.0 * y)) for y in roots]
+    for x, want in ((0.1, 0.01362), (0.05, 0.02873), (0.025, 0.04243)):
+        independent = sum(mn * math.exp(-y * x / d) for mn, y in zip(m, roots, strict=True))
+        got = wavemaker.piston_near_field(omega, d, x, gravity=g)
+        assert got == pytest.approx(independent, rel=1e-8)
+        assert got == pytest.approx(want, abs=5e-6)
+    # the first mode's decay far from the face: e^(-k_1 dx)
+    ratio = wavemaker.piston_near_field(omega, d, 0.85) / wavemaker.piston_near_field(omega, d, 0.8)
+    assert ratio == pytest.approx(math.exp(-roots[0] / d * 0.05), rel=1e-6)
+    # a few % of the progressive wave's m1 at the gauge, nothing 5 d away
+    kd = dispersion.wave_number(omega, d, g) * d
+    assert wavemaker.piston_near_field(omega, d, 1.0) < 1e-6 * wavemaker.piston_transfer(kd)
+    for bad in (dict(x=0.0), dict(depth=-1.0), dict(omega=float("nan")), dict(x=True)):
+        args = {"omega": omega, "depth": d, "x": 0.1, **bad}
+        with pytest.raises(ValueError, match=f"{next(iter(bad))} must be a finite number > 0"):
+            wavemaker.piston_near_field(**args)

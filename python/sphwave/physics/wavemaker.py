@@ -32,15 +32,22 @@ Coastal Eng. 127, 37-54), whose documentation (wiki "3. SPH formulation", 3.9.2)
 Madsen's limit H L^2 / d^3 < 8 pi^2 / 3. Madsen's paper itself was not consulted. The
 neglected evanescent terms matter most where the piston fits the wave's velocity profile
 worst, i.e. at large kd (Schaffer 1996, abstract).
+
+The first-order near field itself, the evanescent modes in front of the piston (Havelock 1929),
+is :func:`piston_near_field`: the core's sum, which active absorption's ``awas_target = "full"``
+adds to its target.
 """
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
 
+from .._core import piston_near_field as _core_near_field
 from .._core import piston_transfer as _core_transfer
+from .constants import GRAVITY
 
 _TRANSFER = np.frompyfunc(_core_transfer, 1, 1)
 
@@ -57,6 +64,22 @@ def piston_transfer(kd: Any) -> Any:
         raise ValueError(f"kd must be a finite number > 0 (dimensionless), got {kd!r}")
     ratio = np.asarray(_TRANSFER(kd), dtype=np.float64)
     return float(ratio) if ratio.ndim == 0 else ratio
+
+
+def piston_near_field(omega: float, depth: float, x: float, gravity: float = GRAVITY) -> float:
+    """The near field of a piston moving as X = a sin(omega t) in depth d (m): its evanescent
+    modes' surface elevation x (m) in front of the face, a sin(omega t) sum_n m_n exp(-k_n x)
+    with m_n = 4 sin^2 k_n d / (2 k_n d + sin 2 k_n d) and omega^2 = -g k_n tan k_n d, k_n d
+    in ((n - 1/2) pi, n pi) (Havelock 1929; Dean & Dalrymple 1991, ch. 6; docs/formulation.md,
+    "Wave makers"); returns the sum (dimensionless, per unit of displacement, in phase with
+    it), to 1e-8 of its first term. The core's function
+    (``sphwave._core.piston_near_field``, the one its active absorption's full target uses)."""
+    values = {"omega": omega, "depth": depth, "x": x, "gravity": gravity}
+    for name, value in values.items():
+        number = isinstance(value, (int, float)) and not isinstance(value, bool)
+        if not (number and math.isfinite(value) and value > 0.0):
+            raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
+    return float(_core_near_field(float(omega), float(depth), float(gravity), float(x)))
 
 
 def stokes_second_harmonic(height: Any, k: Any, depth: Any) -> Any:

@@ -23,6 +23,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(motion::rayleigh_motion, m)?)?;
     m.add_function(wrap_pyfunction!(motion::table_motion, m)?)?;
     m.add_function(wrap_pyfunction!(solver::piston_transfer, m)?)?;
+    m.add_function(wrap_pyfunction!(solver::piston_near_field, m)?)?;
     m.add(
         "SimulationError",
         m.py().get_type::<errors::SimulationError>(),

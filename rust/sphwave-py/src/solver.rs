@@ -11,3 +11,12 @@ use pyo3::prelude::*;
 pub fn piston_transfer(kd: f64) -> f64 {
     sphwave_core::solver::awas::piston_transfer(kd)
 }
+
+/// The piston's near field sum_n m_n exp(-k_n x) (dimensionless) at `x` (m) in front of its
+/// face, per unit of its displacement, at the angular frequency `omega` (rad/s) in depth
+/// `depth` (m) under `gravity` (m s-2): the core's `motion::near_field::near_field_gain`, the
+/// one the active absorption's full target uses. The caller checks the arguments.
+#[pyfunction]
+pub fn piston_near_field(omega: f64, depth: f64, gravity: f64, x: f64) -> f64 {
+    sphwave_core::motion::near_field::near_field_gain(omega, depth, gravity, x)
+}
