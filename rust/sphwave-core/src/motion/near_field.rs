@@ -178,13 +178,15 @@ mod tests {
 
     #[test]
     fn the_modes_sum_to_the_pistons_uniform_velocity_at_the_face() {
-        // without the evanescent modes the profile is off by up to 12 % (c_0 cosh(k s))
-        let off = (0..=20)
-            .map(|i| (profile(D * i as f64 / 20.0, 0) - 1.0).abs())
-            .fold(0.0, f64::max);
-        assert!(off > 0.1, "{off}");
-        // with them it is uniform: the error falls as 1/N (c_n ~ n^-2; Fourier series of a
-        // profile whose derivative jumps at the surface): 2e-4 with 2,000 modes
+        // without the evanescent modes the profile c_0 cosh(k s) is 18 % low at the bed and
+        // 31 % high at the surface
+        assert!(
+            (profile(0.0, 0) - 0.8237).abs() < 1e-4,
+            "{}",
+            profile(0.0, 0)
+        );
+        assert!((profile(D, 0) - 1.3072).abs() < 1e-4, "{}", profile(D, 0));
+        // with them it is uniform: the error falls as 1/N (c_n ~ n^-2), 8e-5 with 2,000 modes
         for i in 0..=20 {
             let s = D * i as f64 / 20.0;
             let u = profile(s, 2000);
