@@ -12,6 +12,7 @@ __all__ = [
     "SimulationError",
     "goring_motion",
     "goring_stroke",
+    "piston_near_field",
     "piston_transfer",
     "rayleigh_motion",
     "table_motion",
@@ -43,14 +44,14 @@ PARAMETERS: dict[str, _Parameter]
 ``shifting_surface_threshold``, ``kernel``, ``boundary``, ``integrator``, ``damping_x0``,
 ``damping_x1``, ``damping_strength`` (the damping zone), ``awas``, ``awas_gain``,
 ``awas_delay``, ``awas_depth``, ``awas_still_level``, ``awas_gauge_distance``,
-``awas_drift_time``, ``awas_max_drift`` (the active absorption at the paddle), ``threads``,
-``dt_floor``, then the density band ``rho_min``, ``rho_max`` (fractions of rho0; the engine's,
-of both the removal and the health check), ``density_out`` (what becomes of a fluid particle
-outside that band), and the health limits ``max_lost_fraction`` and ``dt_floor_fraction`` (of
-the nominal step cfl h / c0). Each entry holds ``default`` (float, int or str), ``min`` and
-``max`` (float, None when unbounded), ``min_inclusive`` and ``max_inclusive``, ``integer``
-(whole numbers only), ``choices`` (the allowed names, or None for a number), ``unit`` (UDUNITS;
-"1" dimensionless, "-" for a name) and ``doc`` (one sentence)."""
+``awas_drift_time``, ``awas_max_drift``, ``awas_target`` (the active absorption at the
+paddle), ``threads``, ``dt_floor``, then the density band ``rho_min``, ``rho_max`` (fractions of
+rho0; the engine's, of both the removal and the health check), ``density_out`` (what becomes of
+a fluid particle outside that band), and the health limits ``max_lost_fraction`` and
+``dt_floor_fraction`` (of the nominal step cfl h / c0). Each entry holds ``default`` (float,
+int or str), ``min`` and ``max`` (float, None when unbounded), ``min_inclusive`` and
+``max_inclusive``, ``integer`` (whole numbers only), ``choices`` (the allowed names, or None for
+a number), ``unit`` (UDUNITS; "1" dimensionless, "-" for a name) and ``doc`` (one sentence)."""
 
 SCHEMES: dict[str, dict[str, float | int | str]]
 """The named schemes (Rust ``sphwave_core::params::Scheme``): name ("low_damping", the
@@ -107,6 +108,7 @@ class Engine:
     ``awas_still_level`` the still-water z (m), ``awas_gauge_distance`` the gauge's distance in
     front of the paddle's face (in h), ``awas_drift_time`` the drift filters' time constant
     (s), ``awas_max_drift`` the limit of the correction's displacement (m, 0: none);
+    (s), ``awas_target`` "progressive" or "full" (eta_target with the piston's near field);
     ``rho_min``, ``rho_max`` the density band (fractions of rho0), the engine's only one;
     ``density_out`` "remove" (a fluid particle whose density leaves [rho_min, rho_max] x
     rho0 is lost at the end of the step, as one that leaves the domain, and logged) or "stop"
@@ -167,6 +169,7 @@ class Engine:
         awas_gauge_distance: float | None = None,
         awas_drift_time: float | None = None,
         awas_max_drift: float | None = None,
+        awas_target: str | None = None,
         density_out: str | None = None,
         rho_min: float | None = None,
         rho_max: float | None = None,
@@ -258,6 +261,12 @@ def table_motion(
 
 def goring_stroke(wave_height: float, depth: float) -> float:
     """Goring piston stroke sqrt(16 H d / 3) (m)."""
+
+def piston_near_field(omega: float, depth: float, gravity: float, x: float) -> float:
+    """The piston's near field sum_n m_n exp(-k_n x) (dimensionless), its evanescent modes'
+    surface elevation at ``x`` (m) > 0 in front of the face per unit of its displacement, at
+    ``omega`` (rad/s) in ``depth`` (m) under ``gravity`` (m s-2): the core's, which the active
+    absorption's full target uses. The caller checks the arguments."""
 
 def piston_transfer(kd: float) -> float:
     """The piston's height-to-stroke ratio H/S = 2 (cosh 2kd - 1) / (sinh 2kd + 2kd)

@@ -53,6 +53,7 @@ def flume(**overrides):
         (dict(gain="ideal"), r"gain must be one of matched, shallow, got 'ideal'"),
         (dict(gain=2.0), r"gain must be one of matched, shallow, got 2.0"),
         (dict(delay=True), r"delay must be one of off, on, got True"),
+        (dict(target="near"), r"target must be one of progressive, full, got 'near'"),
     ],
 )
 def test_awas_rejects_bad_parameters(kwargs, match):
@@ -74,18 +75,24 @@ def test_case_checks_the_absorption_before_any_compute():
     assert sphwave.Awas().max_drift == default("awas_max_drift") == 0.1
     assert sphwave.Awas().gain == default("awas_gain") == "matched"
     assert sphwave.Awas().delay == default("awas_delay") == "off"
+    assert sphwave.Awas().target == default("awas_target") == "progressive"
 
 
 def test_absorption_travels_with_its_case_and_gives_the_core_its_settings():
     case = flume(
         absorption=sphwave.Awas(
-            gain="shallow", delay="on", gauge_distance=3.0, drift_time=20.0, max_drift=0.03
+            gain="shallow",
+            delay="on",
+            gauge_distance=3.0,
+            drift_time=20.0,
+            max_drift=0.03,
+            target="full",
         )
     )
     text = case_toml(case)
     assert (
         'absorption = {type = "awas", gain = "shallow", delay = "on", gauge_distance = 3.0, '
-        "drift_time = 20.0, max_drift = 0.03}" in text
+        'drift_time = 20.0, max_drift = 0.03, target = "full"}' in text
     )
     assert case_from_toml(text) == case
     assert flume() == flume(absorption=sphwave.Awas()) == flume(absorption={"type": "awas"})
@@ -99,6 +106,7 @@ def test_absorption_travels_with_its_case_and_gives_the_core_its_settings():
         "awas_gauge_distance": 3.0,
         "awas_drift_time": 20.0,
         "awas_max_drift": 0.03,
+        "awas_target": "full",
     }
     # without it nothing changes: no setting for the core, the same hash and attributes
     bare = flume(absorption=None)
@@ -108,7 +116,7 @@ def test_absorption_travels_with_its_case_and_gives_the_core_its_settings():
     assert (
         tank_scenario(case).attrs["absorption"]
         == "type=awas, gain=shallow, delay=on, gauge_distance=3.0, drift_time=20.0, "
-        "max_drift=0.03"
+        "max_drift=0.03, target=full"
     )
 
 
@@ -268,5 +276,5 @@ def test_an_irregular_sea_absorbs_with_its_components_target(core):
     assert (
         ds.attrs["absorption"]
         == "type=awas, gain=matched, delay=off, gauge_distance=2.0, drift_time=10.0, "
-        "max_drift=0.1"
+        "max_drift=0.1, target=progressive"
     )

@@ -152,6 +152,11 @@ class Awas:
         correction's velocity away from home falling smoothly to 0 from half of it on (the
         filters alone let a slow reading walk the paddle back by several cm). The tank's back
         wall stands that much further back (rounded up to whole dp).
+    target:
+        What eta_target includes (the core's ``awas_target``, default ``"progressive"``):
+        ``"progressive"`` the train's progressive wave of linear theory; ``"full"`` adds the
+        piston's near field, its evanescent modes (Havelock 1929), in phase with the law's
+        stroke and decaying as exp(-k_n D) from the face (rust ``motion/near_field.rs``).
     """
 
     gain: str = default("awas_gain")
@@ -159,9 +164,10 @@ class Awas:
     gauge_distance: float = default("awas_gauge_distance")
     drift_time: float = default("awas_drift_time")
     max_drift: float = default("awas_max_drift")
+    target: str = default("awas_target")
 
     def __post_init__(self) -> None:
-        for name in ("gain", "delay"):
+        for name in ("gain", "delay", "target"):
             try:
                 check_parameter(f"awas_{name}", getattr(self, name))
             except ValueError:
@@ -200,6 +206,7 @@ class Awas:
             "awas_gauge_distance": self.gauge_distance,
             "awas_drift_time": self.drift_time,
             "awas_max_drift": self.max_drift,
+            "awas_target": self.target,
         }
 
     def to_mapping(self) -> dict[str, Any]:

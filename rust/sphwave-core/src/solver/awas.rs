@@ -127,6 +127,9 @@ pub struct AwasSettings {
     pub drift_time: f64,
     /// The limit L of |X_c| (m; 0: none): [`limited_velocity`], [`cap_to_limit`].
     pub max_drift: f64,
+    /// Whether eta_target includes the piston's near field (`awas_target = "full"`,
+    /// [`crate::motion::near_field`]).
+    pub near_field: bool,
 }
 
 impl AwasSettings {
