@@ -2,8 +2,8 @@
 //! absorption"): the paddle (motion group 0) checked at construction, its surface read at
 //! the start of every step (the particles then sorted: a deterministic reduction, the same
 //! for any thread count), the correction's velocity bounded by the stroke limit (smoothly
-//! there, capped once the step's length is known), the correction added to its law's motion over the step, and the
-//! controller's state advanced at its end.
+//! there, capped once the step's length is known), the correction added to its law's motion
+//! over the step, and the controller's state advanced at its end.
 
 use super::Engine;
 use crate::error::{Result, SphError};

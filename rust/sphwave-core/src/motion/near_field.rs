@@ -64,12 +64,6 @@ pub fn evanescent_depth(nu: f64, n: usize) -> f64 {
     base + 0.5 * (lo + hi)
 }
 
-/// c_0 = 4 sinh kd / (2 kd + sinh 2kd) (1): the progressive wave's part of a uniform
-/// velocity profile, u = c_0 cosh(k (z + d)) + ... at the face.
-pub fn progressive_profile(kd: f64) -> f64 {
-    4.0 * kd.sinh() / (2.0 * kd + (2.0 * kd).sinh())
-}
-
 /// c_n = 4 sin y / (2 y + sin 2y) (1), y = k_n d: the n-th evanescent mode's part of a
 /// uniform velocity profile, u = ... + c_n cos(k_n (z + d)) at the face.
 pub fn evanescent_profile(y: f64) -> f64 {
@@ -117,6 +111,14 @@ pub fn near_field_gain(omega: f64, depth: f64, gravity: f64, x: f64) -> f64 {
 mod tests {
     use super::*;
     use crate::solver::awas::piston_transfer;
+
+    /// c_0 = 4 sinh kd / (2 kd + sinh 2kd) (1): the progressive wave's part of a uniform
+    /// velocity profile, u = c_0 cosh(k (z + d)) + ... at the face; written out here, apart
+    /// from [`piston_transfer`] (m1 = c_0 sinh kd), so that the tests check one against the
+    /// other.
+    fn progressive_profile(kd: f64) -> f64 {
+        4.0 * kd.sinh() / (2.0 * kd + (2.0 * kd).sinh())
+    }
 
     /// The benches' wave: T = 1 s in d = 0.2 m, g = 9.81 (kd = 1.0378).
     const D: f64 = 0.2;
