@@ -13,8 +13,11 @@ every T/20. At fixed kd, H/L and H/dp the cost does not depend on the depth: d/d
 count (about 7.75 L d / dp^2) and the steps per period (T / dt, dt ~ h / c0 ~ dp / sqrt(g d))
 are fixed; d = 0.2 m is only a choice of units.
 
-The analysis (``analyse``), over a window of whole periods [t0, t0 + 4 T] starting once the
-front of the train (group speed c_g, after the ramp, plus one period) has passed x = 6 L:
+The analysis (``analyse``), over a window of whole periods [t0, t0 + 4 T] starting once linear
+theory's record of the same ramped paddle (``linear_train``) holds the first harmonic within
+0.5 % of H at every gauge from 2 L to 6 L (``window_start``: 10 T at kd 0.6, 13 T at kd 1,
+17 T at kd 1.6; the group speed's front plus one period, the rule before 18 Dec, gave 10, 11
+and 13 T, where the dispersive front still reads 1 % high at 6 L at kd 1 and 3.5 % at kd 1.6):
 
 - the height at x = 2 L: the mean zero-down-crossing height (``crossing.zero_down_crossing``)
   and twice the local first-harmonic amplitude (``crossing.harmonic``) there, over H; beside
@@ -41,39 +44,40 @@ harmonics of a first- and a second-order run given together):
     python benches/regular_waves.py analyse DIR/kd1_o1_r2.nc DIR/kd1_o2_r2.nc
 
 Measured (18 Dec 2026, main 1824daa's core, one thread each, two runs at once on the loaded
-2-core guest; rows in benches/regular_waves.jsonl) at resolutions far below the issue's
-H/dp >= 8 (kd 0.6 at H/dp 2.1: the tank wants d/dp >= 10, and d/dp = 7.96 kd H/dp):
+2-core guest; rows in benches/regular_waves.jsonl, the kd 1 ones re-read in the window of
+``window_start``, 13-17 T) at resolutions far below the issue's H/dp >= 8 (kd 0.6 at H/dp 2.1:
+the tank wants d/dp >= 10, and d/dp = 7.96 kd H/dp):
 
 | kd | H/dp (d/dp) | order | Hzc/H | 2B1/H | dH 2-6L | Tzc/T | bound/a2 | free (m) | free/a2 |
 |---|---|---|---|---|---|---|---|---|---|
-| 1.0 | 2 (15.9) | 1 | 0.947 | 0.949 | -4.9 % | 0.9999 | 1.02 (0.04 rad) | 2.19e-4 | 0.23 |
-| 1.0 | 2 (15.9) | 2 | 0.951 | 0.951 | -4.7 % | 1.0016 | 1.04 (0.05 rad) | 1.67e-4 | 0.18 |
-| 1.0 | 3 (23.9) | 1 | 0.965 | 0.966 | -4.7 % | 0.9995 | 1.04 (0.03 rad) | 4.35e-4 | 0.45 |
+| 1.0 | 2 (15.9) | 1 | 0.955 | 0.957 | -5.8 % | 0.9988 | 1.02 (0.04 rad) | 2.19e-4 | 0.23 |
+| 1.0 | 2 (15.9) | 2 | 0.960 | 0.955 | -5.8 % | 1.0008 | 1.04 (0.05 rad) | 1.67e-4 | 0.18 |
+| 1.0 | 3 (23.9) | 1 | 0.969 | 0.969 | -4.7 % | 0.9993 | 1.04 (0.03 rad) | 4.35e-4 | 0.45 |
 | 0.6 | 2.1 (10.0) | 1 | 0.906 | 0.888 | -17.5 % | 1.0020 | 0.95 (0.06 rad) | 2.14e-3 | 0.54 |
 | 0.6 | 2.1 (10.0) | 2 | 0.951 | 0.884 | -16.0 % | 1.0013 | 0.91 (0.06 rad) | 4.35e-4 | 0.11 |
 
-(Hzc the zero-crossing height at 2 L, 2B1 the local first-harmonic height there; dH the
-change on the line through the first-harmonic heights; Tzc the zero-crossing period at 2 L
-over the record from t0 to the end, 11 waves at kd 1, 7 at kd 0.6; bound and free from the
-theory's wave numbers, a2 Stokes' at the measured height.) Ratio of the free second harmonics,
-first / second order: **1.31 at kd 1.0** (1.18 with the measured wave numbers), **4.92 at kd
-0.6** (3.74). Madsen's approximation puts the first-order free harmonic at 1.56e-4 m (0.14 a2)
-at kd 1.0, near the zero of his X2 at kd = 1.157, and 3.87e-3 m (0.67 a2) at kd 0.6: at kd 1
-there is little for the second order to remove, and the misfit at 2 omega (1.9-3.9e-4 m) is
-as large as the free harmonics; kd 0.6 is where the issue's factor 5 can be read. Against the
-targets: the height at 2 L misses 3 % (-5 % at kd 1, d/dp 16; -5 to -12 % at d/dp 10), its
-change over 4 L is under 5 % at kd 1 only (-4.7 to -4.9 %; -16 to -18 % at d/dp 10, the
-damping of 10 particles across the depth), the period is the paddle's within 0.2 % at 2 L
-(0.4 % at d/dp 10, averaged over the gauges 2-6 L), the bound harmonic is Stokes' within 4 %
-(kd 1) and 9 % (kd 0.6) in amplitude and 0.06 rad in phase. Crest and trough at 2 L, kd 1,
-first order: 0.01314 and 0.01063 m against Stokes' 0.01290 and 0.01095 m at the measured first
-harmonic. The wave numbers the fit measures: the first harmonic's 0.991 k at kd 1 (0.983 k at
-kd 0.6: Stokes' third order makes the wave faster), the free harmonic's 1.04-1.05 k2 at kd 1
-(0.41 m, 33 dp long: the coarse resolution slows it), 1.00-1.02 k2 at kd 0.6. At H/dp 3
-(kd 1, first order only: the second-order run was stopped for time) the height at 2 L comes
-to 0.965 H, its change over 4 L stays -4.7 %, the free harmonic travels at k2 (1.003 k2) and is
-4.35e-4 m, 2.8 times Madsen's estimate (the misfit at 2 omega falls to 1.6e-4 m): the H/dp 2
-runs under-read it (2.2e-4 m at 1.04 k2), so their ratio 1.3 says little.
+(Hzc the zero-crossing height at 2 L, 2B1 the local first-harmonic height there; dH the change
+on the line through the first-harmonic heights; Tzc the zero-crossing period at 2 L over the
+record from t0 to the end, 9 waves at kd 1, 7 at kd 0.6; bound and free from the theory's wave
+numbers, a2 Stokes' at the measured height.) Ratio of the free second harmonics, first / second
+order: **1.31 at kd 1.0** (1.18 with the measured wave numbers), **4.92 at kd 0.6** (3.74).
+Madsen's approximation puts the first-order free harmonic at 1.56e-4 m (0.14 a2) at kd 1.0, near
+the zero of his X2 at kd = 1.157, and 3.87e-3 m (0.67 a2) at kd 0.6: at kd 1 there is little for
+the second order to remove, and the misfit at 2 omega (1.9-3.9e-4 m) is as large as the free
+harmonics; kd 0.6 is where the issue's factor 5 can be read. Against the targets: the height at
+2 L misses 3 % (-4 to -4.5 % at kd 1, d/dp 16; -5 to -12 % at d/dp 10), its change over 4 L is
+under 5 % at kd 1, H/dp 3 only (-5.8 % at H/dp 2, -4.7 % at 3; -16 to -18 % at d/dp 10, the
+damping of 10 particles across the depth), the period is the paddle's within 0.2 % at 2 L (0.4 %
+at d/dp 10, averaged over the gauges 2-6 L), the bound harmonic is Stokes' within 4 % (kd 1) and
+9 % (kd 0.6) in amplitude and 0.06 rad in phase. Crest and trough at 2 L, kd 1, first order:
+0.01302 and 0.01080 m against Stokes' 0.01301 and 0.01103 m at the measured first harmonic. The
+wave numbers the fit measures: the first harmonic's 0.991 k at kd 1 (0.983 k at kd 0.6: Stokes'
+third order makes the wave faster), the free harmonic's 1.04-1.05 k2 at kd 1 (0.41 m, 33 dp
+long: the coarse resolution slows it), 1.00-1.02 k2 at kd 0.6. At H/dp 3 (kd 1, first order
+only: the second-order run was stopped for time) the height at 2 L comes to 0.969 H, its change
+over 4 L to -4.7 % (from -5.8 %), the free harmonic travels at k2 (1.003 k2) and is 4.35e-4 m,
+2.8 times Madsen's estimate (the misfit at 2 omega falls to 1.6e-4 m): the H/dp 2 runs
+under-read it (2.2e-4 m at 1.04 k2), so their ratio 1.3 says little.
 
 Cost: 16,660 particles and 38,505 steps for 22.0 T at kd 1, H/dp 2 (6.4e8 particle-steps, 308 s
 of CPU: 2.1e6 particle-steps per CPU second on one thread); 34,233 particles and 58,760 steps
@@ -116,6 +120,7 @@ GAUGE_STEP, GAUGE_FIRST, GAUGE_LAST = 1.0 / 8.0, 0.25, 6.0  # wavelengths
 SAMPLES_PER_PERIOD = 20
 RAMP_PERIODS = 2.0
 WINDOW_PERIODS = 4
+WINDOW_TOL = 0.005  # the linear train's first harmonic in the window, every gauge 2-6 L
 OUT = Path(__file__).with_name("regular_waves.jsonl")
 
 
@@ -135,12 +140,58 @@ def design(kd: float) -> dict[str, float]:
     }
 
 
-def window_start(kd: float) -> float:
-    """t0 (s): a whole number of periods once the train's front (c_g, from the end of the ramp)
-    plus one period has passed x = 6 L."""
+def linear_train(kd: float, x: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """eta[x, t] (m) of linear theory for the bench's first-order paddle at kd: the half-cosine
+    ramped stroke r(t) (H / (2 m1)) sin(omega t) (``sphwave.waves.Regular``'s first component),
+    each frequency of its spectrum sent at Biesel's transfer m1(k d) and carried at the
+    dispersion relation's k (the progressive waves; the evanescent modes, below 1e-4 of the wave
+    from x = L/4 on, are left out). Computed by FFT of the stroke over a record of 512 T
+    sampled at T/40, the stroke stopped after 64 T: the fastest linear wave (sqrt(g d)) brings
+    the stop to x only after 64 T, and t must end before (checked)."""
     w = design(kd)
-    t0 = RAMP_PERIODS * w["T"] + GAUGE_LAST * w["L"] / w["cg"] + w["T"]
-    return float(np.ceil(t0 / w["T"] - 1e-9) * w["T"])
+    period = w["T"]
+    x, t = np.asarray(x, dtype=float), np.asarray(t, dtype=float)
+    if t.size and float(t.max()) > 64.0 * period:
+        raise ValueError(f"t must end by 64 T = {64.0 * period:.4g} s, got {float(t.max())!r} s")
+    wave = sphwave.waves.Regular(height=w["H"], period=period, ramp_periods=RAMP_PERIODS)
+    amps, omegas, _ = wave.paddle_components(DEPTH)
+    dt = period / 40.0
+    n = 512 * 40
+    tt = np.arange(n) * dt
+    ramp_t = RAMP_PERIODS * period
+    r = np.where(tt < ramp_t, 0.5 * (1.0 - np.cos(np.pi * tt / ramp_t)), 1.0)
+    stroke = np.where(tt <= 64.0 * period, r * amps[0] * np.sin(omegas[0] * tt), 0.0)
+    om = 2.0 * np.pi * np.fft.rfftfreq(n, dt)
+    k = np.array([wave_number(o, DEPTH) if o > 0.0 else 0.0 for o in om])
+    gain = np.where(k > 0.0, piston_transfer(np.maximum(k, 1e-12) * DEPTH), 0.0)
+    spectrum = np.fft.rfft(stroke) * gain
+    out = np.empty((x.size, t.size))
+    for i, xi in enumerate(x):
+        out[i] = np.interp(t, tt, np.fft.irfft(spectrum * np.exp(-1j * k * xi), n))
+    return out
+
+
+def window_start(kd: float) -> float:
+    """t0 (s) of the first harmonic's window [t0, t0 + 4 T): the first whole number of periods,
+    from the one after the train's front (c_g, from the end of the ramp) plus one period has
+    passed x = 6 L, at which :func:`linear_train` holds the first-harmonic height within
+    WINDOW_TOL of H at every gauge from 2 L to 6 L. The front of a dispersive train overshoots
+    behind its group-speed position (at kd 1.6, 3.5 % at 6 L a period after it), so the group
+    speed alone starts the window too early there."""
+    w = design(kd)
+    period = w["T"]
+    t0 = RAMP_PERIODS * period + GAUGE_LAST * w["L"] / w["cg"] + period
+    start = int(np.ceil(t0 / period - 1e-9))
+    xs = np.array([x for x in gauges(kd) if x >= 2.0 * w["L"] - 1e-9])
+    t = np.arange(0.0, 64.0 * period, period / SAMPLES_PER_PERIOD)
+    eta = linear_train(kd, xs, t)
+    while start + WINDOW_PERIODS < 64:
+        win = _window(t, start * period, period)
+        amp, _ = harmonic(t[win], eta[:, win], 1.0 / period)
+        if float(np.max(np.abs(2.0 * amp / w["H"] - 1.0))) <= WINDOW_TOL:
+            return float(start * period)
+        start += 1
+    raise ValueError(f"the linear train at kd {kd:g} does not settle within 64 periods")
 
 
 def free_window_start(kd: float) -> float:
