@@ -182,8 +182,8 @@ def test_the_core_exports_the_table():
 
 def test_the_band_is_the_cores_and_recorded_only_when_set():
     """rho_min, rho_max: None stands for the core's band (stated in the docstring); a value is
-    checked against the table's range, rho_max above rho_min; unset, they leave the attributes
-    and the case hash of earlier runs unchanged."""
+    checked against the table's range, which holds rho0 (rho_min < 1 < rho_max); unset, they
+    leave the attributes and the case hash of earlier runs unchanged."""
     from sphwave.options import case_attributes, case_hash
 
     lo, hi = PARAMETERS["rho_min"]["default"], PARAMETERS["rho_max"]["default"]
@@ -191,9 +191,12 @@ def test_the_band_is_the_cores_and_recorded_only_when_set():
     assert (SolverOptions().rho_min, SolverOptions().rho_max) == (None, None)
     opts = SolverOptions(rho_min=0.9, rho_max=1.1)
     assert (opts.rho_min, opts.rho_max) == (0.9, 1.1)
-    with pytest.raises(ValueError, match=r"rho_min must be in \(0, inf\), got -0.5"):
+    with pytest.raises(ValueError, match=r"rho_min must be in \(0, 1\), got -0.5"):
         SolverOptions(rho_min=-0.5)
-    with pytest.raises(ValueError, match=rf"rho_max must be above rho_min = {lo:g}, got 0.5"):
+    # a band without rho0 would remove still water's surface particles at the first step
+    with pytest.raises(ValueError, match=r"rho_min must be in \(0, 1\), got 1.25"):
+        SolverOptions(rho_min=1.25)
+    with pytest.raises(ValueError, match=r"rho_max must be in \(1, inf\), got 0.5"):
         SolverOptions(rho_max=0.5)
     assert not {"rho_min", "rho_max"} & set(case_attributes(SolverOptions()))
     assert case_attributes(opts)["rho_max"] == 1.1

@@ -99,10 +99,12 @@ def test_the_health_check_takes_no_band():
 @pytest.mark.parametrize(
     ("given", "message"),
     [
-        (dict(rho_min=0.0), r"rho_min must be in \(0, inf\), got 0.0"),
-        (dict(rho_max=-1.0), r"rho_max must be in \(0, inf\), got -1.0"),
-        (dict(rho_max=0.7), r"rho_max must be above rho_min = 0.8, got 0.7"),
-        (dict(rho_min=1.2, rho_max=1.1), r"rho_max must be above rho_min = 1.2, got 1.1"),
+        (dict(rho_min=0.0), r"rho_min must be in \(0, 1\), got 0.0"),
+        (dict(rho_max=-1.0), r"rho_max must be in \(1, inf\), got -1.0"),
+        (dict(rho_max=0.7), r"rho_max must be in \(1, inf\), got 0.7"),
+        # a band without rho0 (still water's surface density): every particle out at once
+        (dict(rho_min=1.2, rho_max=1.3), r"rho_min must be in \(0, 1\), got 1.2"),
+        (dict(rho_min=0.5, rho_max=1.0), r"rho_max must be in \(1, inf\), got 1.0"),
     ],
 )
 def test_a_bad_band_is_refused_before_the_run_naming_it(given, message):

@@ -143,9 +143,10 @@ class SolverOptions:
         Worker threads of the core (default None: all cores; else an integer in [1, 1024]).
     rho_min, rho_max:
         The fluid's density band, as fractions of rho0 (dimensionless, default None: the
-        core's, 0.8 and 1.3; each > 0, rho_max above rho_min; docs/formulation.md, "Health
-        checks"). The one band of the run: that of the removal under ``density_out="remove"``
-        and of the health check's stop under ``"stop"``. Recorded in the output only when set.
+        core's, 0.8 and 1.3; rho_min in (0, 1), rho_max above 1, so the band holds rho0;
+        docs/formulation.md, "Health checks"). The one band of the run: that of the removal
+        under ``density_out="remove"`` and of the health check's stop under ``"stop"``.
+        Recorded in the output only when set.
     density_out:
         What becomes of a fluid particle whose density leaves the band
         [rho_min, rho_max] rho0, [800, 1300] kg/m^3 by default (default None: the core's,
@@ -203,10 +204,6 @@ class SolverOptions:
             if f.init and f.name != "threads" and not _unset_optional(self, f):
                 value = check_parameter(f.name, getattr(self, f.name), f.metadata.get("note"))
                 self._set(f.name, value)
-        lo = default("rho_min") if self.rho_min is None else self.rho_min
-        hi = default("rho_max") if self.rho_max is None else self.rho_max
-        if not hi > lo:
-            raise ValueError(f"rho_max must be above rho_min = {lo:g}, got {hi:g}")
         most = _spec("threads")["max"]
         if self.threads is not None and not (_is_int(self.threads) and 1 <= self.threads <= most):
             raise ValueError(

@@ -193,10 +193,11 @@ pub struct SolverParams {
     /// Time-step floor, > 0: a CFL step below it stops the run as a blow-up
     /// (default: 1e-9, s).
     pub dt_floor: f64,
-    /// Lowest fluid density, as a fraction of rho0, > 0: the lower edge of the engine's one
-    /// density band, of the removal and of the stop alike (see `density_out`) (default: 0.8, 1).
+    /// Lowest fluid density, as a fraction of rho0, in (0, 1) (the band holds rho0): the lower
+    /// edge of the engine's one density band, of the removal and of the stop alike (see
+    /// `density_out`) (default: 0.8, 1).
     pub rho_min: f64,
-    /// Highest fluid density, as a fraction of rho0, > 0 and above `rho_min`: above it a
+    /// Highest fluid density, as a fraction of rho0, > 1 (so above `rho_min`): above it a
     /// fluid particle leaves the band (see `density_out`) (default: 1.3, 1).
     pub rho_max: f64,
     /// A fluid particle whose density leaves [rho_min, rho_max] rho0: "remove" takes it out
@@ -323,18 +324,11 @@ impl SolverParams {
     }
 }
 
-/// The density band [rho_min, rho_max] (fractions of rho0): each in its range, rho_max above
-/// rho_min.
+/// The density band [rho_min, rho_max] (fractions of rho0): rho_min in (0, 1) and rho_max
+/// above 1 (their ranges), so the band holds rho0 and rho_max is above rho_min.
 fn check_band(rho_min: f64, rho_max: f64) -> Result<()> {
     RHO_MIN.check(rho_min)?;
-    RHO_MAX.check(rho_max)?;
-    if rho_max <= rho_min {
-        return Err(SphError::invalid(
-            "rho_max",
-            format!("must be above rho_min = {rho_min}, got {rho_max}"),
-        ));
-    }
-    Ok(())
+    RHO_MAX.check(rho_max)
 }
 
 /// Limits of the health checks between output intervals ([`crate::Engine::check_health`];

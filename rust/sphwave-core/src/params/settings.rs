@@ -193,21 +193,29 @@ pub const DT_FLOOR: ParamSpec = ParamSpec {
 pub const RHO_MIN: ParamSpec = ParamSpec {
     name: "rho_min",
     default: Value::Float(0.8),
-    range: Range::POSITIVE,
+    range: Range {
+        min: Some(0.0),
+        max: Some(1.0),
+        ..Range::ANY
+    },
     choices: None,
     unit: "1",
-    doc: "Lowest fluid density of the band, as a fraction of rho0: a fluid particle below it \
-          is removed (density_out remove) or stops the run at the health check (stop).",
+    doc: "Lowest fluid density of the band, as a fraction of rho0, below 1 (the band holds \
+          still water's surface density rho0): a fluid particle below it is removed \
+          (density_out remove) or stops the run at the health check (stop).",
 };
 /// The density band's upper end: highest fluid density over rho0.
 pub const RHO_MAX: ParamSpec = ParamSpec {
     name: "rho_max",
     default: Value::Float(1.3),
-    range: Range::POSITIVE,
+    range: Range {
+        min: Some(1.0),
+        ..Range::ANY
+    },
     choices: None,
     unit: "1",
-    doc: "Highest fluid density of the band, as a fraction of rho0, above rho_min: a fluid \
-          particle above it is removed (density_out remove) or stops the run at the health \
+    doc: "Highest fluid density of the band, as a fraction of rho0, above 1 and rho_min: a \
+          fluid particle above it is removed (density_out remove) or stops the run at the health \
           check (stop).",
 };
 /// Health check: largest lost fraction of the fluid.

@@ -192,6 +192,10 @@ fn validate_takes_each_bound_and_refuses_just_past_it() {
     // the density band, the engine's only one (HealthLimits holds none)
     assert_eq!(refused(|p| p.rho_min = 0.0), "rho_min");
     assert_eq!(refused(|p| p.rho_max = 0.7), "rho_max");
+    // a band without rho0 would take still water's surface particles out at once
+    assert_eq!(refused(|p| p.rho_min = 1.0), "rho_min");
+    assert_eq!(refused(|p| p.rho_min = 1.25), "rho_min");
+    assert_eq!(refused(|p| p.rho_max = 1.0), "rho_max");
     accepted(|p| (p.rho_min, p.rho_max) = (0.95, 1.05));
     assert_eq!(refused(|p| p.c0 = f64::INFINITY), "c0");
     accepted(|p| p.awas.gauge_distance = 0.5);
