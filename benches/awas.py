@@ -15,7 +15,9 @@ benches/awas.jsonl and prints it. An argument is
 mode ``matched`` (the default gain omega / m1(kd); ``on`` is the same), ``shallow`` (the old
 gain sqrt(g/d)) or ``off``; ``+delay`` after the gain turns the gauge's delay compensation on,
 ``+full`` the target with the piston's near field (``awas_target = "full"``; rows before the
-setting, without a ``target`` key, ran the progressive target);
+setting, without a ``target`` key, ran the progressive target); ``+mslip`` (any mode, ``off``
+too) runs the tank with ``boundary = "mdbc_slip"`` (rows without a ``boundary`` key ran DBC):
+DBC's gap at the paddle makes the wave low (benches/regular_waves.py);
 ``lengths`` the flume's length in wavelengths (2 by default): moving the wall by L/8 or L/4
 changes the phase at which what the paddle fails to absorb comes back onto the wave it makes;
 ``max_drift`` the stroke limit of the correction (m; the core's default otherwise):
@@ -27,6 +29,7 @@ changes the phase at which what the paddle fails to absorb comes back onto the w
     nice -n 10 python benches/awas.py matched:0.02:2:10:2.25  # the wall L/4 further
     nice -n 10 python benches/awas.py matched:0.02:2:10:2:0.05  # stroke limit 5 cm
     nice -n 10 python benches/awas.py matched+delay+full:0.01  # the near field in the target
+    nice -n 10 python benches/awas.py matched+delay+mslip:0.01 off+mslip:0.01  # mDBC walls
 
 Rows before the gain setting (no ``gain`` key) ran the gain sqrt(g/d) as ``awas``.
 """
@@ -52,7 +55,11 @@ OUT = Path(__file__).with_name("awas.jsonl")
 
 
 def flume(
-    absorption: sphwave.Awas | None, dp: float, periods: int, lengths: float = 2.0
+    absorption: sphwave.Awas | None,
+    dp: float,
+    periods: int,
+    lengths: float = 2.0,
+    boundary: str = "dbc",
 ) -> sphwave.Case:
     """The tank: ``lengths`` L of flat bed ending in a vertical wall, regular waves, gauges
     near the paddle."""
@@ -67,6 +74,7 @@ def flume(
         output_interval=0.02,
         wave=sphwave.waves.Regular(height=HEIGHT, period=PERIOD),
         absorption=absorption,
+        boundary=boundary,
         threads=1,
     )
 
@@ -87,9 +95,13 @@ def incident_heights(ds, case: sphwave.Case) -> list[tuple[float, float, float]]
 
 
 def run(
-    absorption: sphwave.Awas | None, dp: float, periods: int = 30, lengths: float = 2.0
+    absorption: sphwave.Awas | None,
+    dp: float,
+    periods: int = 30,
+    lengths: float = 2.0,
+    boundary: str = "dbc",
 ) -> dict:
-    case = flume(absorption, dp, periods, lengths)
+    case = flume(absorption, dp, periods, lengths, boundary)
     start = time.process_time()
     ds = sphwave.simulate(case, output=None, progress=False)
     cpu = time.process_time() - start
@@ -98,6 +110,7 @@ def run(
     return {
         "absorption": "awas" if absorption else "off",
         **({} if absorption is None else absorption.to_mapping()),
+        **({} if boundary == "dbc" else {"boundary": boundary}),
         "dp": dp,
         "periods": periods,
         "flat_length": case.flat_length,
@@ -119,12 +132,13 @@ def main(args: list[str]) -> None:
     for arg in args:
         mode, *rest = arg.split(":")
         dp = float(rest[0]) if rest else 0.02
+        gain, *flags = mode.split("+")
+        unknown = set(flags) - {"delay", "full", "mslip"}
+        if unknown:
+            raise SystemExit(f"unknown flag(s) {sorted(unknown)} in {arg!r}: +delay, +full, +mslip")
+        boundary = "mdbc_slip" if "mslip" in flags else "dbc"
         absorption = None
-        if mode != "off":
-            gain, *flags = mode.split("+")
-            unknown = set(flags) - {"delay", "full"}
-            if unknown:
-                raise SystemExit(f"unknown flag(s) {sorted(unknown)} in {arg!r}: +delay, +full")
+        if gain != "off":
             settings = {
                 "gain": "matched" if gain == "on" else gain,
                 "delay": "on" if "delay" in flags else "off",
@@ -135,7 +149,8 @@ def main(args: list[str]) -> None:
             if len(rest) > 4:
                 settings["max_drift"] = float(rest[4])
             absorption = sphwave.Awas(**settings)
-        row = run(absorption, dp, lengths=float(rest[3]) if len(rest) > 3 else 2.0)
+        lengths = float(rest[3]) if len(rest) > 3 else 2.0
+        row = run(absorption, dp, lengths=lengths, boundary=boundary)
         line = json.dumps(row)
         print(line, flush=True)
         with OUT.open("a") as f:

@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 
 import sphwave
+from sphwave.analysis.waves.crossing import harmonic
 from sphwave.analysis.waves.reflection import mansard_funke
 from sphwave.cases.casefile import case_from_toml, case_toml
 from sphwave.cases.tank.probe import tank_scenario
@@ -191,10 +192,11 @@ def test_without_absorption_the_incident_height_grows(runs):
     """Issue 16's "show how it grows with it off" (fast version; 30 periods in benches/awas.py):
     the incident height in front of the paddle (Mansard & Funke at x = 0.45, 0.571, 0.75 m)
     over 3-6 s (generated, nothing back yet), 6-9 s and 9-12 s (the wall's reflection back and
-    through the paddle): off, 0.0376, 0.0542, 0.0627 m (x 1.67); with the old gain sqrt(g/d)
-    ("shallow") 0.0381, 0.0399, 0.0414 m (its correction reaches 5.5 cm, past half the
-    stroke limit: 0.0421 m at 9-12 s without the limit). The same wave before the
-    reflection, then the paddle without absorption re-reflects it and the height grows.
+    through the paddle): off, 0.0377, 0.0539, 0.0627 m (x 1.66); with the old gain sqrt(g/d)
+    ("shallow") 0.0382, 0.0397, 0.0418 m (its correction reaches 5.5 cm, past half the
+    stroke limit: 0.0421 m at 9-12 s without the limit, before the end wall's corner was
+    rebuilt). The same wave before the reflection, then the paddle without absorption
+    re-reflects it and the height grows.
     Dropping the settings on the way to the core (probe.py) fails the last assertion."""
     case, ds = runs["shallow"]
     heights = window_heights(ds, case, WINDOWS)
@@ -206,27 +208,54 @@ def test_without_absorption_the_incident_height_grows(runs):
 
 def test_the_matched_gain_answers_less_than_the_shallow_one(runs):
     """The default gain omega / m1(kd) = 6.19 s-1 at kd = 1.04, 12 % under sqrt(g/d) = 7.00 s-1: the
-    paddle answers the wave coming back less, sends back less of it in antiphase, and the
-    incident height ends higher: 0.0380, 0.0410, 0.0433 m measured over 3-6, 6-9, 9-12 s
-    (0.0381, 0.0399, 0.0414 m with sqrt(g/d), whose correction passes half the stroke limit). At
-    this coarse lattice the gauge's lead k D = 0.52 rad (D = 2 h = 0.1 m) sends back some in
-    phase, which the shallow gain's over-answer happens to offset: +8 % at 9-12 s (the target, 5
-    %, is the strict xfail below). At d/dp = 20 over 30 periods the matched gain holds within
-    3.9 % of the height made before the reflection, the shallow one drops 7.4 %
-    (benches/awas.py). The shallow gain's three windows sit within 5 % of 0.04 m here, but at
-    the edge (4.75 % low at 3-6 s) where round-off moves the last window by 1.3 %, so no test
-    claims issue 16's target for it (its strict xfail went with the stroke limit). Swapping
-    the gains on the way to the core fails the last assertion."""
+    paddle answers the wave coming back less. The correction's first harmonic (paddle_x less
+    the law, over whole periods) is 0.930 and 0.951 of the shallow gain's over 6-9 and 9-12 s
+    (13.3 and 15.8 mm against 14.3 and 16.6 mm); it sends back less of the wave in antiphase,
+    and the incident height ends higher: 0.0381, 0.0411, 0.0425 m measured over 3-6, 6-9,
+    9-12 s (0.0382, 0.0397, 0.0418 m with sqrt(g/d), whose correction passes half the stroke
+    limit). At this coarse lattice the gauge's lead k D = 0.52 rad (D = 2 h = 0.1 m) sends back
+    some in phase, which the shallow gain's over-answer happens to offset: +6 % at 9-12 s (the
+    target, 5 %, is the strict xfail below). At d/dp = 20 over 30 periods the matched gain
+    holds within 3.9 % of the height made before the reflection, the shallow one drops 7.4 %
+    (benches/awas.py). The vertical wall's corner rebuilt (tests/cases/test_vertical_wall.py)
+    moved the last window's heights by 1-2 % (0.0433 and 0.0414 m before), the correction's
+    ratios by 0.01. Swapping the gains on the way to the core fails the second and the last
+    assertions."""
     matched = window_heights(runs["on"][1], runs["on"][0], WINDOWS)
     shallow = window_heights(runs["shallow"][1], runs["shallow"][0], WINDOWS)
     assert matched[0] == pytest.approx(shallow[0], rel=0.01)  # nothing back yet
-    assert matched[2] > 1.02 * shallow[2]
+    answer = correction_harmonic(*runs["on"], WINDOWS[1:])
+    assert np.all(answer < 0.97 * correction_harmonic(*runs["shallow"], WINDOWS[1:]))
+    assert matched[2] > shallow[2]
+
+
+def correction_harmonic(case, ds, windows):
+    """First-harmonic amplitude (m) of the paddle's correction (paddle_x less the law's
+    stroke) over each window (s, whole periods)."""
+    t, correction = ds["time"].values, ds["paddle_x"].values - law_stroke(case, ds)
+    out = []
+    for lo, hi in windows:
+        keep = (t >= lo - 1e-9) & (t < hi - 1e-9)
+        out.append(harmonic(t[keep], correction[keep], 1.0 / WAVE.period)[0])
+    return np.array(out)
+
+
+def law_stroke(case, ds):
+    """The law's stroke (m) at the output times: the ramped sum of the case's components."""
+    spec = case.motion_spec()
+    t = ds["time"].values
+    law = np.zeros_like(t)
+    ramp = spec["ramp"]
+    r = np.where(t < ramp, 0.5 * (1.0 - np.cos(np.pi * np.minimum(t, ramp) / ramp)), 1.0)
+    for a, w, p in zip(spec["amplitudes"], spec["frequencies"], spec["phases"], strict=True):
+        law += r * a * np.sin(w * t + p)
+    return law
 
 
 @pytest.mark.xfail(
     strict=True,
     reason="issue 16's target (within 5 % of 0.04 m) with the default, matched gain at d/dp 10: "
-    "0.0380, 0.0410, 0.0433 m (+8 % at 9-12 s; the gauge's lead k D = 0.52 rad at this "
+    "0.0381, 0.0411, 0.0425 m (+6 % at 9-12 s; the gauge's lead k D = 0.52 rad at this "
     "lattice); met by the shallow gain only at its edge and missed by both at d/dp 20 "
     "(benches/awas.py)",
 )
@@ -244,13 +273,7 @@ def test_the_paddle_records_its_correction_and_stays_near_home(runs):
     limit does not act), the bound 7 cm. Absorption dropped on the way to
     the core (probe.py), the correction is 0 and the first assertion fails."""
     case, ds = runs["on"]
-    spec = case.motion_spec()
-    t = ds["time"].values
-    law = np.zeros_like(t)
-    ramp = spec["ramp"]
-    r = np.where(t < ramp, 0.5 * (1.0 - np.cos(np.pi * np.minimum(t, ramp) / ramp)), 1.0)
-    for a, w, p in zip(spec["amplitudes"], spec["frequencies"], spec["phases"], strict=True):
-        law += r * a * np.sin(w * t + p)
+    law = law_stroke(case, ds)
     correction = ds["paddle_x"].values - law
     assert np.abs(correction).max() > 1e-3  # it acted
     assert np.abs(correction).max() < 0.07

@@ -118,14 +118,24 @@ def bed_z(case: Case, x: Array | float) -> Array:
     return np.where(x > case.flat_length, (x - case.flat_length) * case.tan_beta, 0.0)
 
 
-def tank_particles(case: Case) -> Particles:
-    """All particles of the tank at rest, with hydrostatic density (docs/formulation.md,
-    "Initial state")."""
+def _bed_and_beach(case: Case) -> tuple[list[Array], list[Array]]:
+    """(x, z) blocks of the bed, from under the back wall, and of the beach (m)."""
     dp, layers, top = case.dp, case.boundary_layers(), case.crest_z
-    beta = math.radians(float(case.slope))
-    sin_b, cos_b = math.sin(beta), math.cos(beta)
     xw, xf = back_wall_x(case), case.flat_length
     bx, bz = [], []
+    if case.slope == 90.0:
+        # a vertical end wall is built as the back wall is: the bed's layers run on under it
+        # to its outer face, and its columns stand on the bed from z = dp/2 up. The layers'
+        # crossing below would leave holes 1.3-1.5 dp wide in this corner, through which the
+        # fluid drains under mDBC (tests/cases/test_vertical_wall.py)
+        xs = lattice(xw - layers * dp, xf + layers * dp, dp)
+        zs = lattice(0.0, top, dp)
+        for k in range(1, layers + 1):
+            bx += [xs, np.full(zs.size, xf + (k - 0.5) * dp)]
+            bz += [np.full(xs.size, -(k - 0.5) * dp), zs]
+        return bx, bz
+    beta = math.radians(float(case.slope))
+    sin_b, cos_b = math.sin(beta), math.cos(beta)
     # bed and beach, layer by layer, meeting where the layer lines cross
     for k in range(1, layers + 1):
         off = (k - 0.5) * dp
@@ -139,6 +149,15 @@ def tank_particles(case: Case) -> Particles:
         s = s_corner + (np.arange(n_along, dtype=np.float64) + 0.5) * dp
         bx.append(xf + s * cos_b + off * sin_b)
         bz.append(s * sin_b - off * cos_b)
+    return bx, bz
+
+
+def tank_particles(case: Case) -> Particles:
+    """All particles of the tank at rest, with hydrostatic density (docs/formulation.md,
+    "Initial state")."""
+    dp, layers, top = case.dp, case.boundary_layers(), case.crest_z
+    xw, xf = back_wall_x(case), case.flat_length
+    bx, bz = _bed_and_beach(case)
     zs = lattice(0.0, top, dp)
     for k in range(1, layers + 1):  # back wall
         bx.append(np.full(zs.size, xw - (k - 0.5) * dp))
