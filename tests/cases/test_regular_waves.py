@@ -10,14 +10,15 @@ L/8 from L/4 to 2 L, read over 6-9 T, once the train's front (group speed 0.78 c
 What this resolution can assert (measured at this commit, then the tolerances):
 
 - the period, the paddle's, is exact: the zero-crossing period, mean over the gauges from L to
-  2 L, is 0.99988 T (each gauge within 0.25 %: crossings interpolated between samples T/20
-  apart); asserted within 0.2 % (each gauge 0.5 %);
-- the first harmonic (incident, least squares over the gauges from L/2) is 0.944 H: 10
+  2 L, is 0.99883 T (each gauge within 0.42 %: crossings interpolated between samples T/20
+  apart; 0.99988 T and 0.25 % before the end wall's corner was rebuilt); asserted within
+  0.2 % (each gauge 0.5 %);
+- the first harmonic (incident, least squares over the gauges from L/2) is 0.943 H: 10
   particles across the depth damp it (the bench at H/dp 2, d/dp 16: 0.95 at 2 L). Asserted
   in [0.90, 0.99] H. Broken once: 0.9 H sent at a period 0.5 % long reads 0.851 H here and
   1.0043 T in the period test, and both fail;
 - the zone reflects 1.7 % of the first harmonic; asserted below 5 %;
-- the bound second harmonic is Stokes' in phase (0.04 rad) and 1.09 a2 in amplitude: the free
+- the bound second harmonic is Stokes' in phase (0.03 rad) and 1.08 a2 in amplitude: the free
   harmonic's front (group speed 0.34 c) has passed only about L by 6 T, so the separation over
   L/2-2 L mixes in its arrival; asserted within 0.3 rad and 25 %, a check that the crests are
   sharpened as Stokes' (a linear wave has none, a wrong sign is pi off).
