@@ -8,7 +8,8 @@ Layout (x = 0 at the paddle's rest face, z = 0 on the flat bed; all in m):
   "Boundary particles");
 - the paddle (kind 2, motion group 0) is a column of layers just behind x = 0, from z = dp/2 to
   the crest; the back wall stands behind it, the bed runs from under the back wall to the toe
-  of the beach at x = flat_length, and the beach rises at ``slope`` to :attr:`Case.crest_z`.
+  of the beach at x = flat_length, and the beach rises at ``slope`` to :attr:`Case.crest_z`;
+  a vertical end wall (``slope`` 90) stands on the bed's layers, as the back wall does.
 """
 
 from __future__ import annotations
