@@ -9,7 +9,7 @@ import math
 import warnings
 
 import pytest
-from hypothesis import HealthCheck, event, given, settings
+from hypothesis import HealthCheck, event, example, given, settings
 from hypothesis import strategies as st
 
 import sphwave
@@ -90,9 +90,31 @@ def run_tiny(case) -> None:
     )
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        ds = sphwave.simulate(tiny, progress=False)
+        try:
+            ds = sphwave.simulate(tiny, progress=False)
+        except sphwave.SimulationError as err:
+            if not narrowed_band_stop(case, err):
+                raise
+            event("accepted; the narrowed density band stopped it, saying when and where")
+            return
     assert ds.attrs["status"] == "complete"
     event("accepted and ran")
+
+
+def narrowed_band_stop(case, err: Exception) -> bool:
+    """Whether ``err`` is the documented end of a run whose density band the case narrowed:
+    a band within the weakly compressible fluid's own 1-2 % of rho0 (e.g. rho_min 0.99999, or
+    rho_max 1.001 under the bed's hydrostatic 1.01) removes particles by design
+    (docs/formulation.md, "Health checks"), and the run must then stop with an error that says
+    when (t) and where (the worst particle's x, z). Any other blow-up fails the test."""
+    text = str(err)
+    narrowed = case.rho_min is not None or case.rho_max is not None
+    return (
+        narrowed
+        and "removed for their density" in text
+        and "blew up at t = " in text
+        and "(x, z) = (" in text
+    )
 
 
 @pytest.fixture(scope="module")
@@ -120,6 +142,31 @@ def test_case_one_plausible_change_runs_or_is_refused(_built, name, value):
 @given(st.dictionaries(st.sampled_from(parameter_names(sphwave.DamBreak)), VALUES, max_size=3))
 def test_dambreak_parameters(_built, changes):
     case = build_or_refuse(sphwave.DamBreak, DAM_BASE, changes)
+    if case is not None:
+        run_tiny(case)
+
+
+BANDS = [{"rho_min": 0.99999}, {"rho_max": 1.001}, {"rho_min": 1.25}, {"rho_max": 0.5}]
+"""Bands the property tests drew: two inside the fluid's own density variation, two without
+rho0."""
+
+
+@example(changes={"rho_min": 0.99999}, cls="DamBreak")
+@example(changes={"rho_min": 0.99999}, cls="Case")
+@example(changes={"rho_max": 1.001}, cls="DamBreak")
+@example(changes={"rho_max": 1.001}, cls="Case")
+@example(changes={"rho_min": 1.25}, cls="DamBreak")
+@example(changes={"rho_min": 1.25}, cls="Case")
+@example(changes={"rho_max": 0.5}, cls="DamBreak")
+@example(changes={"rho_max": 0.5}, cls="Case")
+@settings(max_examples=8, deadline=None)
+@given(st.sampled_from(BANDS), st.sampled_from(["DamBreak", "Case"]))
+def test_a_narrowed_band_is_refused_or_stops_saying_when_and_where(_built, changes, cls):
+    """A band without rho0 is refused by its range (rho_min in (0, 1), rho_max > 1); one inside
+    the fluid's own density variation runs until the band has removed more than
+    max_lost_fraction, then stops naming when and where (``narrowed_band_stop``)."""
+    base = DAM_BASE if cls == "DamBreak" else CASE_BASE
+    case = build_or_refuse(getattr(sphwave, cls), base, changes)
     if case is not None:
         run_tiny(case)
 
