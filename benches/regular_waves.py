@@ -79,6 +79,18 @@ over 4 L to -4.7 % (from -5.8 %), the free harmonic travels at k2 (1.003 k2) and
 2.8 times Madsen's estimate (the misfit at 2 omega falls to 1.6e-4 m): the H/dp 2 runs
 under-read it (2.2e-4 m at 1.04 k2), so their ratio 1.3 says little.
 
+At the issue's resolution, kd 0.6, H/dp 8 (d/dp 38.2), first order, DBC (18 Dec, main 164310b's
+core, one thread, 8,566 s wall beside other runs; 134,220 particles, 115,109 steps, 1.54e10
+particle-steps, 7,806 s of CPU: 2.0e6 per CPU second): the zero-crossing height at 2 L is
+**1.006 H** (target within 3 %: met) and its line changes **-3.75 %** from 2 L to 6 L (< 5 %:
+met); the first harmonic alone reads 0.948 H at 2 L and -5.3 % (missed), because at kd 0.6 the
+free second harmonic that first-order generation leaves (3.28e-3 m, 0.67 a2, Madsen's 3.87e-3
+m) trades height with the first along the flume: the first harmonic at L/4, L/2, L, 2 L, 4 L,
+6 L reads 0.966, 0.943, 0.889, 0.948, 0.901, 0.880 H, with the zone's reflection only 0.5 %;
+the line through it from L to 6 L falls only 0.31 % per L. The period is T within 0.1 % over
+the record (0.45 % in the 4-period window), the bound harmonic Stokes' within 0.03 % and 0.027
+rad. Madsen's second order at H/dp 8 (the same 2 h) is what would separate the two readings.
+
 Cost: 16,660 particles and 38,505 steps for 22.0 T at kd 1, H/dp 2 (6.4e8 particle-steps, 308 s
 of CPU: 2.1e6 particle-steps per CPU second on one thread); 34,233 particles and 58,760 steps
 at H/dp 3 (2.0e9, 1,056 s: 1.9e6 per CPU second); 12,510 particles and 29,480 steps at kd 0.6,
