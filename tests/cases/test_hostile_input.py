@@ -151,14 +151,15 @@ BANDS = [{"rho_min": 0.99999}, {"rho_max": 1.001}, {"rho_min": 1.25}, {"rho_max"
 rho0."""
 
 
-@example(changes={"rho_min": 0.99999}, cls="DamBreak")
-@example(changes={"rho_min": 0.99999}, cls="Case")
-@example(changes={"rho_max": 1.001}, cls="DamBreak")
-@example(changes={"rho_max": 1.001}, cls="Case")
-@example(changes={"rho_min": 1.25}, cls="DamBreak")
-@example(changes={"rho_min": 1.25}, cls="Case")
-@example(changes={"rho_max": 0.5}, cls="DamBreak")
-@example(changes={"rho_max": 0.5}, cls="Case")
+def every_band(test):
+    """Run ``test`` on each of BANDS with each of the two cases, as explicit examples."""
+    for changes in BANDS:
+        for cls in ("DamBreak", "Case"):
+            test = example(changes=changes, cls=cls)(test)
+    return test
+
+
+@every_band
 @settings(max_examples=8, deadline=None)
 @given(st.sampled_from(BANDS), st.sampled_from(["DamBreak", "Case"]))
 def test_a_narrowed_band_is_refused_or_stops_saying_when_and_where(_built, changes, cls):
