@@ -12,7 +12,7 @@ from scipy.spatial import cKDTree
 
 from sphwave import Case, DamBreak
 from sphwave.cases.dambreak import dambreak_particles
-from sphwave.cases.particles import FIXED, FLUID, MOVING
+from sphwave.cases.particles import CROWDED, FIXED, FLUID, MOVING
 from sphwave.cases.tank.geometry import (
     back_wall_x,
     beach_top_x,
@@ -136,7 +136,7 @@ def test_bed_profile():
     np.testing.assert_allclose(bed_z(c, [0.0, 2.0, 2.5, 3.0]), [0.0, 0.0, 0.5, 1.0])
 
 
-@pytest.mark.parametrize(("scheme", "n_boundary"), [("low_damping", 2998), ("paper", 1785)])
+@pytest.mark.parametrize(("scheme", "n_boundary"), [("low_damping", 3002), ("paper", 1787)])
 def test_default_case_counts(scheme, n_boundary):
     c = Case(scheme=scheme)
     p = tank_particles(c)
@@ -185,7 +185,10 @@ def test_dambreak_particles():
     flat=st.floats(0.5, 3.0),
 )
 # hypothesis found it: the bed and the 86 degree beach met with two boundary particles 0.74 dp
-# apart at the toe (fixed by dropping crowded boundary particles: cases/particles.drop_crowded)
+# apart at the toe. The layers now keep dp along themselves through the joint, where a layer's
+# last bed particle and first beach particle come as close as dp cos(beta / 2) (0.731 dp
+# here): no closer than CROWDED, which drop_crowded keeps (tests/cases/test_beach_toe.py: a
+# hole at the toe drains the water under mDBC, a close pair does not)
 @example(slope=86.0, depth=0.1171875, per_depth=19, flat=0.96635)
 def test_any_tank_is_well_formed(slope, depth, per_depth, flat):
     case = Case(
@@ -201,7 +204,7 @@ def test_any_tank_is_well_formed(slope, depth, per_depth, flat):
     fluid = p.kind == FLUID
     dist, _ = cKDTree(pts).query(pts, k=2)
     assert dist[fluid, 1].min() >= case.dp * (1 - 1e-9)
-    assert dist[:, 1].min() >= 0.75 * case.dp
+    assert dist[:, 1].min() >= CROWDED * case.dp * (1 - 1e-9)
     assert abs(p.n_fluid * case.dp**2 - tank_wet_area(case)) <= case.dp * case.shoreline_x
     xmin, xmax, zmin, zmax = p.domain
     assert xmin < p.x.min() and p.x.max() < xmax and zmin < p.z.min() and p.z.max() < zmax

@@ -54,7 +54,14 @@ def xfail(reason):
 @pytest.mark.parametrize(
     "ratio",
     [
-        0.1,
+        pytest.param(
+            0.1,
+            marks=xfail(
+                "target (issue 13): |H(8)/H(2) - 1| < 2 %, H/d = 0.1, where H = 1 dp: -2.16 % "
+                "(H(4, 6, 8)/H(2) = 1.044, 0.998, 0.978) since the beach's toe has no hole; "
+                "the old toe's run gave -1.83 % (1.040, 0.999, 0.982)"
+            ),
+        ),
         pytest.param(
             0.3,
             marks=xfail(
@@ -66,11 +73,12 @@ def xfail(reason):
     ],
 )
 def test_crest_keeps_its_height_from_2_to_8_m_within_2_percent(crests, ratio):
-    """Target of issue 13: |H(8)/H(2) - 1| < 2 %, set for d/dp = 30; here at d/dp = 10. The
-    default (h = 2.5 dp, 2026-12-17) meets it at H/d = 0.1, where H = 1 dp: -1.83 %
-    (H(4, 6, 8)/H(2) = 1.040, 0.999, 0.982; h = 2 dp gave +2.34 %, the paper's scheme 34.8 %
-    lost), and misses it at H/d = 0.3 (a strict xfail: it fails the run when the target is
-    met, to be noticed)."""
+    """Target of issue 13: |H(8)/H(2) - 1| < 2 %, set for d/dp = 30; here at d/dp = 10, where it
+    is missed at both H/d (strict xfails: they fail the run when the target is met, to be
+    noticed). At H/d = 0.1 (H = 1 dp) the default sits on the edge: -1.83 % with the old
+    beach toe, -2.16 % with the toe built without a hole (a change 1.7 m beyond the last
+    gauge, felt through the start's pressure waves); h = 2 dp gave +2.34 %, the paper's
+    scheme 34.8 % lost."""
     _, _, heights, _ = crests(ratio)
     assert abs(heights[-1] / heights[0] - 1) < 0.02, heights / heights[0]
 

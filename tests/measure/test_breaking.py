@@ -199,15 +199,17 @@ def test_a_break_must_last_persist_time_at_any_sampling():
 
 @pytest.fixture(scope="module")
 def breaker():
-    """The paper's breaker (H/d = 0.794, 2 m flat, 1:10 beach) at d/dp = 10, past its break,
-    in the paper's scheme: with the default (low_damping) at d/dp = 10 no sample overhangs in
-    3 s (tests/reference/breaking_0794.nc before it was pinned to the paper's scheme: the jet
-    is thinner than its kernel support 4 dp = 0.12 m); at d/dp = 15 it breaks at x = 4.44 m,
-    t = 2.48 s (measured with the validation study's breaking run)."""
+    """The paper's breaker (H/d = 0.794, 2 m flat, 1:10 beach) at d/dp = 12, past its break,
+    in the paper's scheme, sampled every 0.02 s. At d/dp = 10 its jet is not resolved: since
+    the beach's toe has no hole (tests/cases/test_beach_toe.py) it overhangs for 0.02 s only
+    (t = 2.67-2.69 s at 0.01 s sampling, under PERSIST_TIME), where the old toe's run happened
+    to hold it for two samples of 0.05 s; with the default (low_damping) at d/dp = 10 no sample
+    overhangs in 3 s (the jet is thinner than its kernel support 4 dp = 0.12 m). At d/dp = 15
+    it breaks at x = 4.44 m, t = 2.48 s (the validation study's breaking run)."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", sphwave.BreakingWaveWarning)
         case = sphwave.Case.paper_breaking(
-            0.794, dp=0.03, duration=2.7, output_interval=0.05, scheme="paper"
+            0.794, dp=0.025, duration=2.8, output_interval=0.02, scheme="paper"
         )
     return case, sphwave.simulate(case, progress=False)
 
@@ -222,7 +224,7 @@ def surging():
 def test_the_paper_breaker_breaks_on_the_beach(breaker):
     """It breaks on the wet beach, between the toe and the still shoreline, within 1 m (3.3
     depths) of the paper's x = 4 m (Grilli's breaking depth puts it at 3.87 m; this coarse run
-    measures 4.73 m at t = 2.60 s, d/dp = 15 3.60 m)."""
+    measures 4.67 m at t = 2.58 s)."""
     case, ds = breaker
     assert ds.attrs["broke"] == 1
     x = ds.attrs["break_x"]

@@ -117,12 +117,14 @@ def _wendland_slip() -> Any:
 
 
 def _breaking() -> Any:
-    """The paper's breaking preset (H/d = 0.794, 1:10 beach) at d/dp = 10, until it breaks, in
-    the paper's scheme (the default one shows no overhang at this resolution within 3 s)."""
+    """The paper's breaking preset (H/d = 0.794, 1:10 beach) at d/dp = 12, until it breaks
+    (x = 4.85 m, t = 2.65 s), in the paper's scheme: at d/dp = 10 its jet overhangs for 0.02 s
+    only, too short to count (tests/measure/test_breaking.py), and the default scheme shows no
+    overhang at d/dp = 10 within 3 s."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # the breaking warning is the point of this case
         return sphwave.Case.paper_breaking(
-            0.794, dp=0.03, duration=3.0, output_interval=0.05, scheme="paper"
+            0.794, dp=0.025, duration=2.8, output_interval=0.05, scheme="paper"
         )
 
 

@@ -162,18 +162,19 @@ def combine(
     return Particles(x=x, z=z, kind=kind, group=group, domain=domain, dp=dp)
 
 
-CROWDED = 0.75
+CROWDED = 0.70
 """Boundary particles closer than CROWDED * dp to an earlier one are dropped (fraction of dp)."""
 
 
 def drop_crowded(x: Array, z: Array, dp: float) -> tuple[Array, Array]:
     """Remove each point closer than ``CROWDED`` dp to a point kept before it (in array order).
 
-    Where the layers of the bed and of a steep beach (above about 83 degrees) meet, a layer's
-    last bed particle and a beach particle of the same or the next layer can fall 0.71-0.75 dp
-    apart (dp sin((180 - beta)/2) at the corner): one of each such pair goes, so that the wall's
-    particles stay at the lattice's density. No pair is that close on gentler beaches, whose
-    particles are therefore unchanged."""
+    A safeguard for walls built in overlapping pieces. The tank's layers of bed and beach
+    keep dp along each layer through their joint at the toe, where a layer's last bed
+    particle and its first beach particle come as close as dp cos(beta/2) (0.707 dp at a
+    vertical wall): above CROWDED, so that they stay; dropping one of them (as a threshold of
+    0.75 dp did on beaches steeper than about 83 degrees) leaves a hole 0.9 dp wide
+    (tests/cases/test_beach_toe.py)."""
     if x.size < 2:
         return x, z
     pairs = cKDTree(np.column_stack([x, z])).query_pairs(CROWDED * dp, output_type="ndarray")

@@ -137,17 +137,23 @@ def _bed_and_beach(case: Case) -> tuple[list[Array], list[Array]]:
         return bx, bz
     beta = math.radians(float(case.slope))
     sin_b, cos_b = math.sin(beta), math.cos(beta)
-    # bed and beach, layer by layer, meeting where the layer lines cross
+    # bed and beach, layer by layer, joined where the layer lines cross (the mitre) with the
+    # spacing dp kept along the layer through the joint: the bed's lattice runs to its last
+    # point before the mitre, the beach's first point is dp further along the layer. Started
+    # afresh at the mitre, the beach would leave a gap of up to 2 dp in every layer wherever
+    # flat_length is off the dp lattice, through which the fluid drains under mDBC
+    # (tests/cases/test_beach_toe.py)
     for k in range(1, layers + 1):
         off = (k - 0.5) * dp
         x_corner = xf + off * (1.0 - cos_b) / sin_b
-        xs = lattice(xw - layers * dp, x_corner - 0.5 * dp, dp)
+        xs = lattice(xw - layers * dp, x_corner, dp)
         bx.append(xs)
         bz.append(np.full(xs.size, -off))
         s_corner = off * (cos_b - 1.0) / sin_b
+        s_first = s_corner + dp - (x_corner - xs[-1])
         s_top = top / sin_b  # every layer ends under the crest point of the surface
-        n_along = int(math.floor((s_top - s_corner) / dp + 1e-9))
-        s = s_corner + (np.arange(n_along, dtype=np.float64) + 0.5) * dp
+        n_along = int(math.floor((s_top - s_first) / dp + 1e-9)) + 1
+        s = s_first + np.arange(n_along, dtype=np.float64) * dp
         bx.append(xf + s * cos_b + off * sin_b)
         bz.append(s * sin_b - off * cos_b)
     return bx, bz
