@@ -97,14 +97,19 @@ def run_tiny(case) -> None:
                 raise
             event("accepted; the narrowed density band stopped it, saying when and where")
             return
+        except ValueError as err:
+            if not narrowed_band_refused(case, err):
+                raise
+            event("refused by the core: the band does not hold the initial state")
+            return
     assert ds.attrs["status"] == "complete"
     event("accepted and ran")
 
 
 def narrowed_band_stop(case, err: Exception) -> bool:
     """Whether ``err`` is the documented end of a run whose density band the case narrowed:
-    a band within the weakly compressible fluid's own 1-2 % of rho0 (e.g. rho_min 0.99999, or
-    rho_max 1.001 under the bed's hydrostatic 1.01) removes particles by design
+    a band that holds the initial state but not the weakly compressible fluid's own 1-2 % of
+    rho0 (e.g. rho_min 0.99999 over the surface's rho0) removes particles by design
     (docs/formulation.md, "Health checks"), and the run must then stop with an error that says
     when (t) and where (the worst particle's x, z). Any other blow-up fails the test."""
     text = str(err)
@@ -113,6 +118,21 @@ def narrowed_band_stop(case, err: Exception) -> bool:
         narrowed
         and "removed for their density" in text
         and "blew up at t = " in text
+        and "(x, z) = (" in text
+    )
+
+
+def narrowed_band_refused(case, err: Exception) -> bool:
+    """Whether ``err`` is the core's refusal, before the run, of a band the case narrowed so
+    that it excludes some initial fluid density (rho_max 1.001 under the bed's hydrostatic
+    1.01): it names the end of the band and the particle, and says the band must hold the
+    initial state."""
+    text = str(err)
+    narrowed = case.rho_min is not None or case.rho_max is not None
+    return (
+        narrowed
+        and ("invalid `rho_min`" in text or "invalid `rho_max`" in text)
+        and "which the band [rho_min, rho_max] must hold" in text
         and "(x, z) = (" in text
     )
 
@@ -163,8 +183,10 @@ def every_band(test):
 @settings(max_examples=8, deadline=None)
 @given(st.sampled_from(BANDS), st.sampled_from(["DamBreak", "Case"]))
 def test_a_narrowed_band_is_refused_or_stops_saying_when_and_where(_built, changes, cls):
-    """A band without rho0 is refused by its range (rho_min in (0, 1), rho_max > 1); one inside
-    the fluid's own density variation runs until the band has removed more than
+    """A band without rho0 is refused by its range (rho_min in (0, 1), rho_max > 1); one that
+    excludes an initial fluid density (rho_max 1.001) by the core before the run, naming the
+    particle (``narrowed_band_refused``); one that holds the initial state but not the
+    fluid's own density variation (rho_min 0.99999) runs until the band has removed more than
     max_lost_fraction, then stops naming when and where (``narrowed_band_stop``)."""
     base = DAM_BASE if cls == "DamBreak" else CASE_BASE
     case = build_or_refuse(getattr(sphwave, cls), base, changes)

@@ -165,6 +165,52 @@ fn a_band_narrowed_in_the_settings_removes_and_stops() {
     }
 }
 
+/// A band that does not hold the initial fluid densities is refused when the engine is built,
+/// naming the end that fails and the particle: the column's hydrostatic densities reach
+/// 1.0023 rho0 at its bed, so rho_max = 1.001 is refused there and 1.003 accepted; one
+/// particle given 0.9 rho0 is refused by rho_min = 0.95.
+#[test]
+fn a_band_that_excludes_the_initial_state_is_refused_before_the_run() {
+    let water = common::Box2d {
+        length: 0.3,
+        height: 0.3,
+        fill_x: 0.1,
+        fill_z: 0.1,
+        dp: 0.01,
+        layers: 3,
+        c0: 20.0,
+    };
+    let (init, params) = water.init_with(1, |p| p.rho_max = 1.001);
+    match Engine::new(init.clone(), params, Vec::new()) {
+        Err(SphError::InvalidInput { name, message }) => {
+            assert_eq!(name, "rho_max");
+            let bed_row = init.pos[0].y;
+            assert!(
+                message.contains(&format!("(x, z) = (0.0050, {bed_row:.4}) m")),
+                "{message}"
+            );
+            assert!(message.contains("starts at 1.0023"), "{message}");
+        }
+        other => panic!("expected rho_max refused, got {:?}", other.map(|_| ())),
+    }
+    let (init, params) = water.init_with(1, |p| p.rho_max = 1.003);
+    assert!(Engine::new(init, params, Vec::new()).is_ok());
+
+    let (mut init, params) = water.init_with(1, |p| p.rho_min = 0.95);
+    init.rho[VICTIM] = 0.9 * params.rho0;
+    match Engine::new(init, params, Vec::new()) {
+        Err(SphError::InvalidInput { name, message }) => {
+            assert_eq!(name, "rho_min");
+            assert!(
+                message.contains(&format!("fluid particle {VICTIM} ")),
+                "{message}"
+            );
+            assert!(message.contains("starts at 0.900000 rho0"), "{message}");
+        }
+        other => panic!("expected rho_min refused, got {:?}", other.map(|_| ())),
+    }
+}
+
 /// The run with a removal gives the same bits on 1, 2 and 3 threads.
 #[test]
 fn removal_is_the_same_on_any_thread_count() {

@@ -96,6 +96,7 @@ impl Engine {
         check_finite("velocities", &vs, false)?;
         check_finite("mass", &init.mass, true)?;
         check_finite("density", &init.rho, true)?;
+        density_out::check_initial_band(&init.rho, &init.kind, &init.pos, &params)?;
         for (i, (&k, &g)) in init.kind.iter().zip(init.group.iter()).enumerate() {
             if k == Kind::Moving && g as usize >= motions.len() {
                 return Err(SphError::invalid(

@@ -8,8 +8,10 @@
 use rayon::prelude::*;
 
 use super::Engine;
-use crate::params::DensityOut;
+use crate::error::{Result, SphError};
+use crate::params::{DensityOut, SolverParams};
 use crate::particles::Kind;
+use crate::Vec2;
 
 /// At most this many removals are logged one by one between two log flushes (the rest are
 /// counted in one record).
@@ -30,6 +32,54 @@ pub(super) struct Removal {
 pub(super) struct RemovalNotes {
     pub first: Vec<Removal>,
     pub more: usize,
+}
+
+/// Checks, before the engine is built, that the density band [rho_min, rho_max] rho0 holds
+/// every fluid particle's initial density: a band that does not would remove the state as
+/// given (or stop on it) at the first step, before any physics. Errors name the end of the
+/// band that fails, the particle (caller's index, position, density) and the span of the
+/// initial fluid densities, which the band must contain.
+pub(super) fn check_initial_band(
+    rho: &[f64],
+    kind: &[Kind],
+    pos: &[Vec2],
+    params: &SolverParams,
+) -> Result<()> {
+    let fluid = || (0..rho.len()).filter(|&i| kind[i] == Kind::Fluid);
+    // the lowest and the highest density, ties to the lowest index
+    let lowest = fluid().min_by(|a, b| rho[*a].total_cmp(&rho[*b]));
+    let highest = fluid().min_by(|a, b| rho[*b].total_cmp(&rho[*a]));
+    let (Some(lo), Some(hi)) = (lowest, highest) else {
+        return Ok(());
+    };
+    let rho0 = params.rho0;
+    let span = format!(
+        "the initial fluid densities span {:.6}-{:.6} rho0, which the band [rho_min, rho_max] \
+         must hold",
+        rho[lo] / rho0,
+        rho[hi] / rho0
+    );
+    let at = |i: usize| {
+        format!(
+            "fluid particle {i} at (x, z) = ({:.4}, {:.4}) m starts at {:.6} rho0",
+            pos[i].x,
+            pos[i].y,
+            rho[i] / rho0
+        )
+    };
+    if rho[lo] / rho0 < params.rho_min {
+        return Err(SphError::invalid(
+            "rho_min",
+            format!("{} is too high: {}; {span}", params.rho_min, at(lo)),
+        ));
+    }
+    if rho[hi] / rho0 > params.rho_max {
+        return Err(SphError::invalid(
+            "rho_max",
+            format!("{} is too low: {}; {span}", params.rho_max, at(hi)),
+        ));
+    }
+    Ok(())
 }
 
 impl Engine {

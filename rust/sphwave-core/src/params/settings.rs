@@ -201,8 +201,9 @@ pub const RHO_MIN: ParamSpec = ParamSpec {
     choices: None,
     unit: "1",
     doc: "Lowest fluid density of the band, as a fraction of rho0, below 1 (the band holds \
-          still water's surface density rho0): a fluid particle below it is removed \
-          (density_out remove) or stops the run at the health check (stop).",
+          still water's surface density rho0) and at most every initial fluid density (checked \
+          when the engine is built): a fluid particle below it is removed (density_out remove) \
+          or stops the run at the health check (stop).",
 };
 /// The density band's upper end: highest fluid density over rho0.
 pub const RHO_MAX: ParamSpec = ParamSpec {
@@ -214,9 +215,9 @@ pub const RHO_MAX: ParamSpec = ParamSpec {
     },
     choices: None,
     unit: "1",
-    doc: "Highest fluid density of the band, as a fraction of rho0, above 1 and rho_min: a \
-          fluid particle above it is removed (density_out remove) or stops the run at the health \
-          check (stop).",
+    doc: "Highest fluid density of the band, as a fraction of rho0, above 1 and at least every \
+          initial fluid density (checked when the engine is built): a fluid particle above it is \
+          removed (density_out remove) or stops the run at the health check (stop).",
 };
 /// Health check: largest lost fraction of the fluid.
 pub const MAX_LOST_FRACTION: ParamSpec = ParamSpec {

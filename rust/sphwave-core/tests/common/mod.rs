@@ -29,6 +29,17 @@ impl Box2d {
         threads: usize,
         tweak: impl FnOnce(&mut SolverParams),
     ) -> (Engine, ParticleInit) {
+        let (init, params) = self.init_with(threads, tweak);
+        let engine = Engine::new(init.clone(), params, Vec::new()).expect("valid test case");
+        (engine, init)
+    }
+
+    /// The particles and solver parameters [`Box2d::build_with`] builds its engine from.
+    pub fn init_with(
+        &self,
+        threads: usize,
+        tweak: impl FnOnce(&mut SolverParams),
+    ) -> (ParticleInit, SolverParams) {
         let dp = self.dp;
         let mut params = SolverParams {
             dp,
@@ -80,8 +91,7 @@ impl Box2d {
                 push(self.length + off, z, Kind::Fixed);
             }
         }
-        let engine = Engine::new(init.clone(), params, Vec::new()).expect("valid test case");
-        (engine, init)
+        (init, params)
     }
 }
 
