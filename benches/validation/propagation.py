@@ -111,6 +111,22 @@ h = 2.5 dp's cost per simulated second is about h = 2 dp's (the two H/d 0.5, d/d
 side by side: 5,738 steps in 95 s against 7,145 in 91 s; 1.56 times the pairs, a 1.25 times
 longer step).
 Shifting (Lind) helps the crest less; its runs ran at a heavier load (their wall is not a cost).
+
+The default (h = 2.5 dp) with mDBC free-slip walls against DBC, the study's ``prop_`` rows at
+d/dp 15 (``--ratios 0.1 0.3 0.6 --resolutions 15 --set boundary=mdbc_slip threads=1``,
+2026-12-18, commit b2c51dd, one thread beside two other runs)::
+
+    H/d  d/dp  boundary   H(x1)/H  H lost over 20 d  c/c(A)  E(end)/E(0)  wall
+    0.1    15  dbc         0.9021          -6.79 %   1.0049       1.0030   478 s
+    0.1    15  mdbc_slip   0.9009          -6.84 %   1.0052       1.0053   239 s
+    0.3    15  dbc         0.9947           1.54 %   0.9985       0.9874   228 s
+    0.3    15  mdbc_slip   0.9947           1.54 %   0.9987       0.9871   144 s
+    0.6    15  dbc         1.0016           4.17 %   1.0178       0.9333   128 s
+    0.6    15  mdbc_slip   1.0019           3.77 %   1.0187       0.9347   141 s
+
+On the flat bed the wall scheme hardly matters to the placed wave (the loss within 0.4 %, the
+celerity within 0.1 % of DBC's); in the flume, mDBC's gain is at the paddle's face, where
+DBC's stand-off makes the wave 2-3 % low (docs/formulation.md, regular waves in the flume).
 """
 
 from __future__ import annotations
