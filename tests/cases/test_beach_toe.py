@@ -14,6 +14,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from scipy.spatial import cKDTree
 
 import sphwave
@@ -70,6 +72,12 @@ def test_the_toe_has_no_hole_at_any_lattice_phase(slope):
     # flat lengths 2.4 + (0 ... 0.9) dp; a lattice of rows dp apart leaves holes of 0.71 dp
     holes = [_largest_hole(slope, 2.4 + phase * DP) for phase in np.linspace(0.0, 0.9, 10)]
     assert max(holes) < 0.8, [round(h, 3) for h in holes]
+
+
+@settings(max_examples=30, deadline=None)
+@given(slope=st.floats(3.0, 90.0), length=st.floats(1.0, 3.0))
+def test_any_toe_has_no_hole(slope, length):
+    assert _largest_hole(slope, length) < 0.8
 
 
 # flat lengths off the dp lattice (120.75 and 121.25 dp) at which the old toe leaked
