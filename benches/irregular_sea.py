@@ -20,10 +20,12 @@ equal bands, so they repeat after 2 / df); 202 s simulated = 168 Tp in all. At e
   m0);
 - Tp from the component spectrum's peak (resolution df = 0.0125 fp) and from Welch's.
 
-    nice python benches/irregular_sea.py [--runs DIR] [--analyse-only]
+    nice python benches/irregular_sea.py [--runs DIR] [--analyse-only] [--dp DP] [--boundary B]
 
-The run writes DIR/sea_dpd15.nc (checkpoints every 20 s); the analysis appends one JSON line
-per gauge to benches/irregular_sea.jsonl and prints them.
+The run writes DIR/sea_dpd15.nc (checkpoints every 20 s; ``--dp`` another resolution,
+DIR/sea_dpd<d/dp>.nc, ``--boundary`` another boundary scheme than the default's,
+DIR/sea_dpd<d/dp>_<B>.nc); the analysis appends one JSON line per gauge to
+benches/irregular_sea.jsonl (with its dp and boundary) and prints them.
 """
 
 from __future__ import annotations
@@ -58,11 +60,12 @@ def repeat_period(wave: sphwave.waves.Irregular) -> float:
     return 2.0 / (f[1] - f[0])
 
 
-def case(runs: Path) -> sphwave.Case:
+def case(dp: float = 0.02, boundary: str | None = None) -> sphwave.Case:
     wave = sea()
+    scheme = {} if boundary is None else {"boundary": boundary}
     return sphwave.Case(
         depth=0.3,
-        dp=0.02,
+        dp=dp,
         flat_length=5.0,
         slope=90.0,
         duration=START + repeat_period(wave),
@@ -72,6 +75,7 @@ def case(runs: Path) -> sphwave.Case:
         absorber=sphwave.DampingZone(length=2.5),
         threads=1,
         checkpoint_interval=20.0,
+        **scheme,
     )
 
 
@@ -118,6 +122,8 @@ def analyse(path: Path) -> list[dict]:
                 "spectrum_ratio_max": float(ratio.max()),
                 "spectrum_components_within_10pct": float(np.mean(np.abs(ratio - 1.0) <= 0.1)),
                 "band_ratios": bands,
+                "dp": float(ds.attrs["dp"]),
+                "boundary": str(ds.attrs["boundary"]),
                 "steps": int(ds.attrs["steps"]),
                 "particles": int(ds.attrs["n_particles"]),
                 "wall_s": float(ds.attrs["wall_time"]),
@@ -130,11 +136,19 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--runs", type=Path, default=Path("runs"), help="run folder (default runs)")
     ap.add_argument("--analyse-only", action="store_true", help="analyse an existing run")
+    ap.add_argument("--dp", type=float, default=0.02, help="particle spacing, m (default 0.02)")
+    ap.add_argument(
+        "--boundary",
+        choices=["dbc", "mdbc", "mdbc_slip"],
+        help="boundary scheme (default: the case's)",
+    )
     args = ap.parse_args()
-    path = args.runs / "sea_dpd15.nc"
+    tank = case(args.dp, args.boundary)
+    name = f"sea_dpd{tank.depth / tank.dp:.0f}" + (f"_{args.boundary}" if args.boundary else "")
+    path = args.runs / f"{name}.nc"
     if not args.analyse_only:
         args.runs.mkdir(parents=True, exist_ok=True)
-        sphwave.simulate(case(args.runs), output=path, overwrite=True, progress=False)
+        sphwave.simulate(tank, output=path, overwrite=True, progress=False)
     for row in analyse(path):
         line = json.dumps(row)
         print(line)
