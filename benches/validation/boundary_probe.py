@@ -8,6 +8,29 @@ d/dp = 15: the propagation-only wave at H/d 0.3 and 0.5 and the Rayleigh tank at
 Runs missing from either directory are run first (one thread each; the DBC ones are the
 study's own files, named as in ``plan.py``, so ``--dbc`` can be the study's ``--runs``); then
 a markdown table of the study's measures (``measurements.py``) for each pair is printed.
+
+Measured 2026-12-18 (commit 5d332b0's tank, whose beach toe has no hole; one thread beside a
+long run; the DBC propagation files are the study's, 1997509, the same case)::
+
+    run                        boundary   H(x1) or H(4)  loss/decay  c ratio  R vs law  wall
+    prop_Hd0.300_dpd15         dbc           0.9947         1.54 %   0.9985            228 s
+    prop_Hd0.300_dpd15         mdbc_slip     0.9947         1.54 %   0.9987             95 s
+    prop_Hd0.500_dpd15         dbc           0.9946         1.02 %   0.9994            133 s
+    prop_Hd0.500_dpd15         mdbc_slip     0.9949         1.00 %   0.9995             71 s
+    hd_rayleigh_Hd0.300_dpd15  dbc           1.0174         0.99 %   1.0049    +9.6 %  122 s
+    hd_rayleigh_Hd0.300_dpd15  mdbc_slip     1.0243        -0.03 %   1.0066   +11.9 %  207 s
+    hd_rayleigh_Hd0.500_dpd15  dbc           1.0652        -2.32 %   1.0057    -1.5 %  146 s
+    hd_rayleigh_Hd0.500_dpd15  mdbc_slip     1.0752        -3.23 %   1.0077    +1.0 %  181 s
+
+(loss over 20 d of travel for prop_, crest decay 2-8 m for hd_; c over the theory's speed at
+the measured amplitude; run-up against Synolakis' law at the toe's measured height.)
+
+No fluid particle was lost. On the flat bed the placed wave does not feel the wall scheme.
+In the tank mDBC's paddle makes the Rayleigh law's wave 0.7-1.0 % higher still (the law's
+wave is already above H, "Paddle laws" in docs/validation.md), the celerity 0.2 % faster and
+the run-up 4-5 % higher: for the Rayleigh targets mDBC is no better than DBC at d/dp 15. (A
+first run of this probe compared the study's gauges with the SolitaryWave's default ones,
+which ``replace`` had restored: ``probed`` keeps them, tests/test_boundary_probe.py.)
 """
 
 from __future__ import annotations
@@ -45,8 +68,15 @@ def runs(dbc: Path, mdbc: Path) -> list[tuple[object, Path]]:
     for name in NAMES:
         r = by[name]
         out.append((r, dbc))
-        out.append((dataclasses.replace(r, case=r.case.replace(**PROBE)), mdbc))
+        out.append((dataclasses.replace(r, case=probed(r.case)), mdbc))
     return out
+
+
+def probed(case: object) -> object:
+    """``case`` with :data:`PROBE`, all else kept: its gauges and duration are passed on, since
+    ``SolitaryWave.replace`` recomputes a derived default it is not given (the propagation
+    runs' gauges are the study's, not the case's default ones)."""
+    return case.replace(**PROBE, gauges=case.gauges, duration=case.duration)
 
 
 def row(path: Path) -> str:
