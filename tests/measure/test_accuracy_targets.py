@@ -66,7 +66,8 @@ def xfail(reason):
             0.3,
             marks=xfail(
                 "target (issue 13): |H(8)/H(2) - 1| < 2 %, H/d = 0.3: the default (h = 2.5 dp) "
-                "gives -3.46 % (H(4, 6, 8)/H(2) = 0.976, 0.978, 0.965); h = 2 dp gave +2.06 % "
+                "gives -3.58 % (H(4, 6, 8)/H(2) = 0.976, 0.979, 0.964; -3.46 % on the old toe); "
+                "h = 2 dp gave +2.06 % "
                 "(0.990, 1.004, 1.021), the paper's scheme 9.0 % lost"
             ),
         ),
@@ -101,8 +102,8 @@ def test_celerity_at_h_over_d_0_1_within_1_percent_of_the_exact_speed(crests):
 
 @xfail(
     "target (issue 13): crest at x = 4 m within 3 % of H, H/d = 0.1; missed by both schemes at "
-    "this d/dp, where H = 1 dp: low_damping +8.5 % with h = 2.5 dp (H(2, 4, 6, 8 m)/H = 1.043, "
-    "1.085, 1.042, 1.024), +9.2 % with h = 2 dp, the paper's +4.8 %"
+    "this d/dp, where H = 1 dp: low_damping +8.9 % with h = 2.5 dp (H(2, 4, 6, 8 m)/H = 1.043, "
+    "1.089, 1.041, 1.021; +8.5 % on the old toe), +9.2 % with h = 2 dp, the paper's +4.8 %"
 )
 def test_crest_at_4_m_within_3_percent_at_h_over_d_0_1(crests):
     case, xs, heights, _ = crests(0.1)
