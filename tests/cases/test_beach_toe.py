@@ -6,7 +6,11 @@ dp = 0.02 m is 120.75 dp) every layer had a gap of up to 2 dp at the toe (larges
 among the first two layers 0.88-1.07 dp, against a lattice's 0.71). Under
 ``boundary="mdbc_slip"`` still water drained through it: on a 1:10 beach a fluid particle was
 3.75 dp below the bed 0.2 s in, 6.4 dp by 1 s. The layers now keep dp along themselves
-through the joint (cases/tank/geometry.py, ``_bed_and_beach``)."""
+through the joint (cases/tank/geometry.py, ``_bed_and_beach``).
+
+Waves on the beach under mDBC's no-slip variant (``boundary="mdbc"``) went through it at the
+waterline and through the bed at the toe until its mirrored velocity was kept out of the
+continuity equation (solver/forces, ``ForceInputs::slip``): the last test here."""
 
 from __future__ import annotations
 
@@ -32,9 +36,8 @@ def _case(slope: float, length: float, **kw: object) -> sphwave.Case:
         dp=DP,
         flat_length=length,
         slope=slope,
-        duration=1.0,
         wave=sphwave.waves.Regular(height=0.04, period=1.0),
-        **kw,
+        **{"duration": 1.0, **kw},
     )
 
 
@@ -80,6 +83,14 @@ def test_any_toe_has_no_hole(slope, length):
     assert _largest_hole(slope, length) < 0.8
 
 
+def _fluid_behind(case: sphwave.Case, path) -> tuple[np.ndarray, np.ndarray, object]:
+    """Run ``case`` into ``path``; the fluid's positions over the snapshots, the snapshots."""
+    sphwave.simulate(case, output=path, progress=False)
+    snaps = sphwave.read_snapshots(path)
+    fluid = snaps.kind.values == FLUID
+    return snaps.x.values[:, fluid], snaps.z.values[:, fluid], snaps
+
+
 # flat lengths off the dp lattice (120.75 and 121.25 dp) at which the old toe leaked
 @pytest.mark.parametrize("slope, length", [(5.71, 2.415), (45.0, 2.425), (85.0, 2.425)])
 def test_still_water_at_the_toe_stays_out_of_the_bed_under_mdbc_slip(slope, length, tmp_path):
@@ -92,13 +103,34 @@ def test_still_water_at_the_toe_stays_out_of_the_bed_under_mdbc_slip(slope, leng
         boundary="mdbc_slip",
         threads=1,
     )
-    out = tmp_path / "toe.nc"
-    sphwave.simulate(case, output=out, progress=False)
-    snaps = sphwave.read_snapshots(out)
+    x, z, snaps = _fluid_behind(case, tmp_path / "toe.nc")
     fluid = snaps.kind.values == FLUID
-    x, z = snaps.x.values[:, fluid], snaps.z.values[:, fluid]
     # the wave (c ~ 1.4 m/s) reaches the toe at about 1.7 s: up to 1 s the toe is still water
     near_toe = np.abs(x - length) < 0.1
     depth = np.where(near_toe, _behind(x, z, slope, length), -np.inf)
     assert float(depth.max()) < 0.0, f"{float(depth.max()) / DP:.2f} dp behind the wall"
     assert not snaps.lost.values[:, fluid].any()
+
+
+@pytest.mark.parametrize("boundary", ["mdbc", "mdbc_slip"])
+def test_waves_on_the_beach_stay_in_front_of_the_walls_under_mdbc(boundary, tmp_path):
+    """Six periods of a regular wave running up a 45 degree beach at d/dp 10: no fluid particle
+    gets 1.5 dp behind the walls' interface, none is lost, the run ends. Measured: 0.95 dp under
+    both variants (at the still waterline on the beach, 1.9 s), DBC 0.22 dp; before the no-slip
+    variant's mirrored velocity was kept out of continuity it was 31.8 dp behind the beach and
+    the bed, 63 of 1,255 particles lost and the run stopped at 5.1 s."""
+    case = _case(
+        45.0,
+        2.42,
+        duration=6.0,
+        output_interval=0.1,
+        snapshot_interval=0.1,
+        gauges=[1.0],
+        boundary=boundary,
+        threads=1,
+    )
+    x, z, snaps = _fluid_behind(case, tmp_path / "beach.nc")
+    assert float(snaps.time.values[-1]) == pytest.approx(6.0)
+    depth = _behind(x, z, 45.0, 2.42)
+    assert float(np.nanmax(depth)) < 1.5 * DP, f"{float(np.nanmax(depth)) / DP:.2f} dp behind"
+    assert not snaps.lost.values[-1, snaps.kind.values == FLUID].any()

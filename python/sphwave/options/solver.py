@@ -120,11 +120,11 @@ class SolverOptions:
         by about a particle spacing. ``"mdbc"`` is the modified DBC of English et al. (2022):
         each boundary particle takes the density of the fluid at its ghost node, mirrored
         through the wall, extrapolated linearly back to it (never below rho0), and the
-        no-slip velocity 2 v_wall - v_ghost in the fluid's pair terms; ``"mdbc_slip"`` the
-        same density with the wall's own velocity (English et al.'s choice; with
-        ``alpha_boundary_factor = 0`` the walls are free-slip). Use ``"mdbc_slip"``: today's
-        ``"mdbc"`` lets the water through a beach at its waterline and through the bed at the
-        toe and by the paddle (docs/formulation.md, "Which walls hold the water").
+        no-slip velocity 2 v_wall - v_ghost in the fluid's viscous terms (continuity reads
+        the wall's own); ``"mdbc_slip"`` the same density with the wall's own velocity in
+        every term (English et al.'s choice; with ``alpha_boundary_factor = 0`` the walls are
+        free-slip). Both hold the water on a beach (docs/formulation.md, "Which walls hold the
+        water").
     integrator:
         Time integrator (default the scheme's: leapfrog (low_damping), symplectic (paper); one
         of symplectic, leapfrog; docs/formulation.md, "Time integration"). ``"symplectic"``

@@ -2,6 +2,8 @@
 //! particles"; [`crate::solver::mdbc`]), and the check of the walls' geometry the caller
 //! gives for them.
 
+use rayon::prelude::*;
+
 use super::Engine;
 use crate::error::{Result, SphError};
 use crate::kernel::with_kernel;
@@ -69,7 +71,8 @@ pub(super) fn checked_walls(
 
 impl Engine {
     /// Sets the density of every active boundary particle from its ghost node and, for the
-    /// no-slip variant, the velocities the force pass reads (`mdbc_vel`).
+    /// no-slip variant, the velocities the force pass's viscous terms read (`mdbc_vel`) and
+    /// their excess over the wall's (`mdbc_slip`), which continuity takes off.
     pub(super) fn mdbc_densities(&mut self) {
         let n = self.n_active();
         let walls = Walls {
@@ -84,5 +87,16 @@ impl Engine {
             mdbc::mdbc_boundary(k, view, walls, grid, n, rho, vel)
         });
         self.p.rho[..n].copy_from_slice(&self.mdbc_rho[..n]);
+        if walls.no_slip {
+            self.mdbc_slip[..n]
+                .par_iter_mut()
+                .zip(
+                    self.mdbc_vel[..n]
+                        .par_iter()
+                        .zip(self.p.vel[..n].par_iter()),
+                )
+                .with_min_len(4096)
+                .for_each(|(s, (vb, vw))| *s = vb - vw);
+        }
     }
 }

@@ -188,6 +188,7 @@ impl Engine {
             scratch_bool: vec![false; n],
             mdbc_rho: vec![0.0; mdbc_n],
             mdbc_vel: vec![Vec2::zeros(); mdbc_n],
+            mdbc_slip: vec![Vec2::zeros(); if params.boundary.no_slip() { n } else { 0 }],
             shift: ShiftBuffers::new(if params.shifting > 0.0 { n } else { 0 }),
             time: 0.0,
             steps: 0,

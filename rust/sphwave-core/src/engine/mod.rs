@@ -61,9 +61,12 @@ pub struct Engine {
     scratch_u32: Vec<u32>,
     scratch_kind: Vec<Kind>,
     scratch_bool: Vec<bool>,
-    /// mDBC output (boundary densities, pair-term velocities); empty under DBC.
+    /// mDBC output (boundary densities, viscous-term velocities); empty under DBC.
     mdbc_rho: Vec<f64>,
     mdbc_vel: Vec<Vec2>,
+    /// mDBC no-slip: mdbc_vel less the particles' own velocity, the slip continuity takes off
+    /// ([`crate::solver::ForceInputs::slip`]); empty otherwise.
+    mdbc_slip: Vec<Vec2>,
     /// Work buffers of the particle shifting (empty when it is off).
     shift: ShiftBuffers,
     time: f64,
@@ -215,6 +218,7 @@ impl Engine {
             ("wall_dist", cap(&p.wall_dist)),
             ("mdbc_rho", cap(&self.mdbc_rho)),
             ("mdbc_vel", cap(&self.mdbc_vel)),
+            ("mdbc_slip", cap(&self.mdbc_slip)),
             ("motion_now", cap(&self.motion_now)),
             ("pos_n", cap(&self.pos_n)),
             ("vel_n", cap(&self.vel_n)),

@@ -115,6 +115,7 @@ impl Engine {
             // the pass evaluates the Tait law as it packs its records
             eos: Eos::Tait(self.tait),
             grid: &self.grid,
+            slip: if mdbc.no_slip() { &self.mdbc_slip } else { &[] },
         };
         let c = self.pair_constants();
         with_kernel!(self.params.kernel, self.params.h, |k| {

@@ -34,12 +34,16 @@
 //! DBC particles above the water). The floor at rho0 is the one DBC particles already have
 //! (docs/formulation.md, "Boundary particles"): a wall below rho0 would pull fluid onto it.
 //!
-//! Velocity, for the fluid's pair terms only (continuity and viscosity; the boundary
-//! particles themselves do not move by it):
+//! Velocity, for the fluid's viscous terms only (Pi_ij, mu_ij and the laminar term; the
+//! boundary particles themselves do not move by it, and continuity always reads the wall's
+//! velocity v_w, the particle's own):
 //! - `mdbc` (no-slip): v_b = 2 v_w - v_g, v_w the wall's velocity (0, or the paddle's), v_g
 //!   the fluid velocity interpolated at r_g with the same correction (first row of A^-1;
 //!   Shepard where A is singular; v_b = v_w with no fluid neighbour): the velocity mirrored
-//!   through the interface, so that it averages to v_w on it;
+//!   through the interface, so that it averages to v_w on it. The force pass reads it with
+//!   its excess over v_w as the slip continuity takes off (`ForceInputs::slip`): with the
+//!   mirrored velocity in continuity as well, waves on a beach went through the walls
+//!   (docs/formulation.md, "Which walls hold the water");
 //! - `mdbc_slip`: v_b = v_w, as DBC, English et al. 2022's choice (DualSPHysics' SlipMode 1):
 //!   the wall's tangential stress is then only the fluid-boundary artificial viscosity,
 //!   alpha * alpha_boundary_factor (0 makes the wall free-slip).

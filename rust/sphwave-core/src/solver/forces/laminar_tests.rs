@@ -70,6 +70,7 @@ fn shear_rates<K: Kernel>(
             sound: &zeros,
         },
         grid: &grid,
+        slip: &[],
     };
     let mut out = Rates::default();
     out.resize(m);

@@ -26,7 +26,9 @@
 //! options off the pass is the paper's.
 //!
 //! A boundary particle sums only the continuity equation, over its fluid neighbours
-//! (docs/formulation.md, "Boundary particles"; Crespo et al. 2007). The pass also reduces
+//! (docs/formulation.md, "Boundary particles"; Crespo et al. 2007). Under mDBC's no-slip
+//! variant a boundary particle's velocity in the viscous terms (Pi_ij, mu_ij, the laminar
+//! term) is its mirrored one and in continuity the wall's ([`ForceInputs::slip`]). The pass also reduces
 //! the viscous time-step limit min_i h / (c_i + max_j |mu_ij|) (docs/formulation.md, "Time
 //! step"). It is symmetric: each pair once, its reaction added to the other particle, strips
 //! of cell columns coloured even / odd so that no two threads write one particle and every
@@ -48,6 +50,8 @@ mod eos_tests;
 mod laminar_tests;
 #[cfg(test)]
 pub(crate) mod reference;
+#[cfg(test)]
+mod slip_tests;
 mod symmetric;
 mod symmetric_pair;
 #[cfg(test)]
@@ -165,6 +169,11 @@ pub struct ForceInputs<'a> {
     pub eos: Eos<'a>,
     /// The neighbour grid the particles are sorted by.
     pub grid: &'a CellGrid,
+    /// Per particle, how much the velocity the viscous terms read (`particles.vel`) exceeds
+    /// the one continuity reads (m/s): v_b - v_w for the boundary particles of mDBC's no-slip
+    /// variant (their mirrored velocity enters the viscosity only), zero for fluid ones;
+    /// empty when the two are the same velocity.
+    pub slip: &'a [Vec2],
 }
 
 impl ForceInputs<'_> {
@@ -183,6 +192,11 @@ impl ForceInputs<'_> {
                 tait => tait,
             },
             grid: self.grid,
+            slip: if self.slip.is_empty() {
+                self.slip
+            } else {
+                &self.slip[..m]
+            },
         }
     }
 }
@@ -325,7 +339,7 @@ pub fn compute_rates<K: Kernel>(
     inputs: ForceInputs<'_>,
     out: &mut Rates,
 ) {
-    if c.extended() {
+    if c.extended() || !inputs.slip.is_empty() {
         compute_rates_with::<K, true>(kernel, c, inputs, out)
     } else {
         compute_rates_with::<K, false>(kernel, c, inputs, out)

@@ -58,7 +58,13 @@ fn particle_rates<K: Kernel>(
             let f = kernel.grad_factor(r2.sqrt());
             let vdotr = (vi.x - p.vel[j].x) * dx + (vi.y - p.vel[j].y) * dz;
             let mj = p.mass[j];
-            drho += mj * vdotr * f;
+            // continuity reads the velocities less their slips (the wall's under mDBC no-slip)
+            let (si, sj) = match v.slip {
+                [] => (Vec2::zeros(), Vec2::zeros()),
+                s => (s[i], s[j]),
+            };
+            let (wi, wj) = (vi - si, p.vel[j] - sj);
+            drho += mj * ((wi.x - wj.x) * dx + (wi.y - wj.y) * dz) * f;
             let mu = c.h * vdotr / (r2 + c.eta2);
             mu_max = mu_max.max(mu.abs());
             if !fluid {

@@ -11,7 +11,8 @@ use super::Pass;
 use crate::kernel::Kernel;
 use crate::lanes::Lanes;
 
-/// One side of a pair, lane-wise; `fl` 1 for fluid, 0 for boundary.
+/// One side of a pair, lane-wise; `fl` 1 for fluid, 0 for boundary; (`sx`, `sz`) its
+/// [`super::ForceInputs::slip`] (zero without one).
 #[derive(Clone, Copy)]
 pub(super) struct Side<V> {
     pub(super) x: V,
@@ -23,6 +24,8 @@ pub(super) struct Side<V> {
     pub(super) pr: V,
     pub(super) c: V,
     pub(super) fl: V,
+    pub(super) sx: V,
+    pub(super) sz: V,
 }
 
 /// Lane-wise rates one side gets from its pairs.
@@ -46,6 +49,12 @@ pub(super) fn own<K, V: Lane4, const X: bool>(
     } else {
         c
     };
+    let slip = pass.v.slip;
+    let s = if X && !slip.is_empty() {
+        slip[i]
+    } else {
+        crate::Vec2::zeros()
+    };
     Side {
         x: V::splat(x),
         z: V::splat(z),
@@ -56,6 +65,8 @@ pub(super) fn own<K, V: Lane4, const X: bool>(
         pr: V::splat(pr),
         c: V::splat(c),
         fl: V::splat(f64::from(u8::from(fluid))),
+        sx: V::splat(s.x),
+        sz: V::splat(s.y),
     }
 }
 
@@ -73,6 +84,16 @@ pub(super) fn gathered<K, V: Lane4, const X: bool>(pass: &Pass<'_, K>, js: &[u32
         let fluid = &pass.fluid[..pass.pack.len()];
         (c, V::from_fn(|k| fluid[js[k] as usize]))
     };
+    let slip = pass.v.slip;
+    let (sx, sz) = if X && !slip.is_empty() {
+        let slip = &slip[..pass.pack.len()];
+        (
+            V::from_fn(|k| slip[js[k] as usize].x),
+            V::from_fn(|k| slip[js[k] as usize].y),
+        )
+    } else {
+        (V::splat(0.0), V::splat(0.0))
+    };
     Side {
         x,
         z,
@@ -83,6 +104,8 @@ pub(super) fn gathered<K, V: Lane4, const X: bool>(pass: &Pass<'_, K>, js: &[u32
         pr,
         c,
         fl,
+        sx,
+        sz,
     }
 }
 
@@ -99,7 +122,9 @@ pub(super) fn gathered<K, V: Lane4, const X: bool>(pass: &Pass<'_, K>, js: &[u32
 /// boundary B, and keeps Pi when the constants carry an artificial coefficient beside it
 /// (`laminar_alpha`). B's terms are A's with the masses swapped and the sign of the
 /// momentum (and the diffusion) flipped: each pair's reaction is exactly opposite. A
-/// boundary B takes only its continuity term (its momentum is cleared by the pass).
+/// boundary B takes only its continuity term (its momentum is cleared by the pass). With a
+/// slip (options only; mDBC no-slip) the records carry B's viscous velocity and continuity
+/// reads v_A - v_B + s_B (A is fluid: s_A = 0), the wall's velocity.
 #[inline(always)]
 pub(super) fn terms<K: Kernel, V: Lane4, const X: bool>(
     pass: &Pass<'_, K>,
@@ -120,7 +145,11 @@ pub(super) fn terms<K: Kernel, V: Lane4, const X: bool>(
     let rsum = a.rho + b.rho;
     let inv = V::splat(1.0) / (r_c * e * rsum);
     let f = pass.kernel.grad_factor_lanes(r, e * rsum * inv);
-    let vf = vdotr * f;
+    let vf = if X && !pass.v.slip.is_empty() {
+        (vdotr + (b.sx * dx + b.sz * dz)) * f
+    } else {
+        vdotr * f
+    };
     let hv = h * vdotr;
     let mu = (hv * (r_c * rsum * inv)).abs();
     let mut ta = Terms {

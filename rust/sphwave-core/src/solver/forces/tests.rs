@@ -78,6 +78,7 @@ pub(super) fn view_of<'a>(c: &'a Cluster, pr: &'a [f64], cs: &'a [f64]) -> Force
             sound: cs,
         },
         grid: &c.grid,
+        slip: &[],
     }
 }
 
