@@ -26,7 +26,7 @@ threads=1 [options]``; 1 thread, 2 shared cores)::
     d/dp boundary  settle options                  max |u| (t s, x, z)         10 s   inner all
     10   dbc       none                            0.0224 (3.75, 0.874, 0.276) 0.0094 0.013 0.105
     10   dbc       5 s                             0.0294 (10.0, 0.068, 0.067) 0.0294 0.014 0.100
-    10   mdbc      none                            6.64 (8.25 s; 54 lost through the bed)
+    10   mdbc      none                            6.64 (8.25 s; 54 lost through the bed) (c)
     10   mdbc_slip none                            0.0376 (0.25, 0.854, 0.253) 0.0070 0.040 0.198
     10   mdbc_slip 5 s                             0.0076 (0.50, 0.036, 0.258) 0.0043 0.013 0.230
     20   dbc       none                            0.0247 (10.0, 0.893, 0.249) 0.0247 0.013 0.102
@@ -39,13 +39,32 @@ threads=1 [options]``; 1 thread, 2 shared cores)::
     10   dbc       5 s    scheme=paper (b)         0.0229 (1.00, 0.602, 0.222) 0.0023
 
 ((a) with alpha_boundary_factor=10; (b) without the leapfrog setting: the paper's scheme
-keeps its symplectic step at CFL 0.2; the flatness columns are in dp.)
+keeps its symplectic step at CFL 0.2; the flatness columns are in dp; (c) before the no-slip
+variant's mirrored velocity was kept out of continuity, 18 Dec.)
+
+The table above is at h = 2 dp, the default kernel support until 1997509 (17 Dec). Re-measured
+2026-12-18 at today's default h = 2.5 dp (cores a9b3db9 and, for mdbc, ec6959a; same
+command; 1 thread beside another run on the 2-core guest)::
+
+    d/dp boundary  settle options                  max |u| (t s, x, z)         10 s   inner all
+    10   dbc       none                            0.0606 (8.50, 0.887, 0.124) 0.0534 0.013 0.144
+    10   mdbc      none                            0.0808 (0.50, 0.022, 0.261) 0.0291 0.194 0.380
+    10   mdbc_slip none                            0.0808 (0.50, 0.878, 0.261) 0.0292 0.193 0.382
+    10   dbc       5 s                             0.0964 (9.00, 0.890, 0.172) 0.0514 0.028 0.192
+    10   mdbc      5 s                             0.0177 (0.75, 0.069, 0.279) 0.0046 0.019 0.312
+    10   mdbc_slip 5 s                             0.0178 (0.75, 0.069, 0.279) 0.0046 0.018 0.309
+    10   mdbc_slip 5 s    coef_h=2                 0.0076 (0.50, 0.864, 0.258) 0.0043 0.013 0.230
+
+(the last row gives the h = 2 dp table's numbers back: the change is the kernel's). At h = 2.5 dp
+the settled mDBC box misses the target below (0.0177-0.0178 sqrt(g d), the fastest particle
+0.07 m from the left wall, under the surface, at 0.75 s, 0.0046 by 10 s), and the DBC box's
+wall current is about three times h = 2 dp's (2.7 unsettled, 3.3 settled).
 
 Issue 13's target (max |u| < 0.01 sqrt(g d) for 10 s, surface flat within 0.1 dp) is met by
-``boundary="mdbc_slip"`` with a 5 s settling, at d/dp 10 and 20 (the surface 0.2 m from the
-walls within 0.012-0.013 dp; the columns next to the walls read 0.13-0.2 dp below the rest, a
-meniscus at the slip wall), and by no DBC setting that keeps the waves: under DBC the fastest
-particles are always in the columns next to the end walls, near the surface, and the kinetic
+``boundary="mdbc_slip"`` with a 5 s settling at h = 2 dp, at d/dp 10 and 20 (the surface 0.2 m
+from the walls within 0.012-0.013 dp; the columns next to the walls read 0.13-0.2 dp below the
+rest, a meniscus at the slip wall), and by no DBC setting that keeps the waves: under DBC the
+fastest particles are always in the columns next to the end walls, near the surface, and the kinetic
 energy grows about fivefold from 0.5 to 10 s (with either integrator, at d/dp 10, 15 and 20,
 with shifting 2, delta 0.05 or 0.2, nu up to 1e-4, settled or not), while under mdbc_slip it
 decays tenfold. ``laminar_alpha`` (an artificial viscosity beside the laminar term) stills the
