@@ -3,7 +3,8 @@ modified dynamic boundaries with free slip (``boundary="mdbc_slip"``) on the stu
 d/dp = 15: the propagation-only wave at H/d 0.3 and 0.5 and the Rayleigh tank at H/d 0.3 and
 0.5, each run once with each boundary, the rest of the case unchanged.
 
-    python benches/validation/boundary_probe.py --dbc RUNS_DBC --mdbc RUNS_MDBC [--jobs 2]
+    python benches/validation/boundary_probe.py --dbc RUNS_DBC --mdbc RUNS_MDBC [--jobs 2] \
+        [--boundary mdbc_slip | mdbc]
 
 Runs missing from either directory are run first (one thread each; the DBC ones are the
 study's own files, named as in ``plan.py``, so ``--dbc`` can be the study's ``--runs``); then
@@ -56,27 +57,30 @@ NAMES = (
 )
 """The study's runs probed (``plan.plan(15, ...)`` names)."""
 
-PROBE = {"boundary": "mdbc_slip"}
-"""The one setting changed in the probe's runs."""
+PROBED = ("mdbc_slip", "mdbc")
+"""The boundary schemes a probe can set, the first the default: the one setting changed in the
+probe's runs."""
 
 
-def runs(dbc: Path, mdbc: Path) -> list[tuple[object, Path]]:
+def runs(dbc: Path, mdbc: Path, boundary: str = PROBED[0]) -> list[tuple[object, Path]]:
     """(run, directory) for each probed run and boundary: the study's run into ``dbc``, its
-    copy with :data:`PROBE` into ``mdbc``."""
+    copy with ``boundary`` (one of :data:`PROBED`) into ``mdbc``."""
+    if boundary not in PROBED:
+        raise ValueError(f"boundary must be one of {PROBED}, not {boundary!r}")
     by = {r.name: r for r in plan(15.0, [10.0, 15.0])}
     out = []
     for name in NAMES:
         r = by[name]
         out.append((r, dbc))
-        out.append((dataclasses.replace(r, case=probed(r.case)), mdbc))
+        out.append((dataclasses.replace(r, case=probed(r.case, boundary)), mdbc))
     return out
 
 
-def probed(case: object) -> object:
-    """``case`` with :data:`PROBE`, all else kept: its gauges and duration are passed on, since
+def probed(case: object, boundary: str) -> object:
+    """``case`` with ``boundary``, all else kept: its gauges and duration are passed on, since
     ``SolitaryWave.replace`` recomputes a derived default it is not given (the propagation
     runs' gauges are the study's, not the case's default ones)."""
-    return case.replace(**PROBE, gauges=case.gauges, duration=case.duration)
+    return case.replace(boundary=boundary, gauges=case.gauges, duration=case.duration)
 
 
 def row(path: Path) -> str:
@@ -105,10 +109,11 @@ def row(path: Path) -> str:
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--dbc", type=Path, required=True, help="the study's runs (DBC)")
-    p.add_argument("--mdbc", type=Path, required=True, help="the probe's runs (mDBC, slip)")
+    p.add_argument("--mdbc", type=Path, required=True, help="the probe's runs (mDBC)")
+    p.add_argument("--boundary", choices=PROBED, default=PROBED[0], help="the probe's scheme")
     p.add_argument("--jobs", type=int, default=2, help="runs at a time (1 thread each)")
     args = p.parse_args()
-    todo = [(r, d) for r, d in runs(args.dbc, args.mdbc) if not is_done(r, d)]
+    todo = [(r, d) for r, d in runs(args.dbc, args.mdbc, args.boundary) if not is_done(r, d)]
     commit = sphwave_commit()
     with cf.ProcessPoolExecutor(max_workers=args.jobs) as pool:
         for fut in [pool.submit(execute, r, d, commit) for r, d in todo]:
