@@ -40,6 +40,21 @@ boundary=B threads=2``; machine heavily loaded, so the wall times are only relat
     mdbc        0.9860           31.73 %   0.9624   0.9435       0.4525   558 s
     mdbc_slip   1.0090           23.11 %   0.9867   0.9736       1.1262   423 s
 
+The ``mdbc`` row is of the no-slip variant with its mirrored velocity in continuity too; with
+it in the viscous terms only (ec6959a, 2026-12-18; 1 thread beside another run; c/c(A) the
+exact wave's speed at the measured amplitude times the compressible column, E from the
+surface)::
+
+    scheme, boundary      H(x1)/H  H lost over 20 d  c/c(A)  E(end)/E(0)  particles  wall
+    paper, mdbc            1.0054           24.51 %   0.9785       0.5364       7003     66 s
+    default, dbc           1.0297            4.68 %   1.0005       0.9596       8151     22 s
+    default, mdbc          1.0296            4.69 %   1.0007       0.9617       8151     37 s
+    default, mdbc_slip     1.0297            4.68 %   1.0007       0.9620       8151     37 s
+
+(``--ratios 0.3 --resolutions 10 --set boundary=B threads=1 [scheme=paper]``): the no-slip
+wall now damps the wave as DBC does (24.5 % against DBC's 24.4 % under the paper's scheme; it
+was 31.7 %), and under the default scheme the three walls lose the same 4.7 % at d/dp 10.
+
 H/d = 0.1 at d/dp = 15 was not run (about 10 minutes). At H/d = 0.1, d/dp = 10 the wave is one
 dp high: its crest is not resolved.
 

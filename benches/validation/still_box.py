@@ -54,10 +54,15 @@ command; 1 thread beside another run on the 2-core guest)::
     10   mdbc      5 s                             0.0177 (0.75, 0.069, 0.279) 0.0046 0.019 0.312
     10   mdbc_slip 5 s                             0.0178 (0.75, 0.069, 0.279) 0.0046 0.018 0.309
     10   mdbc_slip 5 s    coef_h=2                 0.0076 (0.50, 0.864, 0.258) 0.0043 0.013 0.230
+    20   mdbc      5 s                             0.0085 (3.75, 0.066, 0.067) 0.0058 0.010 0.308
+    20   mdbc_slip 5 s                             0.0105 (9.75, 0.470, 0.042) 0.0084 0.010 0.301
 
 (the last row gives the h = 2 dp table's numbers back: the change is the kernel's). At h = 2.5 dp
-the settled mDBC box misses the target below (0.0177-0.0178 sqrt(g d), the fastest particle
-0.07 m from the left wall, under the surface, at 0.75 s, 0.0046 by 10 s), and the DBC box's
+the settled mDBC box misses the target below at d/dp 10 (0.0177-0.0178 sqrt(g d), the fastest
+particle 0.07 m from the left wall, under the surface, at 0.75 s, 0.0046 by 10 s); at d/dp 20
+the no-slip variant meets it (0.0085, beside the left wall near the bed) and ``mdbc_slip``
+just misses it (0.0105, in the middle near the bed at 9.75 s, 0.0084 at the end: the speed
+still grows at the end), and the DBC box's
 wall current is about three times h = 2 dp's (2.7 unsettled, 3.3 settled).
 
 Issue 13's target (max |u| < 0.01 sqrt(g d) for 10 s, surface flat within 0.1 dp) is met by
