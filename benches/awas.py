@@ -16,7 +16,8 @@ mode ``matched`` (the default gain omega / m1(kd); ``on`` is the same), ``shallo
 gain sqrt(g/d)) or ``off``; ``+delay`` after the gain turns the gauge's delay compensation on,
 ``+full`` the target with the piston's near field (``awas_target = "full"``; rows before the
 setting, without a ``target`` key, ran the progressive target); ``+mslip`` (any mode, ``off``
-too) runs the tank with ``boundary = "mdbc_slip"`` (rows without a ``boundary`` key ran DBC):
+too) runs the tank with ``boundary = "mdbc_slip"``, ``+mnoslip`` with ``boundary = "mdbc"``
+(the no-slip variant; rows without a ``boundary`` key ran DBC):
 DBC's gap at the paddle makes the wave low (benches/regular_waves.py);
 ``lengths`` the flume's length in wavelengths (2 by default): moving the wall by L/8 or L/4
 changes the phase at which what the paddle fails to absorb comes back onto the wave it makes;
@@ -30,6 +31,7 @@ changes the phase at which what the paddle fails to absorb comes back onto the w
     nice -n 10 python benches/awas.py matched:0.02:2:10:2:0.05  # stroke limit 5 cm
     nice -n 10 python benches/awas.py matched+delay+full:0.01  # the near field in the target
     nice -n 10 python benches/awas.py matched+delay+mslip:0.01 off+mslip:0.01  # mDBC walls
+    nice -n 10 python benches/awas.py matched+delay+mnoslip:0.01  # mDBC, no-slip
 
 Rows before the gain setting (no ``gain`` key) ran the gain sqrt(g/d) as ``awas``.
 """
@@ -133,10 +135,12 @@ def main(args: list[str]) -> None:
         mode, *rest = arg.split(":")
         dp = float(rest[0]) if rest else 0.02
         gain, *flags = mode.split("+")
-        unknown = set(flags) - {"delay", "full", "mslip"}
-        if unknown:
-            raise SystemExit(f"unknown flag(s) {sorted(unknown)} in {arg!r}: +delay, +full, +mslip")
-        boundary = "mdbc_slip" if "mslip" in flags else "dbc"
+        unknown = set(flags) - {"delay", "full", "mslip", "mnoslip"}
+        if unknown or {"mslip", "mnoslip"} <= set(flags):
+            raise SystemExit(
+                f"flags {sorted(flags)} in {arg!r}: +delay, +full and one of +mslip, +mnoslip"
+            )
+        boundary = "mdbc_slip" if "mslip" in flags else "mdbc" if "mnoslip" in flags else "dbc"
         absorption = None
         if gain != "off":
             settings = {
