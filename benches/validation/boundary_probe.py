@@ -32,6 +32,24 @@ wave is already above H, "Paddle laws" in docs/validation.md), the celerity 0.2 
 the run-up 4-5 % higher: for the Rayleigh targets mDBC is no better than DBC at d/dp 15. (A
 first run of this probe compared the study's gauges with the SolitaryWave's default ones,
 which ``replace`` had restored: ``probed`` keeps them, tests/test_boundary_probe.py.)
+
+The no-slip variant, ``--boundary mdbc``, once its mirrored velocity entered the viscous terms
+only (ec6959a, 2026-12-18; the DBC runs rerun on the same core, one thread beside a long run;
+the DBC rows' numbers are the table's above to the digits shown)::
+
+    run                        boundary   H(x1) or H(4)  loss/decay  c ratio  R vs law  wall
+    prop_Hd0.300_dpd15         mdbc          0.9947         1.55 %   0.9986            102 s
+    prop_Hd0.500_dpd15         mdbc          0.9949         1.01 %   0.9995             83 s
+    hd_rayleigh_Hd0.300_dpd15  mdbc          1.0242        -0.09 %   1.0067   +14.6 %  125 s
+    hd_rayleigh_Hd0.500_dpd15  mdbc          1.0751        -3.19 %   1.0077    +1.4 %  122 s
+
+Nothing lost. The no-slip wall gives the free-slip one's waves (crest within 0.01 %, celerity
+within 0.01 %): under the default scheme its tangential stress is the laminar term's with
+nu = 1e-6 m2/s (times ``alpha_boundary_factor`` 1), water's, which over these few seconds
+does next to nothing. The run-up differs more (+14.6 against +11.9 % at H/d 0.3, +1.4 against
++1.0 % at 0.5): the thin up-rush on the 1:19.85 beach is where the two velocities differ most,
+and the sign (more run-up on the no-slip wall) is not what friction would give; not
+explained, and one run each, so read it as the run-up's sensitivity to the wall.
 """
 
 from __future__ import annotations
