@@ -168,11 +168,11 @@ const PACK: [([u32; 4], usize); 16] = {
 /// # Safety
 /// The CPU must support AVX2, and the call meet [`super::symmetric::strip`]'s contract.
 #[target_feature(enable = "avx2")]
-pub(super) unsafe fn sym_strip<K: Kernel, const X: bool>(
+pub(super) unsafe fn sym_strip<K: Kernel, const X: bool, const S: bool>(
     pass: &Pass<'_, K>,
     x: usize,
     out: super::symmetric::Out,
 ) -> f64 {
     // SAFETY: the caller's contract.
-    unsafe { super::symmetric::strip::<K, V4, X>(pass, x, out) }
+    unsafe { super::symmetric::strip::<K, V4, X, S>(pass, x, out) }
 }

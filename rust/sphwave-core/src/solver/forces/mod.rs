@@ -339,15 +339,18 @@ pub fn compute_rates<K: Kernel>(
     inputs: ForceInputs<'_>,
     out: &mut Rates,
 ) {
-    if c.extended() || !inputs.slip.is_empty() {
-        compute_rates_with::<K, true>(kernel, c, inputs, out)
+    if !inputs.slip.is_empty() {
+        compute_rates_with::<K, true, true>(kernel, c, inputs, out)
+    } else if c.extended() {
+        compute_rates_with::<K, true, false>(kernel, c, inputs, out)
     } else {
-        compute_rates_with::<K, false>(kernel, c, inputs, out)
+        compute_rates_with::<K, false, false>(kernel, c, inputs, out)
     }
 }
 
-/// [`compute_rates`] with the options (`X`) compiled in or out.
-fn compute_rates_with<K: Kernel, const X: bool>(
+/// [`compute_rates`] with the options (`X`) and the slip (`S`, [`ForceInputs::slip`]; only
+/// with `X`) compiled in or out.
+fn compute_rates_with<K: Kernel, const X: bool, const S: bool>(
     kernel: K,
     c: PairConstants,
     inputs: ForceInputs<'_>,
@@ -363,5 +366,5 @@ fn compute_rates_with<K: Kernel, const X: bool>(
         pack: &out.pack,
         fluid: &out.fluid,
     };
-    out.dt_cv = symmetric::compute::<K, X>(level, &pass, n_active, &mut out.acc, &mut out.drho);
+    out.dt_cv = symmetric::compute::<K, X, S>(level, &pass, n_active, &mut out.acc, &mut out.drho);
 }

@@ -92,7 +92,7 @@ fn scatter<V: Lane4>(t: &Terms<V>, js: &[u32], coef: f64, out: Out) {
 /// `out` holds every particle of the grid, and no other thread reads or writes the
 /// particles of columns x and x + 1 meanwhile.
 #[inline(always)]
-pub(super) unsafe fn strip<K: Kernel, V: Lane4, const X: bool>(
+pub(super) unsafe fn strip<K: Kernel, V: Lane4, const X: bool, const S: bool>(
     pass: &Pass<'_, K>,
     x: usize,
     out: Out,
@@ -125,7 +125,7 @@ pub(super) unsafe fn strip<K: Kernel, V: Lane4, const X: bool>(
         };
         for i in a0..b0 {
             let fluid = kind[i] == Kind::Fluid;
-            let me = own::<K, V, X>(pass, i, fluid);
+            let me = own::<K, V, X, S>(pass, i, fluid);
             let centre = Centre {
                 i,
                 ri: pos[i],
@@ -153,7 +153,7 @@ pub(super) unsafe fn strip<K: Kernel, V: Lane4, const X: bool>(
                 if fluid {
                     while j < full {
                         if cnt + 2 * LANES > BUF {
-                            flush::<K, V, X>(
+                            flush::<K, V, X, S>(
                                 pass, i, fluid, &me, &mut idx, &mut cnt, false, &mut w, coef,
                             );
                         }
@@ -164,7 +164,7 @@ pub(super) unsafe fn strip<K: Kernel, V: Lane4, const X: bool>(
                 } else {
                     while j < full {
                         if cnt + LANES > BUF {
-                            flush::<K, V, X>(
+                            flush::<K, V, X, S>(
                                 pass, i, fluid, &me, &mut idx, &mut cnt, false, &mut w, coef,
                             );
                         }
@@ -181,7 +181,7 @@ pub(super) unsafe fn strip<K: Kernel, V: Lane4, const X: bool>(
                 }
                 if let Some(quad) = pos.get(j..).and_then(<[Vec2]>::first_chunk::<4>) {
                     if cnt + LANES > BUF {
-                        flush::<K, V, X>(
+                        flush::<K, V, X, S>(
                             pass, i, fluid, &me, &mut idx, &mut cnt, false, &mut w, coef,
                         );
                     }
@@ -194,7 +194,7 @@ pub(super) unsafe fn strip<K: Kernel, V: Lane4, const X: bool>(
                 }
                 for (j, pj) in (j..rb).zip(pos[j..rb].iter()) {
                     if cnt == BUF {
-                        flush::<K, V, X>(
+                        flush::<K, V, X, S>(
                             pass, i, fluid, &me, &mut idx, &mut cnt, false, &mut w, coef,
                         );
                     }
@@ -204,7 +204,7 @@ pub(super) unsafe fn strip<K: Kernel, V: Lane4, const X: bool>(
                 }
             }
             if cnt > 0 {
-                flush::<K, V, X>(pass, i, fluid, &me, &mut idx, &mut cnt, true, &mut w, coef);
+                flush::<K, V, X, S>(pass, i, fluid, &me, &mut idx, &mut cnt, true, &mut w, coef);
             }
             let (a, d) = if fluid {
                 (
@@ -245,7 +245,7 @@ struct Work<'a, V> {
 /// the rest at the front.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn flush<K: Kernel, V: Lane4, const X: bool>(
+fn flush<K: Kernel, V: Lane4, const X: bool, const S: bool>(
     pass: &Pass<'_, K>,
     i: usize,
     fluid: bool,
@@ -264,9 +264,9 @@ fn flush<K: Kernel, V: Lane4, const X: bool>(
         *cnt / LANES * LANES
     };
     for js in idx[..full].chunks_exact(LANES) {
-        let other = gathered::<K, V, X>(pass, js);
+        let other = gathered::<K, V, X, S>(pass, js);
         if fluid {
-            let (ta, tb, ca, cb) = terms::<K, V, X>(pass, me, &other);
+            let (ta, tb, ca, cb) = terms::<K, V, X, S>(pass, me, &other);
             let s = &mut *w.s;
             s.ax = s.ax + ta.ax;
             s.az = s.az + ta.az;
@@ -275,7 +275,7 @@ fn flush<K: Kernel, V: Lane4, const X: bool>(
             *w.cm = vmax(vmax(*w.cm, ca), cb);
             scatter(&tb, js, coef, w.out);
         } else {
-            let (ta, tb, ca, cb) = terms::<K, V, X>(pass, &other, me);
+            let (ta, tb, ca, cb) = terms::<K, V, X, S>(pass, &other, me);
             w.s.drho = w.s.drho + tb.drho;
             *w.cm = vmax(vmax(*w.cm, ca), cb);
             scatter(&ta, js, coef, w.out);
@@ -302,7 +302,7 @@ fn fluid_bits(kind: &[Kind], j: usize) -> u32 {
 /// The symmetric pass over the first `n_active` particles (all the grid holds) into `acc`
 /// and `drho`; returns the viscous time-step limit. The even cell columns (strips) run in
 /// parallel, then the odd ones, each strip serially.
-pub(super) fn compute<K: Kernel, const X: bool>(
+pub(super) fn compute<K: Kernel, const X: bool, const S: bool>(
     level: Simd,
     pass: &Pass<'_, K>,
     n_active: usize,
@@ -336,7 +336,7 @@ pub(super) fn compute<K: Kernel, const X: bool>(
         // strips colour, colour + 2, ...: two columns apart, they write disjoint particles
         let m = (0..(ncx + 1 - colour) / 2)
             .into_par_iter()
-            .map(|k| strip_on::<K, X>(level, pass, colour + 2 * k, out))
+            .map(|k| strip_on::<K, X, S>(level, pass, colour + 2 * k, out))
             .reduce(|| 0.0, nan_max);
         cmax = nan_max(cmax, m);
     }
@@ -354,14 +354,19 @@ pub(super) fn compute<K: Kernel, const X: bool>(
     pass.c.h / cmax
 }
 
-fn strip_on<K: Kernel, const X: bool>(level: Simd, pass: &Pass<'_, K>, x: usize, out: Out) -> f64 {
+fn strip_on<K: Kernel, const X: bool, const S: bool>(
+    level: Simd,
+    pass: &Pass<'_, K>,
+    x: usize,
+    out: Out,
+) -> f64 {
     #[cfg(target_arch = "x86_64")]
     if level != Simd::Baseline {
         // SAFETY: the CPU supports AVX2 (checked at run time by `simd_level`); `compute`
         // runs strips two columns apart at once (see `Out`).
-        return unsafe { super::avx2::sym_strip::<K, X>(pass, x, out) };
+        return unsafe { super::avx2::sym_strip::<K, X, S>(pass, x, out) };
     }
     let _ = level;
     // SAFETY: `compute` runs strips two columns apart at once (see `Out`).
-    unsafe { self::strip::<K, crate::lanes::F4, X>(pass, x, out) }
+    unsafe { self::strip::<K, crate::lanes::F4, X, S>(pass, x, out) }
 }

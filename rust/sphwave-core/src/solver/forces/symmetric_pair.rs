@@ -12,7 +12,7 @@ use crate::kernel::Kernel;
 use crate::lanes::Lanes;
 
 /// One side of a pair, lane-wise; `fl` 1 for fluid, 0 for boundary; (`sx`, `sz`) its
-/// [`super::ForceInputs::slip`] (zero without one).
+/// [`super::ForceInputs::slip`] (zero unless the pass is built with it, `S`).
 #[derive(Clone, Copy)]
 pub(super) struct Side<V> {
     pub(super) x: V,
@@ -38,7 +38,7 @@ pub(super) struct Terms<V> {
 }
 
 #[inline(always)]
-pub(super) fn own<K, V: Lane4, const X: bool>(
+pub(super) fn own<K, V: Lane4, const X: bool, const S: bool>(
     pass: &Pass<'_, K>,
     i: usize,
     fluid: bool,
@@ -49,9 +49,8 @@ pub(super) fn own<K, V: Lane4, const X: bool>(
     } else {
         c
     };
-    let slip = pass.v.slip;
-    let s = if X && !slip.is_empty() {
-        slip[i]
+    let s = if S {
+        pass.v.slip[i]
     } else {
         crate::Vec2::zeros()
     };
@@ -71,7 +70,10 @@ pub(super) fn own<K, V: Lane4, const X: bool>(
 }
 
 #[inline(always)]
-pub(super) fn gathered<K, V: Lane4, const X: bool>(pass: &Pass<'_, K>, js: &[u32]) -> Side<V> {
+pub(super) fn gathered<K, V: Lane4, const X: bool, const S: bool>(
+    pass: &Pass<'_, K>,
+    js: &[u32],
+) -> Side<V> {
     let [x, z, vx, vz, m, rho, pr, c] = V::gather(pass.pack, js);
     let (c, fl) = if !X {
         // the paper's terms tell no fluid from boundary
@@ -84,9 +86,8 @@ pub(super) fn gathered<K, V: Lane4, const X: bool>(pass: &Pass<'_, K>, js: &[u32
         let fluid = &pass.fluid[..pass.pack.len()];
         (c, V::from_fn(|k| fluid[js[k] as usize]))
     };
-    let slip = pass.v.slip;
-    let (sx, sz) = if X && !slip.is_empty() {
-        let slip = &slip[..pass.pack.len()];
+    let (sx, sz) = if S {
+        let slip = &pass.v.slip[..pass.pack.len()];
         (
             V::from_fn(|k| slip[js[k] as usize].x),
             V::from_fn(|k| slip[js[k] as usize].y),
@@ -123,10 +124,10 @@ pub(super) fn gathered<K, V: Lane4, const X: bool>(pass: &Pass<'_, K>, js: &[u32
 /// (`laminar_alpha`). B's terms are A's with the masses swapped and the sign of the
 /// momentum (and the diffusion) flipped: each pair's reaction is exactly opposite. A
 /// boundary B takes only its continuity term (its momentum is cleared by the pass). With a
-/// slip (options only; mDBC no-slip) the records carry B's viscous velocity and continuity
-/// reads v_A - v_B + s_B (A is fluid: s_A = 0), the wall's velocity.
+/// slip (`S`, with the options only; mDBC no-slip) the records carry B's viscous velocity
+/// and continuity reads v_A - v_B + s_B (A is fluid: s_A = 0), the wall's velocity.
 #[inline(always)]
-pub(super) fn terms<K: Kernel, V: Lane4, const X: bool>(
+pub(super) fn terms<K: Kernel, V: Lane4, const X: bool, const S: bool>(
     pass: &Pass<'_, K>,
     a: &Side<V>,
     b: &Side<V>,
@@ -145,7 +146,7 @@ pub(super) fn terms<K: Kernel, V: Lane4, const X: bool>(
     let rsum = a.rho + b.rho;
     let inv = V::splat(1.0) / (r_c * e * rsum);
     let f = pass.kernel.grad_factor_lanes(r, e * rsum * inv);
-    let vf = if X && !pass.v.slip.is_empty() {
+    let vf = if S {
         (vdotr + (b.sx * dx + b.sz * dz)) * f
     } else {
         vdotr * f

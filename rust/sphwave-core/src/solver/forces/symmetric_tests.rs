@@ -143,18 +143,22 @@ fn symmetric_pass_matches_the_scalar_reference() {
     check::<WendlandC2>(&shallow(0.025), 0.025);
 }
 
-/// The symmetric pass of `consts` over cluster `c` on instruction set `level` in a pool of
-/// `threads` threads: (acc, drho, dt_cv).
+/// The symmetric pass of `consts` over cluster `c` with `slip` ([`ForceInputs::slip`]) on
+/// instruction set `level` in a pool of `threads` threads: (acc, drho, dt_cv).
 fn sym_on<K: Kernel>(
     c: &Cluster,
     consts: PairConstants,
+    slip: &[Vec2],
     level: super::simd::Simd,
     threads: usize,
 ) -> (Vec<Vec2>, Vec<f64>, f64) {
     let (pr, cs) = eos_of(c);
-    let view = view_of(c, &pr, &cs);
+    let view = ForceInputs {
+        slip,
+        ..view_of(c, &pr, &cs)
+    };
     let n = c.p.pos.len();
-    let x = consts.extended();
+    let x = consts.extended() || !slip.is_empty();
     let (mut pack, mut fluid) = (Vec::new(), Vec::new());
     fill_pack(&view, &consts, x, &mut pack, &mut fluid);
     let pass = Pass {
@@ -170,36 +174,49 @@ fn sym_on<K: Kernel>(
         .build()
         .expect("a pool");
     let dt = pool.install(|| {
-        if x {
-            super::symmetric::compute::<K, true>(level, &pass, n, &mut acc, &mut drho)
+        if !slip.is_empty() {
+            super::symmetric::compute::<K, true, true>(level, &pass, n, &mut acc, &mut drho)
+        } else if x {
+            super::symmetric::compute::<K, true, false>(level, &pass, n, &mut acc, &mut drho)
         } else {
-            super::symmetric::compute::<K, false>(level, &pass, n, &mut acc, &mut drho)
+            super::symmetric::compute::<K, false, false>(level, &pass, n, &mut acc, &mut drho)
         }
     });
     (acc, drho, dt)
 }
 
 /// Same bits of `K` at h on `c` on the baseline and the AVX2 build, and on 1, 2 and 3
-/// threads, for every viscosity / diffusion variant.
+/// threads, for every viscosity / diffusion variant, with and without a slip (one on every
+/// boundary particle of `c`, as mDBC's no-slip variant gives).
 fn same_everywhere<K: Kernel>(c: &Cluster, h: f64) {
     use super::simd::Simd;
     let avx2 = std::arch::is_x86_feature_detected!("avx2");
-    for consts in [
+    let slip: Vec<Vec2> = (0..c.p.pos.len())
+        .map(|k| match c.p.kind[k] {
+            Kind::Fluid => Vec2::zeros(),
+            _ => Vec2::new(0.3 - c.p.vel[k].y, 0.2 + c.p.vel[k].x),
+        })
+        .collect();
+    let variants = [
         PairConstants::plain(h, 0.1, 9.81),
         with_options(h),
         with_laminar(h),
         with_laminar_and_artificial(h),
-    ] {
-        let (a, d, t) = sym_on::<K>(c, consts, Simd::Baseline, 1);
+    ];
+    for (consts, slip) in variants
+        .iter()
+        .flat_map(|&c| [(c, &[][..]), (c, &slip[..])])
+    {
+        let (a, d, t) = sym_on::<K>(c, consts, slip, Simd::Baseline, 1);
         assert!(t.is_finite() && t > 0.0);
         let mut others = vec![
-            sym_on::<K>(c, consts, Simd::Baseline, 2),
-            sym_on::<K>(c, consts, Simd::Baseline, 3),
+            sym_on::<K>(c, consts, slip, Simd::Baseline, 2),
+            sym_on::<K>(c, consts, slip, Simd::Baseline, 3),
         ];
         if avx2 {
-            others.push(sym_on::<K>(c, consts, Simd::Avx2, 1));
-            others.push(sym_on::<K>(c, consts, Simd::Avx2, 2));
-            others.push(sym_on::<K>(c, consts, Simd::Avx2, 3));
+            others.push(sym_on::<K>(c, consts, slip, Simd::Avx2, 1));
+            others.push(sym_on::<K>(c, consts, slip, Simd::Avx2, 2));
+            others.push(sym_on::<K>(c, consts, slip, Simd::Avx2, 3));
         }
         for (a2, d2, t2) in others {
             assert_eq!(t.to_bits(), t2.to_bits());
@@ -287,7 +304,7 @@ fn the_reaction_is_exactly_opposite() {
                 ..with_laminar_and_artificial(h)
             },
         ] {
-            let (a, d, _) = sym_on::<CubicSpline>(&c, consts, simd_level(), 1);
+            let (a, d, _) = sym_on::<CubicSpline>(&c, consts, &[], simd_level(), 1);
             // the boundary particle (sorted first or second), if any
             let b = usize::from(c.p.kind[1] != Kind::Fluid);
             assert!(d[0] != 0.0 && d[1] != 0.0);
