@@ -14,6 +14,16 @@ is X1 = d [cot(beta) + arccosh(sqrt(20)) / sqrt(3H/(4d))] offshore of the shorel
 
 runs what is missing, one at a time (one thread each), then writes docs/validation-synolakis.md
 and docs/validation/synolakis_profiles_Hd0.30.png from the run files (``synolakis_report.py``).
+
+The report in docs is of the runs before 18 Dec 2026, whose no-slip probe
+(``syn_Hd0.100_dpd20_mdbc``) blew up at 0.7 s. Since the no-slip variant's mirrored velocity
+enters the viscous terms only (ec6959a) it runs (rerun alone on 18 Dec, 8052713's core, 315 s
+wall, one thread; its report by ``write_report`` on that run only): H/d 0.091 at X1, R/d >=
+0.350 on the wet line (the beach's crest: a lower bound, as mdbc_slip's), 0.227 on the bulk
+(10th particle; mdbc_slip 0.326, DBC 0.038), 0.209 linked (0.124, 0.050), the detector's
+0.243 (0.207, 0.177), the lab's 0.274; sheet 177 particles 1.8 dp off the bed (mdbc_slip 2.0,
+DBC 2.8), bore 4.3 dp (1.9, 4.1); one particle removed for its density at 13.2 s (mdbc_slip lost
+9 over the crest). The whole report was not regenerated (the other runs are hours).
 """
 
 from __future__ import annotations
