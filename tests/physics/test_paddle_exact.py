@@ -85,6 +85,20 @@ def test_the_law_is_built_near_the_highest_wave(ratio):
     )
 
 
+@pytest.mark.parametrize("ratio", [solitary_exact.MIN_H_OVER_D, 0.005])
+def test_the_law_is_built_for_the_longest_waves(ratio):
+    """The smallest waves are the longest: at H/d = 0.005 eta falls to START_FRACTION H only 62 d
+    from the crest and at MIN_H_OVER_D 139 d, past the 60 d the start was once searched within
+    (a RuntimeError, found by test_hostile_input at H/d 0.005); the start is still where eta =
+    START_FRACTION H."""
+    h = ratio * D
+    p = paddle_exact.exact_paddle(h, D)
+    assert p.offset / D > 60.0
+    edge = solitary_exact.surface_exact(np.array([-p.offset, p.offset]), h, D)
+    assert edge / h == pytest.approx([paddle_exact.START_FRACTION] * 2, rel=1e-9)
+    assert 5.0 < p.tail_rate * p.offset < 9.0
+
+
 def test_the_core_interpolates_the_samples(core, law):
     """paddle.motion is the core's Hermite interpolation: the samples at the nodes, and within
     1e-9 of the stroke at the midpoints in alpha (the exact trajectory evaluated there)."""

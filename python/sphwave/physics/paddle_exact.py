@@ -153,9 +153,13 @@ class _Series:
 
 def start_alpha(series: _Series, height: float, fraction: float = START_FRACTION) -> float:
     """alpha > 0 where eta = fraction * H on the wave's front (units of d): the first grid
-    point of spacing 1/64 d below it (up to 60 d), then Newton's method (eta decreases from
-    the crest)."""
-    grid = np.arange(1, 64 * 60) / 64.0
+    point of spacing 1/64 d below it, then Newton's method (eta decreases from the crest). The
+    grid runs to twice the long-wave estimate arccosh(fraction^(-1/2)) / sqrt(3 H / 4) of that
+    point (at least 60 d) within the series' half period: 62 d at H/d = 0.005 and 139 d at
+    MIN_H_OVER_D, past a fixed 60 d."""
+    estimate = math.acosh(1.0 / math.sqrt(fraction)) / math.sqrt(0.75 * height)
+    reach = min(max(60.0, 2.0 * estimate), math.pi / float(series.k[1]))
+    grid = np.arange(1, math.ceil(64 * reach)) / 64.0
     target = fraction * height
     below = np.nonzero(series.eta(grid) < target)[0]
     if below.size == 0:
