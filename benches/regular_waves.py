@@ -91,6 +91,18 @@ the line through it from L to 6 L falls only 0.31 % per L. The period is T withi
 the record (0.45 % in the 4-period window), the bound harmonic Stokes' within 0.03 % and 0.027
 rad. Madsen's second order at H/dp 8 (the same 2 h) is what would separate the two readings.
 
+Second order at kd 0.6, H/dp 8, DBC, the same tank (18 Dec; e5b03b3's tree, a9b3db9's core:
+the flat flume is the one above but for the vertical wall's corner behind the zone, rebuilt
+since; one thread, 8,517 s wall, 7,292 s CPU, 115,147 steps): the free second harmonic is
+2.31e-4 m (0.045 a2), **14.2 times smaller** than the first order's 3.28e-3 m (17.5 with the
+measured wave numbers: target 5, met); the zero-crossing height at 2 L 1.016 H, its change
+over 4 L -4.1 %; the first harmonic 0.947 H and -2.7 %; period within 0.1 % over the record;
+bound harmonic 0.989 of Stokes' a2, 0.011 rad. The first harmonic stays where the first
+order left it (0.948 H): the free harmonic's trade was not its deficit. Crest plus trough at
+2 L is 0.0424 m (1.012 H) against 2 B1 = 0.0397 m: a third harmonic of about 1.3 mm carries
+the difference (Stokes' third order k^2 a^3 B33, B33 = 3 (8 cosh^6 kd + 1) / (64 sinh^6 kd) =
+16.4, gives 1.15 mm at a = B1; the Ursell number is 23).
+
 Cost: 16,660 particles and 38,505 steps for 22.0 T at kd 1, H/dp 2 (6.4e8 particle-steps, 308 s
 of CPU: 2.1e6 particle-steps per CPU second on one thread); 34,233 particles and 58,760 steps
 at H/dp 3 (2.0e9, 1,056 s: 1.9e6 per CPU second); 12,510 particles and 29,480 steps at kd 0.6,
