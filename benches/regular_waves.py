@@ -91,7 +91,7 @@ the line through it from L to 6 L falls only 0.31 % per L. The period is T withi
 the record (0.45 % in the 4-period window), the bound harmonic Stokes' within 0.03 % and 0.027
 rad. Madsen's second order at H/dp 8 (the same 2 h) is what would separate the two readings.
 
-Second order at kd 0.6, H/dp 8, DBC, the same tank (18 Dec; e5b03b3's tree, a9b3db9's core:
+Second order at kd 0.6, H/dp 8, DBC, the same tank (18 Dec, run on a9b3db9:
 the flat flume is the one above but for the vertical wall's corner behind the zone, rebuilt
 since; one thread, 8,517 s wall, 7,292 s CPU, 115,147 steps): the free second harmonic is
 2.31e-4 m (0.045 a2), **14.2 times smaller** than the first order's 3.28e-3 m (17.5 with the
