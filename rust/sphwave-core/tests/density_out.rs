@@ -13,17 +13,6 @@ use sphwave_core::{Engine, Integrator, Kind, SphError, Vec2};
 /// at the free surface, so that its removal leaves the column standing.
 const VICTIM: usize = 5 * 10 + 9;
 
-/// The still water column of these tests: 0.1 m x 0.1 m at dp = 0.01 m in a 0.3 m box.
-const COLUMN: common::Box2d = common::Box2d {
-    length: 0.3,
-    height: 0.3,
-    fill_x: 0.1,
-    fill_z: 0.1,
-    dp: 0.01,
-    layers: 3,
-    c0: 20.0,
-};
-
 /// A still water column 0.1 m x 0.1 m (dp = 0.01 m) whose particle [`VICTIM`] has the
 /// density `rho` (kg/m^3), the rest hydrostatic.
 fn column(threads: usize, out: DensityOut, integrator: Integrator, rho: f64) -> Engine {
@@ -39,7 +28,7 @@ fn column_in_band(
     rho: f64,
     band: (f64, f64),
 ) -> Engine {
-    let (mut e, init) = COLUMN.build_with(threads, |p| {
+    let (mut e, init) = common::WATER_COLUMN.build_with(threads, |p| {
         p.density_out = out;
         p.integrator = integrator;
         (p.rho_min, p.rho_max) = band;
@@ -173,7 +162,7 @@ fn a_band_narrowed_in_the_settings_removes_and_stops() {
 /// particle given 0.9 rho0 is refused by rho_min = 0.95.
 #[test]
 fn a_band_that_excludes_the_initial_state_is_refused_before_the_run() {
-    let water = COLUMN;
+    let water = common::WATER_COLUMN;
     let (init, params) = water.init_with(1, |p| p.rho_max = 1.001);
     match Engine::new(init.clone(), params, Vec::new()) {
         Err(SphError::InvalidInput { name, message }) => {

@@ -229,16 +229,7 @@ fn restart_from_state_is_bit_identical() {
 /// (under density_out "stop": "remove" would have taken the particle out).
 #[test]
 fn health_check_reports_the_worst_density() {
-    let (mut e, init) = common::Box2d {
-        length: 0.3,
-        height: 0.3,
-        fill_x: 0.1,
-        fill_z: 0.1,
-        dp: 0.01,
-        layers: 3,
-        c0: 20.0,
-    }
-    .build_with(1, |p| p.density_out = DensityOut::Stop);
+    let (mut e, init) = common::WATER_COLUMN.build_with(1, |p| p.density_out = DensityOut::Stop);
     // the table's limits, but a tighter lost fraction (none is lost here)
     let limits = HealthLimits {
         max_lost_fraction: 0.01,

@@ -18,6 +18,17 @@ pub struct Box2d {
     pub c0: f64,
 }
 
+/// A still water column 0.1 m x 0.1 m at dp = 0.01 m in a 0.3 m box (c0 = 20 m/s).
+pub const WATER_COLUMN: Box2d = Box2d {
+    length: 0.3,
+    height: 0.3,
+    fill_x: 0.1,
+    fill_z: 0.1,
+    dp: 0.01,
+    layers: 3,
+    c0: 20.0,
+};
+
 impl Box2d {
     pub fn build(&self, threads: usize) -> (Engine, ParticleInit) {
         self.build_with(threads, |_| {})

@@ -27,29 +27,14 @@ fn walled() -> (Cluster, Vec<Vec2>, Vec<Vec2>) {
     (c, wall, mirrored)
 }
 
-fn run<K: Kernel>(c: &Cluster, consts: PairConstants, vel: &[Vec2], slip: &[Vec2]) -> Rates {
-    let (pr, cs) = eos_of(c);
-    let n = c.p.pos.len();
-    let view = view_of(c, &pr, &cs);
-    let inputs = ForceInputs {
-        particles: ParticleView {
-            vel,
-            ..view.particles
-        },
-        slip,
-        ..view
-    };
-    let mut out = Rates::default();
-    out.resize(n);
-    compute_rates(K::new(consts.h), consts, inputs, &mut out);
-    out
-}
-
-fn reference_run<K: Kernel>(
+/// The rates of the pass (or of the scalar reference) over `c` with velocities `vel` and
+/// `slip` ([`ForceInputs::slip`]).
+fn rates<K: Kernel>(
     c: &Cluster,
     consts: PairConstants,
     vel: &[Vec2],
     slip: &[Vec2],
+    scalar: bool,
 ) -> Rates {
     let (pr, cs) = eos_of(c);
     let n = c.p.pos.len();
@@ -64,8 +49,25 @@ fn reference_run<K: Kernel>(
     };
     let mut out = Rates::default();
     out.resize(n);
-    reference::compute_rates(K::new(consts.h), consts, inputs, n, &mut out);
+    if scalar {
+        reference::compute_rates(K::new(consts.h), consts, inputs, n, &mut out);
+    } else {
+        compute_rates(K::new(consts.h), consts, inputs, &mut out);
+    }
     out
+}
+
+fn run<K: Kernel>(c: &Cluster, consts: PairConstants, vel: &[Vec2], slip: &[Vec2]) -> Rates {
+    rates::<K>(c, consts, vel, slip, false)
+}
+
+fn reference_run<K: Kernel>(
+    c: &Cluster,
+    consts: PairConstants,
+    vel: &[Vec2],
+    slip: &[Vec2],
+) -> Rates {
+    rates::<K>(c, consts, vel, slip, true)
 }
 
 fn close(a: &[f64], b: &[f64], what: &str) {
