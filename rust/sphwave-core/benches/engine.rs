@@ -1,6 +1,7 @@
 //! Criterion benches of the core (issues 5 and 14): neighbour grid build + sort, one force
 //! evaluation with each kernel (the paper's cubic spline at h = 1.3 dp, the default scheme's
-//! Wendland C2 at h = 2.5 dp), one full step of each integrator with each (symplectic: two
+//! Wendland C2 at h = 2.5 dp; the latter also under each mDBC variant, ghost-node pass
+//! included), one full step of each integrator with each (symplectic: two
 //! evaluations; leapfrog: one) and the free surface at 100 gauges, on a still tank of about
 //! 10k, 100k and 1M particles, on 1 and 2 threads. Throughput is in particles (particle-steps
 //! for the step; gauges for the gauge bench). The sort and gauge benches run on the paper's
@@ -16,6 +17,7 @@ use std::time::Duration;
 use common::StillTank;
 use criterion::{BenchmarkId, Criterion, Throughput};
 use sphwave_core::params::Scheme;
+use sphwave_core::solver::mdbc::BoundaryKind;
 use sphwave_core::Integrator;
 
 /// The label of a scheme's kernel in the bench names.
@@ -75,6 +77,17 @@ fn kernel_benches(c: &mut Criterion, n: usize, scheme: Scheme) {
         g.throughput(Throughput::Elements(count as u64));
         let name = format!("one_evaluation_{kernel}");
         g.bench_function(id(&name), |b| b.iter(|| e.evaluate_rates()));
+        if scheme == Scheme::LowDamping {
+            // the same evaluation with the ghost-node pass of each mDBC variant before it
+            for boundary in [BoundaryKind::MdbcSlip, BoundaryKind::Mdbc] {
+                let mut e = tank.engine_boundary(threads, boundary);
+                for _ in 0..3 {
+                    e.step().expect("the still tank steps");
+                }
+                let name = format!("one_evaluation_{kernel}_{}", boundary.name());
+                g.bench_function(id(&name), |b| b.iter(|| e.evaluate_rates()));
+            }
+        }
         g.finish();
 
         for integrator in [Integrator::Symplectic, Integrator::Leapfrog] {

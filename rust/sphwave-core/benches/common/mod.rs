@@ -6,6 +6,7 @@
 
 use sphwave_core::eos::Tait;
 use sphwave_core::params::{Domain, Scheme};
+use sphwave_core::solver::mdbc::{BoundaryKind, WallGeometry};
 use sphwave_core::solver::Integrator;
 use sphwave_core::{Engine, Kind, ParticleInit, SolverParams, Vec2};
 
@@ -152,14 +153,51 @@ impl StillTank {
 
     /// An engine for the case on `threads` threads with `integrator`.
     pub fn engine_with(&self, threads: usize, integrator: Integrator) -> Engine {
+        self.engine_full(threads, integrator, BoundaryKind::Dbc)
+    }
+
+    /// An engine for the case on `threads` threads with the scheme's integrator and the
+    /// boundary scheme `boundary` (the walls' geometry from [`StillTank::walls`]).
+    pub fn engine_boundary(&self, threads: usize, boundary: BoundaryKind) -> Engine {
+        self.engine_full(threads, self.scheme.settings().integrator, boundary)
+    }
+
+    fn engine_full(
+        &self,
+        threads: usize,
+        integrator: Integrator,
+        boundary: BoundaryKind,
+    ) -> Engine {
         let params = SolverParams {
             integrator,
+            boundary,
             ..self.params(threads)
         };
-        match Engine::new(self.particles(), params, Vec::new()) {
+        let init = self.particles();
+        let walls = self.walls(&init);
+        match Engine::with_walls(init, walls, params, Vec::new()) {
             Ok(e) => e,
             Err(e) => panic!("bench case is valid: {e}"),
         }
+    }
+
+    /// The walls' geometry of `init` (this tank's particles): each boundary particle's normal
+    /// points to the nearest point of the fluid's box [0, 2 d] x [0, inf) and its distance to
+    /// the interface is the distance to that point (under the bed's corners, the corner).
+    pub fn walls(&self, init: &ParticleInit) -> WallGeometry {
+        let length = 2.0 * DEPTH;
+        let mut walls = WallGeometry::default();
+        for (r, &kind) in init.pos.iter().zip(&init.kind) {
+            let nearest = Vec2::new(r.x.clamp(0.0, length), r.y.max(0.0));
+            let to = nearest - r;
+            let d = to.norm();
+            let fluid = kind == Kind::Fluid || d == 0.0;
+            walls
+                .normal
+                .push(if fluid { Vec2::zeros() } else { to / d });
+            walls.dist.push(if fluid { 0.0 } else { d });
+        }
+        walls
     }
 
     /// `n` gauge positions spread over the tank, with their search floors (m).
