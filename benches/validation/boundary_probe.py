@@ -50,6 +50,27 @@ does next to nothing. The run-up differs more (+14.6 against +11.9 % at H/d 0.3,
 +1.0 % at 0.5): the thin up-rush on the 1:19.85 beach is where the two velocities differ most,
 and the sign (more run-up on the no-slip wall) is not what friction would give; not
 explained, and one run each, so read it as the run-up's sensitivity to the wall.
+
+With mDBC's Shepard fallback extrapolated hydrostatically (18 Dec, the commit after b3341ae;
+``--boundary B`` into fresh directories, the DBC files those of the table above; one thread
+beside a long run)::
+
+    run                        boundary   H(x1) or H(4)  loss/decay  c ratio  R vs law  wall
+    prop_Hd0.300_dpd15         mdbc          0.9947         1.55 %   0.9986             85 s
+    prop_Hd0.500_dpd15         mdbc          0.9949         1.01 %   0.9995             68 s
+    hd_rayleigh_Hd0.300_dpd15  mdbc          1.0249         0.09 %   1.0057    +6.8 %  106 s
+    hd_rayleigh_Hd0.500_dpd15  mdbc          1.0752        -3.05 %   1.0076    +2.6 %  111 s
+    prop_Hd0.300_dpd15         mdbc_slip     0.9947         1.54 %   0.9987            132 s
+    prop_Hd0.500_dpd15         mdbc_slip     0.9949         1.00 %   0.9995             91 s
+    hd_rayleigh_Hd0.300_dpd15  mdbc_slip     1.0249         0.05 %   1.0056    +7.5 %  142 s
+    hd_rayleigh_Hd0.500_dpd15  mdbc_slip     1.0752        -3.06 %   1.0077    +2.7 %  104 s
+
+Nothing lost. The flat-bed wave is unchanged (its walls' ghost nodes have their first-order
+fit); in the tank the crest and celerity move by 0.1 % or less, and the run-up at H/d 0.3 falls
+from +14.6 / +11.9 % to +6.8 / +7.5 % (now below DBC's +9.6 %), at H/d 0.5 it rises from +1.4 /
++1.0 % to +2.6 / +2.7 %: where the shoreline runs up the beach the wall at the waterline now
+holds the water up instead of letting it sink into the slope, and the two variants agree within
+0.7 % where they differed by 2.7 %.
 """
 
 from __future__ import annotations

@@ -56,6 +56,16 @@ command; 1 thread beside another run on the 2-core guest)::
     10   mdbc_slip 5 s    coef_h=2                 0.0076 (0.50, 0.864, 0.258) 0.0043 0.013 0.230
     20   mdbc      5 s                             0.0085 (3.75, 0.066, 0.067) 0.0058 0.010 0.308
     20   mdbc_slip 5 s                             0.0105 (9.75, 0.470, 0.042) 0.0084 0.010 0.301
+    10   mdbc      10 s                            0.0127 (1.00, 0.071, 0.277) 0.0063 0.008 0.295
+    10   mdbc_slip 10 s                            0.0111 (1.00, 0.829, 0.277) 0.0064 0.007 0.294
+    15   mdbc      5 s                             0.0089 (1.50, 0.037, 0.277) 0.0045 0.009 0.300
+    15   mdbc_slip 5 s                             0.0089 (1.50, 0.863, 0.278) 0.0046 0.009 0.303
+    15   dbc       5 s                             0.0696 (9.00, 0.891, 0.145) 0.0555 0.049 0.177
+
+(the last five rows: b885fe5's core, 18 Dec, ``--dp 0.02`` for d/dp 15; the hydrostatic Shepard
+fallback of mDBC (the commit after b3341ae) gives the d/dp 10 rows with a 5 s settling and the unsettled
+mdbc row to the digits shown: the box's walls are vertical and its bed flat, where the fallback
+changes nothing that matters)
 
 (the last row gives the h = 2 dp table's numbers back: the change is the kernel's). At h = 2.5 dp
 the settled mDBC box misses the target below at d/dp 10 (0.0177-0.0178 sqrt(g d), the fastest
@@ -63,7 +73,11 @@ particle 0.07 m from the left wall, under the surface, at 0.75 s, 0.0046 by 10 s
 the no-slip variant meets it (0.0085, beside the left wall near the bed) and ``mdbc_slip``
 just misses it (0.0105, in the middle near the bed at 9.75 s, 0.0084 at the end: the speed
 still grows at the end), and the DBC box's
-wall current is about three times h = 2 dp's (2.7 unsettled, 3.3 settled).
+wall current is about three times h = 2 dp's (2.7 unsettled, 3.3 settled). At d/dp 15 both mDBC
+variants meet it with a 5 s settling (0.0089; DBC 0.0696); at d/dp 10 a 10 s settling brings
+them to 0.0111-0.0127, not under 0.01: the fastest particle is always at the contact line beside
+an end wall, at the surface, 1-1.5 s after the start, the rearrangement there that the coarser
+lattice does not finish settling.
 
 Issue 13's target (max |u| < 0.01 sqrt(g d) for 10 s, surface flat within 0.1 dp) is met by
 ``boundary="mdbc_slip"`` with a 5 s settling at h = 2 dp, at d/dp 10 and 20 (the surface 0.2 m

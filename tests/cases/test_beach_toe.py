@@ -115,10 +115,12 @@ def test_still_water_at_the_toe_stays_out_of_the_bed_under_mdbc_slip(slope, leng
 @pytest.mark.parametrize("boundary", ["mdbc", "mdbc_slip"])
 def test_waves_on_the_beach_stay_in_front_of_the_walls_under_mdbc(boundary, tmp_path):
     """Six periods of a regular wave running up a 45 degree beach at d/dp 10: no fluid particle
-    gets 1.5 dp behind the walls' interface, none is lost, the run ends. Measured: 0.95 dp under
-    both variants (at the still waterline on the beach, 1.9 s), DBC 0.22 dp; before the no-slip
-    variant's mirrored velocity was kept out of continuity it was 31.8 dp behind the beach and
-    the bed, 63 of 1,255 particles lost and the run stopped at 5.1 s."""
+    gets 0.5 dp behind the walls' interface, none is lost, the run ends. Measured: none behind
+    it under either variant (the deepest 0.05 and 0.08 dp in front), DBC 0.22 dp behind; before
+    the Shepard fallback extrapolated hydrostatically (18 Dec) 0.95 dp under both (at the still
+    waterline on the beach, 1.9 s), and before the no-slip variant's mirrored velocity was kept
+    out of continuity 31.8 dp behind the beach and the bed, 63 of 1,255 particles lost and the
+    run stopped at 5.1 s."""
     case = _case(
         45.0,
         2.42,
@@ -132,5 +134,5 @@ def test_waves_on_the_beach_stay_in_front_of_the_walls_under_mdbc(boundary, tmp_
     x, z, snaps = _fluid_behind(case, tmp_path / "beach.nc")
     assert float(snaps.time.values[-1]) == pytest.approx(6.0)
     depth = _behind(x, z, 45.0, 2.42)
-    assert float(np.nanmax(depth)) < 1.5 * DP, f"{float(np.nanmax(depth)) / DP:.2f} dp behind"
+    assert float(np.nanmax(depth)) < 0.5 * DP, f"{float(np.nanmax(depth)) / DP:.2f} dp behind"
     assert not snaps.lost.values[-1, snaps.kind.values == FLUID].any()

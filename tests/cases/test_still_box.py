@@ -95,3 +95,28 @@ def test_settled_box_with_mdbc_slip_walls_stays_still_for_ten_seconds(coef_h):
     assert speed < 0.01
     assert flat < 0.1
     assert e.n_lost == 0
+
+
+@pytest.mark.parametrize("boundary", ["mdbc", "mdbc_slip"])
+def test_settled_mdbc_box_meets_the_target_at_d_over_dp_15_with_the_default_kernel(boundary):
+    """Both mDBC variants, settled 5 s, at d/dp = 15 with the default h = 2.5 dp: max |u|
+    0.0089 sqrt(g d) over 10 s sampled every 0.25 s (measured, both; asserted < 0.01, issue
+    13's target), the fastest particle at the contact line beside an end wall 1.5 s in; the
+    surface 0.2 m or more from the walls flat within 0.009 dp of its start (asserted < 0.1 dp).
+    DBC walls: 0.0696 (the test fails with boundary="dbc"); at d/dp = 10 the mDBC box misses
+    (0.0177 settled 5 s, 0.0111-0.0127 settled 10 s: the strict xfail above)."""
+    dp = 0.02
+    case = box(dp, boundary=boundary)
+    sc = dambreak_scenario(case)
+    lattice = _core.Engine(**sc.particles.engine_arrays(), **sc.engine_kwargs)
+    xs = (np.arange(round(L / dp)) + 0.5) * dp
+    eta0 = np.asarray(lattice.free_surface(xs, np.zeros(xs.size), 2 * D))
+    e = settled_engine(case, 5.0)
+    speed = largest_speed(e, 10.0)
+    eta = np.asarray(e.free_surface(xs, np.zeros(xs.size), 2 * D))
+    inner = (xs > 0.2) & (xs < L - 0.2)
+    flat = np.ptp((eta - eta0)[inner]) / dp
+    print(f"max |u| {speed:.4f} sqrt(g d), surface within {flat:.3f} dp")
+    assert speed < 0.01
+    assert flat < 0.1
+    assert e.n_lost == 0

@@ -80,6 +80,8 @@ impl Engine {
             dist: &self.p.wall_dist,
             rho0: self.params.rho0,
             no_slip: self.params.boundary.no_slip(),
+            gravity: self.params.gravity,
+            tait: self.tait,
         };
         let (view, grid) = (self.p.view(), &self.grid);
         let (rho, vel) = (&mut self.mdbc_rho, &mut self.mdbc_vel);

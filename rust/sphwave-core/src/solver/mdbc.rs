@@ -29,8 +29,21 @@
 //! ```
 //!
 //! When |det A| < [`DET_MIN`] (few neighbours, the ghost node next to the free surface) the
-//! Shepard (zeroth-order) value rho_g = sum m W / sum V W is taken, not extrapolated; with no
-//! fluid neighbour at all, rho_b = rho0 (no fluid on the wall's side: zero pressure, as for
+//! Shepard (zeroth-order) value rho_g = sum m W / sum V W is taken and extrapolated with the
+//! hydrostatic gradient d rho/dz = -rho_g g / c(rho_g)^2 (Tait's c^2 = dp/drho):
+//!
+//! ```text
+//! rho_b = max(rho0, rho_g (1 + g (z_g - z_b) / c(rho_g)^2))
+//! ```
+//!
+//! as the body-force term of Adami, Hu & Adams' (2012, J. Comput. Phys. 231) wall pressure
+//! does (theirs from each fluid neighbour, with the wall's acceleration, which is left out
+//! here: the piston's would enter at its waterline only, horizontally): where gravity presses
+//! the fluid onto a sloping wall at the waterline, the wall below the ghost node then pushes
+//! back with the hydrostatic increment instead of the surface's zero pressure (without it, on
+//! a 45-degree beach, a fluid particle reached 0.95 dp behind the interface; now none gets
+//! behind it, docs/formulation.md, "Which walls hold the water"); with no fluid neighbour at
+//! all, rho_b = rho0 (no fluid on the wall's side: zero pressure, as for
 //! DBC particles above the water). The floor at rho0 is the one DBC particles already have
 //! (docs/formulation.md, "Boundary particles"): a wall below rho0 would pull fluid onto it.
 //!
@@ -54,6 +67,7 @@
 
 use rayon::prelude::*;
 
+use crate::eos::Tait;
 use crate::kernel::Kernel;
 use crate::neighbours::CellGrid;
 use crate::particles::{Kind, ParticleView};
@@ -131,6 +145,11 @@ pub struct Walls<'a> {
     pub rho0: f64,
     /// No-slip velocity (v_b = 2 v_w - v_g) or the wall's (v_b = v_w).
     pub no_slip: bool,
+    /// Gravity's magnitude g (m/s^2, along -z): the Shepard fallback extrapolates with the
+    /// hydrostatic density gradient d rho/dz = -rho g / c^2.
+    pub gravity: f64,
+    /// The fluid's equation of state (its sound speed c(rho) for that gradient).
+    pub tait: Tait,
 }
 
 /// The ghost-node values of boundary particle `b`: (rho_b, v_b).
@@ -205,9 +224,16 @@ fn ghost<K: Kernel>(
         let vg = Vec2::new(dot(row0, u) * inv, dot(row0, w) * inv);
         (rho_g + (rb - rg).dot(&grad), vg)
     } else {
-        // Shepard: sum m W / sum V W, and the velocity normalised alike
+        // Shepard: sum m W / sum V W, and the velocity normalised alike; the density
+        // extrapolated to r_b with the hydrostatic gradient
         let inv = 1.0 / a[0];
-        (m[0] * inv, Vec2::new(u[0] * inv, w[0] * inv))
+        let rho_g = m[0] * inv;
+        let c = walls.tait.sound_speed(rho_g);
+        let drho_dz = -rho_g * walls.gravity / (c * c);
+        (
+            rho_g + (rb.y - rg.y) * drho_dz,
+            Vec2::new(u[0] * inv, w[0] * inv),
+        )
     };
     let vb = if walls.no_slip { vw * 2.0 - vg } else { vw };
     (rho_b.max(walls.rho0), vb)

@@ -14,13 +14,18 @@ const LAYERS: usize = 3;
 /// A fluid block (NX x NZ cells of side DP above z = 0) over LAYERS bed rows, rotated by
 /// `theta` about the origin: (positions, kinds, normals, distances).
 fn bed(theta: f64) -> (Vec<Vec2>, Vec<Kind>, Vec<Vec2>, Vec<f64>) {
+    block(theta, NZ)
+}
+
+/// [`bed`] with `nz` fluid rows.
+fn block(theta: f64, nz: usize) -> (Vec<Vec2>, Vec<Kind>, Vec<Vec2>, Vec<f64>) {
     let (s, c) = theta.sin_cos();
     let rot = |x: f64, z: f64| Vec2::new(c * x - s * z, s * x + c * z);
     let normal = rot(0.0, 1.0);
     let (mut pos, mut kind, mut nrm, mut dist) = (vec![], vec![], vec![], vec![]);
     for i in 0..NX {
         let x = (i as f64 + 0.5) * DP;
-        for j in 0..NZ {
+        for j in 0..nz {
             pos.push(rot(x, (j as f64 + 0.5) * DP));
             kind.push(Kind::Fluid);
             nrm.push(Vec2::zeros());
@@ -86,6 +91,8 @@ fn run<K: Kernel>(
         dist: &ds,
         rho0: 1000.0,
         no_slip,
+        gravity: 9.81,
+        tait: Tait::new(1000.0, 7.0, 20.0),
     };
     let (mut ro, mut vo) = (vec![0.0; n], vec![Vec2::zeros(); n]);
     mdbc_boundary(kernel, view, walls, &grid, n, &mut ro, &mut vo);
@@ -207,6 +214,76 @@ fn no_slip_velocity_is_mirrored_through_the_interface() {
     }
 }
 
+/// One row of fluid over the bed: every ghost node's neighbours lie on one line, A is
+/// singular and the Shepard value is taken, extrapolated to the boundary particle with the
+/// hydrostatic gradient, rho_b = rho_g (1 + g (z_g - z_b) / c(rho_g)^2), z_g - z_b = 2 d_b
+/// cos(theta): on a flat bed, on a 45-degree beach (the contact line's case: without the
+/// gradient the wall there had the surface's zero pressure and the water sank into it), and
+/// unchanged (rho_g) on a vertical wall.
+#[test]
+fn shepard_fallback_extrapolates_hydrostatically() {
+    let tait = Tait::new(1000.0, 7.0, 20.0);
+    let h = 1.3 * DP;
+    let kernel = CubicSpline::new(h);
+    let rho_f = 1000.5;
+    let domain = Domain {
+        x_min: -1.0,
+        x_max: 1.0,
+        z_min: -1.0,
+        z_max: 1.0,
+    };
+    for theta in [
+        0.0,
+        std::f64::consts::FRAC_PI_4,
+        std::f64::consts::FRAC_PI_2,
+    ] {
+        let (pos, kind, nrm, dist) = block(theta, 1);
+        let mut grid = CellGrid::new(&domain, kernel.support());
+        let n = pos.len();
+        grid.build(&pos, &vec![false; n]);
+        let g = |v: &[Vec2]| -> Vec<Vec2> { grid.perm.iter().map(|&k| v[k as usize]).collect() };
+        let (p, nr) = (g(&pos), g(&nrm));
+        let kd: Vec<Kind> = grid.perm.iter().map(|&k| kind[k as usize]).collect();
+        let ds: Vec<f64> = grid.perm.iter().map(|&k| dist[k as usize]).collect();
+        let rho = vec![rho_f; n];
+        let mass = vec![rho_f * DP * DP; n];
+        let vel = vec![Vec2::zeros(); n];
+        let view = ParticleView {
+            pos: &p,
+            vel: &vel,
+            rho: &rho,
+            mass: &mass,
+            kind: &kd,
+        };
+        let walls = Walls {
+            normal: &nr,
+            dist: &ds,
+            rho0: 1000.0,
+            no_slip: false,
+            gravity: 9.81,
+            tait,
+        };
+        let (mut ro, mut vo) = (vec![0.0; n], vec![Vec2::zeros(); n]);
+        mdbc_boundary(kernel, view, walls, &grid, n, &mut ro, &mut vo);
+        let c = tait.sound_speed(rho_f);
+        let mut checked = 0;
+        for i in 0..n {
+            // the first two layers (the third's ghost is out of the row's reach)
+            if kd[i] != Kind::Fluid && inner(p[i], theta, h) && ds[i] < 2.0 * DP {
+                let want = rho_f * (1.0 + 9.81 * 2.0 * ds[i] * theta.cos() / (c * c));
+                assert!(
+                    (ro[i] - want).abs() < 1e-9,
+                    "theta {theta}, d_b {}: {} vs {want}",
+                    ds[i],
+                    ro[i]
+                );
+                checked += 1;
+            }
+        }
+        assert!(checked > 20, "{checked}");
+    }
+}
+
 /// A boundary particle whose ghost node has no fluid neighbour gets rho0; densities below
 /// rho0 are floored there; fluid particles keep their values.
 #[test]
@@ -259,6 +336,8 @@ fn fallbacks_and_floor() {
         dist: &ds,
         rho0: 1000.0,
         no_slip: true,
+        gravity: 9.81,
+        tait: Tait::new(1000.0, 7.0, 20.0),
     };
     let (mut ro, mut vo) = (vec![0.0; n], vec![Vec2::zeros(); n]);
     mdbc_boundary(kernel, view, walls, &grid, n, &mut ro, &mut vo);
