@@ -51,7 +51,7 @@ does next to nothing. The run-up differs more (+14.6 against +11.9 % at H/d 0.3,
 and the sign (more run-up on the no-slip wall) is not what friction would give; not
 explained, and one run each, so read it as the run-up's sensitivity to the wall.
 
-With mDBC's Shepard fallback extrapolated hydrostatically (18 Dec, the commit after b3341ae;
+With mDBC's Shepard fallback extrapolated hydrostatically (18 Dec, 7569068;
 ``--boundary B`` into fresh directories, the DBC files those of the table above; one thread
 beside a long run)::
 

@@ -62,10 +62,10 @@ command; 1 thread beside another run on the 2-core guest)::
     15   mdbc_slip 5 s                             0.0089 (1.50, 0.863, 0.278) 0.0046 0.009 0.303
     15   dbc       5 s                             0.0696 (9.00, 0.891, 0.145) 0.0555 0.049 0.177
 
-(the last five rows: b885fe5's core, 18 Dec, ``--dp 0.02`` for d/dp 15; the hydrostatic Shepard
-fallback of mDBC (the commit after b3341ae) gives the d/dp 10 rows with a 5 s settling and the unsettled
-mdbc row to the digits shown: the box's walls are vertical and its bed flat, where the fallback
-changes nothing that matters)
+(the last five rows: b885fe5's core, 18 Dec, ``--dp 0.02`` for d/dp 15; mDBC's hydrostatic
+Shepard fallback, 7569068, gives the d/dp 10 rows with a 5 s settling and the unsettled mdbc row
+to the digits shown: the box's walls are vertical and its bed flat, where the fallback changes
+nothing that matters)
 
 (the last row gives the h = 2 dp table's numbers back: the change is the kernel's). At h = 2.5 dp
 the settled mDBC box misses the target below at d/dp 10 (0.0177-0.0178 sqrt(g d), the fastest
