@@ -24,6 +24,14 @@ wall, one thread; its report by ``write_report`` on that run only): H/d 0.091 at
 0.243 (0.207, 0.177), the lab's 0.274; sheet 177 particles 1.8 dp off the bed (mdbc_slip 2.0,
 DBC 2.8), bore 4.3 dp (1.9, 4.1); one particle removed for its density at 13.2 s (mdbc_slip lost
 9 over the crest). The whole report was not regenerated (the other runs are hours).
+
+With mDBC's Shepard fallback extrapolated hydrostatically (7569068; both probes rerun on 18 Dec,
+one thread each beside a long run, 509 and 421 s wall; ``write_report`` on them only): H/d 0.091
+at X1; no-slip ``mdbc`` R/d 0.301 on the wet line, now below the beach's crest (a maximum, not a
+bound: 1.10 of the lab's 0.274), bulk 0.162, linked 0.159, the detector's 0.242 (0.88 of the
+lab's; DBC 0.177); ``mdbc_slip`` >= 0.353 (the crest), bulk 0.259, linked 0.142, detector 0.237;
+none lost under either (the no-slip run lost one, mdbc_slip nine, before). The sheet at the
+maximum: 116 and 103 particles, 2.0 and 1.1 dp off the bed; the bore 1.2 and 4.1 dp.
 """
 
 from __future__ import annotations
