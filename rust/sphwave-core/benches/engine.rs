@@ -1,8 +1,9 @@
 //! Criterion benches of the core (issues 5 and 14): neighbour grid build + sort, one force
 //! evaluation with each kernel (the paper's cubic spline at h = 1.3 dp, the default scheme's
 //! Wendland C2 at h = 2.5 dp; the latter also under each mDBC variant, ghost-node pass
-//! included), one full step of each integrator with each (symplectic: two
-//! evaluations; leapfrog: one) and the free surface at 100 gauges, on a still tank of about
+//! included), the mDBC ghost-node pass alone on the latter's tank, one full step of each
+//! integrator with each (symplectic: two evaluations; leapfrog: one) and the free surface at
+//! 100 gauges, on a still tank of about
 //! 10k, 100k and 1M particles, on 1 and 2 threads. Throughput is in particles (particle-steps
 //! for the step; gauges for the gauge bench). The sort and gauge benches run on the paper's
 //! tank only (they do not depend on the kernel's cost).
@@ -16,9 +17,13 @@ use std::time::Duration;
 
 use common::StillTank;
 use criterion::{BenchmarkId, Criterion, Throughput};
+use sphwave_core::eos::Tait;
+use sphwave_core::kernel::{Kernel, KernelKind, WendlandC2};
+use sphwave_core::neighbours::CellGrid;
 use sphwave_core::params::Scheme;
-use sphwave_core::solver::mdbc::BoundaryKind;
-use sphwave_core::Integrator;
+use sphwave_core::particles::ParticleView;
+use sphwave_core::solver::mdbc::{self, BoundaryKind, Walls};
+use sphwave_core::{Integrator, Kind, Vec2};
 
 /// The label of a scheme's kernel in the bench names.
 fn kernel_label(scheme: Scheme) -> &'static str {
@@ -89,6 +94,9 @@ fn kernel_benches(c: &mut Criterion, n: usize, scheme: Scheme) {
             }
         }
         g.finish();
+        if scheme == Scheme::LowDamping {
+            ghost_pass_bench(c, &tank, &label, threads);
+        }
 
         for integrator in [Integrator::Symplectic, Integrator::Leapfrog] {
             let mut e = tank.engine_with(threads, integrator);
@@ -105,6 +113,71 @@ fn kernel_benches(c: &mut Criterion, n: usize, scheme: Scheme) {
             g.finish();
         }
     }
+}
+
+/// The mDBC ghost-node pass alone (no-slip variant, `mdbc::mdbc_boundary`) on the initial
+/// particles of `tank` (the default scheme's), sorted by the grid once; throughput in
+/// boundary particles.
+fn ghost_pass_bench(c: &mut Criterion, tank: &StillTank, label: &str, threads: usize) {
+    let params = tank.params(threads);
+    assert_eq!(
+        params.kernel,
+        KernelKind::WendlandC2,
+        "the default scheme's kernel"
+    );
+    let kernel = WendlandC2::new(params.h);
+    let init = tank.particles();
+    let geometry = tank.walls(&init);
+    let n = init.pos.len();
+    let mut grid = CellGrid::new(&params.domain, kernel.support());
+    grid.build(&init.pos, &vec![false; n]);
+    fn sorted<T: Copy>(perm: &[u32], v: &[T]) -> Vec<T> {
+        perm.iter().map(|&k| v[k as usize]).collect()
+    }
+    let perm = grid.perm.clone();
+    let (pos, vel) = (sorted(&perm, &init.pos), sorted(&perm, &init.vel));
+    let (rho, mass) = (sorted(&perm, &init.rho), sorted(&perm, &init.mass));
+    let kind = sorted(&perm, &init.kind);
+    let (normal, dist) = (
+        sorted(&perm, &geometry.normal),
+        sorted(&perm, &geometry.dist),
+    );
+    let walls = Walls {
+        normal: &normal,
+        dist: &dist,
+        rho0: params.rho0,
+        no_slip: true,
+        gravity: params.gravity,
+        tait: Tait::new(params.rho0, params.gamma, params.c0),
+    };
+    let view = ParticleView {
+        pos: &pos,
+        vel: &vel,
+        rho: &rho,
+        mass: &mass,
+        kind: &kind,
+    };
+    let boundary = kind.iter().filter(|&&k| k != Kind::Fluid).count();
+    let pool = match rayon::ThreadPoolBuilder::new().num_threads(threads).build() {
+        Ok(p) => p,
+        Err(e) => panic!("bench thread pool: {e}"),
+    };
+    let (mut rho_out, mut vel_out) = (vec![0.0; n], vec![Vec2::zeros(); n]);
+    let mut g = c.benchmark_group("ghost");
+    tune(&mut g, n);
+    g.throughput(Throughput::Elements(boundary as u64));
+    let id = BenchmarkId::new(
+        "ghost_pass_wendland_h2.5_mdbc",
+        format!("{label}/{threads}t"),
+    );
+    g.bench_function(id, |b| {
+        b.iter(|| {
+            pool.install(|| {
+                mdbc::mdbc_boundary(kernel, view, walls, &grid, n, &mut rho_out, &mut vel_out)
+            })
+        })
+    });
+    g.finish();
 }
 
 /// The sort and the gauges on the paper's tank.
