@@ -67,6 +67,25 @@ impl Kernel for CubicSpline {
             V::splat(-self.0.g_scale * 0.75) * t * t * (V::splat(0.5 * self.0.support) * inv_r);
         q.lt_select(V::splat(1.0), inner, outer)
     }
+
+    /// Both pieces evaluated, one selected; the outer gradient divides by q (not finite at
+    /// q = 0, where the inner piece is selected).
+    #[inline(always)]
+    fn w_grad_lanes<V: Lanes>(&self, r: V) -> (V, V) {
+        let q = r * V::splat(self.0.inv_h);
+        let (one, two) = (V::splat(1.0), V::splat(2.0));
+        let w_in =
+            V::splat(self.0.a_d) * (one - V::splat(1.5) * q * q + V::splat(0.75) * q * q * q);
+        let g_in = V::splat(self.0.g_scale) * (V::splat(-3.0) + V::splat(2.25) * q);
+        let t = two - q;
+        let w_out = V::splat(self.0.a_d * 0.25) * t * t * t;
+        let g_out = V::splat(-self.0.g_scale * 0.75) * t * t / q;
+        let (w, g) = (q.lt_select(one, w_in, w_out), q.lt_select(one, g_in, g_out));
+        // zero from q >= 2 or r >= 2h on, as the plain functions
+        let (zero, s) = (V::splat(0.0), V::splat(self.0.support));
+        let (w, g) = (q.lt_select(two, w, zero), q.lt_select(two, g, zero));
+        (r.lt_select(s, w, zero), r.lt_select(s, g, zero))
+    }
 }
 
 #[cfg(test)]

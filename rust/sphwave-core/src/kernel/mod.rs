@@ -124,6 +124,10 @@ pub trait Kernel: Copy + Send + Sync {
     /// loops): the formula of [`Kernel::grad_factor`], where a division by r is needed
     /// taking `inv_r` = 1/r instead. `inv_r` must be 1/r wherever r >= h and finite below h.
     fn grad_factor_lanes<V: Lanes>(&self, r: V, inv_r: V) -> V;
+    /// (W(r), (1/r) dW/dr) lane-wise, without branches, sharing q and its powers: for any
+    /// r >= 0 the same bits as [`Kernel::w`] and [`Kernel::grad_factor`] (the same
+    /// operations in the same order, the pieces and the support selected lane by lane).
+    fn w_grad_lanes<V: Lanes>(&self, r: V) -> (V, V);
 }
 
 #[cfg(test)]
@@ -144,6 +148,20 @@ pub(crate) mod tests {
             check_gradient(&k, h);
             check_support(&k, h);
             check_inside(&k, h);
+            check_w_grad_lanes(&k, h);
+        }
+    }
+
+    /// [`Kernel::w_grad_lanes`] gives the bits of [`Kernel::w`] and [`Kernel::grad_factor`],
+    /// inside the support, at its edge and beyond.
+    pub fn check_w_grad_lanes<K: Kernel>(k: &K, h: f64) {
+        let s = k.support();
+        let edge = [s, s * (1.0 - 1e-16), s * (1.0 + 1e-16), 0.5 * s, 0.0];
+        let radii = (0..2100).map(|i| i as f64 * 0.001 * h).chain(edge);
+        for r in radii {
+            let (w, g) = k.w_grad_lanes(r);
+            assert_eq!(w.to_bits(), k.w(r).to_bits(), "W({r})");
+            assert_eq!(g.to_bits(), k.grad_factor(r).to_bits(), "grad({r})");
         }
     }
 

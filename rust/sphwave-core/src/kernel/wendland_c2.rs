@@ -59,6 +59,19 @@ impl Kernel for WendlandC2 {
         let t = V::splat(1.0) - V::splat(0.5) * q;
         V::splat(-5.0 * self.0.g_scale) * t * t * t
     }
+
+    #[inline(always)]
+    fn w_grad_lanes<V: Lanes>(&self, r: V) -> (V, V) {
+        let q = r * V::splat(self.0.inv_h);
+        let t = V::splat(1.0) - V::splat(0.5) * q;
+        let t2 = t * t;
+        let w = V::splat(self.0.a_d) * t2 * t2 * (V::splat(2.0) * q + V::splat(1.0));
+        let g = V::splat(-5.0 * self.0.g_scale) * t * t * t;
+        let (zero, two, s) = (V::splat(0.0), V::splat(2.0), V::splat(self.0.support));
+        // zero from q >= 2 or r >= 2h on, as the plain functions
+        let (w, g) = (q.lt_select(two, w, zero), q.lt_select(two, g, zero));
+        (r.lt_select(s, w, zero), r.lt_select(s, g, zero))
+    }
 }
 
 #[cfg(test)]

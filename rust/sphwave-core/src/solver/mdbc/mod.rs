@@ -62,13 +62,33 @@
 //!   alpha * alpha_boundary_factor (0 makes the wall free-slip).
 //!
 //! Each boundary particle sums its own sorted neighbours: bit-identical for any thread count.
+//! How (`ghost`): the candidates of the ghost node's three column ranges are tested four at
+//! a time (fluid, and squared distance below (2h)^2, without branches) and the indices that
+//! pass compacted into a small stack buffer; the pair terms (one kernel evaluation giving
+//! both W and (1/r) dW/dr) are then summed four neighbours at a time, each lane keeping its
+//! own partial sums, combined in a fixed order at the end. The AVX2 build (`avx2`, picked at
+//! run time as the force pass's, [`crate::solver::forces::simd_level`]) is the same
+//! arithmetic on wider registers: the same bits as the plain build. `reference` (tests
+//! only) is the plain scalar form, summing the neighbours one by one.
+//!
 //! The density of a boundary particle is set here before each force evaluation; its
 //! continuity rate is zeroed ([`freeze_boundary_rates`]) so the integrator keeps the value.
 
+#[cfg(target_arch = "x86_64")]
+mod avx2;
+#[cfg(test)]
+mod fast_tests;
+mod ghost;
+#[cfg(test)]
+mod reference;
+#[cfg(test)]
+mod tests;
 use rayon::prelude::*;
 
+use super::forces::{simd_level, Simd};
 use crate::eos::Tait;
 use crate::kernel::Kernel;
+use crate::lanes::F4;
 use crate::neighbours::CellGrid;
 use crate::particles::{Kind, ParticleView};
 use crate::Vec2;
@@ -152,93 +172,6 @@ pub struct Walls<'a> {
     pub tait: Tait,
 }
 
-/// The ghost-node values of boundary particle `b`: (rho_b, v_b).
-fn ghost<K: Kernel>(
-    kernel: &K,
-    v: &ParticleView<'_>,
-    walls: &Walls<'_>,
-    grid: &CellGrid,
-    b: usize,
-) -> (f64, Vec2) {
-    let rb = v.pos[b];
-    let vw = v.vel[b];
-    let rg = rb + walls.normal[b] * (2.0 * walls.dist[b]);
-    let s2 = kernel.support() * kernel.support();
-    // a: the matrix, row-major; m: sum m [W, Gx, Gz]; u, w: sum V v [W, Gx, Gz]
-    let mut a = [0.0f64; 9];
-    let (mut m, mut u, mut w) = ([0.0f64; 3], [0.0f64; 3], [0.0f64; 3]);
-    let mut count = 0usize;
-    for (lo, hi) in grid.ranges_around(&rg) {
-        for j in lo..hi {
-            if v.kind[j] != Kind::Fluid {
-                continue;
-            }
-            let dx = v.pos[j].x - rg.x;
-            let dz = v.pos[j].y - rg.y;
-            let r2 = dx * dx + dz * dz;
-            if r2 >= s2 {
-                continue;
-            }
-            count += 1;
-            let r = r2.sqrt();
-            let wk = kernel.w(r);
-            let f = kernel.grad_factor(r);
-            let row = [wk, -dx * f, -dz * f];
-            let vol = v.mass[j] / v.rho[j];
-            for (k, &e) in row.iter().enumerate() {
-                let ve = vol * e;
-                a[3 * k] += ve;
-                a[3 * k + 1] += ve * dx;
-                a[3 * k + 2] += ve * dz;
-                m[k] += v.mass[j] * e;
-                u[k] += ve * v.vel[j].x;
-                w[k] += ve * v.vel[j].y;
-            }
-        }
-    }
-    if count == 0 {
-        return (walls.rho0, vw);
-    }
-    // cofactors of A's first column, then det A = sum_k a[3k] c[k]; row 0 of A^-1 = c / det
-    let c0 = a[4] * a[8] - a[5] * a[7];
-    let c1 = a[2] * a[7] - a[1] * a[8];
-    let c2 = a[1] * a[5] - a[2] * a[4];
-    let det = a[0] * c0 + a[3] * c1 + a[6] * c2;
-    let (rho_b, vg) = if det.abs() >= DET_MIN {
-        let inv = 1.0 / det;
-        // rows 1 and 2 of A^-1 (the gradient) from the remaining cofactors
-        let r1 = [
-            a[5] * a[6] - a[3] * a[8],
-            a[0] * a[8] - a[2] * a[6],
-            a[2] * a[3] - a[0] * a[5],
-        ];
-        let r2 = [
-            a[3] * a[7] - a[4] * a[6],
-            a[1] * a[6] - a[0] * a[7],
-            a[0] * a[4] - a[1] * a[3],
-        ];
-        let dot = |r: [f64; 3], b: [f64; 3]| (r[0] * b[0] + r[1] * b[1]) + r[2] * b[2];
-        let row0 = [c0, c1, c2];
-        let rho_g = dot(row0, m) * inv;
-        let grad = Vec2::new(dot(r1, m) * inv, dot(r2, m) * inv);
-        let vg = Vec2::new(dot(row0, u) * inv, dot(row0, w) * inv);
-        (rho_g + (rb - rg).dot(&grad), vg)
-    } else {
-        // Shepard: sum m W / sum V W, and the velocity normalised alike; the density
-        // extrapolated to r_b with the hydrostatic gradient
-        let inv = 1.0 / a[0];
-        let rho_g = m[0] * inv;
-        let c = walls.tait.sound_speed(rho_g);
-        let drho_dz = -rho_g * walls.gravity / (c * c);
-        (
-            rho_g + (rb.y - rg.y) * drho_dz,
-            Vec2::new(u[0] * inv, w[0] * inv),
-        )
-    };
-    let vb = if walls.no_slip { vw * 2.0 - vg } else { vw };
-    (rho_b.max(walls.rho0), vb)
-}
-
 /// Writes the mDBC density and pair-term velocity of each of the first `n` particles of `v`
 /// (sorted by `grid`) into `rho` and `vel`: fluid particles copy theirs.
 pub fn mdbc_boundary<K: Kernel>(
@@ -250,6 +183,34 @@ pub fn mdbc_boundary<K: Kernel>(
     rho: &mut [f64],
     vel: &mut [Vec2],
 ) {
+    mdbc_boundary_on(simd_level(), kernel, v, walls, grid, n, rho, vel)
+}
+
+/// Whether this CPU can run the AVX2 build.
+fn has_avx2() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// [`mdbc_boundary`] on the instruction set `level` (the baseline where the CPU lacks AVX2).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn mdbc_boundary_on<K: Kernel>(
+    level: Simd,
+    kernel: K,
+    v: ParticleView<'_>,
+    walls: Walls<'_>,
+    grid: &CellGrid,
+    n: usize,
+    rho: &mut [f64],
+    vel: &mut [Vec2],
+) {
+    let avx2 = level != Simd::Baseline && has_avx2();
     let v = v.cut();
     rho[..n]
         .par_iter_mut()
@@ -260,9 +221,28 @@ pub fn mdbc_boundary<K: Kernel>(
             if v.kind[i] == Kind::Fluid {
                 (*r, *u) = (v.rho[i], v.vel[i]);
             } else {
-                (*r, *u) = ghost(&kernel, &v, &walls, grid, i);
+                (*r, *u) = ghost_on(avx2, &kernel, &v, &walls, grid, i);
             }
         });
+}
+
+/// The ghost-node values of boundary particle `b` (`ghost::ghost`), on AVX2 if `avx2`.
+#[inline(always)]
+fn ghost_on<K: Kernel>(
+    avx2: bool,
+    kernel: &K,
+    v: &ParticleView<'_>,
+    walls: &Walls<'_>,
+    grid: &CellGrid,
+    b: usize,
+) -> (f64, Vec2) {
+    #[cfg(target_arch = "x86_64")]
+    if avx2 {
+        // SAFETY: `avx2` is true only once the CPU's AVX2 support has been checked.
+        return unsafe { avx2::ghost(kernel, v, walls, grid, b) };
+    }
+    let _ = avx2;
+    ghost::ghost::<K, F4>(kernel, v, walls, grid, b)
 }
 
 /// Zeroes the continuity rate of the boundary particles among the first `n`: under mDBC
@@ -278,7 +258,3 @@ pub fn freeze_boundary_rates(kind: &[Kind], drho: &mut [f64], n: usize) {
             }
         });
 }
-
-#[cfg(test)]
-#[path = "mdbc_tests.rs"]
-mod tests;

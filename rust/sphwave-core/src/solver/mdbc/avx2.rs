@@ -1,0 +1,170 @@
+//! The AVX2 build of the ghost-node pass: `V4` holds one `__m256d`. Values of this type
+//! exist only inside [`ghost`], which runs only once AVX2 support has been checked. (The
+//! same register type as the force pass's, `solver::forces::avx2`, kept private to each.)
+use std::arch::x86_64::*;
+use std::ops::{Add, Div, Mul, Sub};
+
+use super::ghost::{Quad, BUF};
+use super::Walls;
+use crate::kernel::Kernel;
+use crate::lanes::Lanes;
+use crate::neighbours::CellGrid;
+use crate::particles::ParticleView;
+use crate::Vec2;
+
+#[derive(Clone, Copy)]
+pub(super) struct V4(__m256d);
+
+macro_rules! op {
+    ($tr:ident, $m:ident, $f:ident) => {
+        impl $tr for V4 {
+            type Output = V4;
+            #[inline(always)]
+            fn $m(self, o: V4) -> V4 {
+                // SAFETY: V4 values exist only where AVX2 is available (module doc).
+                V4(unsafe { $f(self.0, o.0) })
+            }
+        }
+    };
+}
+op!(Add, add, _mm256_add_pd);
+op!(Sub, sub, _mm256_sub_pd);
+op!(Mul, mul, _mm256_mul_pd);
+op!(Div, div, _mm256_div_pd);
+
+// SAFETY (every block below): V4 values exist only where AVX2 is available.
+impl Lanes for V4 {
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        V4(unsafe { _mm256_set1_pd(x) })
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        V4(unsafe { _mm256_sqrt_pd(self.0) })
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        V4(unsafe { _mm256_andnot_pd(_mm256_set1_pd(-0.0), self.0) })
+    }
+    #[inline(always)]
+    fn lt_select(self, other: Self, a: Self, b: Self) -> Self {
+        V4(unsafe {
+            let m = _mm256_cmp_pd::<_CMP_LT_OQ>(self.0, other.0);
+            _mm256_blendv_pd(b.0, a.0, m)
+        })
+    }
+}
+
+impl Quad for V4 {
+    #[inline(always)]
+    fn from_fn(mut f: impl FnMut(usize) -> f64) -> Self {
+        let (a, b, c, d) = (f(0), f(1), f(2), f(3));
+        V4(unsafe { _mm256_set_pd(d, c, b, a) })
+    }
+    #[inline(always)]
+    fn to_array(self) -> [f64; 4] {
+        let mut out = [0.0; 4];
+        unsafe { _mm256_storeu_pd(out.as_mut_ptr(), self.0) };
+        out
+    }
+
+    /// Two 128-bit loads per pair of points, interleaved (the lanes in the order of `js`).
+    #[inline(always)]
+    fn load_xz(p: &[Vec2], js: &[u32; 4]) -> (Self, Self) {
+        // Vec2 is two contiguous f64 (x, z); the indexing checks the bounds
+        let r = js.map(|j| &p[j as usize] as *const Vec2 as *const f64);
+        unsafe {
+            // a = (x0, z0, x2, z2), b = (x1, z1, x3, z3)
+            let a = _mm256_loadu2_m128d(r[2], r[0]);
+            let b = _mm256_loadu2_m128d(r[3], r[1]);
+            (V4(_mm256_unpacklo_pd(a, b)), V4(_mm256_unpackhi_pd(a, b)))
+        }
+    }
+
+    /// The squared distances of four candidates at once, then a table-driven left-pack of
+    /// the indices inside the support (the same comparisons as the plain build).
+    #[inline(always)]
+    fn compact4(
+        g: Vec2,
+        s2: f64,
+        quad: &[Vec2; 4],
+        j0: usize,
+        fluid: u32,
+        idx: &mut [u32; BUF],
+        cnt: usize,
+    ) -> usize {
+        let out = &mut idx[cnt..cnt + 4];
+        unsafe {
+            let p = quad.as_ptr() as *const f64;
+            let p01 = _mm256_loadu_pd(p); // x0 z0 x1 z1
+            let p23 = _mm256_loadu_pd(p.add(4)); // x2 z2 x3 z3
+            let xs = _mm256_unpacklo_pd(p01, p23); // x0 x2 x1 x3
+            let zs = _mm256_unpackhi_pd(p01, p23); // z0 z2 z1 z3
+            let dx = _mm256_sub_pd(xs, _mm256_set1_pd(g.x));
+            let dz = _mm256_sub_pd(zs, _mm256_set1_pd(g.y));
+            let r2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dz, dz));
+            let inside = _mm256_cmp_pd::<_CMP_LT_OQ>(r2, _mm256_set1_pd(s2));
+            // lanes hold offsets 0 2 1 3: `fluid` (by offset) reordered to match
+            let m = _mm256_movemask_pd(inside) as usize & LANE_BITS[fluid as usize & 15];
+            let (offsets, n) = PACK[m];
+            let ids = _mm_add_epi32(
+                _mm_set1_epi32(j0 as i32),
+                _mm_loadu_si128(offsets.as_ptr() as *const __m128i),
+            );
+            _mm_storeu_si128(out.as_mut_ptr() as *mut __m128i, ids);
+            cnt + n
+        }
+    }
+}
+
+/// A mask of candidate offsets (bit k for offset k) as lane bits (lanes hold 0 2 1 3).
+const LANE_BITS: [usize; 16] = {
+    let mut t = [0usize; 16];
+    let mut a = 0;
+    while a < 16 {
+        t[a] = (a & 9) | ((a >> 2) & 1) << 1 | ((a >> 1) & 1) << 2;
+        a += 1;
+    }
+    t
+};
+
+/// For each movemask of the lanes (offsets 0 2 1 3), the candidate offsets inside in
+/// increasing order, and how many there are.
+const PACK: [([u32; 4], usize); 16] = {
+    let lane_offset = [0u32, 2, 1, 3];
+    let mut t = [([0u32; 4], 0usize); 16];
+    let mut m = 0;
+    while m < 16 {
+        let mut n = 0;
+        let mut off = 0;
+        while off < 4 {
+            let mut lane = 0;
+            while lane < 4 {
+                if lane_offset[lane] == off && (m >> lane) & 1 == 1 {
+                    t[m].0[n] = off;
+                    n += 1;
+                }
+                lane += 1;
+            }
+            off += 1;
+        }
+        t[m].1 = n;
+        m += 1;
+    }
+    t
+};
+
+/// [`super::ghost::ghost`] compiled for AVX2.
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[target_feature(enable = "avx2")]
+pub(super) unsafe fn ghost<K: Kernel>(
+    kernel: &K,
+    v: &ParticleView<'_>,
+    walls: &Walls<'_>,
+    grid: &CellGrid,
+    b: usize,
+) -> (f64, Vec2) {
+    super::ghost::ghost::<K, V4>(kernel, v, walls, grid, b)
+}

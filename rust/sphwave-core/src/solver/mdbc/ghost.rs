@@ -1,0 +1,282 @@
+//! The ghost-node pass of one boundary particle: its fluid neighbours compacted into a small
+//! stack buffer, the sums of the module doc's system over them four at a time, and the
+//! solution. Written once over [`Quad`] (four f64 lanes): the plain build on [`F4`] and the
+//! AVX2 build of `super::avx2` give the same bits (see [`crate::lanes`]).
+//!
+//! Order of the sums: the neighbours in sorted order (the three column ranges of
+//! [`CellGrid::ranges_around`] one after the other), the k-th of them summed into lane
+//! k mod 4, the lanes combined as (l0 + l1) + (l2 + l3). It depends only on the sorted
+//! particles: bit-identical for any thread count and either build.
+
+use super::{Walls, DET_MIN};
+use crate::kernel::Kernel;
+use crate::lanes::{Lanes, F4};
+use crate::neighbours::CellGrid;
+use crate::particles::{Kind, ParticleView};
+use crate::Vec2;
+
+/// Neighbour indices buffered per flush of the compaction (a multiple of 4).
+pub(super) const BUF: usize = 64;
+
+/// The sums of the module doc's system at one ghost node: A (row-major), sum m [W, Gx, Gz],
+/// sum V vx [W, Gx, Gz], sum V vz [W, Gx, Gz], and the number of fluid neighbours in the
+/// support.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub(super) struct Sums {
+    pub(super) a: [f64; 9],
+    pub(super) m: [f64; 3],
+    pub(super) u: [f64; 3],
+    pub(super) w: [f64; 3],
+    pub(super) count: usize,
+}
+
+/// Four lanes that load from the particle arrays and compact neighbour indices.
+pub(super) trait Quad: Lanes {
+    /// Lanes from a function of the lane index.
+    fn from_fn(f: impl FnMut(usize) -> f64) -> Self;
+    /// The four lanes.
+    fn to_array(self) -> [f64; 4];
+    /// The x and z of the points `p[js[k]]`, one per lane.
+    #[inline(always)]
+    fn load_xz(p: &[Vec2], js: &[u32; 4]) -> (Self, Self) {
+        let r = js.map(|j| p[j as usize]);
+        (Self::from_fn(|k| r[k].x), Self::from_fn(|k| r[k].y))
+    }
+    /// Appends to `idx[cnt..]` the indices `j0 + k` of the four candidates `quad[k]` within
+    /// the support of the ghost node `g` (squared distance below `s2`) whose bit k of
+    /// `fluid` is set, in order; returns the new count. Panics unless `cnt + 4 <= BUF`.
+    #[inline(always)]
+    fn compact4(
+        g: Vec2,
+        s2: f64,
+        quad: &[Vec2; 4],
+        j0: usize,
+        fluid: u32,
+        idx: &mut [u32; BUF],
+        cnt: usize,
+    ) -> usize {
+        let out = &mut idx[cnt..cnt + 4];
+        let mut n = 0;
+        for (k, p) in quad.iter().enumerate() {
+            let (dx, dz) = (p.x - g.x, p.y - g.y);
+            out[n & 3] = (j0 + k) as u32;
+            n += usize::from(dx * dx + dz * dz < s2 && (fluid >> k) & 1 == 1);
+        }
+        cnt + n
+    }
+}
+
+impl Quad for F4 {
+    #[inline(always)]
+    fn from_fn(f: impl FnMut(usize) -> f64) -> Self {
+        F4::from_fn(f)
+    }
+    #[inline(always)]
+    fn to_array(self) -> [f64; 4] {
+        self.0
+    }
+}
+
+/// Bit k set when `kind[k]` is fluid.
+#[inline(always)]
+fn fluid_bits(kind: &[Kind]) -> u32 {
+    kind.iter()
+        .enumerate()
+        .fold(0, |m, (k, &t)| m | u32::from(t == Kind::Fluid) << k)
+}
+
+/// The sums in lanes (lane k: the neighbours k, k + 4, ... of the compacted sequence).
+struct Acc<V> {
+    a: [V; 9],
+    m: [V; 3],
+    u: [V; 3],
+    w: [V; 3],
+}
+
+impl<V: Quad> Acc<V> {
+    /// Adds the pair terms of the fluid neighbours `js` of the ghost node `g`; with `keep`,
+    /// only those of the lanes where it is 1 (their mass, hence V_j, set to zero elsewhere).
+    #[inline(always)]
+    fn add<K: Kernel>(
+        &mut self,
+        kernel: &K,
+        v: &ParticleView<'_>,
+        g: Vec2,
+        js: &[u32; 4],
+        keep: Option<V>,
+    ) {
+        let (x, z) = V::load_xz(v.pos, js);
+        let (vx, vz) = V::load_xz(v.vel, js);
+        let mass = V::from_fn(|k| v.mass[js[k] as usize]);
+        let mass = keep.map_or(mass, |k| mass * k);
+        let rho = V::from_fn(|k| v.rho[js[k] as usize]);
+        let (gx, gz) = (V::splat(g.x), V::splat(g.y));
+        let (dx, dz) = (x - gx, z - gz);
+        let (wk, f) = kernel.w_grad_lanes((dx * dx + dz * dz).sqrt());
+        // W and G = grad_g W = (r_g - r_j) (1/r) dW/dr
+        let row = [wk, (gx - x) * f, (gz - z) * f];
+        let vol = mass / rho;
+        for (k, &e) in row.iter().enumerate() {
+            let ve = vol * e;
+            self.a[3 * k] = self.a[3 * k] + ve;
+            self.a[3 * k + 1] = self.a[3 * k + 1] + ve * dx;
+            self.a[3 * k + 2] = self.a[3 * k + 2] + ve * dz;
+            self.m[k] = self.m[k] + mass * e;
+            self.u[k] = self.u[k] + ve * vx;
+            self.w[k] = self.w[k] + ve * vz;
+        }
+    }
+
+    /// Sums the whole quads of `idx[..cnt]` and moves the rest (fewer than four) to the
+    /// front; returns how many are left.
+    #[inline(always)]
+    fn flush<K: Kernel>(
+        &mut self,
+        kernel: &K,
+        v: &ParticleView<'_>,
+        g: Vec2,
+        idx: &mut [u32; BUF],
+        cnt: usize,
+    ) -> usize {
+        let full = cnt & !3;
+        for js in idx[..full].chunks_exact(4) {
+            if let Some(js) = js.first_chunk::<4>() {
+                self.add(kernel, v, g, js, None);
+            }
+        }
+        idx.copy_within(full..cnt, 0);
+        cnt - full
+    }
+}
+
+/// The lanes' sum, in a fixed order.
+#[inline(always)]
+fn hsum<V: Quad>(x: V) -> f64 {
+    let l = x.to_array();
+    (l[0] + l[1]) + (l[2] + l[3])
+}
+
+/// The sums over the fluid neighbours of the ghost node `g` (the particles of `v` sorted by
+/// `grid`).
+#[inline(always)]
+pub(super) fn sums<K: Kernel, V: Quad>(
+    kernel: &K,
+    v: &ParticleView<'_>,
+    grid: &CellGrid,
+    g: Vec2,
+) -> Sums {
+    let s2 = kernel.support() * kernel.support();
+    let zero = V::splat(0.0);
+    let mut acc = Acc {
+        a: [zero; 9],
+        m: [zero; 3],
+        u: [zero; 3],
+        w: [zero; 3],
+    };
+    let mut idx = [0u32; BUF];
+    let (mut cnt, mut count) = (0usize, 0usize);
+    for (lo, hi) in grid.ranges_around(&g) {
+        let (pos, kind) = (&v.pos[lo..hi], &v.kind[lo..hi]);
+        let (mut quads, mut kinds) = (pos.chunks_exact(4), kind.chunks_exact(4));
+        let mut j = lo;
+        for (q, kq) in quads.by_ref().zip(kinds.by_ref()) {
+            if cnt + 4 > BUF {
+                let left = acc.flush(kernel, v, g, &mut idx, cnt);
+                count += cnt - left;
+                cnt = left;
+            }
+            if let Some(q) = q.first_chunk::<4>() {
+                cnt = V::compact4(g, s2, q, j, fluid_bits(kq), &mut idx, cnt);
+            }
+            j += 4;
+        }
+        for (p, &t) in quads.remainder().iter().zip(kinds.remainder()) {
+            if cnt + 4 > BUF {
+                let left = acc.flush(kernel, v, g, &mut idx, cnt);
+                count += cnt - left;
+                cnt = left;
+            }
+            let (dx, dz) = (p.x - g.x, p.y - g.y);
+            idx[cnt & (BUF - 1)] = j as u32;
+            cnt += usize::from(dx * dx + dz * dz < s2 && t == Kind::Fluid);
+            j += 1;
+        }
+    }
+    let left = acc.flush(kernel, v, g, &mut idx, cnt);
+    count += cnt;
+    if left > 0 {
+        // the last quad padded with its first neighbour, weighted zero
+        let js = std::array::from_fn(|k| idx[if k < left { k } else { 0 }]);
+        let keep = V::from_fn(|k| f64::from(u8::from(k < left)));
+        acc.add(kernel, v, g, &js, Some(keep));
+    }
+    Sums {
+        a: acc.a.map(hsum),
+        m: acc.m.map(hsum),
+        u: acc.u.map(hsum),
+        w: acc.w.map(hsum),
+        count,
+    }
+}
+
+/// The ghost-node values of boundary particle `b`: (rho_b, v_b).
+#[inline(always)]
+pub(super) fn ghost<K: Kernel, V: Quad>(
+    kernel: &K,
+    v: &ParticleView<'_>,
+    walls: &Walls<'_>,
+    grid: &CellGrid,
+    b: usize,
+) -> (f64, Vec2) {
+    let (rb, vw) = (v.pos[b], v.vel[b]);
+    let rg = rb + walls.normal[b] * (2.0 * walls.dist[b]);
+    solve(&sums::<K, V>(kernel, v, grid, rg), rb, rg, vw, walls)
+}
+
+/// (rho_b, v_b) from the sums `s` at the ghost node `rg` of the boundary particle at `rb`
+/// whose wall moves at `vw`: the first-order solution, or the Shepard fallback, or rho0
+/// with no fluid neighbour (the module doc).
+pub(super) fn solve(s: &Sums, rb: Vec2, rg: Vec2, vw: Vec2, walls: &Walls<'_>) -> (f64, Vec2) {
+    if s.count == 0 {
+        return (walls.rho0, vw);
+    }
+    let (a, m, u, w) = (&s.a, s.m, s.u, s.w);
+    // cofactors of A's first column, then det A = sum_k a[3k] c[k]; row 0 of A^-1 = c / det
+    let c0 = a[4] * a[8] - a[5] * a[7];
+    let c1 = a[2] * a[7] - a[1] * a[8];
+    let c2 = a[1] * a[5] - a[2] * a[4];
+    let det = a[0] * c0 + a[3] * c1 + a[6] * c2;
+    let (rho_b, vg) = if det.abs() >= DET_MIN {
+        let inv = 1.0 / det;
+        // rows 1 and 2 of A^-1 (the gradient) from the remaining cofactors
+        let r1 = [
+            a[5] * a[6] - a[3] * a[8],
+            a[0] * a[8] - a[2] * a[6],
+            a[2] * a[3] - a[0] * a[5],
+        ];
+        let r2 = [
+            a[3] * a[7] - a[4] * a[6],
+            a[1] * a[6] - a[0] * a[7],
+            a[0] * a[4] - a[1] * a[3],
+        ];
+        let dot = |r: [f64; 3], b: [f64; 3]| (r[0] * b[0] + r[1] * b[1]) + r[2] * b[2];
+        let row0 = [c0, c1, c2];
+        let rho_g = dot(row0, m) * inv;
+        let grad = Vec2::new(dot(r1, m) * inv, dot(r2, m) * inv);
+        let vg = Vec2::new(dot(row0, u) * inv, dot(row0, w) * inv);
+        (rho_g + (rb - rg).dot(&grad), vg)
+    } else {
+        // Shepard: sum m W / sum V W, and the velocity normalised alike; the density
+        // extrapolated to r_b with the hydrostatic gradient
+        let inv = 1.0 / a[0];
+        let rho_g = m[0] * inv;
+        let c = walls.tait.sound_speed(rho_g);
+        let drho_dz = -rho_g * walls.gravity / (c * c);
+        (
+            rho_g + (rb.y - rg.y) * drho_dz,
+            Vec2::new(u[0] * inv, w[0] * inv),
+        )
+    };
+    let vb = if walls.no_slip { vw * 2.0 - vg } else { vw };
+    (rho_b.max(walls.rho0), vb)
+}
