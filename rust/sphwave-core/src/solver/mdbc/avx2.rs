@@ -67,16 +67,20 @@ impl Quad for V4 {
         unsafe { _mm256_storeu_pd(out.as_mut_ptr(), self.0) };
         out
     }
+    #[inline(always)]
+    fn load(a: &[f64; 4]) -> Self {
+        V4(unsafe { _mm256_loadu_pd(a.as_ptr()) })
+    }
 
     /// Two 128-bit loads per pair of points, interleaved (the lanes in the order of `js`).
     #[inline(always)]
     fn load_xz(p: &[Vec2], js: &[u32; 4]) -> (Self, Self) {
         // Vec2 is two contiguous f64 (x, z); the indexing checks the bounds
-        let r = js.map(|j| &p[j as usize] as *const Vec2 as *const f64);
+        let r = |k: usize| &p[js[k] as usize] as *const Vec2 as *const f64;
         unsafe {
             // a = (x0, z0, x2, z2), b = (x1, z1, x3, z3)
-            let a = _mm256_loadu2_m128d(r[2], r[0]);
-            let b = _mm256_loadu2_m128d(r[3], r[1]);
+            let a = _mm256_loadu2_m128d(r(2), r(0));
+            let b = _mm256_loadu2_m128d(r(3), r(1));
             (V4(_mm256_unpacklo_pd(a, b)), V4(_mm256_unpackhi_pd(a, b)))
         }
     }
@@ -154,17 +158,17 @@ const PACK: [([u32; 4], usize); 16] = {
     t
 };
 
-/// [`super::ghost::ghost`] compiled for AVX2.
+/// [`super::ghost::ghost`] compiled for AVX2 (no-slip if `NS`).
 ///
 /// # Safety
 /// The CPU must support AVX2.
 #[target_feature(enable = "avx2")]
-pub(super) unsafe fn ghost<K: Kernel>(
+pub(super) unsafe fn ghost<K: Kernel, const NS: bool>(
     kernel: &K,
     v: &ParticleView<'_>,
     walls: &Walls<'_>,
     grid: &CellGrid,
     b: usize,
 ) -> (f64, Vec2) {
-    super::ghost::ghost::<K, V4>(kernel, v, walls, grid, b)
+    super::ghost::ghost::<K, V4, NS>(kernel, v, walls, grid, b)
 }

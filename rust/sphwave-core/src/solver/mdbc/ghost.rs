@@ -36,10 +36,12 @@ pub(super) trait Quad: Lanes {
     fn from_fn(f: impl FnMut(usize) -> f64) -> Self;
     /// The four lanes.
     fn to_array(self) -> [f64; 4];
+    /// Lanes from an array.
+    fn load(a: &[f64; 4]) -> Self;
     /// The x and z of the points `p[js[k]]`, one per lane.
     #[inline(always)]
     fn load_xz(p: &[Vec2], js: &[u32; 4]) -> (Self, Self) {
-        let r = js.map(|j| p[j as usize]);
+        let r = [0, 1, 2, 3].map(|k| p[js[k] as usize]);
         (Self::from_fn(|k| r[k].x), Self::from_fn(|k| r[k].y))
     }
     /// Appends to `idx[cnt..]` the indices `j0 + k` of the four candidates `quad[k]` within
@@ -75,14 +77,19 @@ impl Quad for F4 {
     fn to_array(self) -> [f64; 4] {
         self.0
     }
+    #[inline(always)]
+    fn load(a: &[f64; 4]) -> Self {
+        F4(*a)
+    }
 }
 
-/// Bit k set when `kind[k]` is fluid.
+/// Bit k set when `kind[k]` is fluid (code 0; the others are 1 and 2): each byte's low
+/// bit or'ed with its next one, the four low bits gathered by one multiplication.
 #[inline(always)]
-fn fluid_bits(kind: &[Kind]) -> u32 {
-    kind.iter()
-        .enumerate()
-        .fold(0, |m, (k, &t)| m | u32::from(t == Kind::Fluid) << k)
+fn fluid_bits(kind: &[Kind; 4]) -> u32 {
+    let x = u32::from_le_bytes([kind[0] as u8, kind[1] as u8, kind[2] as u8, kind[3] as u8]);
+    let solid = (x | x >> 1) & 0x0101_0101;
+    !(solid.wrapping_mul(0x0102_0408) >> 24) & 15
 }
 
 /// The sums in lanes (lane k: the neighbours k, k + 4, ... of the compacted sequence).
@@ -94,21 +101,22 @@ struct Acc<V> {
 }
 
 impl<V: Quad> Acc<V> {
-    /// Adds the pair terms of the fluid neighbours `js` of the ghost node `g`; with `keep`,
-    /// only those of the lanes where it is 1 (their mass, hence V_j, set to zero elsewhere).
+    /// Adds the pair terms of the fluid neighbours `js` of the ghost node `g` (the velocity
+    /// sums only if `NS`, no-slip), only those of the lanes where `keep` is 1 (elsewhere
+    /// their mass, hence V_j, is multiplied by zero).
     #[inline(always)]
-    fn add<K: Kernel>(
+    fn add<K: Kernel, const NS: bool>(
         &mut self,
         kernel: &K,
         v: &ParticleView<'_>,
         g: Vec2,
         js: &[u32; 4],
-        keep: Option<V>,
+        keep: V,
     ) {
         let (x, z) = V::load_xz(v.pos, js);
         let (vx, vz) = V::load_xz(v.vel, js);
         let mass = V::from_fn(|k| v.mass[js[k] as usize]);
-        let mass = keep.map_or(mass, |k| mass * k);
+        let mass = mass * keep;
         let rho = V::from_fn(|k| v.rho[js[k] as usize]);
         let (gx, gz) = (V::splat(g.x), V::splat(g.y));
         let (dx, dz) = (x - gx, z - gz);
@@ -122,32 +130,22 @@ impl<V: Quad> Acc<V> {
             self.a[3 * k + 1] = self.a[3 * k + 1] + ve * dx;
             self.a[3 * k + 2] = self.a[3 * k + 2] + ve * dz;
             self.m[k] = self.m[k] + mass * e;
-            self.u[k] = self.u[k] + ve * vx;
-            self.w[k] = self.w[k] + ve * vz;
-        }
-    }
-
-    /// Sums the whole quads of `idx[..cnt]` and moves the rest (fewer than four) to the
-    /// front; returns how many are left.
-    #[inline(always)]
-    fn flush<K: Kernel>(
-        &mut self,
-        kernel: &K,
-        v: &ParticleView<'_>,
-        g: Vec2,
-        idx: &mut [u32; BUF],
-        cnt: usize,
-    ) -> usize {
-        let full = cnt & !3;
-        for js in idx[..full].chunks_exact(4) {
-            if let Some(js) = js.first_chunk::<4>() {
-                self.add(kernel, v, g, js, None);
+            if NS {
+                self.u[k] = self.u[k] + ve * vx;
+                self.w[k] = self.w[k] + ve * vz;
             }
         }
-        idx.copy_within(full..cnt, 0);
-        cnt - full
     }
 }
+
+/// The weights of the lanes of a quad with 0, 1, 2, 3 and 4 neighbours in it.
+const KEEP: [[f64; 4]; 5] = [
+    [0.0; 4],
+    [1.0, 0.0, 0.0, 0.0],
+    [1.0, 1.0, 0.0, 0.0],
+    [1.0, 1.0, 1.0, 0.0],
+    [1.0; 4],
+];
 
 /// The lanes' sum, in a fixed order.
 #[inline(always)]
@@ -159,12 +157,14 @@ fn hsum<V: Quad>(x: V) -> f64 {
 /// The sums over the fluid neighbours of the ghost node `g` (the particles of `v` sorted by
 /// `grid`).
 #[inline(always)]
-pub(super) fn sums<K: Kernel, V: Quad>(
+pub(super) fn sums<K: Kernel, V: Quad, const NS: bool>(
     kernel: &K,
     v: &ParticleView<'_>,
     grid: &CellGrid,
     g: Vec2,
 ) -> Sums {
+    // every field as long as the positions, visibly: one bounds check per index and quad
+    let v = &v.cut();
     let s2 = kernel.support() * kernel.support();
     let zero = V::splat(0.0);
     let mut acc = Acc {
@@ -173,55 +173,70 @@ pub(super) fn sums<K: Kernel, V: Quad>(
         u: [zero; 3],
         w: [zero; 3],
     };
+    let ranges = grid.ranges_around(&g);
+    let (mut r, mut j) = (0, ranges[0].0);
     let mut idx = [0u32; BUF];
     let (mut cnt, mut count) = (0usize, 0usize);
-    for (lo, hi) in grid.ranges_around(&g) {
-        let (pos, kind) = (&v.pos[lo..hi], &v.kind[lo..hi]);
-        let (mut quads, mut kinds) = (pos.chunks_exact(4), kind.chunks_exact(4));
-        let mut j = lo;
-        for (q, kq) in quads.by_ref().zip(kinds.by_ref()) {
-            if cnt + 4 > BUF {
-                let left = acc.flush(kernel, v, g, &mut idx, cnt);
-                count += cnt - left;
-                cnt = left;
+    loop {
+        // compact until the buffer is full or the candidates run out
+        while r < 3 {
+            let hi = ranges[r].1;
+            while j + 4 <= hi && cnt + 4 <= BUF {
+                let (q, kq) = (&v.pos[j..j + 4], &v.kind[j..j + 4]);
+                if let (Some(q), Some(kq)) = (q.first_chunk::<4>(), kq.first_chunk::<4>()) {
+                    cnt = V::compact4(g, s2, q, j, fluid_bits(kq), &mut idx, cnt);
+                }
+                j += 4;
             }
-            if let Some(q) = q.first_chunk::<4>() {
-                cnt = V::compact4(g, s2, q, j, fluid_bits(kq), &mut idx, cnt);
+            while j < hi && cnt < BUF {
+                let (p, t) = (v.pos[j], v.kind[j]);
+                let (dx, dz) = (p.x - g.x, p.y - g.y);
+                idx[cnt] = j as u32;
+                cnt += usize::from(dx * dx + dz * dz < s2 && t == Kind::Fluid);
+                j += 1;
             }
-            j += 4;
+            if j < hi {
+                break;
+            }
+            r += 1;
+            j = if r < 3 { ranges[r].0 } else { 0 };
         }
-        for (p, &t) in quads.remainder().iter().zip(kinds.remainder()) {
-            if cnt + 4 > BUF {
-                let left = acc.flush(kernel, v, g, &mut idx, cnt);
-                count += cnt - left;
-                cnt = left;
+        let done = r == 3;
+        // whole quads; at the end the last one too, padded with the first neighbour
+        let full = if done { (cnt + 3) & !3 } else { cnt & !3 };
+        let first = idx[0];
+        idx[cnt..full].fill(first);
+        for (q, js) in idx[..full].chunks_exact(4).enumerate() {
+            if let Some(js) = js.first_chunk::<4>() {
+                let keep = V::load(&KEEP[(cnt - 4 * q).min(4)]);
+                acc.add::<K, NS>(kernel, v, g, js, keep);
             }
-            let (dx, dz) = (p.x - g.x, p.y - g.y);
-            idx[cnt & (BUF - 1)] = j as u32;
-            cnt += usize::from(dx * dx + dz * dz < s2 && t == Kind::Fluid);
-            j += 1;
         }
+        if done {
+            count += cnt;
+            break;
+        }
+        count += full;
+        idx.copy_within(full..cnt, 0);
+        cnt -= full;
     }
-    let left = acc.flush(kernel, v, g, &mut idx, cnt);
-    count += cnt;
-    if left > 0 {
-        // the last quad padded with its first neighbour, weighted zero
-        let js = std::array::from_fn(|k| idx[if k < left { k } else { 0 }]);
-        let keep = V::from_fn(|k| f64::from(u8::from(k < left)));
-        acc.add(kernel, v, g, &js, Some(keep));
-    }
-    Sums {
-        a: acc.a.map(hsum),
-        m: acc.m.map(hsum),
-        u: acc.u.map(hsum),
-        w: acc.w.map(hsum),
+    // (plain loops: array::map is not always inlined, and would leave the AVX2 build)
+    let mut s = Sums {
         count,
+        ..Sums::default()
+    };
+    for k in 0..9 {
+        s.a[k] = hsum(acc.a[k]);
     }
+    for k in 0..3 {
+        (s.m[k], s.u[k], s.w[k]) = (hsum(acc.m[k]), hsum(acc.u[k]), hsum(acc.w[k]));
+    }
+    s
 }
 
 /// The ghost-node values of boundary particle `b`: (rho_b, v_b).
 #[inline(always)]
-pub(super) fn ghost<K: Kernel, V: Quad>(
+pub(super) fn ghost<K: Kernel, V: Quad, const NS: bool>(
     kernel: &K,
     v: &ParticleView<'_>,
     walls: &Walls<'_>,
@@ -230,7 +245,7 @@ pub(super) fn ghost<K: Kernel, V: Quad>(
 ) -> (f64, Vec2) {
     let (rb, vw) = (v.pos[b], v.vel[b]);
     let rg = rb + walls.normal[b] * (2.0 * walls.dist[b]);
-    solve(&sums::<K, V>(kernel, v, grid, rg), rb, rg, vw, walls)
+    solve(&sums::<K, V, NS>(kernel, v, grid, rg), rb, rg, vw, walls)
 }
 
 /// (rho_b, v_b) from the sums `s` at the ghost node `rg` of the boundary particle at `rb`

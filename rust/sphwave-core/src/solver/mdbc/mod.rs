@@ -239,10 +239,20 @@ fn ghost_on<K: Kernel>(
     #[cfg(target_arch = "x86_64")]
     if avx2 {
         // SAFETY: `avx2` is true only once the CPU's AVX2 support has been checked.
-        return unsafe { avx2::ghost(kernel, v, walls, grid, b) };
+        return unsafe {
+            if walls.no_slip {
+                avx2::ghost::<K, true>(kernel, v, walls, grid, b)
+            } else {
+                avx2::ghost::<K, false>(kernel, v, walls, grid, b)
+            }
+        };
     }
     let _ = avx2;
-    ghost::ghost::<K, F4>(kernel, v, walls, grid, b)
+    if walls.no_slip {
+        ghost::ghost::<K, F4, true>(kernel, v, walls, grid, b)
+    } else {
+        ghost::ghost::<K, F4, false>(kernel, v, walls, grid, b)
+    }
 }
 
 /// Zeroes the continuity rate of the boundary particles among the first `n`: under mDBC
