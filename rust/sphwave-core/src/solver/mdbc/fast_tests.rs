@@ -225,3 +225,14 @@ fn builds_and_thread_counts_give_the_same_bits() {
     check(CubicSpline::new(1.3 * DP));
     check(WendlandC2::new(2.5 * DP));
 }
+
+/// The fluid mask of four kinds, for every combination of the three kinds.
+#[test]
+fn fluid_bits_flags_the_fluid_candidates() {
+    let kinds = [Kind::Fluid, Kind::Fixed, Kind::Moving];
+    for c in 0..81 {
+        let q: [Kind; 4] = std::array::from_fn(|k| kinds[c / 3usize.pow(k as u32) % 3]);
+        let want = (0..4).fold(0, |m, k| m | u32::from(q[k] == Kind::Fluid) << k);
+        assert_eq!(super::ghost::fluid_bits(&q), want, "{q:?}");
+    }
+}

@@ -86,7 +86,7 @@ impl Quad for F4 {
 /// Bit k set when `kind[k]` is fluid (code 0; the others are 1 and 2): each byte's low
 /// bit or'ed with its next one, the four low bits gathered by one multiplication.
 #[inline(always)]
-fn fluid_bits(kind: &[Kind; 4]) -> u32 {
+pub(super) fn fluid_bits(kind: &[Kind; 4]) -> u32 {
     let x = u32::from_le_bytes([kind[0] as u8, kind[1] as u8, kind[2] as u8, kind[3] as u8]);
     let solid = (x | x >> 1) & 0x0101_0101;
     !(solid.wrapping_mul(0x0102_0408) >> 24) & 15
