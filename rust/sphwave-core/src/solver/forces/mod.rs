@@ -61,6 +61,7 @@ mod tests;
 
 use rayon::prelude::*;
 
+pub(crate) use simd::best_simd;
 pub use simd::{simd_level, Simd};
 
 use super::density_diffusion::DensityDiffusion;

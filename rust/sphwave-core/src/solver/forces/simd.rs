@@ -34,7 +34,7 @@ pub fn simd_level() -> Simd {
 }
 
 /// The best instruction set of this CPU.
-pub(super) fn best_simd() -> Simd {
+pub(crate) fn best_simd() -> Simd {
     #[cfg(target_arch = "x86_64")]
     {
         if std::arch::is_x86_feature_detected!("avx512f")

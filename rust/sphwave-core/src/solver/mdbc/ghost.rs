@@ -248,6 +248,16 @@ pub(super) fn ghost<K: Kernel, V: Quad, const NS: bool>(
     solve(&sums::<K, V, NS>(kernel, v, grid, rg), rb, rg, vw, walls)
 }
 
+/// The cofactors c of A's first column (row-major `a`) and det A = sum_k a[3k] c[k]: row 0
+/// of A^-1 is c / det.
+#[inline(always)]
+pub(super) fn first_column_cofactors(a: &[f64; 9]) -> ([f64; 3], f64) {
+    let c0 = a[4] * a[8] - a[5] * a[7];
+    let c1 = a[2] * a[7] - a[1] * a[8];
+    let c2 = a[1] * a[5] - a[2] * a[4];
+    ([c0, c1, c2], a[0] * c0 + a[3] * c1 + a[6] * c2)
+}
+
 /// (rho_b, v_b) from the sums `s` at the ghost node `rg` of the boundary particle at `rb`
 /// whose wall moves at `vw`: the first-order solution, or the Shepard fallback, or rho0
 /// with no fluid neighbour (the module doc).
@@ -256,11 +266,7 @@ pub(super) fn solve(s: &Sums, rb: Vec2, rg: Vec2, vw: Vec2, walls: &Walls<'_>) -
         return (walls.rho0, vw);
     }
     let (a, m, u, w) = (&s.a, s.m, s.u, s.w);
-    // cofactors of A's first column, then det A = sum_k a[3k] c[k]; row 0 of A^-1 = c / det
-    let c0 = a[4] * a[8] - a[5] * a[7];
-    let c1 = a[2] * a[7] - a[1] * a[8];
-    let c2 = a[1] * a[5] - a[2] * a[4];
-    let det = a[0] * c0 + a[3] * c1 + a[6] * c2;
+    let ([c0, c1, c2], det) = first_column_cofactors(a);
     let (rho_b, vg) = if det.abs() >= DET_MIN {
         let inv = 1.0 / det;
         // rows 1 and 2 of A^-1 (the gradient) from the remaining cofactors

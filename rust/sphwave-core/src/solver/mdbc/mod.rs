@@ -85,7 +85,7 @@ mod reference;
 mod tests;
 use rayon::prelude::*;
 
-use super::forces::{simd_level, Simd};
+use super::forces::{best_simd, simd_level, Simd};
 use crate::eos::Tait;
 use crate::kernel::Kernel;
 use crate::lanes::F4;
@@ -186,18 +186,6 @@ pub fn mdbc_boundary<K: Kernel>(
     mdbc_boundary_on(simd_level(), kernel, v, walls, grid, n, rho, vel)
 }
 
-/// Whether this CPU can run the AVX2 build.
-fn has_avx2() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        std::arch::is_x86_feature_detected!("avx2")
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
-    }
-}
-
 /// [`mdbc_boundary`] on the instruction set `level` (the baseline where the CPU lacks AVX2).
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn mdbc_boundary_on<K: Kernel>(
@@ -210,7 +198,7 @@ pub(crate) fn mdbc_boundary_on<K: Kernel>(
     rho: &mut [f64],
     vel: &mut [Vec2],
 ) {
-    let avx2 = level != Simd::Baseline && has_avx2();
+    let avx2 = level != Simd::Baseline && best_simd() != Simd::Baseline;
     let v = v.cut();
     rho[..n]
         .par_iter_mut()

@@ -42,18 +42,30 @@ fn block(theta: f64, nz: usize) -> (Vec<Vec2>, Vec<Kind>, Vec<Vec2>, Vec<f64>) {
     (pos, kind, nrm, dist)
 }
 
-/// Runs the pass with density rho(position) in the fluid and velocity vel(position) in the
-/// fluid (boundary particles at rest): (positions, kinds, rho out, velocity out), in the
-/// engine's order.
-#[allow(clippy::type_complexity)]
-fn run<K: Kernel>(
+/// The Tait law of the tests (rho0 = 1000 kg/m^3, gamma 7, c0 = 20 m/s).
+fn tait() -> Tait {
+    Tait::new(1000.0, 7.0, 20.0)
+}
+
+/// The pass's result in the engine's (sorted) order: positions, kinds, wall distances,
+/// boundary densities and velocities.
+struct Out {
+    pos: Vec<Vec2>,
+    kind: Vec<Kind>,
+    dist: Vec<f64>,
+    rho: Vec<f64>,
+    vel: Vec<Vec2>,
+}
+
+/// Sorts the geometry `(positions, kinds, normals, distances)` by the kernel's grid and runs
+/// the pass with each particle's (density, mass, velocity) from `fields(position, kind)`.
+fn pass<K: Kernel>(
     kernel: K,
-    theta: f64,
-    rho_of: impl Fn(Vec2) -> f64,
-    vel_of: impl Fn(Vec2) -> Vec2,
+    geometry: (Vec<Vec2>, Vec<Kind>, Vec<Vec2>, Vec<f64>),
+    fields: impl Fn(Vec2, Kind) -> (f64, f64, Vec2),
     no_slip: bool,
-) -> (Vec<Vec2>, Vec<Kind>, Vec<f64>, Vec<Vec2>) {
-    let (pos, kind, nrm, dist) = bed(theta);
+) -> Out {
+    let (pos, kind, nrm, dist) = geometry;
     let domain = Domain {
         x_min: -1.0,
         x_max: 1.0,
@@ -63,22 +75,15 @@ fn run<K: Kernel>(
     let mut grid = CellGrid::new(&domain, kernel.support());
     let n = pos.len();
     grid.build(&pos, &vec![false; n]);
-    let p: Vec<Vec2> = grid.perm.iter().map(|&k| pos[k as usize]).collect();
-    let kd: Vec<Kind> = grid.perm.iter().map(|&k| kind[k as usize]).collect();
-    let nr: Vec<Vec2> = grid.perm.iter().map(|&k| nrm[k as usize]).collect();
-    let ds: Vec<f64> = grid.perm.iter().map(|&k| dist[k as usize]).collect();
-    let fluid = |k: Kind| k == Kind::Fluid;
-    let rho: Vec<f64> = p
-        .iter()
-        .zip(&kd)
-        .map(|(&x, &k)| if fluid(k) { rho_of(x) } else { 1000.0 })
-        .collect();
-    let vel: Vec<Vec2> = p
-        .iter()
-        .zip(&kd)
-        .map(|(&x, &k)| if fluid(k) { vel_of(x) } else { Vec2::zeros() })
-        .collect();
-    let mass: Vec<f64> = rho.iter().map(|r| r * DP * DP).collect();
+    let sorted = |k: &u32| *k as usize;
+    let p: Vec<Vec2> = grid.perm.iter().map(|k| pos[sorted(k)]).collect();
+    let kd: Vec<Kind> = grid.perm.iter().map(|k| kind[sorted(k)]).collect();
+    let nr: Vec<Vec2> = grid.perm.iter().map(|k| nrm[sorted(k)]).collect();
+    let ds: Vec<f64> = grid.perm.iter().map(|k| dist[sorted(k)]).collect();
+    let f: Vec<(f64, f64, Vec2)> = p.iter().zip(&kd).map(|(&x, &k)| fields(x, k)).collect();
+    let rho: Vec<f64> = f.iter().map(|f| f.0).collect();
+    let mass: Vec<f64> = f.iter().map(|f| f.1).collect();
+    let vel: Vec<Vec2> = f.iter().map(|f| f.2).collect();
     let view = ParticleView {
         pos: &p,
         vel: &vel,
@@ -92,11 +97,40 @@ fn run<K: Kernel>(
         rho0: 1000.0,
         no_slip,
         gravity: 9.81,
-        tait: Tait::new(1000.0, 7.0, 20.0),
+        tait: tait(),
     };
     let (mut ro, mut vo) = (vec![0.0; n], vec![Vec2::zeros(); n]);
     mdbc_boundary(kernel, view, walls, &grid, n, &mut ro, &mut vo);
-    (p, kd, ro, vo)
+    Out {
+        pos: p,
+        kind: kd,
+        dist: ds,
+        rho: ro,
+        vel: vo,
+    }
+}
+
+/// Runs the pass on [`bed`] with density rho(position) in the fluid and velocity
+/// vel(position) in the fluid (boundary particles at rest, rho0; masses rho DP^2):
+/// (positions, kinds, rho out, velocity out), in the engine's order.
+#[allow(clippy::type_complexity)]
+fn run<K: Kernel>(
+    kernel: K,
+    theta: f64,
+    rho_of: impl Fn(Vec2) -> f64,
+    vel_of: impl Fn(Vec2) -> Vec2,
+    no_slip: bool,
+) -> (Vec<Vec2>, Vec<Kind>, Vec<f64>, Vec<Vec2>) {
+    let fields = |x: Vec2, k: Kind| {
+        if k == Kind::Fluid {
+            let rho = rho_of(x);
+            (rho, rho * DP * DP, vel_of(x))
+        } else {
+            (1000.0, 1000.0 * DP * DP, Vec2::zeros())
+        }
+    };
+    let out = pass(kernel, bed(theta), fields, no_slip);
+    (out.pos, out.kind, out.rho, out.vel)
 }
 
 /// Boundary particles away from the block's ends (in the unrotated frame: 4h from them).
@@ -160,7 +194,7 @@ fn linear_density_is_reproduced_at_the_boundary() {
 /// against 0.5 kg/m^3 from one layer to the next, which a missing extrapolation would miss).
 #[test]
 fn hydrostatic_fluid_gives_the_hydrostatic_boundary_density() {
-    let tait = Tait::new(1000.0, 7.0, 20.0);
+    let tait = tait();
     let top = NZ as f64 * DP;
     let hydro = |x: Vec2| tait.hydrostatic_density(top - x.y, 9.81);
     let h = 1.3 * DP;
@@ -222,49 +256,18 @@ fn no_slip_velocity_is_mirrored_through_the_interface() {
 /// unchanged (rho_g) on a vertical wall.
 #[test]
 fn shepard_fallback_extrapolates_hydrostatically() {
-    let tait = Tait::new(1000.0, 7.0, 20.0);
+    let tait = tait();
     let h = 1.3 * DP;
     let kernel = CubicSpline::new(h);
     let rho_f = 1000.5;
-    let domain = Domain {
-        x_min: -1.0,
-        x_max: 1.0,
-        z_min: -1.0,
-        z_max: 1.0,
-    };
     for theta in [
         0.0,
         std::f64::consts::FRAC_PI_4,
         std::f64::consts::FRAC_PI_2,
     ] {
-        let (pos, kind, nrm, dist) = block(theta, 1);
-        let mut grid = CellGrid::new(&domain, kernel.support());
-        let n = pos.len();
-        grid.build(&pos, &vec![false; n]);
-        let g = |v: &[Vec2]| -> Vec<Vec2> { grid.perm.iter().map(|&k| v[k as usize]).collect() };
-        let (p, nr) = (g(&pos), g(&nrm));
-        let kd: Vec<Kind> = grid.perm.iter().map(|&k| kind[k as usize]).collect();
-        let ds: Vec<f64> = grid.perm.iter().map(|&k| dist[k as usize]).collect();
-        let rho = vec![rho_f; n];
-        let mass = vec![rho_f * DP * DP; n];
-        let vel = vec![Vec2::zeros(); n];
-        let view = ParticleView {
-            pos: &p,
-            vel: &vel,
-            rho: &rho,
-            mass: &mass,
-            kind: &kd,
-        };
-        let walls = Walls {
-            normal: &nr,
-            dist: &ds,
-            rho0: 1000.0,
-            no_slip: false,
-            gravity: 9.81,
-            tait,
-        };
-        let (mut ro, mut vo) = (vec![0.0; n], vec![Vec2::zeros(); n]);
-        mdbc_boundary(kernel, view, walls, &grid, n, &mut ro, &mut vo);
+        let fields = |_: Vec2, _: Kind| (rho_f, rho_f * DP * DP, Vec2::zeros());
+        let out = pass(kernel, block(theta, 1), fields, false);
+        let (p, kd, ds, ro, n) = (&out.pos, &out.kind, &out.dist, &out.rho, out.pos.len());
         let c = tait.sound_speed(rho_f);
         let mut checked = 0;
         for i in 0..n {
@@ -304,43 +307,12 @@ fn fallbacks_and_floor() {
     for k in nrm.iter_mut() {
         *k = -*k;
     }
-    let domain = Domain {
-        x_min: -1.0,
-        x_max: 1.0,
-        z_min: -1.0,
-        z_max: 1.0,
+    let fields = |_: Vec2, k: Kind| {
+        let rho = if k == Kind::Fluid { 1020.0 } else { 1005.0 };
+        (rho, 1000.0 * DP * DP, Vec2::new(0.1, 0.0))
     };
-    let kernel = CubicSpline::new(h);
-    let mut grid = CellGrid::new(&domain, kernel.support());
-    let n = pos.len();
-    grid.build(&pos, &vec![false; n]);
-    let g = |v: &[Vec2]| -> Vec<Vec2> { grid.perm.iter().map(|&k| v[k as usize]).collect() };
-    let (p, nr) = (g(&pos), g(&nrm));
-    let kd: Vec<Kind> = grid.perm.iter().map(|&k| kind[k as usize]).collect();
-    let ds: Vec<f64> = grid.perm.iter().map(|&k| dist[k as usize]).collect();
-    let rho: Vec<f64> = kd
-        .iter()
-        .map(|&k| if k == Kind::Fluid { 1020.0 } else { 1005.0 })
-        .collect();
-    let mass = vec![1000.0 * DP * DP; n];
-    let vel = vec![Vec2::new(0.1, 0.0); n];
-    let view = ParticleView {
-        pos: &p,
-        vel: &vel,
-        rho: &rho,
-        mass: &mass,
-        kind: &kd,
-    };
-    let walls = Walls {
-        normal: &nr,
-        dist: &ds,
-        rho0: 1000.0,
-        no_slip: true,
-        gravity: 9.81,
-        tait: Tait::new(1000.0, 7.0, 20.0),
-    };
-    let (mut ro, mut vo) = (vec![0.0; n], vec![Vec2::zeros(); n]);
-    mdbc_boundary(kernel, view, walls, &grid, n, &mut ro, &mut vo);
+    let out = pass(CubicSpline::new(h), (pos, kind, nrm, dist), fields, true);
+    let (p, kd, ro, vo, n) = (&out.pos, &out.kind, &out.rho, &out.vel, out.pos.len());
     for i in 0..n {
         if kd[i] != Kind::Fluid && p[i].y < -1.4 * DP {
             assert_eq!(ro[i], 1000.0, "z = {}", p[i].y);
