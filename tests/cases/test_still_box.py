@@ -66,6 +66,23 @@ def settled_engine(case: sphwave.DamBreak, settle: float) -> _core.Engine:
     return e
 
 
+def settled_for_ten_seconds(case: sphwave.DamBreak, dp: float) -> tuple[_core.Engine, float, float]:
+    """``case`` (the still box at spacing ``dp``) settled 5 s, then run 10 s: the engine, the
+    largest fluid speed over sqrt(g d) (sampled every 0.25 s) and the spread of the surface
+    0.2 m or more from the walls against its reading on the start's lattice (in dp)."""
+    sc = dambreak_scenario(case)
+    lattice = _core.Engine(**sc.particles.engine_arrays(), **sc.engine_kwargs)
+    xs = (np.arange(round(L / dp)) + 0.5) * dp
+    eta0 = np.asarray(lattice.free_surface(xs, np.zeros(xs.size), 2 * D))
+    e = settled_engine(case, 5.0)
+    speed = largest_speed(e, 10.0)
+    eta = np.asarray(e.free_surface(xs, np.zeros(xs.size), 2 * D))
+    inner = (xs > 0.2) & (xs < L - 0.2)
+    flat = float(np.ptp((eta - eta0)[inner]) / dp)
+    print(f"max |u| {speed:.4f} sqrt(g d), surface within {flat:.3f} dp")
+    return e, speed, flat
+
+
 @pytest.mark.parametrize(
     "coef_h", [2.0, pytest.param(None, marks=MISSED_BY_THE_DEFAULT, id="default")]
 )
@@ -81,17 +98,7 @@ def test_settled_box_with_mdbc_slip_walls_stays_still_for_ten_seconds(coef_h):
     walls: 0.0294 (the motion at the walls grows; the test fails with boundary="dbc");
     mdbc_slip unsettled: 0.0376 at 0.25 s."""
     options = {} if coef_h is None else {"coef_h": coef_h}
-    case = box(D / 10, boundary="mdbc_slip", **options)
-    sc = dambreak_scenario(case)
-    lattice = _core.Engine(**sc.particles.engine_arrays(), **sc.engine_kwargs)
-    xs = (np.arange(30) + 0.5) * (D / 10)
-    eta0 = np.asarray(lattice.free_surface(xs, np.zeros(xs.size), 2 * D))
-    e = settled_engine(case, 5.0)
-    speed = largest_speed(e, 10.0)
-    eta = np.asarray(e.free_surface(xs, np.zeros(xs.size), 2 * D))
-    inner = (xs > 0.2) & (xs < L - 0.2)
-    flat = np.ptp((eta - eta0)[inner]) / (D / 10)
-    print(f"max |u| {speed:.4f} sqrt(g d), surface within {flat:.3f} dp")
+    e, speed, flat = settled_for_ten_seconds(box(D / 10, boundary="mdbc_slip", **options), D / 10)
     assert speed < 0.01
     assert flat < 0.1
     assert e.n_lost == 0
@@ -105,18 +112,7 @@ def test_settled_mdbc_box_meets_the_target_at_d_over_dp_15_with_the_default_kern
     surface 0.2 m or more from the walls flat within 0.009 dp of its start (asserted < 0.1 dp).
     DBC walls: 0.0696 (the test fails with boundary="dbc"); at d/dp = 10 the mDBC box misses
     (0.0177 settled 5 s, 0.0111-0.0127 settled 10 s: the strict xfail above)."""
-    dp = 0.02
-    case = box(dp, boundary=boundary)
-    sc = dambreak_scenario(case)
-    lattice = _core.Engine(**sc.particles.engine_arrays(), **sc.engine_kwargs)
-    xs = (np.arange(round(L / dp)) + 0.5) * dp
-    eta0 = np.asarray(lattice.free_surface(xs, np.zeros(xs.size), 2 * D))
-    e = settled_engine(case, 5.0)
-    speed = largest_speed(e, 10.0)
-    eta = np.asarray(e.free_surface(xs, np.zeros(xs.size), 2 * D))
-    inner = (xs > 0.2) & (xs < L - 0.2)
-    flat = np.ptp((eta - eta0)[inner]) / dp
-    print(f"max |u| {speed:.4f} sqrt(g d), surface within {flat:.3f} dp")
+    e, speed, flat = settled_for_ten_seconds(box(0.02, boundary=boundary), 0.02)
     assert speed < 0.01
     assert flat < 0.1
     assert e.n_lost == 0
