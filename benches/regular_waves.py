@@ -39,9 +39,13 @@ Commands (each ``run`` writes DIR/kd<kd>_o<order>_r<H/dp>.nc; ``analyse`` append
 per file to benches/regular_waves.jsonl and prints it, and the ratio of the free second
 harmonics of a first- and a second-order run given together):
 
-    nice -n 10 python benches/regular_waves.py run DIR 1.0 1 2     (kd, order, H/dp)
+    nice -n 10 python benches/regular_waves.py run DIR 1.0 1 2     (kd, order, H/dp[, threads])
     nice -n 10 python benches/regular_waves.py run DIR 1.0 2 2
     python benches/regular_waves.py analyse DIR/kd1_o1_r2.nc DIR/kd1_o2_r2.nc
+
+A ``run`` stopped before its end resumes from the checkpoint beside its file when the same
+command is given again (with any thread count); a checkpoint another core wrote is refused with
+a CheckpointError that says so: delete it to start afresh.
 
 Measured (18 Dec 2026, main 1824daa's core, one thread each, two runs at once on the loaded
 2-core guest; rows in benches/regular_waves.jsonl, the kd 1 ones re-read in the window of
@@ -119,6 +123,7 @@ at kd 1.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import sys
 import time
@@ -271,15 +276,23 @@ def case(kd: float, order: int, h_over_dp: float) -> sphwave.Case:
     )
 
 
-def run(directory: str, kd: float, order: int, h_over_dp: float) -> Path:
-    """Run the flume; the gauges' records go to DIR/kd<kd>_o<order>_r<H/dp>.nc."""
+def run(directory: str, kd: float, order: int, h_over_dp: float, threads: int = 1) -> Path:
+    """Run the flume on ``threads`` threads; the gauges' records go to
+    DIR/kd<kd>_o<order>_r<H/dp>.nc. A run stopped before its end (the checkpoint beside it is
+    written every two periods) resumes from DIR/kd<kd>_o<order>_r<H/dp>.ckpt when the same
+    command is given again, with any thread count: the records are bit-identical to an
+    uninterrupted run's."""
     path = Path(directory) / f"kd{kd:g}_o{order}_r{h_over_dp:g}.nc"
     path.parent.mkdir(parents=True, exist_ok=True)
-    c = case(kd, order, h_over_dp)
+    c = dataclasses.replace(case(kd, order, h_over_dp), threads=threads)
+    checkpoint = path.with_suffix(".ckpt")
+    restart = checkpoint if checkpoint.exists() else None
     est = sphwave.estimate(c)
     print(est.text(), flush=True)
+    if restart is not None:
+        print(f"resuming from {restart}", flush=True)
     start = time.process_time()
-    sphwave.simulate(c, output=path, progress=False, overwrite=True)
+    sphwave.simulate(c, output=path, progress=False, overwrite=True, restart=restart)
     print(f"{path}: {time.process_time() - start:.0f} s of CPU", flush=True)
     return path
 
@@ -408,8 +421,9 @@ def _second(t: np.ndarray, eta: np.ndarray, x: np.ndarray, kd: float, d: float) 
 
 
 def main(args: list[str]) -> None:
-    if args[:1] == ["run"] and len(args) == 5:
-        run(args[1], float(args[2]), int(args[3]), float(args[4]))
+    if args[:1] == ["run"] and len(args) in (5, 6):
+        threads = int(args[5]) if len(args) == 6 else 1
+        run(args[1], float(args[2]), int(args[3]), float(args[4]), threads)
     elif args[:1] == ["analyse"] and len(args) > 1:
         rows = [analyse(p) for p in args[1:]]
         with OUT.open("a") as f:
