@@ -124,6 +124,17 @@ def test_restart_refuses_another_case_and_keeps_the_file(legs, tmp_path):
     assert out.read_bytes() == before  # refused before the output was touched
 
 
+def test_restart_from_the_end_of_an_off_grid_run_says_why_it_is_refused(legs, tmp_path):
+    # the end sample of a run whose duration is not a multiple of output_interval is not one
+    # of a longer run's sample times: the error says that, not "give a longer duration"
+    d, case = legs
+    sphwave.simulate(case, output=tmp_path / "odd.nc", duration=T + 0.01, progress=False)
+    with pytest.raises(CheckpointError, match=r"not a whole number of output intervals"):
+        sphwave.simulate(
+            case, output=tmp_path / "odd.nc", restart=tmp_path / "odd.ckpt", duration=2 * T
+        )
+
+
 def test_cli_refuses_a_corrupted_checkpoint(legs, tmp_path, capsys):
     from sphwave.cli import main
 

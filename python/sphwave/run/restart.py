@@ -51,6 +51,15 @@ def load_restart(
     n = ckpt.times.size
     if n > len(times) or not np.array_equal(ckpt.times, np.asarray(times[:n], dtype=float)):
         last = float(ckpt.times[-1]) if n else math.nan
+        interval = case.output_interval
+        if n and last <= times[-1] and not _on_grid(last, interval):
+            raise CheckpointError(
+                f"restart: {path} was written at the end of a run of duration {last:g} s, "
+                f"which is not a whole number of output intervals ({interval:g} s): a run of "
+                f"duration {times[-1]:g} s does not sample at t = {last:g} s. Restart from a "
+                "checkpoint written at an output time (every checkpoint_interval), or give "
+                f"durations that are multiples of output_interval"
+            )
         raise CheckpointError(
             f"restart: {path} holds samples up to t = {last:g} s, beyond or off the output "
             f"times of this run (duration {times[-1]:g} s); give a duration of at least "
@@ -84,6 +93,12 @@ def run_files(
     if ckpt.resolve() == out.resolve():
         raise ValueError(f"output must not end in {SUFFIX} (the checkpoint's suffix), got {out}")
     return out, check_output_file(ckpt, "checkpoint", overwrite=overwrite, own=own)
+
+
+def _on_grid(t: float, interval: float) -> bool:
+    """Whether the time ``t`` (s) is a whole number of output intervals."""
+    k = round(t / interval)
+    return abs(t - k * interval) <= _TOL * max(t, interval)
 
 
 class Checkpointer:
