@@ -9,8 +9,15 @@ a vertical wall (slope = 90, no damping zone); the incident wave in front of the
 Mansard & Funke's (1980) three-gauge analysis at x = 0.45, 0.571, 0.75 m (spacings L/10 and
 L/4) over consecutive windows of ``WINDOW`` periods (the band 0.5-1.5 f, the first harmonic).
 The wall reflects everything; without absorption the paddle re-reflects it and the incident
-height grows, with it the paddle lets it out. Each run appends one JSON line to
-benches/awas.jsonl and prints it. An argument is
+height grows, with it the paddle lets it out. Rows since 18 Dec 2026 also hold the incident
+first harmonic of the least-squares fit of an incident and a reflected wave through a gauge
+array from 0.2 to 1.8 m every 0.05 m (``array_H_by_window``, its ``target_5pct_met_array``;
+``harmonics`` at the dispersion relation's k) and the range of Mansard & Funke's reading over
+triplets of the same spacings along the array (``mf_range_by_window``): in this nearly standing
+wave (Kr 0.9-1) the triplet's reading moves with its place, by +-10 % at d/dp 10 and +-3.5 %
+at d/dp 40 (mDBC), so one triplet's height is a reading of the method as much as of the wave.
+The gauges are passive: adding the array leaves every record of the triplet bit for bit.
+Each run appends one JSON line to benches/awas.jsonl and prints it. An argument is
 ``mode[:dp[:gauge_distance[:drift_time[:lengths[:max_drift]]]]]``,
 mode ``matched`` (the default gain omega / m1(kd); ``on`` is the same), ``shallow`` (the old
 gain sqrt(g/d)) or ``off``; ``+delay`` after the gain turns the gauge's delay compensation on,
@@ -46,11 +53,17 @@ from pathlib import Path
 import numpy as np
 
 import sphwave
+from sphwave.analysis.waves.harmonics import harmonics
 from sphwave.analysis.waves.reflection import mansard_funke
 from sphwave.physics.dispersion import wave_number
 
 DEPTH, PERIOD, HEIGHT = 0.2, 1.0, 0.04
 GAUGES = (0.45, 0.571, 0.75)
+"""Mansard & Funke's three gauges (m from the paddle at rest)."""
+ARRAY = tuple(round(0.2 + 0.05 * i, 3) for i in range(33))
+"""The gauge array (m), 0.2-1.8 m every 0.05 m (1.3 L, 33 gauges; GAUGES among them or beside
+them): the least-squares incident wave through all of them, and Mansard & Funke's reading on
+each triplet of GAUGES' spacings along it (its spread)."""
 WINDOW = 3
 """Periods per analysis window."""
 OUT = Path(__file__).with_name("awas.jsonl")
@@ -72,7 +85,7 @@ def flume(
         flat_length=round(lengths * length, 3),
         slope=90.0,
         duration=periods * PERIOD,
-        gauges=list(GAUGES),
+        gauges=sorted(set(GAUGES) | set(ARRAY)),
         output_interval=0.02,
         wave=sphwave.waves.Regular(height=HEIGHT, period=PERIOD),
         absorption=absorption,
@@ -81,18 +94,44 @@ def flume(
     )
 
 
-def incident_heights(ds, case: sphwave.Case) -> list[tuple[float, float, float]]:
-    """(window start (s), incident H (m), reflection coefficient) over consecutive windows of
-    WINDOW periods from t = 0."""
+def _triplet(x: np.ndarray, x0: float) -> list[int]:
+    """The array's gauges nearest x0 + GAUGES' offsets."""
+    return [int(np.argmin(np.abs(x - (x0 + g - GAUGES[0])))) for g in GAUGES]
+
+
+def incident_heights(ds, case: sphwave.Case) -> list[dict]:
+    """Per window of WINDOW periods from t = 0: its start (s); Mansard & Funke's incident H (m)
+    and reflection coefficient on GAUGES ("mf", "kr"); the incident first harmonic's height
+    2 |A_1| (m) and |R_1 / A_1| of the least-squares fit through the whole array ("array",
+    "array_kr"; ``harmonics`` at the dispersion relation's k); and the range of Mansard &
+    Funke's incident H over triplets of GAUGES' spacings starting every 0.1 m from 0.2 to 1.4 m
+    ("mf_range"), which in a nearly standing wave moves with the triplet's place."""
     t, eta = ds["time"].values, ds["eta"].values.T
+    x = np.asarray(case.gauges, dtype=float)
+    own = _triplet(x, GAUGES[0])
+    along = [_triplet(x, x0) for x0 in np.arange(0.2, 1.4 + 1e-9, 0.1)]
+    dt, depth = case.output_interval, case.depth
     out = []
     span = WINDOW * PERIOD
     for start in np.arange(0.0, case.duration - span + 1e-9, span):
         keep = (t >= start - 1e-9) & (t < start + span - 1e-9)
-        r = mansard_funke(
-            eta[:, keep], case.gauges, case.output_interval, case.depth, band=(0.5, 1.5)
+        r = mansard_funke(eta[own][:, keep], x[own], dt, depth, band=(0.5, 1.5))
+        h = harmonics(t[keep], eta[:, keep], x, 1.0 / PERIOD, depth)
+        mf = [
+            mansard_funke(eta[g][:, keep], x[g], dt, depth, band=(0.5, 1.5)).incident_hm0
+            / np.sqrt(2.0)
+            for g in along
+        ]
+        out.append(
+            {
+                "start": float(start),
+                "mf": r.incident_hm0 / np.sqrt(2.0),
+                "kr": r.coefficient,
+                "array": 2.0 * abs(h.incident),
+                "array_kr": abs(h.reflected) / abs(h.incident),
+                "mf_range": (min(mf), max(mf)),
+            }
         )
-        out.append((float(start), r.incident_hm0 / np.sqrt(2.0), r.coefficient))
     return out
 
 
@@ -108,7 +147,10 @@ def run(
     ds = sphwave.simulate(case, output=None, progress=False)
     cpu = time.process_time() - start
     rows = incident_heights(ds, case)
-    first = rows[1][1]  # 3-6 s: generated, before the wall's reflection is back
+    first = rows[1]  # 3-6 s: generated, before the wall's reflection is back
+    later = rows[1:]
+    dev = max(abs(r["mf"] / HEIGHT - 1.0) for r in later)
+    dev_array = max(abs(r["array"] / HEIGHT - 1.0) for r in later)
     return {
         "absorption": "awas" if absorption else "off",
         **({} if absorption is None else absorption.to_mapping()),
@@ -116,11 +158,19 @@ def run(
         "dp": dp,
         "periods": periods,
         "flat_length": case.flat_length,
-        "incident_H_by_window": [[s, round(h, 5), round(k, 3)] for s, h, k in rows],
-        "incident_H_3_6s": round(first, 5),
-        "max_dev_vs_3_6s": round(max(abs(h / first - 1.0) for _, h, _ in rows[1:]), 4),
-        "max_dev_vs_target": round(max(abs(h / HEIGHT - 1.0) for _, h, _ in rows[1:]), 4),
-        "target_5pct_met": bool(max(abs(h / HEIGHT - 1.0) for _, h, _ in rows[1:]) <= 0.05),
+        "incident_H_by_window": [[r["start"], round(r["mf"], 5), round(r["kr"], 3)] for r in rows],
+        "incident_H_3_6s": round(first["mf"], 5),
+        "max_dev_vs_3_6s": round(max(abs(r["mf"] / first["mf"] - 1.0) for r in later), 4),
+        "max_dev_vs_target": round(dev, 4),
+        "target_5pct_met": bool(dev <= 0.05),
+        "array_H_by_window": [
+            [r["start"], round(r["array"], 5), round(r["array_kr"], 3)] for r in rows
+        ],
+        "mf_range_by_window": [
+            [r["start"], round(r["mf_range"][0], 5), round(r["mf_range"][1], 5)] for r in rows
+        ],
+        "max_dev_vs_target_array": round(dev_array, 4),
+        "target_5pct_met_array": bool(dev_array <= 0.05),
         "paddle_x_range": [
             round(float(ds["paddle_x"].min()), 4),
             round(float(ds["paddle_x"].max()), 4),
