@@ -13,7 +13,8 @@ height grows, with it the paddle lets it out. Rows since 18 Dec 2026 also hold t
 first harmonic of the least-squares fit of an incident and a reflected wave through a gauge
 array from 0.2 to 1.8 m every 0.05 m (``array_H_by_window``, its ``target_5pct_met_array``;
 ``harmonics`` at the dispersion relation's k) and the range of Mansard & Funke's reading over
-triplets of the same spacings along the array (``mf_range_by_window``): in this nearly standing
+triplets along the array (``mf_range_by_window``; spacings 0.10 and 0.30 m, the array's
+nearest to GAUGES' L/10 and L/4): in this nearly standing
 wave (Kr 0.9-1) the triplet's reading moves with its place, by +-10 % at d/dp 10 and +-3.5 %
 at d/dp 40 (mDBC), so one triplet's height is a reading of the method as much as of the wave.
 The gauges are passive: adding the array leaves every record of the triplet bit for bit.
@@ -63,7 +64,7 @@ GAUGES = (0.45, 0.571, 0.75)
 ARRAY = tuple(round(0.2 + 0.05 * i, 3) for i in range(33))
 """The gauge array (m), 0.2-1.8 m every 0.05 m (1.3 L, 33 gauges; GAUGES among them or beside
 them): the least-squares incident wave through all of them, and Mansard & Funke's reading on
-each triplet of GAUGES' spacings along it (its spread)."""
+triplets along it (its spread)."""
 WINDOW = 3
 """Periods per analysis window."""
 OUT = Path(__file__).with_name("awas.jsonl")
@@ -104,7 +105,8 @@ def incident_heights(ds, case: sphwave.Case) -> list[dict]:
     and reflection coefficient on GAUGES ("mf", "kr"); the incident first harmonic's height
     2 |A_1| (m) and |R_1 / A_1| of the least-squares fit through the whole array ("array",
     "array_kr"; ``harmonics`` at the dispersion relation's k); and the range of Mansard &
-    Funke's incident H over triplets of GAUGES' spacings starting every 0.1 m from 0.2 to 1.4 m
+    Funke's incident H over triplets of the array's gauges nearest GAUGES' offsets (0.10 and
+    0.30 m: L/12 and L/4) starting every 0.1 m from 0.2 to 1.4 m
     ("mf_range"), which in a nearly standing wave moves with the triplet's place."""
     t, eta = ds["time"].values, ds["eta"].values.T
     x = np.asarray(case.gauges, dtype=float)
