@@ -1,11 +1,11 @@
 """Reflection off the tank's vertical end wall (a probe for benches/awas.py): regular waves of
-awas.py's H = 0.04 m, T = 1 s in d = 0.2 m in a flat flume of ``lengths`` wavelengths (5 by
-default) ending in a vertical wall, no absorption, 18 s; Mansard & Funke's three gauges (awas.py's
-spacings L/10, L/4) half a wavelength in front of the wall and the same triplet in front of
-the paddle, over windows of 3 periods. Half a wavelength from the wall the reflection is
-established from about 11 s and the paddle's re-reflection arrives after 18 s (group speed
-0.93 m/s), so the window 12-15 s reads the wall alone. One JSON line per run is appended to
-benches/wall_reflection.jsonl and printed:
+awas.py's H, T and d (0.04 m, 1 s, 0.2 m; imported from it) in a flat flume of ``lengths``
+wavelengths (5 by default) ending in a vertical wall, no absorption, 18 s; awas.py's three
+gauges (Mansard & Funke's; spacings L/10, L/4) half a wavelength in front of the wall and
+the same triplet in front of the paddle, over windows of 3 periods. Half a wavelength from
+the wall the reflection is established from about 11 s and the paddle's re-reflection arrives
+after 18 s (group speed 0.93 m/s), so the window 12-15 s reads the wall alone. One JSON line
+per run is appended to benches/wall_reflection.jsonl and printed:
 
     nice -n 10 python benches/wall_reflection.py DIR 0.01 dbc [lengths]   (dp, boundary)
 
@@ -23,12 +23,13 @@ import time
 from pathlib import Path
 
 import numpy as np
+from awas import DEPTH, GAUGES, HEIGHT, PERIOD  # the bench this probes (benches/ on sys.path)
 
 import sphwave
 from sphwave.analysis.waves.reflection import mansard_funke
 from sphwave.physics.dispersion import wave_number
 
-DEPTH, PERIOD, HEIGHT, DURATION, WINDOW = 0.2, 1.0, 0.04, 18.0, 3.0
+DURATION, WINDOW = 18.0, 3.0
 OUT = Path(__file__).with_name("wall_reflection.jsonl")
 
 
@@ -40,8 +41,8 @@ def main(args: list[str]) -> None:
     wavelength = 2 * np.pi / wave_number(2 * np.pi / PERIOD, DEPTH)
     flat = round(lengths * wavelength, 3)
     x0 = flat - 0.5 * wavelength
-    near_wall = [x0 - 0.3, x0 - 0.179, x0]
-    near_paddle = [0.45, 0.571, 0.75]
+    near_wall = [x0 + round(g - GAUGES[-1], 3) for g in GAUGES]  # the triplet, ending at x0
+    near_paddle = list(GAUGES)
     case = sphwave.Case(
         depth=DEPTH,
         dp=dp,

@@ -58,7 +58,7 @@ def load_restart(
                 f"which is not a whole number of output intervals ({interval:g} s): a run of "
                 f"duration {times[-1]:g} s does not sample at t = {last:g} s. Restart from a "
                 "checkpoint written at an output time (every checkpoint_interval), or give "
-                f"durations that are multiples of output_interval"
+                "durations that are multiples of output_interval"
             )
         raise CheckpointError(
             f"restart: {path} holds samples up to t = {last:g} s, beyond or off the output "
